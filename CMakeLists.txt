@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.22)
+project(naowalk VERSION 0.1.0 LANGUAGES CXX)
+
+# naowalk: a simulated SimSpark Nao in a native ODE world, driven in-process by the
+# Kasaei-Lau-Pereira walk engine. Layers, each its own target:
+#   walk/            naowalk_walk      pure walk engine (std + Eigen)
+#   sim/             naowalk_sim       URDF -> ODE world, servos, sensors
+#   sim/render/      naowalk_render    OSMesa renderer of sim scene snapshots (optional)
+#   tools/loop/      naowalk_loop      the one layer coupling walk and sim; scenarios
+#   tools/optimize/  naowalk_optimize  GA / CMA-ES batch optimiser (threads, optional MPI)
+#   tools/           naowalk           the CLI
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(NAOWALK_WERROR "Treat warnings as errors" OFF)
+option(NAOWALK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NAOWALK_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(NAOWALK_WITH_MPI "Build the MPI batch evaluator for naowalk optimize" OFF)
+option(NAOWALK_WITH_RENDER "Build the OSMesa renderer when OSMesa is found" ON)
+option(NAOWALK_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(NAOWALK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+add_library(naowalk_warnings INTERFACE)
+target_compile_options(naowalk_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${NAOWALK_WERROR}>:-Werror>)
+if(NAOWALK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+if(NAOWALK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(NAOWALK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Helper for unit tests that sit beside the code they test.
+function(naowalk_add_test name)
+  if(NOT NAOWALK_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main naowalk_warnings)
+  target_compile_definitions(${name} PRIVATE
+    NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NAOWALK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+add_subdirectory(walk)
+add_subdirectory(sim)
+foreach(dir tools/loop tools/optimize tools tests)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
