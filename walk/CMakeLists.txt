@@ -1,0 +1,1 @@
+# Placeholder: the walk engine library is being written.
