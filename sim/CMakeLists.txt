@@ -1,4 +1,22 @@
-# naowalk_sim: URDF -> ODE world (written next). The renderer is its own target.
+# naowalk_sim: a URDF robot in a native ODE world with SimSpark's physics, servos and sensors.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_library(naowalk_sim
+  robot_model.cc
+  strict_yaml.cc
+  world.cc
+  world_config.cc
+)
+target_include_directories(naowalk_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
+target_link_libraries(naowalk_sim
+  PUBLIC Eigen3::Eigen
+  PRIVATE PkgConfig::ODE ${urdfdom_LIBRARIES} yaml-cpp naowalk_warnings)
+target_include_directories(naowalk_sim PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_compile_definitions(naowalk_sim PRIVATE dIDEDOUBLE)
+
 if(NAOWALK_WITH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()

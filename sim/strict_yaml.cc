@@ -1,0 +1,175 @@
+#include "sim/strict_yaml.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "sim/world_config.h"
+
+namespace naowalk::sim {
+
+std::string DescribeYaml(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsSequence()) return "a sequence";
+  if (node.IsMap()) return "a mapping";
+  return "\"" + node.Scalar() + "\"";
+}
+
+YAML::Node ParseYamlText(const std::string& text, const std::string& source_name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) +
+                      ": expected valid YAML, got a syntax error: " + e.msg);
+  }
+}
+
+YAML::Node LoadYamlFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": expected a readable YAML file, got no such file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseYamlText(text.str(), path);
+}
+
+YamlReader::YamlReader(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
+    throw ConfigError(file_ + ": " + (path_.empty() ? std::string("top level") : path_) +
+                      ": expected a mapping of keys, got " + DescribeYaml(node_));
+}
+
+std::string YamlReader::Where(const std::string& key) const {
+  return file_ + ": " + (path_.empty() ? key : path_ + "." + key);
+}
+
+bool YamlReader::Has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined();
+}
+
+YAML::Node YamlReader::Get(const std::string& key) {
+  known_.insert(key);
+  if (!node_.IsMap()) return YAML::Node();
+  return node_[key];
+}
+
+void YamlReader::Fail(const std::string& key, const std::string& expected, const YAML::Node& got) const {
+  throw ConfigError(Where(key) + ": expected " + expected + ", got " + DescribeYaml(got));
+}
+
+namespace {
+bool ParseDouble(const YAML::Node& n, double& out) {
+  if (!n.IsScalar()) return false;
+  const std::string s = n.Scalar();
+  if (s == "inf" || s == ".inf" || s == "+inf" || s == "infinity") {
+    out = HUGE_VAL;
+    return true;
+  }
+  if (s == "-inf" || s == "-.inf") {
+    out = -HUGE_VAL;
+    return true;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || std::isnan(v)) return false;
+  out = v;
+  return true;
+}
+
+std::string Range(double min, double max, const char* unit) {
+  std::ostringstream o;
+  o << "a number in [" << min << ", " << max << "]" << (unit && *unit ? " " : "") << unit;
+  return o.str();
+}
+}  // namespace
+
+void YamlReader::Read(const std::string& key, double& value, double min, double max, const char* unit) {
+  const YAML::Node n = Get(key);
+  if (!n.IsDefined()) return;
+  double v = 0;
+  if (!ParseDouble(n, v) || v < min || v > max) Fail(key, Range(min, max, unit), n);
+  value = v;
+}
+
+void YamlReader::Read(const std::string& key, int& value, int min, int max) {
+  const YAML::Node n = Get(key);
+  if (!n.IsDefined()) return;
+  double v = 0;
+  const std::string expected = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (!ParseDouble(n, v) || v != std::floor(v) || v < min || v > max) Fail(key, expected, n);
+  value = static_cast<int>(v);
+}
+
+void YamlReader::Read(const std::string& key, bool& value) {
+  const YAML::Node n = Get(key);
+  if (!n.IsDefined()) return;
+  const std::string s = n.IsScalar() ? n.Scalar() : "";
+  if (s == "true") value = true;
+  else if (s == "false") value = false;
+  else Fail(key, "true or false", n);
+}
+
+void YamlReader::Read(const std::string& key, std::string& value, const std::vector<std::string>& allowed) {
+  const YAML::Node n = Get(key);
+  if (!n.IsDefined()) return;
+  if (!n.IsScalar()) Fail(key, "a string", n);
+  if (!allowed.empty()) {
+    bool ok = false;
+    std::string list;
+    for (const auto& a : allowed) {
+      ok = ok || a == n.Scalar();
+      list += (list.empty() ? "" : "|") + a;
+    }
+    if (!ok) Fail(key, "one of " + list, n);
+  }
+  value = n.Scalar();
+}
+
+void YamlReader::Read(const std::string& key, std::vector<std::string>& value) {
+  const YAML::Node n = Get(key);
+  if (!n.IsDefined()) return;
+  if (!n.IsSequence()) Fail(key, "a sequence of strings", n);
+  std::vector<std::string> out;
+  for (const auto& item : n) {
+    if (!item.IsScalar()) Fail(key, "a sequence of strings", n);
+    out.push_back(item.Scalar());
+  }
+  value = out;
+}
+
+void YamlReader::Read(const std::string& key, std::vector<double>& value, size_t size, double min, double max) {
+  const YAML::Node n = Get(key);
+  if (!n.IsDefined()) return;
+  const std::string expected = "a sequence of " + std::to_string(size) + " numbers in [" +
+                               std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (!n.IsSequence() || n.size() != size) Fail(key, expected, n);
+  std::vector<double> out;
+  for (const auto& item : n) {
+    double v = 0;
+    if (!ParseDouble(item, v) || v < min || v > max) Fail(key, expected, item);
+    out.push_back(v);
+  }
+  value = out;
+}
+
+void YamlReader::Section(const std::string& key, const std::function<void(YamlReader&)>& body) {
+  const YAML::Node n = Get(key);
+  YamlReader sub(n, file_, path_.empty() ? key : path_ + "." + key);
+  body(sub);
+  sub.RejectUnknownKeys();
+}
+
+void YamlReader::RejectUnknownKeys() const {
+  if (!node_.IsMap()) return;
+  for (const auto& item : node_) {
+    const std::string key = item.first.as<std::string>();
+    if (!known_.count(key)) {
+      std::string list;
+      for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
+      throw ConfigError(Where(key) + ": expected one of the keys {" + list + "}, got unknown key \"" + key + "\"");
+    }
+  }
+}
+
+}  // namespace naowalk::sim

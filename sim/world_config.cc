@@ -1,0 +1,138 @@
+#include "sim/world_config.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "sim/strict_yaml.h"
+
+namespace naowalk::sim {
+namespace {
+
+constexpr double kInf = HUGE_VAL;
+
+void ReadPhysics(YamlReader& r, PhysicsConfig& p) {
+  r.Read("step_s", p.step_s, 1e-4, 0.1, "s");
+  r.Read("substeps", p.substeps, 1, 100);
+  std::string stepper = p.stepper == Stepper::kWorldStep ? "world_step" : "quick_step";
+  r.Read("stepper", stepper, {"world_step", "quick_step"});
+  p.stepper = stepper == "world_step" ? Stepper::kWorldStep : Stepper::kQuickStep;
+  r.Read("quickstep_iterations", p.quickstep_iterations, 1, 1000);
+  r.Read("gravity_mps2", p.gravity_mps2, -100, 100, "m/s^2");
+  r.Read("world_cfm", p.world_cfm, 0, 1);
+  r.Read("world_erp", p.world_erp, 0, 1);
+  r.Read("auto_disable", p.auto_disable);
+  r.Read("contact_surface_layer_m", p.contact_surface_layer_m, 0, 0.1, "m");
+  r.Read("max_contacts_per_pair", p.max_contacts_per_pair, 1, 64);
+  r.Read("contact_mu", p.contact_mu, 0, kInf);
+  r.Read("contact_soft_erp", p.contact_soft_erp, 0, 1);
+  r.Read("contact_soft_cfm", p.contact_soft_cfm, 0, 1);
+  r.Read("contact_slip", p.contact_slip, 0, 1);
+  r.Read("linear_drag", p.linear_drag, 0, 100);
+  r.Read("angular_drag", p.angular_drag, 0, 100);
+  r.Read("self_collision", p.self_collision);
+  r.Read("joint_stop_erp", p.joint_stop_erp, 0, 1);
+  r.Read("joint_stop_cfm", p.joint_stop_cfm, 0, 1);
+  r.Read("joint_cfm", p.joint_cfm, 0, 1);
+  r.Read("joint_fudge_factor", p.joint_fudge_factor, 0, 1);
+  r.Read("joint_bounce", p.joint_bounce, 0, 1);
+}
+
+void ReadServo(YamlReader& r, ServoConfig& s) {
+  std::string mode = s.mode == ServoMode::kPosition ? "position" : "velocity";
+  r.Read("mode", mode, {"position", "velocity"});
+  s.mode = mode == "position" ? ServoMode::kPosition : ServoMode::kVelocity;
+  r.Read("kp_per_s", s.kp_per_s, 0, 1000, "1/s");
+  r.Read("kd", s.kd, 0, 10);
+  r.Read("gate_at_limits", s.gate_at_limits);
+}
+
+void ReadSensors(YamlReader& r, SensorConfig& s) {
+  r.Read("quantize_like_simspark", s.quantize_like_simspark);
+  r.Read("foot_links", s.foot_links);
+  r.Read("torso_link", s.torso_link);
+  r.Section("noise", [&](YamlReader& n) {
+    n.Read("joint_angle_rad", s.noise.joint_angle_rad, 0, 1, "rad");
+    n.Read("joint_rate_radps", s.noise.joint_rate_radps, 0, 10, "rad/s");
+    n.Read("gyro_radps", s.noise.gyro_radps, 0, 10, "rad/s");
+    n.Read("accel_mps2", s.noise.accel_mps2, 0, 50, "m/s^2");
+    n.Read("foot_force_n", s.noise.foot_force_n, 0, 100, "N");
+  });
+}
+
+void ReadFall(YamlReader& r, FallConfig& f) {
+  r.Read("min_torso_height_m", f.min_torso_height_m, 0, 10, "m");
+  r.Read("min_torso_up_z", f.min_torso_up_z, -1, 1);
+}
+
+}  // namespace
+
+void ValidateWorldConfig(const WorldConfig& c, const std::string& source) {
+  if (c.sensors.foot_links.size() != 2)
+    throw ConfigError(source + ": sensors.foot_links: expected 2 link names [left, right], got " +
+                      std::to_string(c.sensors.foot_links.size()));
+  if (!(c.physics.step_s > 0) || c.physics.substeps < 1)
+    throw ConfigError(source + ": physics.step_s/substeps: expected a positive step and >= 1 substep");
+}
+
+WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& source_name) {
+  const YAML::Node root = ParseYamlText(yaml_text, source_name);
+  WorldConfig c;
+  YamlReader r(root, source_name, "");
+  r.Section("physics", [&](YamlReader& s) { ReadPhysics(s, c.physics); });
+  r.Section("servo", [&](YamlReader& s) { ReadServo(s, c.servo); });
+  r.Section("sensors", [&](YamlReader& s) { ReadSensors(s, c.sensors); });
+  r.Section("fall", [&](YamlReader& s) { ReadFall(s, c.fall); });
+  r.RejectUnknownKeys();
+  ValidateWorldConfig(c, source_name);
+  return c;
+}
+
+WorldConfig LoadWorldConfig(const std::string& yaml_path) {
+  const YAML::Node root = LoadYamlFile(yaml_path);
+  return ParseWorldConfig(YAML::Dump(root), yaml_path);
+}
+
+std::string WorldConfigToYaml(const WorldConfig& c) {
+  std::ostringstream o;
+  o << std::setprecision(17);
+  auto num = [&](double v) -> std::string {
+    if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+    std::ostringstream s;
+    s << std::setprecision(17) << v;
+    return s.str();
+  };
+  auto b = [](bool v) { return v ? "true" : "false"; };
+  const auto& p = c.physics;
+  o << "physics:\n"
+    << "  step_s: " << num(p.step_s) << "\n  substeps: " << p.substeps << "\n  stepper: "
+    << (p.stepper == Stepper::kWorldStep ? "world_step" : "quick_step")
+    << "\n  quickstep_iterations: " << p.quickstep_iterations
+    << "\n  gravity_mps2: " << num(p.gravity_mps2) << "\n  world_cfm: " << num(p.world_cfm)
+    << "\n  world_erp: " << num(p.world_erp) << "\n  auto_disable: " << b(p.auto_disable)
+    << "\n  contact_surface_layer_m: " << num(p.contact_surface_layer_m)
+    << "\n  max_contacts_per_pair: " << p.max_contacts_per_pair
+    << "\n  contact_mu: " << num(p.contact_mu) << "\n  contact_soft_erp: " << num(p.contact_soft_erp)
+    << "\n  contact_soft_cfm: " << num(p.contact_soft_cfm) << "\n  contact_slip: " << num(p.contact_slip)
+    << "\n  linear_drag: " << num(p.linear_drag) << "\n  angular_drag: " << num(p.angular_drag)
+    << "\n  self_collision: " << b(p.self_collision) << "\n  joint_stop_erp: " << num(p.joint_stop_erp)
+    << "\n  joint_stop_cfm: " << num(p.joint_stop_cfm) << "\n  joint_cfm: " << num(p.joint_cfm)
+    << "\n  joint_fudge_factor: " << num(p.joint_fudge_factor)
+    << "\n  joint_bounce: " << num(p.joint_bounce) << "\n";
+  const auto& s = c.servo;
+  o << "servo:\n  mode: " << (s.mode == ServoMode::kPosition ? "position" : "velocity")
+    << "\n  kp_per_s: " << num(s.kp_per_s) << "\n  kd: " << num(s.kd)
+    << "\n  gate_at_limits: " << b(s.gate_at_limits) << "\n";
+  const auto& n = c.sensors.noise;
+  o << "sensors:\n  quantize_like_simspark: " << b(c.sensors.quantize_like_simspark)
+    << "\n  foot_links: [" << c.sensors.foot_links[0] << ", " << c.sensors.foot_links[1] << "]"
+    << "\n  torso_link: " << c.sensors.torso_link << "\n  noise:\n    joint_angle_rad: "
+    << num(n.joint_angle_rad) << "\n    joint_rate_radps: " << num(n.joint_rate_radps)
+    << "\n    gyro_radps: " << num(n.gyro_radps) << "\n    accel_mps2: " << num(n.accel_mps2)
+    << "\n    foot_force_n: " << num(n.foot_force_n) << "\n";
+  o << "fall:\n  min_torso_height_m: " << num(c.fall.min_torso_height_m)
+    << "\n  min_torso_up_z: " << num(c.fall.min_torso_up_z) << "\n";
+  return o.str();
+}
+
+}  // namespace naowalk::sim

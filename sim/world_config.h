@@ -1,0 +1,103 @@
+// Physics, servo, sensor and fall settings of a simulated world. The defaults are SimSpark's
+// (rcssserver3d 0.7.3, see ../shared/reference/nao_simspark.md §1.7, §1.8, §2); configs/world.yaml
+// states the same values. Anything else is an explicit, documented option.
+#pragma once
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace naowalk::sim {
+
+// Thrown for a bad configuration file or value: names the file, the key, expected and got.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Stepper {
+  kWorldStep,  // dWorldStep, the big-matrix Dantzig solver SimSpark uses (default)
+  kQuickStep,  // dWorldQuickStep with an iteration count: an option, known to diverge at 0.02 s
+};
+
+struct PhysicsConfig {
+  double step_s = 0.02;             // control period; one dWorldStep per period in SimSpark
+  int substeps = 1;                 // option: split each period into this many ODE steps
+  Stepper stepper = Stepper::kWorldStep;
+  int quickstep_iterations = 20;    // QuickStep only
+  double gravity_mps2 = -9.81;
+  double world_cfm = 1e-5;
+  double world_erp = 0.2;           // ODE default; SimSpark does not set it
+  bool auto_disable = true;         // SimSpark enables ODE auto-disable (default thresholds)
+  double contact_surface_layer_m = 0.001;
+  int max_contacts_per_pair = 4;
+  double contact_mu = std::numeric_limits<double>::infinity();
+  double contact_soft_erp = 0.4;    // foot/body-ground mix of 0.6 (robot) and 0.2 (ground)
+  double contact_soft_cfm = 1e-4;
+  double contact_slip = 5e-3;       // force-dependent slip, both directions
+  double linear_drag = 0.01;        // force = -k v on every body
+  double angular_drag = 0.01;       // torque = -k w on every body
+  bool self_collision = false;      // SimSpark disables collisions inside a robot
+  double joint_stop_erp = 0.8;
+  double joint_stop_cfm = 1e-8;
+  double joint_cfm = 1e-8;
+  double joint_fudge_factor = 1e-5;
+  double joint_bounce = 1.0;
+};
+
+enum class ServoMode {
+  kPosition,  // target angle (and optional velocity) -> velocity command, clamped
+  kVelocity,  // raw velocity command per joint, as a SimSpark agent sends it
+};
+
+struct ServoConfig {
+  ServoMode mode = ServoMode::kPosition;
+  // Velocity command = target_velocity + kp (target - angle) + kd (target_velocity - rate).
+  // kp = 1/step_s would close the error in one period; lower is softer. Safe range 1..60.
+  double kp_per_s = 40.0;
+  double kd = 0.0;  // dimensionless rate-error gain, safe range 0..1
+  // SimSpark writes a new motor velocity only while the joint is strictly inside its limits.
+  bool gate_at_limits = true;
+};
+
+// Standard deviations of optional Gaussian noise, SI units. SimSpark adds none.
+struct SensorNoise {
+  double joint_angle_rad = 0.0;
+  double joint_rate_radps = 0.0;
+  double gyro_radps = 0.0;
+  double accel_mps2 = 0.0;
+  double foot_force_n = 0.0;
+};
+
+struct SensorConfig {
+  // SimSpark prints perceptor values with 2 decimals (degrees, deg/s, m/s^2, N, m).
+  bool quantize_like_simspark = true;
+  SensorNoise noise;
+  // Links whose contacts make up each foot's force and centre of pressure: [left, right].
+  // A link named "<foot>"'s toe ("ltoe"/"rtoe") is added when the model has one.
+  std::vector<std::string> foot_links{"lfoot", "rfoot"};
+  std::string torso_link = "torso";
+};
+
+struct FallConfig {
+  double min_torso_height_m = 0.25;  // SimSpark's "not standing" height
+  double min_torso_up_z = 0.6;       // torso z axis, world z component
+};
+
+struct WorldConfig {
+  PhysicsConfig physics;
+  ServoConfig servo;
+  SensorConfig sensors;
+  FallConfig fall;
+};
+
+// Reads a world configuration. Missing keys keep the defaults above; unknown keys, wrong types
+// and out-of-range values throw ConfigError naming the file and the key.
+WorldConfig LoadWorldConfig(const std::string& yaml_path);
+WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& source_name);
+// The configuration as YAML, every key written (for the effective configuration of a run).
+std::string WorldConfigToYaml(const WorldConfig& config);
+void ValidateWorldConfig(const WorldConfig& config, const std::string& source_name);
+
+}  // namespace naowalk::sim

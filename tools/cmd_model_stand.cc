@@ -1,0 +1,125 @@
+// naowalk model, naowalk stand.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "sim/world.h"
+#include "tools/commands.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/cli_args.h"
+#include "tools/common/summary.h"
+
+namespace naowalk::cli {
+
+std::string DataPath(const std::string& relative) { return std::string(NAOWALK_DATA_DIR) + "/" + relative; }
+
+std::string DefaultModelPath(int robot_type) {
+  return DataPath("models/nao_type" + std::to_string(robot_type) + ".urdf");
+}
+
+void WriteOutput(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::fputs(text.c_str(), stdout);
+    return;
+  }
+  common::WriteFileAtomically(path, text);
+}
+
+namespace {
+
+std::string ModelPathFrom(const common::CliArgs& a) {
+  if (a.Has("urdf") && a.Has("robot-type"))
+    a.Fail("urdf", "either --urdf or --robot-type", "both");
+  if (auto urdf = a.OptionalString("urdf")) return *urdf;
+  return DefaultModelPath(static_cast<int>(a.Integer("robot-type", 0, 0, 4)));
+}
+
+// Arms hanging at the sides, legs straight: the pose "naowalk stand" holds.
+std::vector<double> StandingPose(const sim::RobotModel& model) {
+  std::vector<double> q(model.actuated_joints.size(), 0.0);
+  const double arm_down = 1.5708;  // ShoulderPitch +90 deg: arm along the body
+  for (const char* name : {"LShoulderPitch", "RShoulderPitch"}) {
+    const int i = model.FindActuated(name);
+    if (i >= 0) q[i] = arm_down;
+  }
+  return q;
+}
+
+}  // namespace
+
+int RunModel(const Words& words) {
+  const common::CliArgs a("model", words, {"urdf", "robot-type", "json"}, {});
+  if (!a.positional().empty()) a.Fail("urdf", "no positional arguments", "\"" + a.positional()[0] + "\"");
+  const sim::RobotModel model = sim::LoadRobotModel(ModelPathFrom(a));
+  const std::vector<double> zero(model.actuated_joints.size(), 0.0);
+  const auto poses = model.LinkPosesInRoot(zero);
+  const Eigen::Vector3d com = model.ComInRoot(zero);
+  // Lowest collision point below the root frame at the zero pose = standing torso height.
+  double lowest = 0.0;
+  for (size_t i = 0; i < model.links.size(); ++i)
+    for (const auto& shape : model.links[i].collisions) {
+      if (shape.kind != sim::ShapeKind::kBox) continue;
+      const Eigen::Isometry3d T = poses[i] * shape.T_LS;
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d c((corner & 1 ? 0.5 : -0.5) * shape.size.x(), (corner & 2 ? 0.5 : -0.5) * shape.size.y(),
+                                (corner & 4 ? 0.5 : -0.5) * shape.size.z());
+        lowest = std::min(lowest, (T * c).z());
+      }
+    }
+  common::Summary s;
+  s.Add("model", model.name);
+  s.Add("source", model.source);
+  s.Add("links", static_cast<long long>(model.links.size()));
+  s.Add("joints", static_cast<long long>(model.joints.size()));
+  s.Add("actuated_joints", static_cast<long long>(model.actuated_joints.size()));
+  s.Add("total_mass_kg", model.total_mass_kg);
+  s.AddRaw("com_zero_pose_m", "[" + common::FormatDouble(com.x()) + ", " + common::FormatDouble(com.y()) + ", " +
+                                  common::FormatDouble(com.z()) + "]");
+  s.Add("torso_height_standing_m", -lowest);
+  std::fputs(s.ToText().c_str(), stdout);
+  if (auto json = a.OptionalString("json")) WriteOutput(*json, s.ToJson());
+  return 0;
+}
+
+int RunStand(const Words& words) {
+  const common::CliArgs a("stand", words, {"seconds", "config", "seed", "json", "urdf", "robot-type"}, {});
+  if (!a.positional().empty()) a.Fail("seconds", "no positional arguments", "\"" + a.positional()[0] + "\"");
+  const double seconds = a.Number("seconds", 10.0, 0.0, 36000.0);
+  const uint64_t seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));
+  const sim::WorldConfig config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
+  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(ModelPathFrom(a)));
+  sim::World world(model, config, seed);
+  sim::BeamPose beam;
+  beam.joint_angle_rad = StandingPose(*model);
+  world.Beam(beam);
+  world.SetJointTargets(beam.joint_angle_rad);
+
+  const auto start = std::chrono::steady_clock::now();
+  const long steps = std::lround(seconds / config.physics.step_s);
+  sim::StepStatus status = sim::StepStatus::kOk;
+  double force_sum = 0.0;
+  for (long k = 0; k < steps; ++k) {
+    status = world.Step();
+    if (status == sim::StepStatus::kNonFinite || status == sim::StepStatus::kOdeError) break;
+  }
+  const auto& feet = world.sensors().feet;
+  force_sum = feet[0].force_W.z() + feet[1].force_W.z();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const sim::GroundTruth truth = world.ground_truth();
+  common::Summary s;
+  s.Add("status", sim::ToString(status));
+  s.Add("fell", world.fallen());
+  s.Add("sim_time_s", world.time_s());
+  s.Add("torso_height_m", truth.T_WT.translation().z());
+  s.Add("foot_force_sum_n", force_sum);
+  s.Add("weight_n", model->total_mass_kg * -config.physics.gravity_mps2);
+  s.Add("seed", static_cast<long long>(seed));
+  s.Add("wall_time_s", wall);
+  s.Add("realtime_factor", wall > 0 ? world.time_s() / wall : 0.0);
+  s.AddHash("trajectory_hash", world.trajectory_hash());
+  std::fputs(s.ToText().c_str(), stdout);
+  if (auto json = a.OptionalString("json")) WriteOutput(*json, s.ToJson());
+  return status == sim::StepStatus::kNonFinite || status == sim::StepStatus::kOdeError ? 1 : 0;
+}
+
+}  // namespace naowalk::cli

@@ -1,0 +1,25 @@
+// The naowalk subcommands. Each takes the words after its name, returns the exit status and
+// throws common::UsageError (exit 2) or another std::exception (exit 1) on bad input.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace naowalk::cli {
+
+using Words = std::vector<std::string>;
+
+int RunModel(const Words& args);
+int RunStand(const Words& args);
+int RunWalk(const Words& args);
+int RunLqg(const Words& args);
+int RunOptimize(const Words& args, int argc, char** argv);
+int RunRender(const Words& args);
+
+// models/nao_type<N>.urdf inside the data directory naowalk was built from or installed to.
+std::string DefaultModelPath(int robot_type);
+std::string DataPath(const std::string& relative);
+// Writes text to a file atomically, or to stdout for "-".
+void WriteOutput(const std::string& path, const std::string& text);
+
+}  // namespace naowalk::cli

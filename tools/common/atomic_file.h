@@ -1,0 +1,19 @@
+// Output files are never left half-written: content goes to "<path>.tmp.<pid>", is flushed to
+// disk, then renamed over <path>.
+#pragma once
+
+#include <string>
+
+namespace naowalk::common {
+
+// Throws std::runtime_error naming the path on any failure (missing or unwritable directory,
+// full disk); the old file, if any, is then untouched.
+void WriteFileAtomically(const std::string& path, const std::string& content);
+
+// Throws std::runtime_error naming the directory if files cannot be created in it.
+void CheckDirectoryWritable(const std::string& directory);
+
+// Directory part of a path ("." if none).
+std::string DirectoryOf(const std::string& path);
+
+}  // namespace naowalk::common

@@ -1,0 +1,52 @@
+// naowalk: the command-line front end. It parses arguments and dispatches to a subcommand;
+// the work happens in the libraries.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "tools/commands.h"
+#include "tools/common/cli_args.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: naowalk <command> [options]\n"
+    "commands:\n"
+    "  model     [--urdf F | --robot-type N] [--json OUT]      describe a robot model\n"
+    "  stand     [--seconds S] [--config F] [--seed N] [--json OUT]  hold a standing pose\n"
+    "  walk      --scenario NAME [--params F] [--seconds S] [--seed N] [--noise F]\n"
+    "            [--log OUT.csv] [--json OUT] [--golden F | --check F] [--video OUT.mp4]\n"
+    "  lqg       --experiment kalman|tracking [--seed N] [--csv OUT] [--json OUT]\n"
+    "  optimize  --scenario NAME --out DIR [--config ga.yaml] [--generations G]\n"
+    "            [--population P] [--threads T] [--seed S] [--resume]\n"
+    "  render    --log RUN.csv --video OUT.mp4 [--fps F] [--size WxH] [--camera MODE]\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace naowalk;
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  const cli::Words args(argv + 2, argv + argc);
+  try {
+    if (command == "model") return cli::RunModel(args);
+    if (command == "stand") return cli::RunStand(args);
+    if (command == "walk") return cli::RunWalk(args);
+    if (command == "lqg") return cli::RunLqg(args);
+    if (command == "optimize") return cli::RunOptimize(args, argc, argv);
+    if (command == "render") return cli::RunRender(args);
+    std::fprintf(stderr, "naowalk: expected a command (model, stand, walk, lqg, optimize, render), got \"%s\"\n",
+                 command.c_str());
+    return 2;
+  } catch (const common::UsageError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "naowalk %s: %s\n", command.c_str(), e.what());
+    return 1;
+  }
+}
