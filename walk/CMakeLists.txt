@@ -1,1 +1,8 @@
-# Placeholder: the walk engine library is being written.
+# naowalk_walk: the pure walk engine (C++ standard library + Eigen only).
+add_library(naowalk_walk
+  leg_kinematics.cc
+)
+target_include_directories(naowalk_walk PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(naowalk_walk PUBLIC Eigen3::Eigen PRIVATE naowalk_warnings)
+
+naowalk_add_test(walk_leg_kinematics_test SOURCES leg_kinematics_test.cc LIBS naowalk_walk)
