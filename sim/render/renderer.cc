@@ -396,8 +396,8 @@ Image Renderer::Render(const SceneSnapshot& scene) {
   const GLfloat sun[4] = {static_cast<GLfloat>(kSunDirection_W[0]),
                           static_cast<GLfloat>(kSunDirection_W[1]),
                           static_cast<GLfloat>(kSunDirection_W[2]), 0.0f};
-  const GLfloat ambient[4] = {0.38f, 0.38f, 0.40f, 1.0f};
-  const GLfloat diffuse[4] = {0.72f, 0.72f, 0.70f, 1.0f};
+  const GLfloat ambient[4] = {0.45f, 0.45f, 0.47f, 1.0f};
+  const GLfloat diffuse[4] = {0.62f, 0.62f, 0.60f, 1.0f};
   const GLfloat none[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   glLightfv(GL_LIGHT0, GL_POSITION, sun);
   glLightfv(GL_LIGHT0, GL_AMBIENT, none);

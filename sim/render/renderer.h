@@ -28,7 +28,7 @@ inline constexpr std::array<uint8_t, 3> kSkyRgb{158, 190, 224};
 
 // Direction towards the sun in the world frame W (unnormalised). It lights the shapes and
 // casts their shadows: a point p lands at p - (p_z / l_z) l on the ground z = 0.
-inline constexpr std::array<double, 3> kSunDirection_W{0.35, 0.25, 1.0};
+inline constexpr std::array<double, 3> kSunDirection_W{-0.3, -0.45, 1.0};
 
 // Colour of each BodyPart, indexed by static_cast<int>(part).
 inline constexpr std::array<std::array<uint8_t, 3>, 6> kBodyPartRgb{{

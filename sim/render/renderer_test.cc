@@ -214,23 +214,28 @@ TEST(RendererTest, FootholdOverlayAndShadowAppearWhereTheyProject) {
   EXPECT_GT(off[1], off[2] + 40);
   EXPECT_GT(on[2], off[2] + 15);   // the translucent cyan fill raises blue
 
-  // The head's shadow: its centre projected along the sun onto z = 0 is darker than the
-  // same ground point with the head removed.
-  const Vec3& head = scene.shapes[1].p_WS;
-  const Vec3 shadow{head[0] - head[2] * kSunDirection_W[0] / kSunDirection_W[2],
-                    head[1] - head[2] * kSunDirection_W[1] / kSunDirection_W[2], 0.0};
+  // The shadow of a ball floating clear of the robot: its centre projected along the sun
+  // onto z = 0 is darker than the same ground point without the ball.
+  SceneSnapshot with_ball = scene;
+  const Vec3 ball{0.7, -0.3, 0.4};
+  with_ball.shapes.push_back(testing::Shape(naowalk::sim::ShapeKind::kSphere, {0.05, 0, 0}, ball,
+                                            naowalk::sim::BodyPart::kOther, "ball"));
+  const Vec3 shadow{ball[0] - ball[2] * kSunDirection_W[0] / kSunDirection_W[2],
+                    ball[1] - ball[2] * kSunDirection_W[1] / kSunDirection_W[2], 0.0};
   const auto shadow_px = ProjectToPixel(pose, options.fov_deg, 320, 240, shadow);
   ASSERT_TRUE(shadow_px.has_value());
-  SceneSnapshot headless = scene;
-  headless.shapes.erase(headless.shapes.begin() + 1);
-  const Image lit = Renderer(no_overlays).Render(headless);
-  const Rgb dark = PixelAt(without, static_cast<int>(shadow_px->x), static_cast<int>(shadow_px->y));
-  const Rgb bright = PixelAt(lit, static_cast<int>(shadow_px->x), static_cast<int>(shadow_px->y));
+  const Image shaded = Renderer(no_overlays).Render(with_ball);
+  const Rgb dark = PixelAt(shaded, static_cast<int>(shadow_px->x), static_cast<int>(shadow_px->y));
+  const Rgb bright = PixelAt(without, static_cast<int>(shadow_px->x), static_cast<int>(shadow_px->y));
   for (int ch = 0; ch < 3; ++ch) EXPECT_LT(dark[ch] + 20, bright[ch]) << "channel " << ch;
 }
 
 TEST(RendererTest, FollowAndSideCamerasAimAtTheTorso) {
   SceneSnapshot scene = testing::StandingNao();
+  for (naowalk::sim::SceneShape& shape : scene.shapes) {
+    shape.p_WS[0] += 1.0;
+    shape.p_WS[1] += 2.0;
+  }
   scene.torso_p_W = {1.0, 2.0, 0.385};
   scene.torso_yaw_rad = M_PI / 2;  // facing +y: behind is -y, the right side is +x
   RenderOptions options;
@@ -246,11 +251,19 @@ TEST(RendererTest, FollowAndSideCamerasAimAtTheTorso) {
   EXPECT_EQ(side.p_WE, (Vec3{1.0, 2.0 - options.follow_distance_m, 0.385}));
   EXPECT_EQ(side.p_WT, scene.torso_p_W);
 
-  // In both, the torso (the look-at point) is drawn at the image centre.
+  // In both, the torso (the look-at point) is drawn at the image centre. The arms are
+  // taken off: from the side the right arm hides the torso centre.
+  SceneSnapshot armless = scene;
+  armless.shapes.erase(std::remove_if(armless.shapes.begin(), armless.shapes.end(),
+                                      [](const naowalk::sim::SceneShape& shape) {
+                                        return shape.part == naowalk::sim::BodyPart::kArm;
+                                      }),
+                       armless.shapes.end());
+  ASSERT_LT(armless.shapes.size(), scene.shapes.size());
   for (CameraMode mode : {CameraMode::kFollow, CameraMode::kSide}) {
     options.camera = mode;
     options.draw_overlays = false;
-    const Image image = Renderer(options).Render(scene);
+    const Image image = Renderer(options).Render(armless);
     const Rgb p = PixelAt(image, options.width / 2, options.height / 2);
     EXPECT_GT(p[2], p[0] + 40) << CameraModeName(mode);
   }
