@@ -1,0 +1,58 @@
+# naowalk_optimize: GA / CMA-ES batch optimiser. Knows nothing of walk/ or sim/: the fitness
+# is a callback. Threads always; MPI only with NAOWALK_WITH_MPI.
+find_package(yaml-cpp REQUIRED)
+
+add_library(naowalk_optimize
+  atomic_file.cc
+  batch_evaluator.cc
+  checkpoint.cc
+  optimizer.cc
+  optimizer_config.cc
+  rng.cc
+)
+target_include_directories(naowalk_optimize PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(naowalk_optimize
+  PUBLIC Threads::Threads
+  PRIVATE yaml-cpp Eigen3::Eigen naowalk_warnings)
+
+set(NAOWALK_OPTIMIZE_HAVE_MPI OFF)
+if(NAOWALK_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(NAOWALK_OPTIMIZE_HAVE_MPI ON)
+    target_sources(naowalk_optimize PRIVATE mpi_batch_evaluator.cc)
+    target_link_libraries(naowalk_optimize PUBLIC MPI::MPI_CXX)
+    target_compile_definitions(naowalk_optimize PUBLIC NAOWALK_HAVE_MPI=1)
+  else()
+    message(WARNING "NAOWALK_WITH_MPI is ON but MPI was not found; building without MPI")
+  endif()
+endif()
+
+if(NAOWALK_BUILD_TESTS)
+  # Analytic problem runner for the resume (SIGKILL) and MPI tests.
+  add_executable(optimize_test_driver optimize_test_driver.cc)
+  target_link_libraries(optimize_test_driver PRIVATE naowalk_optimize naowalk_warnings)
+
+  naowalk_add_test(optimize_config_test SOURCES optimizer_config_test.cc LIBS naowalk_optimize)
+  naowalk_add_test(optimize_evaluator_test SOURCES batch_evaluator_test.cc LIBS naowalk_optimize)
+  naowalk_add_test(optimize_optimizer_test SOURCES optimizer_test.cc LIBS naowalk_optimize)
+  naowalk_add_test(optimize_resume_test SOURCES resume_test.cc LIBS naowalk_optimize)
+  target_compile_definitions(optimize_resume_test PRIVATE
+    OPTIMIZE_TEST_DRIVER="$<TARGET_FILE:optimize_test_driver>")
+  add_dependencies(optimize_resume_test optimize_test_driver)
+
+  if(NAOWALK_OPTIMIZE_HAVE_MPI)
+    add_test(NAME optimize_mpi_matches_threads
+      COMMAND ${CMAKE_COMMAND}
+        -DDRIVER=$<TARGET_FILE:optimize_test_driver>
+        -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_test
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_compare_test.cmake)
+    set_tests_properties(optimize_mpi_matches_threads PROPERTIES TIMEOUT 300)
+  endif()
+endif()
+
+if(NAOWALK_BUILD_BENCHMARKS)
+  add_executable(optimize_benchmark optimize_benchmark.cc)
+  target_link_libraries(optimize_benchmark PRIVATE naowalk_optimize benchmark::benchmark naowalk_warnings)
+endif()

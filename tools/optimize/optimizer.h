@@ -1,0 +1,92 @@
+#pragma once
+
+// naowalk's parameter optimiser: a real-coded genetic algorithm (the method of Kasaei, Lau,
+// Pereira, RoboCup 2019, section "Result": GA over the 8 walk parameters, each candidate
+// evaluated 3 times and the mean taken) and CMA-ES as an alternative. The fitness is a
+// callback (see batch_evaluator.h); this library never touches the simulator.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tools/optimize/batch_evaluator.h"
+#include "tools/optimize/checkpoint.h"
+#include "tools/optimize/optimizer_config.h"
+
+namespace naowalk::optimize {
+
+// Progress after one generation.
+struct GenerationReport {
+  int generation = 0;  // 0-based
+  // Mean fitness over repetitions: best, mean and worst of this generation's candidates.
+  double best = 0.0;
+  double mean = 0.0;
+  double worst = 0.0;
+  std::vector<double> best_genome;  // parameter units
+  int64_t evaluations_done = 0;     // evaluator calls in the whole run, including resumed part
+  double evals_per_second = 0.0;    // this session's throughput (wall clock)
+  double eta_s = 0.0;               // estimated wall time to the last generation, s
+};
+
+struct RunOptions {
+  // Directory for history.csv, checkpoint.bin and config.yaml; created if missing. Empty:
+  // nothing is written (no checkpoints, no resume).
+  std::string out_dir;
+  // Continue from out_dir/checkpoint.bin. Without it, a directory that already holds a
+  // checkpoint or history is refused.
+  bool resume = false;
+  // Called on the caller's thread after each generation's checkpoint is written.
+  std::function<void(const GenerationReport&)> on_generation;
+};
+
+struct RunResult {
+  std::vector<double> best_genome;  // best candidate over all generations, parameter units
+  double best_fitness = 0.0;        // its mean fitness
+  std::vector<double> best_metrics; // its mean metrics
+  int64_t evaluations = 0;          // evaluator calls in the whole run
+  double wall_time_s = 0.0;         // this session only
+  int generations_done = 0;
+};
+
+// Runs one optimisation. Generation g evaluates its candidates with evaluation seeds
+// EvaluationSeed(config.seed, g, candidate, repetition); a candidate's fitness is the mean of
+// its evaluations_per_candidate repetitions summed in repetition order. Results depend only
+// on the configuration (not on threads or on how often the run was interrupted and resumed).
+//
+// GA, per generation after the first (uniform in the bounds, or around initial_guess):
+//   the elite_count best are copied (keeping their fitness); the rest are children of
+//   tournament-selected parents, BLX-alpha crossover with probability crossover_rate,
+//   per-gene Gaussian mutation (sigma = mutation_sigma_fraction * range) with probability
+//   mutation_rate, reflected back into the bounds.
+// CMA-ES: (mu/mu_w, lambda) with lambda = population, mu = lambda/2, in [0, 1]^n normalised
+//   coordinates; samples outside [0,1]^n are redrawn up to 10 times, then clipped, and the
+//   repaired sample enters the update (Hansen 2016, eqs. of "A.1 (mu/mu_w, lambda)-CMA-ES").
+class Optimizer {
+ public:
+  // Throws std::runtime_error if the config is invalid (see ValidateOptimizerConfig).
+  // `evaluator` is borrowed and must outlive the optimizer.
+  Optimizer(OptimizerConfig config, BatchEvaluator& evaluator);
+  ~Optimizer();
+
+  // Runs (or resumes) to config.generations. Throws std::runtime_error, before any
+  // evaluation and without touching existing files, if out_dir cannot be created or written
+  // ("<dir>: ..."), holds results but resume is false, or resume is true and the checkpoint
+  // is missing, corrupt or "from another configuration (fingerprint X, expected Y)". Rethrows
+  // evaluator failures (the last completed generation's checkpoint stays valid).
+  RunResult Run(const RunOptions& options);
+
+  const OptimizerConfig& config() const { return config_; }
+
+ private:
+  OptimizerConfig config_;
+  BatchEvaluator& evaluator_;
+};
+
+// Header of history.csv: "generation,best,mean,worst,evaluations,<param names...>".
+std::string HistoryCsvHeader(const OptimizerConfig& config);
+// history.csv contents for the rows, numbers printed with %.17g.
+std::string HistoryCsv(const OptimizerConfig& config, const std::vector<HistoryRow>& rows);
+
+}  // namespace naowalk::optimize

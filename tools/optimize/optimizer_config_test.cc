@@ -1,0 +1,172 @@
+#include "tools/optimize/optimizer_config.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace naowalk::optimize {
+namespace {
+
+const std::vector<std::string> kNames = {"step_x", "step_y", "step_theta", "z_swing"};
+
+const char* kGood = R"(algorithm: ga
+population: 30
+generations: 50
+seed: 18446744073709551615
+threads: 2
+evaluations_per_candidate: 3
+ga:
+  elite_count: 3
+  tournament_size: 4
+  crossover_rate: 0.8
+  blend_alpha: 0.25
+  mutation_rate: 0.1
+  mutation_sigma_fraction: 0.05
+cma_es:
+  initial_sigma_fraction: 0.2
+bounds:
+  - {name: step_x, min: 0.0, max: 0.12, initial: 0.05}
+  - {name: z_swing, min: 0.01, max: 0.05, initial: 0.02}
+)";
+
+// Message of the exception thrown by parsing `yaml`, or "" if none.
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    ParseOptimizerConfig(yaml, "ga.yaml", kNames);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(OptimizerConfig, ParsesEveryKey) {
+  const OptimizerConfig c = ParseOptimizerConfig(kGood, "ga.yaml", kNames);
+  EXPECT_EQ(c.algorithm, Algorithm::kGa);
+  EXPECT_EQ(c.population, 30);
+  EXPECT_EQ(c.generations, 50);
+  EXPECT_EQ(c.seed, UINT64_MAX);
+  EXPECT_EQ(c.threads, 2);
+  EXPECT_EQ(c.evaluations_per_candidate, 3);
+  EXPECT_EQ(c.elite_count, 3);
+  EXPECT_EQ(c.tournament_size, 4);
+  EXPECT_EQ(c.crossover_rate, 0.8);
+  EXPECT_EQ(c.blend_alpha, 0.25);
+  EXPECT_EQ(c.mutation_rate, 0.1);
+  EXPECT_EQ(c.mutation_sigma_fraction, 0.05);
+  EXPECT_EQ(c.initial_sigma_fraction, 0.2);
+  ASSERT_EQ(c.bounds.size(), 2u);
+  EXPECT_EQ(c.bounds[1].name, "z_swing");
+  EXPECT_EQ(c.bounds[1].min, 0.01);
+  EXPECT_EQ(c.bounds[1].max, 0.05);
+  EXPECT_EQ(c.initial_guess, (std::vector<double>{0.05, 0.02}));
+}
+
+TEST(OptimizerConfig, MissingKeysTakeTheDocumentedDefaults) {
+  const OptimizerConfig c =
+      ParseOptimizerConfig("bounds: [{name: step_y, min: -0.05, max: 0.05}]", "ga.yaml", kNames);
+  const OptimizerConfig defaults;
+  EXPECT_EQ(c.algorithm, Algorithm::kGa);
+  EXPECT_EQ(c.population, 40);
+  EXPECT_EQ(c.generations, 300);
+  EXPECT_EQ(c.seed, 1u);
+  EXPECT_EQ(c.threads, 0);
+  EXPECT_EQ(c.evaluations_per_candidate, 3);
+  EXPECT_EQ(c.elite_count, defaults.elite_count);
+  EXPECT_EQ(c.blend_alpha, defaults.blend_alpha);
+  EXPECT_TRUE(c.initial_guess.empty());
+}
+
+TEST(OptimizerConfig, ToYamlRoundTripsExactly) {
+  OptimizerConfig c = ParseOptimizerConfig(kGood, "ga.yaml", kNames);
+  c.algorithm = Algorithm::kCmaEs;
+  c.crossover_rate = 0.1 + 0.2;  // not representable in few digits: needs %.17g
+  const std::string yaml = ToYaml(c);
+  const OptimizerConfig back = ParseOptimizerConfig(yaml, "config.yaml", kNames);
+  EXPECT_EQ(ToYaml(back), yaml);
+  EXPECT_EQ(back.crossover_rate, c.crossover_rate);
+  EXPECT_EQ(ConfigFingerprint(back), ConfigFingerprint(c));
+}
+
+TEST(OptimizerConfig, FingerprintIgnoresThreadsAndGenerationsOnly) {
+  const OptimizerConfig c = ParseOptimizerConfig(kGood, "ga.yaml", kNames);
+  OptimizerConfig other = c;
+  other.threads = 7;
+  other.generations = 999;
+  EXPECT_EQ(ConfigFingerprint(other), ConfigFingerprint(c));
+  other.seed = 2;
+  EXPECT_NE(ConfigFingerprint(other), ConfigFingerprint(c));
+  other = c;
+  other.bounds[0].max = 0.13;
+  EXPECT_NE(ConfigFingerprint(other), ConfigFingerprint(c));
+}
+
+TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
+  const std::string b = "bounds: [{name: step_x, min: 0, max: 1}]\n";
+  struct Case {
+    std::string yaml;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {b + "populaton: 3\n",
+       "ga.yaml: populaton: expected one of the keys {algorithm, bounds, cma_es, "
+       "evaluations_per_candidate, ga, generations, population, seed, threads}, got unknown key "
+       "\"populaton\""},
+      {b + "population: 1\n", "ga.yaml: population: expected an integer in [2, 1000000], got 1"},
+      {b + "population: many\n",
+       "ga.yaml: population: expected an integer in [2, 1000000], got \"many\""},
+      {b + "population: 2.5\n",
+       "ga.yaml: population: expected an integer in [2, 1000000], got \"2.5\""},
+      {b + "generations: 0\n", "ga.yaml: generations: expected an integer in [1, 100000000], got 0"},
+      {b + "threads: -1\n", "ga.yaml: threads: expected an integer in [0, 1024], got -1"},
+      {b + "threads: 1025\n", "ga.yaml: threads: expected an integer in [0, 1024], got 1025"},
+      {b + "seed: -3\n", "ga.yaml: seed: expected an unsigned 64-bit integer, got \"-3\""},
+      {b + "algorithm: pso\n", "ga.yaml: algorithm: expected \"ga\" or \"cma_es\", got \"pso\""},
+      {b + "ga: {crossover_rate: 1.5}\n",
+       "ga.yaml: ga.crossover_rate: expected a number in [0, 1], got 1.5"},
+      {b + "ga: {mutation_rate: -0.1}\n",
+       "ga.yaml: ga.mutation_rate: expected a number in [0, 1], got -0.10000000000000001"},
+      {b + "ga: {elite: 2}\n",
+       "ga.yaml: ga.elite: expected one of the keys {blend_alpha, crossover_rate, elite_count, "
+       "mutation_rate, mutation_sigma_fraction, tournament_size}, got unknown key \"elite\""},
+      {b + "ga: [1, 2]\n", "ga.yaml: ga: expected a map, got a sequence"},
+      {"population: 4\n", "ga.yaml: bounds: expected a non-empty sequence of bounds, got nothing"},
+      {"bounds: [{name: step_x, min: 0.2, max: 0.1}]\n",
+       "ga.yaml: bounds[0].max: expected a number >= min = 0.20000000000000001, got "
+       "0.10000000000000001"},
+      {"bounds: [{name: step_x, min: 0, max: 1}, {name: knee, min: 0, max: 1}]\n",
+       "ga.yaml: bounds[1].name: expected one of {step_x, step_y, step_theta, z_swing}, got "
+       "\"knee\""},
+      {"bounds: [{name: step_x, min: 0, max: 1}, {name: step_x, min: 0, max: 2}]\n",
+       "ga.yaml: bounds[1].name: expected a name not used before, got duplicate \"step_x\""},
+      {"bounds: [{name: step_x, min: 0, max: wide}]\n",
+       "ga.yaml: bounds[0].max: expected a number in [-inf, inf], got \"wide\""},
+      {"bounds: [{name: step_x, min: 0}]\n", "ga.yaml: bounds[0].max: expected a number, got nothing"},
+      {"bounds: [{name: step_x, min: 0, max: 1, initial: 2}]\n",
+       "ga.yaml: bounds[0].initial: expected a number in [0, 1], got 2"},
+      {"bounds: [{name: step_x, min: 0, max: 1, initial: 0.5}, {name: step_y, min: 0, max: 1}]\n",
+       "ga.yaml: bounds[1].initial: expected an initial value (all bounds or none have one), got "
+       "nothing"},
+      {b + "ga: {elite_count: 40}\n",
+       "ga.yaml: ga.elite_count: expected an integer in [0, 39], got 40"},
+  };
+  for (const Case& c : cases) EXPECT_EQ(ErrorOf(c.yaml), c.message) << c.yaml;
+}
+
+TEST(OptimizerConfig, BadYamlAndMissingFileNameTheFile) {
+  EXPECT_EQ(ErrorOf("population: [1,\n"), "ga.yaml: line 2: expected valid YAML, got end of sequence flow not found");
+  try {
+    LoadOptimizerConfig("/nonexistent/ga.yaml", kNames);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/ga.yaml: <file>: expected a readable YAML file, got a file that cannot be opened");
+  }
+}
+
+TEST(OptimizerConfig, EmptyAllowedListAcceptsAnyName) {
+  EXPECT_NO_THROW(ParseOptimizerConfig("bounds: [{name: anything, min: 0, max: 1}]", "ga.yaml", {}));
+}
+
+}  // namespace
+}  // namespace naowalk::optimize

@@ -1,0 +1,375 @@
+#include "tools/optimize/optimizer.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+
+#include "tools/optimize/atomic_file.h"
+#include "tools/optimize/test_problems.h"
+
+namespace naowalk::optimize {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::BoxBounds;
+using testing::SphereCentre;
+
+// Fresh scratch directory per test.
+std::string ScratchDir(const std::string& name) {
+  const fs::path dir = fs::path(NAOWALK_BINARY_DIR) / "optimize_test_tmp" /
+                       (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+OptimizerConfig Config(Algorithm algorithm, int dims, int population, int generations) {
+  OptimizerConfig c;
+  c.algorithm = algorithm;
+  c.population = population;
+  c.generations = generations;
+  c.evaluations_per_candidate = 1;
+  c.seed = 3;
+  c.bounds = BoxBounds(dims);
+  return c;
+}
+
+RunResult Minimise(const OptimizerConfig& c, std::function<double(const std::vector<double>&)> f,
+                   int threads = 2, const std::string& out_dir = "") {
+  ThreadPoolBatchEvaluator pool(
+      [f] { return Evaluator([f](const std::vector<double>& x, uint64_t) { return EvaluationResult{f(x), {}}; }); },
+      threads);
+  Optimizer optimizer(c, pool);
+  RunOptions options;
+  options.out_dir = out_dir;
+  return optimizer.Run(options);
+}
+
+// GA, 8-D shifted sphere in [-5,5]^8 (start: mean f ~ 70): 60 x 150 generations reach the
+// basin floor; the mutation step (0.1 of the range) limits the precision, so tolerance 0.05
+// on f and 0.15 per coordinate (~1.5 % of the range).
+constexpr double kGaSphereFTol = 0.05;
+constexpr double kGaSphereXTol = 0.15;
+TEST(Optimizer, GaFindsTheShiftedSphereMinimumIn8D) {
+  const OptimizerConfig c = Config(Algorithm::kGa, 8, 60, 150);
+  const RunResult r = Minimise(c, testing::ShiftedSphere);
+  EXPECT_LT(r.best_fitness, kGaSphereFTol);
+  for (size_t i = 0; i < 8; ++i) EXPECT_NEAR(r.best_genome[i], SphereCentre(i), kGaSphereXTol) << i;
+  EXPECT_EQ(r.generations_done, 150);
+  EXPECT_EQ(r.evaluations, 60 + 149 * (60 - c.elite_count));
+}
+
+// GA, 2-D Rosenbrock: the curved valley makes x converge slowly; 0.1 per coordinate.
+constexpr double kGaRosenbrockXTol = 0.1;
+TEST(Optimizer, GaFindsTheRosenbrockMinimumIn2D) {
+  const OptimizerConfig c = Config(Algorithm::kGa, 2, 60, 200);
+  const RunResult r = Minimise(c, testing::Rosenbrock);
+  EXPECT_NEAR(r.best_genome[0], 1.0, kGaRosenbrockXTol);
+  EXPECT_NEAR(r.best_genome[1], 1.0, kGaRosenbrockXTol);
+}
+
+// CMA-ES converges linearly on the sphere: 100 generations of lambda = 12 reach ~1e-12.
+constexpr double kCmaSphereFTol = 1e-9;
+TEST(Optimizer, CmaEsFindsTheShiftedSphereMinimumIn8D) {
+  const OptimizerConfig c = Config(Algorithm::kCmaEs, 8, 12, 150);
+  const RunResult r = Minimise(c, testing::ShiftedSphere);
+  EXPECT_LT(r.best_fitness, kCmaSphereFTol);
+  for (size_t i = 0; i < 8; ++i) EXPECT_NEAR(r.best_genome[i], SphereCentre(i), 1e-4) << i;
+}
+
+// CMA-ES learns the Rosenbrock valley: 4-D, 400 generations, 1e-4 per coordinate.
+constexpr double kCmaRosenbrockXTol = 1e-4;
+TEST(Optimizer, CmaEsFindsTheRosenbrockMinimumIn4D) {
+  const OptimizerConfig c = Config(Algorithm::kCmaEs, 4, 12, 400);
+  const RunResult r = Minimise(c, testing::Rosenbrock);
+  for (size_t i = 0; i < 4; ++i) EXPECT_NEAR(r.best_genome[i], 1.0, kCmaRosenbrockXTol) << i;
+}
+
+TEST(Optimizer, InitialGuessIsCandidateZeroOfTheFirstGaGeneration) {
+  OptimizerConfig c = Config(Algorithm::kGa, 3, 10, 1);
+  for (size_t i = 0; i < 3; ++i) c.initial_guess.push_back(SphereCentre(i));
+  const RunResult r = Minimise(c, testing::ShiftedSphere);
+  EXPECT_EQ(r.best_fitness, 0.0);
+  EXPECT_EQ(r.best_genome, c.initial_guess);
+}
+
+// Every evaluation gets EvaluationSeed(run seed, generation, candidate, repetition) and
+// a candidate's fitness is the mean of its repetitions in repetition order.
+TEST(Optimizer, EvaluationSeedsAndRepetitionMeansFollowTheSpec) {
+  OptimizerConfig c = Config(Algorithm::kGa, 2, 6, 1);
+  c.evaluations_per_candidate = 3;
+  std::mutex mutex;
+  std::multiset<uint64_t> seen;
+  ThreadPoolBatchEvaluator pool(
+      [&] {
+        return Evaluator([&](const std::vector<double>&, uint64_t seed) {
+          std::lock_guard<std::mutex> lock(mutex);
+          seen.insert(seed);
+          return EvaluationResult{testing::SeedNoise(seed), {static_cast<double>(seed % 7)}};
+        });
+      },
+      3);
+  Optimizer optimizer(c, pool);
+  const RunResult r = optimizer.Run({});
+  std::multiset<uint64_t> expected;
+  double best = HUGE_VAL;
+  std::vector<double> best_metrics;
+  for (int k = 0; k < 6; ++k) {
+    double sum = 0.0, metric = 0.0;
+    for (int rep = 0; rep < 3; ++rep) {
+      const uint64_t s = EvaluationSeed(c.seed, 0, k, rep);
+      expected.insert(s);
+      sum += testing::SeedNoise(s);
+      metric += static_cast<double>(s % 7);
+    }
+    if (sum / 3 < best) {
+      best = sum / 3;
+      best_metrics = {metric / 3};
+    }
+  }
+  EXPECT_EQ(seen, expected);
+  EXPECT_EQ(r.best_fitness, best);
+  EXPECT_EQ(r.best_metrics, best_metrics);
+  EXPECT_EQ(r.evaluations, 18);
+}
+
+// Same seed, 1, 2 and 4 threads: byte-identical history.csv and bit-identical best, for a
+// noisy evaluator whose noise comes from the evaluation seed.
+TEST(Optimizer, HistoryIsBitIdenticalForAnyThreadCount) {
+  for (Algorithm algorithm : {Algorithm::kGa, Algorithm::kCmaEs}) {
+    OptimizerConfig c = Config(algorithm, 4, 12, 15);
+    c.evaluations_per_candidate = 3;
+    std::map<int, std::string> histories;
+    std::map<int, RunResult> results;
+    const std::string base = ScratchDir("threads_" + AlgorithmName(algorithm));
+    for (int threads : {1, 2, 4}) {
+      const std::string dir = base + "/t" + std::to_string(threads);
+      ThreadPoolBatchEvaluator pool([] { return testing::NoisySphere(0.1); }, threads);
+      c.threads = threads;
+      Optimizer optimizer(c, pool);
+      RunOptions options;
+      options.out_dir = dir;
+      results[threads] = optimizer.Run(options);
+      histories[threads] = ReadFile(dir + "/history.csv");
+    }
+    EXPECT_EQ(std::count(histories[1].begin(), histories[1].end(), '\n'), 16);
+    for (int threads : {2, 4}) {
+      EXPECT_EQ(histories[threads], histories[1]) << AlgorithmName(algorithm) << " threads " << threads;
+      EXPECT_EQ(results[threads].best_genome, results[1].best_genome);
+      EXPECT_EQ(results[threads].best_fitness, results[1].best_fitness);
+      EXPECT_EQ(results[threads].best_metrics, results[1].best_metrics);
+    }
+    // The noise matters: another run seed changes the history.
+    c.seed += 1;
+    ThreadPoolBatchEvaluator pool([] { return testing::NoisySphere(0.1); }, 2);
+    Optimizer optimizer(c, pool);
+    RunOptions options;
+    options.out_dir = base + "/other_seed";
+    optimizer.Run(options);
+    EXPECT_NE(ReadFile(options.out_dir + "/history.csv"), histories[1]);
+  }
+}
+
+TEST(Optimizer, WritesHistoryConfigAndReportsEveryGeneration) {
+  const std::string dir = ScratchDir("outputs");
+  OptimizerConfig c = Config(Algorithm::kGa, 2, 8, 4);
+  ThreadPoolBatchEvaluator pool([] { return testing::NoisySphere(0.0); }, 2);
+  Optimizer optimizer(c, pool);
+  RunOptions options;
+  options.out_dir = dir;
+  std::vector<GenerationReport> reports;
+  options.on_generation = [&](const GenerationReport& r) { reports.push_back(r); };
+  const RunResult result = optimizer.Run(options);
+  ASSERT_EQ(reports.size(), 4u);
+  EXPECT_EQ(reports.back().evaluations_done, result.evaluations);
+  EXPECT_EQ(reports.back().eta_s, 0.0);
+  EXPECT_LE(reports.back().best, reports.front().best);  // elitism: never worse
+  const std::string history = ReadFile(dir + "/history.csv");
+  EXPECT_EQ(history.substr(0, history.find('\n')), "generation,best,mean,worst,evaluations,p0,p1");
+  EXPECT_EQ(ParseOptimizerConfig(ReadFile(dir + "/config.yaml"), "config.yaml", {}).seed, c.seed);
+  EXPECT_TRUE(fs::exists(dir + "/checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(dir + "/checkpoint.bin.tmp"));
+  EXPECT_FALSE(fs::exists(dir + "/history.csv.tmp"));
+}
+
+// ---- Bad input: each throws the documented message and leaves existing files untouched.
+
+std::map<std::string, std::string> Snapshot(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = ReadFile(e.path().string());
+  return files;
+}
+
+std::string RunError(const OptimizerConfig& c, const RunOptions& options, int* evaluations) {
+  ThreadPoolBatchEvaluator pool(
+      [evaluations] {
+        return Evaluator([evaluations](const std::vector<double>& x, uint64_t) {
+          ++*evaluations;  // 1 thread: no race
+          return EvaluationResult{testing::ShiftedSphere(x), {}};
+        });
+      },
+      1);
+  try {
+    Optimizer optimizer(c, pool);
+    optimizer.Run(options);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+class OptimizerBadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = ScratchDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    config_ = Config(Algorithm::kGa, 2, 6, 3);
+    int evaluations = 0;
+    RunOptions options;
+    options.out_dir = dir_;
+    ASSERT_EQ(RunError(config_, options, &evaluations), "");
+    before_ = Snapshot(dir_);
+  }
+  std::string Resume(const OptimizerConfig& c) {
+    RunOptions options;
+    options.out_dir = dir_;
+    options.resume = true;
+    evaluations_ = 0;
+    return RunError(c, options, &evaluations_);
+  }
+  std::string dir_;
+  OptimizerConfig config_;
+  std::map<std::string, std::string> before_;
+  int evaluations_ = 0;
+};
+
+TEST_F(OptimizerBadInput, PopulationOfOneIsRejected) {
+  OptimizerConfig c = config_;
+  c.population = 1;
+  c.elite_count = 0;
+  c.tournament_size = 1;
+  EXPECT_EQ(Resume(c), "optimizer config: population: expected an integer >= 2, got 1");
+  EXPECT_EQ(Snapshot(dir_), before_);
+}
+
+TEST_F(OptimizerBadInput, BoundsWithMinAboveMaxAreRejected) {
+  OptimizerConfig c = config_;
+  c.bounds[1] = {"p1", 1.0, -1.0};
+  EXPECT_EQ(Resume(c), "optimizer config: bounds[1].max: expected a number >= min = 1, got -1");
+  EXPECT_EQ(Snapshot(dir_), before_);
+}
+
+TEST_F(OptimizerBadInput, UnknownParameterNameIsRejectedByTheLoader) {
+  const std::string path = dir_ + "/ga.yaml";
+  WriteFileAtomically(path, "bounds: [{name: knee, min: 0, max: 1}]\n");
+  try {
+    LoadOptimizerConfig(path, {"step_x"});
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": bounds[0].name: expected one of {step_x}, got \"knee\"");
+  }
+}
+
+TEST_F(OptimizerBadInput, ExistingResultsAreNotOverwrittenWithoutResume) {
+  RunOptions options;
+  options.out_dir = dir_;
+  int evaluations = 0;
+  EXPECT_EQ(RunError(config_, options, &evaluations),
+            dir_ + ": already holds results (checkpoint.bin or history.csv); pass resume to continue "
+                   "that run or choose another directory");
+  EXPECT_EQ(evaluations, 0);
+  EXPECT_EQ(Snapshot(dir_), before_);
+}
+
+TEST_F(OptimizerBadInput, UnwritableOutputDirectoryIsNamedBeforeAnyEvaluation) {
+  // A path below a regular file cannot be created, even by root.
+  WriteFileAtomically(dir_ + "/plain_file", "x");
+  before_ = Snapshot(dir_);
+  RunOptions options;
+  options.out_dir = dir_ + "/plain_file/out";
+  int evaluations = 0;
+  const std::string error = RunError(config_, options, &evaluations);
+  EXPECT_EQ(error.rfind(options.out_dir + ": cannot create output directory: ", 0), 0u) << error;
+  EXPECT_EQ(evaluations, 0);
+  EXPECT_EQ(Snapshot(dir_), before_);
+}
+
+TEST_F(OptimizerBadInput, CheckpointFromAnotherConfigurationIsRefused) {
+  OptimizerConfig c = config_;
+  c.seed = 4;
+  const std::string error = Resume(c);
+  const std::string prefix = dir_ + "/checkpoint.bin: checkpoint is from another configuration (fingerprint ";
+  EXPECT_EQ(error.rfind(prefix, 0), 0u) << error;
+  char expected[64];
+  std::snprintf(expected, sizeof(expected), ", expected %016llx)",
+                static_cast<unsigned long long>(ConfigFingerprint(c)));
+  EXPECT_NE(error.find(expected), std::string::npos) << error;
+  EXPECT_EQ(evaluations_, 0);
+  EXPECT_EQ(Snapshot(dir_), before_);
+}
+
+TEST_F(OptimizerBadInput, TruncatedCheckpointIsReportedAsCorrupt) {
+  const std::string path = dir_ + "/checkpoint.bin";
+  std::string bytes = before_.at("checkpoint.bin");
+  bytes.resize(bytes.size() - 5);
+  WriteFileAtomically(path, bytes);
+  before_ = Snapshot(dir_);
+  const size_t payload = before_.at("checkpoint.bin").size() + 5 - 24;
+  EXPECT_EQ(Resume(config_), path + ": expected " + std::to_string(payload) + " payload bytes, got " +
+                                 std::to_string(payload - 5) + " (truncated or corrupt)");
+  EXPECT_EQ(evaluations_, 0);
+  EXPECT_EQ(Snapshot(dir_), before_);
+}
+
+TEST_F(OptimizerBadInput, FlippedByteInCheckpointIsReportedAsCorrupt) {
+  const std::string path = dir_ + "/checkpoint.bin";
+  for (size_t pos : {size_t{3}, size_t{40}, before_.at("checkpoint.bin").size() - 1}) {
+    std::string bytes = before_.at("checkpoint.bin");
+    bytes[pos] = static_cast<char>(bytes[pos] ^ 0x10);
+    WriteFileAtomically(path, bytes);
+    const auto snapshot = Snapshot(dir_);
+    const std::string error = Resume(config_);
+    EXPECT_EQ(error.rfind(path + ": expected ", 0), 0u) << error;
+    EXPECT_NE(error.find("(corrupt)"), std::string::npos) << error;
+    EXPECT_EQ(evaluations_, 0);
+    EXPECT_EQ(Snapshot(dir_), snapshot);
+  }
+}
+
+TEST_F(OptimizerBadInput, ResumeWithoutCheckpointIsRefused) {
+  fs::remove(dir_ + "/checkpoint.bin");
+  before_ = Snapshot(dir_);
+  EXPECT_EQ(Resume(config_),
+            dir_ + "/checkpoint.bin: cannot resume: no checkpoint (run without resume to start)");
+  EXPECT_EQ(Snapshot(dir_), before_);
+}
+
+TEST_F(OptimizerBadInput, EvaluatorFailureLeavesTheLastCheckpointResumable) {
+  OptimizerConfig c = config_;
+  c.generations = 6;
+  ThreadPoolBatchEvaluator failing(
+      [] { return Evaluator([](const std::vector<double>&, uint64_t) -> EvaluationResult { throw std::runtime_error("sim died"); }); },
+      1);
+  Optimizer optimizer(c, failing);
+  RunOptions options;
+  options.out_dir = dir_;
+  options.resume = true;
+  try {
+    optimizer.Run(options);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("failed: sim died"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(before_.at("checkpoint.bin"), ReadFile(dir_ + "/checkpoint.bin"));
+  EXPECT_EQ(Resume(c), "");
+}
+
+}  // namespace
+}  // namespace naowalk::optimize
