@@ -55,7 +55,7 @@ function(naowalk_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main naowalk_warnings)
   target_compile_definitions(${name} PRIVATE
     NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NAOWALK_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
 add_subdirectory(walk)

@@ -20,3 +20,16 @@ target_compile_definitions(naowalk_sim PRIVATE dIDEDOUBLE)
 if(NAOWALK_WITH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
+
+naowalk_add_test(sim_robot_model_test SOURCES robot_model_test.cc LIBS naowalk_sim)
+naowalk_add_test(sim_world_test SOURCES world_test.cc LIBS naowalk_sim)
+naowalk_add_test(sim_world_config_test SOURCES world_config_test.cc LIBS naowalk_sim)
+if(NAOWALK_BUILD_TESTS)
+  find_program(CHECK_URDF check_urdf)
+  find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(CHECK_URDF AND PYTHON3)
+    add_test(NAME sim_models_check_urdf_and_generator
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_models.sh
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
+endif()

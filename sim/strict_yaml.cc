@@ -49,8 +49,12 @@ bool YamlReader::Has(const std::string& key) const {
 
 YAML::Node YamlReader::Get(const std::string& key) {
   known_.insert(key);
-  if (!node_.IsMap()) return YAML::Node();
-  return node_[key];
+  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node& map = node_;  // const lookup: never inserts the key
+  const YAML::Node value = map[key];
+  // A missing key yields an invalid node; hand out a valid undefined one instead.
+  if (!value.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+  return value;
 }
 
 void YamlReader::Fail(const std::string& key, const std::string& expected, const YAML::Node& got) const {
