@@ -81,6 +81,8 @@ int main(int argc, char** argv) {
     if (mpi) {
       session = std::make_unique<opt::MpiSession>(&argc, &argv);
       auto mpi_evaluator = std::make_unique<opt::MpiBatchEvaluator>(factory, threads);
+      if (mpi_evaluator->is_root())
+        std::fprintf(stderr, "optimize_test_driver: MPI with %d ranks x %d threads\n", session->size(), threads);
       if (!mpi_evaluator->is_root()) {
         mpi_evaluator->ServeUntilStopped();
         return 0;

@@ -76,7 +76,8 @@ TEST(Optimizer, GaFindsTheRosenbrockMinimumIn2D) {
   EXPECT_NEAR(r.best_genome[1], 1.0, kGaRosenbrockXTol);
 }
 
-// CMA-ES converges linearly on the sphere: 100 generations of lambda = 12 reach ~1e-12.
+// CMA-ES converges linearly on the sphere: 150 generations of lambda = 12 reach ~1e-11
+// (seeds 3..6: 1e-13..3e-11), so 1e-9 on f and 1e-4 per coordinate.
 constexpr double kCmaSphereFTol = 1e-9;
 TEST(Optimizer, CmaEsFindsTheShiftedSphereMinimumIn8D) {
   const OptimizerConfig c = Config(Algorithm::kCmaEs, 8, 12, 150);
