@@ -1,0 +1,82 @@
+#!/bin/sh
+# Runs every tools/plot.py subcommand on the sample CSVs beside this script and checks
+# that each PNG exists, is non-empty and starts with the PNG signature; then checks that a
+# missing file and a missing column exit with status 2 and name the file and the column.
+# Usage: sh tests/data/plots/run_plot_test.sh   (from anywhere; PYTHON overrides the
+# interpreter, default /usr/bin/python3)
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../../.." && pwd)
+python=${PYTHON:-/usr/bin/python3}
+plot="$root/tools/plot.py"
+out=$(mktemp -d "${TMPDIR:-/tmp}/naowalk_plot_test.XXXXXX")
+trap 'rm -rf "$out"' EXIT INT TERM
+failures=0
+
+fail() {
+  echo "FAIL: $*" >&2
+  failures=$((failures + 1))
+}
+
+run() {
+  if ! "$python" "$plot" "$@" >"$out/stdout" 2>"$out/stderr"; then
+    fail "plot.py $* exited $?: $(cat "$out/stderr")"
+  fi
+}
+
+check_png() {
+  if [ ! -s "$1" ]; then
+    fail "$1 missing or empty"
+  elif [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" != "89504e470d0a1a0a" ]; then
+    fail "$1 is not a PNG"
+  fi
+}
+
+# expect_error STATUS TEXT... -- ARGS: plot.py ARGS must exit STATUS and stderr must hold
+# each TEXT.
+expect_error() {
+  status=$1
+  shift
+  texts=""
+  while [ "$1" != "--" ]; do
+    texts="$texts
+$1"
+    shift
+  done
+  shift
+  "$python" "$plot" "$@" >"$out/stdout" 2>"$out/stderr"
+  got=$?
+  [ "$got" -eq "$status" ] || fail "plot.py $*: expected exit $status, got $got"
+  echo "$texts" | while IFS= read -r text; do
+    [ -z "$text" ] && continue
+    grep -qF -- "$text" "$out/stderr" || echo "missing: $text"
+  done >"$out/missing"
+  [ -s "$out/missing" ] && fail "plot.py $*: stderr lacks $(cat "$out/missing"): $(cat "$out/stderr")"
+}
+
+run lqg --csv "$here/lqg_estimator.csv" --out "$out/estimator.png"
+check_png "$out/estimator.png"
+run lqg --csv "$here/lqg_controller.csv" --out "$out/controller.png"
+check_png "$out/controller.png"
+run walk --csv "$here/walk.csv" --out-prefix "$out/walk" --joint LKneePitch
+for suffix in topview timeseries joint; do check_png "$out/walk_$suffix.png"; done
+run walk --csv "$here/walk.csv" --out-prefix "$out/nojoint"
+check_png "$out/nojoint_topview.png"
+[ -e "$out/nojoint_joint.png" ] && fail "walk without --joint wrote a joint figure"
+run ga --csv "$here/ga_history.csv" --out "$out/ga.png"
+check_png "$out/ga.png"
+
+expect_error 2 "$out/nope.csv" -- ga --csv "$out/nope.csv" --out "$out/x.png"
+expect_error 2 "$here/ga_history.csv" "generation" -- lqg --csv "$here/ga_history.csv" --out "$out/x.png"
+expect_error 2 "$here/walk.csv" "q_target_NoSuchJoint" -- \
+  walk --csv "$here/walk.csv" --out-prefix "$out/bad" --joint NoSuchJoint
+cut -d, -f1,2,4 "$here/ga_history.csv" >"$out/no_mean.csv"
+expect_error 2 "$out/no_mean.csv" "mean" -- ga --csv "$out/no_mean.csv" --out "$out/x.png"
+expect_error 2 "--csv" -- ga --out "$out/x.png"
+[ -e "$out/x.png" ] && fail "a failed run wrote $out/x.png"
+
+if [ "$failures" -ne 0 ]; then
+  echo "run_plot_test: $failures failure(s)" >&2
+  exit 1
+fi
+echo "run_plot_test: all checks passed"

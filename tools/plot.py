@@ -1,0 +1,312 @@
+#!/usr/bin/python3
+"""Plots naowalk CSV logs to PNG files (matplotlib, Agg backend: no display needed).
+
+Subcommands:
+  lqg  --csv F --out PNG         state estimator (t, truth, measured, estimate) or
+                                 controller in noise (t, reference, output, control);
+                                 the kind is detected from the header.
+  walk --csv F --out-prefix P    P_topview.png (COM, ZMP, footsteps seen from above),
+       [--joint NAME]            P_timeseries.png (COM and ZMP x, y against time) and, with
+                                 --joint, P_joint.png (q_target_NAME and q_NAME against time).
+  ga   --csv F --out PNG         fitness per generation (generation, best, mean, worst).
+
+All logs use SI units: seconds, metres, radians (joint angles are drawn in degrees).
+Exit status: 0 on success, 2 on bad arguments, a missing or unreadable file, a missing
+column or a non-numeric value (the message names the file and the column).
+"""
+
+import argparse
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+from matplotlib.patches import Polygon  # noqa: E402
+
+# Nao foot sole drawn at each footstep, metres (length along the foot yaw, width across).
+FOOT_LENGTH_M = 0.16
+FOOT_WIDTH_M = 0.08
+# Figure resolution: 120 dpi keeps labels readable and files around 100 kB.
+DPI = 120
+
+ESTIMATOR_COLUMNS = ("t", "truth", "measured", "estimate")
+CONTROLLER_COLUMNS = ("t", "reference", "output", "control")
+WALK_COLUMNS = ("t", "phase", "com_ref_x", "com_ref_y", "com_est_x", "com_est_y",
+                "com_true_x", "com_true_y", "zmp_ref_x", "zmp_ref_y", "zmp_meas_x",
+                "zmp_meas_y", "lfoot_x", "lfoot_y", "lfoot_yaw", "rfoot_x", "rfoot_y",
+                "rfoot_yaw")
+GA_COLUMNS = ("generation", "best", "mean", "worst")
+
+
+class PlotError(Exception):
+    """A user-facing error: printed as one line, exit status 2."""
+
+
+class Log:
+    """A CSV file as named columns of strings; `numbers(name)` converts one column."""
+
+    def __init__(self, path):
+        self.path = path
+        try:
+            with open(path, newline="") as f:
+                rows = list(csv.reader(f))
+        except OSError as e:
+            raise PlotError(f"{path}: cannot read: {e.strerror}") from None
+        rows = [row for row in rows if row and not row[0].startswith("#")]
+        if not rows:
+            raise PlotError(f"{path}: expected a CSV header line, got an empty file")
+        self.header = [name.strip() for name in rows[0]]
+        self.rows = rows[1:]
+        if not self.rows:
+            raise PlotError(f"{path}: expected at least one data row after the header")
+        self.index = {name: i for i, name in enumerate(self.header)}
+
+    def has(self, *names):
+        return all(name in self.index for name in names)
+
+    def require(self, *names):
+        missing = [name for name in names if name not in self.index]
+        if missing:
+            raise PlotError(f"{self.path}: missing column{'s' if len(missing) > 1 else ''} "
+                            f"{', '.join(missing)} (header has: {', '.join(self.header)})")
+
+    def strings(self, name):
+        self.require(name)
+        i = self.index[name]
+        out = []
+        for line, row in enumerate(self.rows, start=2):
+            if i >= len(row):
+                raise PlotError(f"{self.path}: line {line}: column {name}: expected a value, "
+                                f"got a row of {len(row)} fields")
+            out.append(row[i].strip())
+        return out
+
+    def numbers(self, name):
+        out = []
+        for line, text in enumerate(self.strings(name), start=2):
+            try:
+                out.append(float(text))
+            except ValueError:
+                raise PlotError(f"{self.path}: line {line}: column {name}: expected a number, "
+                                f"got \"{text}\"") from None
+        return out
+
+
+def save(fig, path):
+    directory = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(directory):
+        raise PlotError(f"{path}: cannot write: directory {directory} does not exist")
+    fig.tight_layout()
+    try:
+        fig.savefig(path, dpi=DPI)
+    except OSError as e:
+        raise PlotError(f"{path}: cannot write: {e.strerror}") from None
+    finally:
+        plt.close(fig)
+    print(f"wrote {path}")
+
+
+def plot_lqg(args):
+    log = Log(args.csv)
+    if log.has(*ESTIMATOR_COLUMNS):
+        t = log.numbers("t")
+        truth, measured, estimate = (log.numbers(c) for c in ESTIMATOR_COLUMNS[1:])
+        fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6), sharex=True,
+                                          gridspec_kw={"height_ratios": [2, 1]})
+        top.plot(t, measured, ".", ms=3, color="0.6", label="measured")
+        top.plot(t, truth, "k-", lw=1.5, label="truth")
+        top.plot(t, estimate, "-", color="tab:blue", lw=1.5, label="estimate")
+        top.set_ylabel(f"state [{args.state_unit}]")
+        top.set_title("State estimator")
+        top.legend(loc="best")
+        bottom.plot(t, [m - x for m, x in zip(measured, truth)], ".", ms=3, color="0.6",
+                    label="measured - truth")
+        bottom.plot(t, [e - x for e, x in zip(estimate, truth)], "-", color="tab:blue",
+                    label="estimate - truth")
+        rms = math.sqrt(sum((e - x) ** 2 for e, x in zip(estimate, truth)) / len(t))
+        bottom.set_title(f"estimate RMS error {rms:.3g} {args.state_unit}", fontsize=9)
+        bottom.set_ylabel(f"error [{args.state_unit}]")
+        bottom.set_xlabel("time [s]")
+        bottom.legend(loc="best")
+    elif log.has(*CONTROLLER_COLUMNS):
+        t = log.numbers("t")
+        reference, output, control = (log.numbers(c) for c in CONTROLLER_COLUMNS[1:])
+        fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+        top.plot(t, reference, "k--", lw=1.5, label="reference")
+        top.plot(t, output, "-", color="tab:blue", lw=1.2, label="output")
+        top.set_ylabel(f"output [{args.state_unit}]")
+        top.set_title("Controller in noise")
+        top.legend(loc="best")
+        bottom.plot(t, control, "-", color="tab:red", lw=1.0)
+        bottom.set_ylabel(f"control [{args.control_unit}]")
+        bottom.set_xlabel("time [s]")
+    else:
+        raise PlotError(f"{args.csv}: expected the columns {', '.join(ESTIMATOR_COLUMNS)} "
+                        f"(estimator) or {', '.join(CONTROLLER_COLUMNS)} (controller), "
+                        f"header has: {', '.join(log.header)}")
+    for ax in fig.axes:
+        ax.grid(True, alpha=0.3)
+    save(fig, args.out)
+
+
+def footsteps(xs, ys, yaws):
+    """The distinct consecutive (x, y, yaw) poses of one foot."""
+    steps = []
+    for pose in zip(xs, ys, yaws):
+        if not steps or any(abs(a - b) > 1e-6 for a, b in zip(pose, steps[-1])):
+            steps.append(pose)
+    return steps
+
+
+def foot_polygon(x, y, yaw, **style):
+    c, s = math.cos(yaw), math.sin(yaw)
+    hx, hy = 0.5 * FOOT_LENGTH_M, 0.5 * FOOT_WIDTH_M
+    corners = [(x + c * px - s * py, y + s * px + c * py)
+               for px, py in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
+    return Polygon(corners, closed=True, **style)
+
+
+def double_support_spans(t, phase):
+    """(start, end) times of the rows whose phase is "ds" (double support)."""
+    spans, start = [], None
+    for i, p in enumerate(phase):
+        if p.lower() == "ds" and start is None:
+            start = t[i]
+        elif p.lower() != "ds" and start is not None:
+            spans.append((start, t[i]))
+            start = None
+    if start is not None:
+        spans.append((start, t[-1]))
+    return spans
+
+
+def plot_walk(args):
+    log = Log(args.csv)
+    log.require(*WALK_COLUMNS)
+    if args.joint:
+        log.require(f"q_target_{args.joint}", f"q_{args.joint}")
+    t = log.numbers("t")
+    phase = log.strings("phase")
+    v = {name: log.numbers(name) for name in WALK_COLUMNS if name not in ("t", "phase")}
+    # (column prefix, legend label, line style, colour)
+    com = [("com_ref", "COM reference", "--", "black"),
+           ("com_est", "COM estimate", "-", "tab:blue"),
+           ("com_true", "COM true", "-", "tab:green")]
+    zmp = [("zmp_ref", "ZMP reference", "--", "darkred"),
+           ("zmp_meas", "ZMP measured", "-", "tab:red")]
+
+    # Top view: footsteps under the COM and ZMP paths, equal axes.
+    fig, ax = plt.subplots(figsize=(9, 5))
+    for foot, colour in (("lfoot", "tab:cyan"), ("rfoot", "tab:orange")):
+        steps = footsteps(v[f"{foot}_x"], v[f"{foot}_y"], v[f"{foot}_yaw"])
+        for i, (x, y, yaw) in enumerate(steps):
+            ax.add_patch(foot_polygon(x, y, yaw, fill=True, alpha=0.25, facecolor=colour,
+                                      edgecolor=colour, lw=1.2,
+                                      label=("left foot" if foot == "lfoot" else "right foot")
+                                      if i == 0 else None))
+    for key, label, style, colour in com + zmp:
+        ax.plot(v[f"{key}_x"], v[f"{key}_y"], style, color=colour, lw=1.3, label=label)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title("Walk, top view (world frame)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    save(fig, f"{args.out_prefix}_topview.png")
+
+    # Time series: x and y of COM and ZMP, double support shaded.
+    spans = double_support_spans(t, phase)
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    for ax, axis in zip(axes, "xy"):
+        for start, end in spans:
+            ax.axvspan(start, end, color="0.9", lw=0)
+        for key, label, style, colour in com + zmp:
+            ax.plot(t, v[f"{key}_{axis}"], style, color=colour, lw=1.2, label=label)
+        ax.set_ylabel(f"{axis} [m]")
+        ax.grid(True, alpha=0.3)
+    axes[0].set_title("COM and ZMP" + (" (grey: double support)" if spans else ""))
+    axes[0].legend(loc="best", fontsize=8, ncol=2)
+    axes[1].set_xlabel("time [s]")
+    save(fig, f"{args.out_prefix}_timeseries.png")
+
+    if args.joint:
+        target = [math.degrees(q) for q in log.numbers(f"q_target_{args.joint}")]
+        actual = [math.degrees(q) for q in log.numbers(f"q_{args.joint}")]
+        fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6), sharex=True,
+                                          gridspec_kw={"height_ratios": [2, 1]})
+        top.plot(t, target, "k--", lw=1.5, label="target")
+        top.plot(t, actual, "-", color="tab:blue", lw=1.2, label="measured")
+        top.set_ylabel("angle [deg]")
+        top.set_title(f"Joint tracking: {args.joint}")
+        top.legend(loc="best")
+        bottom.plot(t, [a - b for a, b in zip(actual, target)], "-", color="tab:red")
+        bottom.set_ylabel("measured - target [deg]")
+        bottom.set_xlabel("time [s]")
+        for ax in (top, bottom):
+            ax.grid(True, alpha=0.3)
+        save(fig, f"{args.out_prefix}_joint.png")
+
+
+def plot_ga(args):
+    log = Log(args.csv)
+    log.require(*GA_COLUMNS)
+    generation, best, mean, worst = (log.numbers(c) for c in GA_COLUMNS)
+    fig, ax = plt.subplots(figsize=(8, 5))
+    ax.fill_between(generation, worst, best, color="tab:blue", alpha=0.15,
+                    label="best to worst")
+    ax.plot(generation, best, "-", color="tab:green", lw=1.8, label="best")
+    ax.plot(generation, mean, "-", color="tab:blue", lw=1.2, label="mean")
+    ax.plot(generation, worst, "-", color="tab:red", lw=1.0, label="worst")
+    ax.set_xlabel("generation [-]")
+    ax.set_ylabel(f"fitness [{args.fitness_unit}]")
+    ax.set_title("GA fitness evolution")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best")
+    save(fig, args.out)
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):
+        self.print_usage(sys.stderr)
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def main(argv=None):
+    parser = Parser(prog="plot.py", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
+
+    lqg = sub.add_parser("lqg", help="state estimator or controller-in-noise figure")
+    lqg.add_argument("--csv", required=True, help="CSV log")
+    lqg.add_argument("--out", required=True, help="output PNG")
+    lqg.add_argument("--state-unit", default="m", help="unit of the state/output (default m)")
+    lqg.add_argument("--control-unit", default="m/s^3",
+                     help="unit of the control (default m/s^3, LIPM jerk input)")
+    lqg.set_defaults(func=plot_lqg)
+
+    walk = sub.add_parser("walk", help="top view, COM/ZMP time series, joint tracking")
+    walk.add_argument("--csv", required=True, help="walk log CSV")
+    walk.add_argument("--out-prefix", required=True, help="writes PREFIX_topview.png, ...")
+    walk.add_argument("--joint", help="joint name, e.g. LKneePitch: also writes PREFIX_joint.png")
+    walk.set_defaults(func=plot_walk)
+
+    ga = sub.add_parser("ga", help="fitness per generation")
+    ga.add_argument("--csv", required=True, help="history CSV")
+    ga.add_argument("--out", required=True, help="output PNG")
+    ga.add_argument("--fitness-unit", default="-", help="unit of the fitness (default -)")
+    ga.set_defaults(func=plot_ga)
+
+    args = parser.parse_args(argv)
+    try:
+        args.func(args)
+    except PlotError as e:
+        print(f"plot.py: error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
