@@ -1,8 +1,12 @@
 # naowalk_walk: the pure walk engine (C++ standard library + Eigen only).
 add_library(naowalk_walk
   leg_kinematics.cc
+  lipm.cc
+  lqg.cc
 )
 target_include_directories(naowalk_walk PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naowalk_walk PUBLIC Eigen3::Eigen PRIVATE naowalk_warnings)
 
 naowalk_add_test(walk_leg_kinematics_test SOURCES leg_kinematics_test.cc LIBS naowalk_walk)
+naowalk_add_test(walk_lipm_test SOURCES lipm_test.cc LIBS naowalk_walk)
+naowalk_add_test(walk_lqg_test SOURCES lqg_test.cc LIBS naowalk_walk)
