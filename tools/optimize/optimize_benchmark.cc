@@ -49,9 +49,9 @@ void BM_OverheadPerGeneration(benchmark::State& state, opt::Algorithm algorithm)
   std::filesystem::remove_all(dir);
 }
 BENCHMARK_CAPTURE(BM_OverheadPerGeneration, ga, opt::Algorithm::kGa)
-    ->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond);
+    ->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_OverheadPerGeneration, cma_es, opt::Algorithm::kCmaEs)
-    ->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond);
+    ->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Spins for ~1 ms of thread CPU time.
 double BurnOneMillisecond() {

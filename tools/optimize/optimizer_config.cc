@@ -42,8 +42,10 @@ class MapReader {
             std::set<std::string> known)
       : node_(node), where_(std::move(where)), path_(std::move(path)) {
     if (!node_.IsMap()) Fail(where_, path_.empty() ? "<root>" : path_, "a map", Describe(node_));
+    std::set<std::string> seen;
     for (const auto& kv : node_) {
       const std::string key = kv.first.Scalar();
+      if (!seen.insert(key).second) Fail(where_, Key(key), "each key once", "a duplicate key");
       if (!known.count(key)) {
         std::string list;
         for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;

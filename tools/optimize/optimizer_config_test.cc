@@ -147,6 +147,8 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
       {"bounds: [{name: step_x, min: 0, max: 1, initial: 0.5}, {name: step_y, min: 0, max: 1}]\n",
        "ga.yaml: bounds[1].initial: expected an initial value (all bounds or none have one), got "
        "nothing"},
+      {b + "population: 4\npopulation: 5\n",
+       "ga.yaml: population: expected each key once, got a duplicate key"},
       {b + "ga: {elite_count: 40}\n",
        "ga.yaml: ga.elite_count: expected an integer in [0, 39], got 40"},
   };
@@ -162,6 +164,18 @@ TEST(OptimizerConfig, BadYamlAndMissingFileNameTheFile) {
     EXPECT_EQ(std::string(e.what()),
               "/nonexistent/ga.yaml: <file>: expected a readable YAML file, got a file that cannot be opened");
   }
+}
+
+// The shipped example uses the paper's 8 walk parameters.
+TEST(OptimizerConfig, ShippedExampleLoads) {
+  const std::vector<std::string> paper = {"step_x", "step_y", "step_theta", "z_swing",
+                                          "t_ss", "torso_inclination", "a_z", "a_torso"};
+  const OptimizerConfig c =
+      LoadOptimizerConfig(std::string(NAOWALK_SOURCE_DIR) + "/tools/optimize/ga_example.yaml", paper);
+  ASSERT_EQ(c.bounds.size(), 8u);
+  for (size_t i = 0; i < 8; ++i) EXPECT_EQ(c.bounds[i].name, paper[i]);
+  EXPECT_EQ(c.evaluations_per_candidate, 3);
+  EXPECT_EQ(c.initial_guess.size(), 8u);
 }
 
 TEST(OptimizerConfig, EmptyAllowedListAcceptsAnyName) {

@@ -102,6 +102,16 @@ TEST(Optimizer, InitialGuessIsCandidateZeroOfTheFirstGaGeneration) {
   EXPECT_EQ(r.best_genome, c.initial_guess);
 }
 
+// NaN fitness counts as +infinity (worst): it never becomes the best.
+TEST(Optimizer, NanFitnessRanksWorst) {
+  OptimizerConfig c = Config(Algorithm::kGa, 2, 10, 5);
+  const RunResult r = Minimise(c, [](const std::vector<double>& x) {
+    return x[0] > 0.0 ? std::nan("") : testing::ShiftedSphere(x);
+  });
+  EXPECT_TRUE(std::isfinite(r.best_fitness));
+  EXPECT_LE(r.best_genome[0], 0.0);
+}
+
 // Every evaluation gets EvaluationSeed(run seed, generation, candidate, repetition) and
 // a candidate's fitness is the mean of its repetitions in repetition order.
 TEST(Optimizer, EvaluationSeedsAndRepetitionMeansFollowTheSpec) {
