@@ -1,4 +1,5 @@
 // Rendering and encoding throughput of the off-screen renderer (items/s = frames/s).
+// Wall-clock time: llvmpipe rasterises and ffmpeg encodes on other threads.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -25,7 +26,7 @@ void BM_RenderStanding(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_RenderStanding)->Args({640, 480})->Args({320, 240})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderStanding)->Args({640, 480})->Args({320, 240})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Piping one rendered 640x480 frame to ffmpeg (libx264 veryfast). ffmpeg encodes in
 // parallel, so this measures the sustained rate once its buffers are full; Close() (the
@@ -43,7 +44,7 @@ void BM_EncodeFrame(benchmark::State& state) {
   }
   std::remove(path.c_str());
 }
-BENCHMARK(BM_EncodeFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_EncodeFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 // Render + encode, the cost per frame of making a video.
 void BM_RenderAndEncode(benchmark::State& state) {
@@ -62,7 +63,7 @@ void BM_RenderAndEncode(benchmark::State& state) {
   }
   std::remove(path.c_str());
 }
-BENCHMARK(BM_RenderAndEncode)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_RenderAndEncode)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 }  // namespace
 }  // namespace naowalk::render
