@@ -3,6 +3,11 @@ add_library(naowalk_walk
   leg_kinematics.cc
   lipm.cc
   lqg.cc
+  walk_params.cc
+  planners.cc
+  footstep_planner.cc
+  state_machine.cc
+  engine.cc
 )
 target_include_directories(naowalk_walk PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naowalk_walk PUBLIC Eigen3::Eigen PRIVATE naowalk_warnings)
@@ -10,3 +15,4 @@ target_link_libraries(naowalk_walk PUBLIC Eigen3::Eigen PRIVATE naowalk_warnings
 naowalk_add_test(walk_leg_kinematics_test SOURCES leg_kinematics_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_lipm_test SOURCES lipm_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_lqg_test SOURCES lqg_test.cc LIBS naowalk_walk)
+naowalk_add_test(walk_engine_test SOURCES engine_test.cc LIBS naowalk_walk)

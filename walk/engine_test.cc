@@ -1,0 +1,195 @@
+#include "walk/engine.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+namespace naowalk::walk {
+namespace {
+
+// Feet "side by side" after a stop: same x and yaw to floating-point noise.
+constexpr double kSideBySideTolerance = 1e-9;
+
+EngineInput StandingInput(const JointVector& q) {
+  EngineInput in;
+  in.q_measured = q;
+  in.accel_T = Eigen::Vector3d(0.0, 0.0, kGravity);
+  for (auto& f : in.feet) {
+    f.in_contact = true;
+    f.force_z_n = 0.5 * kNaoTotalMassKg * kGravity;
+  }
+  return in;
+}
+
+bool AllFinite(const JointVector& q) {
+  for (double v : q) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+bool InTable(WalkPhase from, WalkTrigger trigger, WalkPhase to) {
+  for (const WalkTransition& t : WalkTransitionTable()) {
+    if (t.from == from && t.trigger == trigger && t.to == to) return true;
+  }
+  return false;
+}
+
+// Ticks with ideal kinematic feedback: the measured joints are the previous targets and the
+// IMU reads the commanded torso pitch.
+struct Loop {
+  WalkEngine engine;
+  JointVector q;
+  explicit Loop(const WalkParams& p) : engine(p, LegGeometry::ForRobotType(p.robot_type)) {
+    q = engine.stand_pose();
+  }
+  EngineOutput Tick(const WalkCommand& cmd) {
+    EngineInput in = StandingInput(q);
+    in.command = cmd;
+    const double pitch = engine.params().ti_to_rad;
+    in.accel_T = kGravity * Eigen::Vector3d(-std::sin(pitch), 0.0, std::cos(pitch));
+    const EngineOutput out = engine.Tick(in);
+    q = out.q_target;
+    return out;
+  }
+};
+
+TEST(WalkEngine, StandingInputGivesFiniteIdleTargets) {
+  const WalkParams p;
+  WalkEngine engine(p, LegGeometry::ForRobotType(0));
+  EngineOutput out;
+  for (int k = 0; k < 50; ++k) out = engine.Tick(StandingInput(engine.stand_pose()));
+  EXPECT_EQ(out.phase, WalkPhase::kIdle);
+  EXPECT_FALSE(out.fault);
+  EXPECT_FALSE(out.ik_clamped);
+  EXPECT_TRUE(AllFinite(out.q_target));
+  // Bent knees at the walking height, arms hanging.
+  EXPECT_GT(out.q_target[Index(Joint::kLKneePitch)], 0.3);
+  EXPECT_NEAR(out.q_target[Index(Joint::kLShoulderPitch)], M_PI / 2, 1e-12);
+  EXPECT_NEAR(out.left_foot_W.y(), 0.5 * p.foot_separation_m, 1e-12);
+}
+
+TEST(WalkEngine, NanInputFaultsAndHoldsFiniteTargets) {
+  WalkEngine engine(WalkParams{}, LegGeometry::ForRobotType(0));
+  const EngineOutput good = engine.Tick(StandingInput(engine.stand_pose()));
+  EngineInput bad = StandingInput(engine.stand_pose());
+  bad.gyro_T.x() = std::numeric_limits<double>::quiet_NaN();
+  const EngineOutput out = engine.Tick(bad);
+  EXPECT_TRUE(out.fault);
+  EXPECT_TRUE(AllFinite(out.q_target));
+  EXPECT_EQ(out.q_target, good.q_target);
+  EngineInput invalid = StandingInput(engine.stand_pose());
+  invalid.sensors_valid = false;
+  EXPECT_TRUE(engine.Tick(invalid).fault);
+  EngineInput inf_joint = StandingInput(engine.stand_pose());
+  inf_joint.q_measured[3] = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(engine.Tick(inf_joint).fault);
+  EXPECT_FALSE(engine.Tick(StandingInput(engine.stand_pose())).fault);
+}
+
+TEST(WalkEngine, RejectsBadParams) {
+  WalkParams p;
+  p.t_ss_s = 0.02;
+  try {
+    WalkEngine engine(p, LegGeometry::ForRobotType(0));
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "walk params: t_ss_s: expected a number in [0.1, 1] s, got 0.02");
+  }
+  EXPECT_THROW(WalkEngine(WalkParams{}, LegGeometry::ForRobotType(2)), std::invalid_argument);
+}
+
+void WalkThenStop(const WalkParams& p, const WalkCommand& cmd, double walk_s,
+                  EngineOutput* walked, EngineOutput* stopped) {
+  Loop loop(p);
+  WalkPhase prev = WalkPhase::kIdle;
+  int prev_steps = 0;
+  const int walk_ticks = static_cast<int>(walk_s / kTickS);
+  for (int k = 0; k < walk_ticks + 400; ++k) {
+    WalkCommand c = cmd;
+    if (k >= walk_ticks) c.walk = false;
+    const EngineOutput out = loop.Tick(c);
+    ASSERT_TRUE(AllFinite(out.q_target)) << k;
+    ASSERT_FALSE(out.fault) << k;
+    ASSERT_TRUE(out.com_ref_W.allFinite() && out.com_est_W.allFinite());
+    if (out.phase != prev || out.step_count != prev_steps) {
+      // Every phase change, and every new step, is a row of the transition table.
+      bool ok = false;
+      for (const WalkTransition& t : WalkTransitionTable()) {
+        ok = ok || (t.from == prev && t.to == out.phase);
+      }
+      EXPECT_TRUE(ok) << ToString(prev) << " -> " << ToString(out.phase);
+    }
+    prev = out.phase;
+    prev_steps = out.step_count;
+    if (k == walk_ticks - 1) *walked = out;
+    *stopped = out;
+  }
+}
+
+TEST(WalkEngine, WalksForwardThenStopsWithFeetSideBySide) {
+  const WalkParams p;
+  WalkCommand cmd;
+  cmd.walk = true;
+  cmd.step_x_m = 0.04;
+  EngineOutput walked, stopped;
+  WalkThenStop(p, cmd, 5.0, &walked, &stopped);
+  EXPECT_GT(walked.step_count, 15);
+  EXPECT_GT(walked.left_foot_W.x(), 0.4);
+  EXPECT_GT(walked.right_foot_W.x(), 0.4);
+  EXPECT_GT(walked.com_ref_W.x(), 0.4);
+  EXPECT_EQ(stopped.phase, WalkPhase::kIdle);
+  EXPECT_NEAR(stopped.left_foot_W.x(), stopped.right_foot_W.x(), kSideBySideTolerance);
+  EXPECT_NEAR(stopped.left_foot_W.z(), stopped.right_foot_W.z(), kSideBySideTolerance);
+  EXPECT_NEAR(stopped.left_foot_W.y() - stopped.right_foot_W.y(), p.foot_separation_m,
+              kSideBySideTolerance);
+  // The COM reference ends centred between the feet.
+  EXPECT_NEAR(stopped.com_ref_W.y(), 0.5 * (stopped.left_foot_W.y() + stopped.right_foot_W.y()),
+              0.01);
+  std::printf("5 s forward: %d steps, feet at x = %.3f / %.3f m\n", walked.step_count,
+              walked.left_foot_W.x(), walked.right_foot_W.x());
+}
+
+TEST(WalkEngine, DoubleSupportWalkAndTurn) {
+  WalkParams p;
+  p.t_ds_s = 0.06;
+  WalkCommand cmd;
+  cmd.walk = true;
+  cmd.step_x_m = 0.03;
+  cmd.step_y_m = -0.01;
+  cmd.step_theta_rad = -0.1;
+  EngineOutput walked, stopped;
+  WalkThenStop(p, cmd, 4.0, &walked, &stopped);
+  EXPECT_LT(walked.left_foot_W.z(), -0.5);  // turned right (clockwise)
+  EXPECT_LT(walked.com_ref_W.y(), -0.05);   // drifted right
+  EXPECT_EQ(stopped.phase, WalkPhase::kIdle);
+  EXPECT_NEAR(stopped.left_foot_W.z(), stopped.right_foot_W.z(), kSideBySideTolerance);
+}
+
+TEST(WalkEngine, DeterministicBitIdentical) {
+  Loop a{WalkParams{}};
+  Loop b{WalkParams{}};
+  WalkCommand cmd;
+  cmd.walk = true;
+  cmd.step_x_m = 0.05;
+  cmd.step_theta_rad = 0.1;
+  for (int k = 0; k < 300; ++k) {
+    const EngineOutput oa = a.Tick(cmd);
+    const EngineOutput ob = b.Tick(cmd);
+    ASSERT_EQ(std::memcmp(oa.q_target.data(), ob.q_target.data(), sizeof(JointVector)), 0) << k;
+    ASSERT_EQ(std::memcmp(oa.com_est_W.data(), ob.com_est_W.data(), 3 * sizeof(double)), 0);
+    ASSERT_EQ(oa.phase, ob.phase);
+  }
+}
+
+TEST(WalkEngine, ToStringNamesPhases) {
+  EXPECT_STREQ(ToString(WalkPhase::kIdle), "Idle");
+  EXPECT_STREQ(ToString(WalkPhase::kDoubleSupport), "DoubleSupport");
+  EXPECT_TRUE(InTable(WalkPhase::kIdle, WalkTrigger::kWalkCommand, WalkPhase::kInitialize));
+}
+
+}  // namespace
+}  // namespace naowalk::walk
