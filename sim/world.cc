@@ -325,11 +325,15 @@ void World::SetJointVelocityCommands(const std::vector<double>& velocity_radps) 
 
 void World::ApplyTorsoForce(const Eigen::Vector3d& force_W) { impl_->extra_torso_force = force_W; }
 
-void World::StepIntegratorOnly() {
+void World::StepPhysicsOnly(bool with_contacts) {
   Impl& m = *impl_;
   if (dead_) return;
   try {
+    m.record_contacts = false;
+    if (with_contacts)
+      dSpaceCollide2(reinterpret_cast<dGeomID>(m.robot_space), m.ground, &m, &Impl::NearCallback);
     dWorldStep(m.world, config_.physics.step_s);
+    dJointGroupEmpty(m.contacts);
   } catch (const OdeFailure&) {
     dead_ = true;
   }

@@ -86,8 +86,9 @@ class World {
 
   // One control period: collisions, servos, drag, ODE step(s), sensors, fall check.
   StepStatus Step();
-  // The ODE integrator only, without collision, servos or sensors (benchmark baseline).
-  void StepIntegratorOnly();
+  // Baseline for benchmarks: collision and one dWorldStep, without drag, servos, sensors,
+  // checks or hashing. With `with_contacts` false, dWorldStep alone.
+  void StepPhysicsOnly(bool with_contacts = true);
 
   void Beam(const BeamPose& pose);
 

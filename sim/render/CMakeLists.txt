@@ -1,6 +1,7 @@
 # naowalk_render: OSMesa off-screen renderer of sim::SceneSnapshot, PNG and video writers.
 # Optional: built only when OSMesa and libpng are found. Other directories test for it with
-# `if(TARGET naowalk_render)`; NAOWALK_HAVE_RENDER says the same in the parent scope.
+# `if(TARGET naowalk_render)` (targets are global); NAOWALK_HAVE_RENDER says the same in the
+# scope of sim/CMakeLists.txt only.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
@@ -8,7 +9,15 @@ endif()
 find_package(PNG QUIET)
 
 if(NOT OSMESA_FOUND OR NOT PNG_FOUND)
-  message(STATUS "naowalk_render: skipped (OSMesa found: ${OSMESA_FOUND}, libpng found: ${PNG_FOUND})")
+  set(_missing "")
+  if(NOT OSMESA_FOUND)
+    list(APPEND _missing "OSMesa (pkg-config osmesa, Debian libosmesa6-dev)")
+  endif()
+  if(NOT PNG_FOUND)
+    list(APPEND _missing "libpng (Debian libpng-dev)")
+  endif()
+  list(JOIN _missing ", " _missing)
+  message(STATUS "naowalk_render: skipped, not found: ${_missing}")
   set(NAOWALK_HAVE_RENDER OFF PARENT_SCOPE)
   return()
 endif()

@@ -45,7 +45,7 @@ Image ReadPng(const std::string& path) {
   return image;
 }
 
-class ImageTest : public ::testing::Test {
+class RenderImageTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("naowalk_render_image_test_" + std::to_string(getpid()));
@@ -55,7 +55,7 @@ class ImageTest : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(ImageTest, PngRoundTripsExactlyAtOddSize) {
+TEST_F(RenderImageTest, PngRoundTripsExactlyAtOddSize) {
   const Image image = Pattern(321, 241);
   const std::string path = (dir_ / "pattern.png").string();
   WritePng(path, image);
@@ -66,14 +66,14 @@ TEST_F(ImageTest, PngRoundTripsExactlyAtOddSize) {
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 }
 
-TEST_F(ImageTest, OverwritesAnExistingFile) {
+TEST_F(RenderImageTest, OverwritesAnExistingFile) {
   const std::string path = (dir_ / "twice.png").string();
   WritePng(path, Pattern(20, 30));
   WritePng(path, Pattern(40, 16));
   EXPECT_EQ(ReadPng(path).rgb, Pattern(40, 16).rgb);
 }
 
-TEST_F(ImageTest, UnwritablePathThrowsNamingIt) {
+TEST_F(RenderImageTest, UnwritablePathThrowsNamingIt) {
   const std::string path = "/nonexistent/dir/out.png";
   try {
     WritePng(path, Pattern(16, 16));
@@ -83,7 +83,7 @@ TEST_F(ImageTest, UnwritablePathThrowsNamingIt) {
   }
 }
 
-TEST_F(ImageTest, WrongBufferSizeThrows) {
+TEST_F(RenderImageTest, WrongBufferSizeThrows) {
   Image image = Pattern(16, 16);
   image.rgb.pop_back();
   EXPECT_THROW(WritePng((dir_ / "bad.png").string(), image), std::invalid_argument);

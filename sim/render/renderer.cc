@@ -60,7 +60,11 @@ class OsMesaContext {
           "stencil (OSMesaCreateContextAttribs returned null)");
     }
   }
-  ~OsMesaContext() { OSMesaDestroyContext(context_); }
+  ~OsMesaContext() {
+    // Unbind first: Mesa keeps the framebuffer of a context that is destroyed while current.
+    if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context_);
+  }
   OsMesaContext(const OsMesaContext&) = delete;
   OsMesaContext& operator=(const OsMesaContext&) = delete;
   OSMesaContext get() const { return context_; }
@@ -117,8 +121,9 @@ void FlatRect(double x0, double y0, double x1, double y1, double height) {
 }  // namespace
 
 struct Renderer::Impl {
-  OsMesaContext context;
+  // The colour buffer is declared first so that it outlives the context drawing into it.
   std::vector<uint8_t> rgba;  // OSMesa colour buffer, bottom row first
+  OsMesaContext context;
   GLuint lists = 0;           // display lists, indexed by Mesh
 
   enum Mesh { kBoxMesh, kSphereMesh, kClosedCylinderMesh, kOpenCylinderMesh,

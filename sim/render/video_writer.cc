@@ -26,7 +26,7 @@ constexpr size_t kMaxLogChars = 1500;
 
 std::string Errno(int error) { return std::strerror(error); }
 
-// The last kMaxLogChars of the file at `path`, trimmed; empty if it cannot be read.
+// The last kMaxLogChars of the file at `path` on one line; empty if it cannot be read.
 std::string ReadTail(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream buffer;
@@ -36,7 +36,13 @@ std::string ReadTail(const std::string& path) {
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) {
     text.pop_back();
   }
-  return text;
+  // One line: ffmpeg's lines joined with "; ".
+  std::string line;
+  for (char c : text) {
+    if (c == '\r') continue;
+    line += c == '\n' ? std::string("; ") : std::string(1, c);
+  }
+  return line;
 }
 
 // Blocks SIGPIPE in this thread for its lifetime; a SIGPIPE raised meanwhile by a write to

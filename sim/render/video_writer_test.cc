@@ -62,7 +62,7 @@ Image TwoColourFrame(int width, int height, int index) {
   return image;
 }
 
-class VideoWriterTest : public ::testing::Test {
+class RenderVideoWriterTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("naowalk_render_video_test_" + std::to_string(getpid()));
@@ -78,7 +78,7 @@ class VideoWriterTest : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(VideoWriterTest, TwoSecondsAt25FpsDecodeTo50Frames) {
+TEST_F(RenderVideoWriterTest, TwoSecondsAt25FpsDecodeTo50Frames) {
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH";
   const std::string path = (dir_ / "walk.mp4").string();
   VideoWriter writer(path, 320, 240, 25.0);
@@ -94,7 +94,7 @@ TEST_F(VideoWriterTest, TwoSecondsAt25FpsDecodeTo50Frames) {
   EXPECT_NEAR(std::atof(duration.c_str()), 2.0, 0.05) << duration;
 }
 
-TEST_F(VideoWriterTest, OddSizeIsPaddedToEvenAndKeepsItsColours) {
+TEST_F(RenderVideoWriterTest, OddSizeIsPaddedToEvenAndKeepsItsColours) {
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH";
   const std::string path = (dir_ / "odd.mp4").string();
   {
@@ -129,7 +129,7 @@ TEST_F(VideoWriterTest, OddSizeIsPaddedToEvenAndKeepsItsColours) {
   EXPECT_LT(pad_max, 160);
 }
 
-TEST_F(VideoWriterTest, UnwritableDirectoryThrowsNamingThePath) {
+TEST_F(RenderVideoWriterTest, UnwritableDirectoryThrowsNamingThePath) {
   const std::string path = "/nonexistent/dir/out.mp4";
   try {
     VideoWriter writer(path, 320, 240, 25.0);
@@ -140,7 +140,7 @@ TEST_F(VideoWriterTest, UnwritableDirectoryThrowsNamingThePath) {
   }
 }
 
-TEST_F(VideoWriterTest, DestroyingWithoutCloseLeavesNothing) {
+TEST_F(RenderVideoWriterTest, DestroyingWithoutCloseLeavesNothing) {
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH";
   const std::string path = (dir_ / "abandoned.mp4").string();
   {
@@ -150,7 +150,7 @@ TEST_F(VideoWriterTest, DestroyingWithoutCloseLeavesNothing) {
   EXPECT_EQ(FileCount(), 0);
 }
 
-TEST_F(VideoWriterTest, FfmpegFailureThrowsAndLeavesNothing) {
+TEST_F(RenderVideoWriterTest, FfmpegFailureThrowsAndLeavesNothing) {
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH";
   // ffmpeg cannot pick a muxer for this extension and exits non-zero; the writes that
   // follow hit a closed pipe, which must be an exception, not a SIGPIPE death.
@@ -169,7 +169,7 @@ TEST_F(VideoWriterTest, FfmpegFailureThrowsAndLeavesNothing) {
   EXPECT_EQ(FileCount(), 0);
 }
 
-TEST_F(VideoWriterTest, MisuseThrows) {
+TEST_F(RenderVideoWriterTest, MisuseThrows) {
   EXPECT_THROW(VideoWriter((dir_ / "a.mp4").string(), 10, 240, 25.0), std::invalid_argument);
   EXPECT_THROW(VideoWriter((dir_ / "a.mp4").string(), 320, 240, 0.0), std::invalid_argument);
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH";
