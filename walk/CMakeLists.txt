@@ -16,3 +16,7 @@ naowalk_add_test(walk_leg_kinematics_test SOURCES leg_kinematics_test.cc LIBS na
 naowalk_add_test(walk_lipm_test SOURCES lipm_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_lqg_test SOURCES lqg_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_engine_test SOURCES engine_test.cc LIBS naowalk_walk)
+naowalk_add_test(walk_planners_test SOURCES planners_test.cc LIBS naowalk_walk)
+naowalk_add_test(walk_footstep_planner_test SOURCES footstep_planner_test.cc LIBS naowalk_walk)
+naowalk_add_test(walk_state_machine_test SOURCES state_machine_test.cc LIBS naowalk_walk)
+naowalk_add_test(walk_params_test SOURCES walk_params_test.cc LIBS naowalk_walk)
