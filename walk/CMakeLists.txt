@@ -8,6 +8,7 @@ add_library(naowalk_walk
   footstep_planner.cc
   state_machine.cc
   engine.cc
+  lqg_experiment.cc
 )
 target_include_directories(naowalk_walk PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naowalk_walk PUBLIC Eigen3::Eigen PRIVATE naowalk_warnings)
@@ -20,3 +21,4 @@ naowalk_add_test(walk_planners_test SOURCES planners_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_footstep_planner_test SOURCES footstep_planner_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_state_machine_test SOURCES state_machine_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_params_test SOURCES walk_params_test.cc LIBS naowalk_walk)
+naowalk_add_test(walk_lqg_experiment_test SOURCES lqg_experiment_test.cc LIBS naowalk_walk)
