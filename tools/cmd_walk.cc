@@ -1,0 +1,88 @@
+// naowalk walk: one scenario, closed loop, with its summary, log, golden run and video.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "tools/commands.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/cli_args.h"
+#include "tools/common/summary.h"
+#include "tools/loop/closed_loop.h"
+#include "tools/loop/paper_controller.h"
+#include "tools/walk_outputs.h"
+
+namespace naowalk::cli {
+
+int RunWalk(const Words& words) {
+  const common::CliArgs a("walk", words,
+                          {"scenario", "params", "seconds", "seed", "noise", "log", "json", "config", "golden",
+                           "check", "tolerance", "video", "fps", "size", "camera", "frame"},
+                          {"quiet"});
+  if (!a.Has("scenario")) a.Fail("scenario", "a scenario name (forward, omni, ...)", "nothing");
+  if (a.Has("golden") && a.Has("check")) a.Fail("golden", "either --golden or --check", "both");
+  const std::string configs = DataPath("configs");
+  const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
+  const std::string params_path =
+      a.Has("params") ? a.String("params", "")
+                      : (scenario.params_file.empty() ? configs + "/walk_default.yaml" : configs + "/" + scenario.params_file);
+  const walk::WalkParams params = loop::LoadWalkParams(params_path);
+  sim::WorldConfig world_config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
+  loop::Scenario run_scenario = scenario;
+  loop::NoiseConfig noise;
+  if (a.Has("noise")) {
+    noise = loop::LoadNoiseConfig(a.String("noise", ""));
+    world_config.sensors.noise = {noise.joint_angle_rad, noise.joint_rate_radps, noise.gyro_radps, noise.accel_mps2,
+                                  noise.foot_force_n};
+    run_scenario.beam_noise_xy_m = noise.beam_xy_m;
+    run_scenario.beam_noise_yaw_rad = noise.beam_yaw_rad;
+  }
+  loop::RunOptions options;
+  options.seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));
+  options.seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
+  const bool quiet = a.Flag("quiet");
+
+  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
+  loop::PaperWalkController controller(*model, params);
+  loop::ClosedLoop closed_loop(model, world_config);
+
+  WalkOutputs outputs(a, *model, options.seconds);  // log, golden/check, video, frame
+  outputs.WriteEffectiveConfig(run_scenario, params, world_config, noise, options.seed);
+  const long ticks_total = std::lround(options.seconds / world_config.physics.step_s);
+  const long progress_every = std::max(1L, ticks_total / 10);
+  options.on_tick = [&](const loop::TickView& view) {
+    outputs.OnTick(view);
+    if (!quiet && (view.tick + 1) % progress_every == 0) {
+      const auto truth = view.world.ground_truth();
+      std::fprintf(stderr, "\r[walk %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(),
+                   view.world.time_s(), truth.T_WT.translation().x(), truth.T_WT.translation().y(),
+                   view.output.telemetry.phase);
+    }
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const loop::RunSummary r = closed_loop.Run(run_scenario, controller, params, options);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!quiet) std::fprintf(stderr, "\n");
+
+  common::Summary s;
+  s.Add("scenario", r.scenario);
+  s.Add("seed", static_cast<long long>(r.seed));
+  s.Add("sim_time_s", r.sim_time_s);
+  s.Add("fell", r.fell);
+  s.Add("fall_time_s", r.fall_time_s);
+  s.Add("distance_x_m", r.distance_x_m);
+  s.Add("deviation_y_m", r.deviation_y_m);
+  s.Add("heading_change_rad", r.heading_change_rad);
+  s.Add("mean_speed_x_mps", r.mean_speed_x_mps);
+  s.Add("steps", r.steps);
+  s.Add("status", sim::ToString(r.final_status));
+  s.Add("fitness", loop::PaperFitness(r));
+  s.Add("wall_time_s", wall);
+  s.Add("realtime_factor", wall > 0 ? r.sim_time_s / wall : 0.0);
+  s.AddHash("trajectory_hash", r.trajectory_hash);
+  std::fputs(s.ToText().c_str(), stdout);
+  if (auto json = a.OptionalString("json")) WriteOutput(*json, s.ToJson());
+  return outputs.Finish(r);
+}
+
+}  // namespace naowalk::cli

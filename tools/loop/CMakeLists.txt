@@ -1,0 +1,9 @@
+# naowalk_loop: the one layer that couples walk/ and sim/; scenarios and scoring.
+find_package(yaml-cpp REQUIRED)
+add_library(naowalk_loop
+  closed_loop.cc
+  paper_controller.cc
+  scenario.cc
+)
+target_include_directories(naowalk_loop PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
+target_link_libraries(naowalk_loop PUBLIC naowalk_sim naowalk_walk PRIVATE naowalk_common yaml-cpp naowalk_warnings)

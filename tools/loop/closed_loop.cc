@@ -1,0 +1,102 @@
+#include "tools/loop/closed_loop.h"
+
+#include <cmath>
+
+namespace naowalk::loop {
+namespace {
+
+uint64_t SplitMix(uint64_t& state) {
+  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+double Uniform(uint64_t& state, double half_width) {
+  const double u = static_cast<double>(SplitMix(state) >> 11) * 0x1.0p-53;  // [0, 1)
+  return (2.0 * u - 1.0) * half_width;
+}
+
+double Yaw(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), T.linear()(0, 0)); }
+
+}  // namespace
+
+double PaperFitness(const RunSummary& s) {
+  return -std::abs(s.distance_x_m) + std::abs(s.deviation_y_m) + (s.fell ? 100.0 : 0.0);
+}
+
+ClosedLoop::ClosedLoop(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& config)
+    : model_(std::move(model)), config_(config) {}
+
+RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, const walk::WalkParams& params,
+                           const RunOptions& options) {
+  // The world's sensor noise stream is seeded per run, so a rebuilt world is needed when the
+  // seed changes; a reused world with the same seed is simply re-beamed.
+  if (!world_ || world_seed_ != options.seed) {
+    world_ = std::make_unique<sim::World>(model_, config_, options.seed);
+    world_seed_ = options.seed;
+  }
+  sim::World& world = *world_;
+  uint64_t beam_rng = options.seed ^ 0xBEA4BEA4BEA4BEA4ull;
+  sim::BeamPose beam;
+  beam.x_m = scenario.start_x_m + Uniform(beam_rng, scenario.beam_noise_xy_m);
+  beam.y_m = scenario.start_y_m + Uniform(beam_rng, scenario.beam_noise_xy_m);
+  beam.yaw_rad = scenario.start_yaw_rad + Uniform(beam_rng, scenario.beam_noise_yaw_rad);
+  controller.Reset();
+  beam.joint_angle_rad = controller.InitialPose();
+  world.Beam(beam);
+  world.SetJointTargets(beam.joint_angle_rad);
+
+  const sim::GroundTruth start = world.ground_truth();
+  double previous_yaw = Yaw(start.T_WT), heading = 0.0;
+  RunSummary summary;
+  summary.scenario = scenario.name;
+  summary.seed = options.seed;
+  ControllerOutput out;
+  out.q_target = beam.joint_angle_rad;
+  const double seconds = options.seconds >= 0 ? options.seconds : scenario.seconds;
+  const long ticks = std::lround(seconds / config_.physics.step_s);
+  long after_fall = -1;
+  const long settle_ticks = std::lround(options.settle_after_fall_s / config_.physics.step_s);
+  Eigen::Vector3d fall_position = start.T_WT.translation();
+  double fall_heading = 0.0;
+  for (long k = 0; k < ticks; ++k) {
+    const double t = static_cast<double>(k) * config_.physics.step_s;
+    const walk::WalkCommand command = scenario.CommandAt(t, params);
+    controller.Tick(world.sensors(), command, out);
+    summary.controller_fault = summary.controller_fault || out.telemetry.fault;
+    summary.steps = out.telemetry.step_count;
+    world.SetJointTargets(out.q_target);
+    for (const Push& push : scenario.pushes)
+      if (t + 1e-9 >= push.at_s && t + 1e-9 < push.at_s + push.duration_s) world.ApplyTorsoForce(push.force_n);
+    const sim::StepStatus status = world.Step();
+    summary.final_status = status;
+    const sim::GroundTruth truth = world.ground_truth();
+    const double yaw = Yaw(truth.T_WT);
+    heading += std::remainder(yaw - previous_yaw, 2.0 * M_PI);
+    previous_yaw = yaw;
+    if (options.on_tick) options.on_tick(TickView{static_cast<int>(k), world, command, out});
+    const bool dead = status == sim::StepStatus::kNonFinite || status == sim::StepStatus::kOdeError;
+    if ((world.fallen() || dead) && !summary.fell) {
+      summary.fell = true;
+      summary.fall_time_s = world.time_s();
+      fall_position = truth.T_WT.translation();
+      fall_heading = heading;
+      after_fall = 0;
+    }
+    if (summary.fell) {
+      if (dead || options.stop_on_fall || after_fall++ >= settle_ticks) break;
+    }
+  }
+  const Eigen::Vector3d end = summary.fell ? fall_position : world.ground_truth().T_WT.translation();
+  summary.sim_time_s = world.time_s();
+  summary.distance_x_m = end.x() - start.T_WT.translation().x();
+  summary.deviation_y_m = end.y() - start.T_WT.translation().y();
+  summary.heading_change_rad = summary.fell ? fall_heading : heading;
+  const double walked = summary.fell ? summary.fall_time_s : summary.sim_time_s;
+  summary.mean_speed_x_mps = walked > 0 ? summary.distance_x_m / walked : 0.0;
+  summary.trajectory_hash = world.trajectory_hash();
+  return summary;
+}
+
+}  // namespace naowalk::loop

@@ -1,0 +1,70 @@
+// The closed loop: each 0.02 s the controller reads the sensors and the scenario's command,
+// its joint targets go to the servos, and the world steps. One thread, no socket, no clock.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+#include "sim/world.h"
+#include "tools/loop/controller.h"
+#include "tools/loop/scenario.h"
+
+namespace naowalk::loop {
+
+// How a run went, scored from ground truth (never seen by the controller).
+struct RunSummary {
+  std::string scenario;
+  uint64_t seed = 0;
+  double sim_time_s = 0.0;
+  bool fell = false;
+  double fall_time_s = -1.0;       // -1 if it did not fall
+  double distance_x_m = 0.0;       // torso displacement along the field x axis
+  double deviation_y_m = 0.0;      // torso displacement along the field y axis
+  double heading_change_rad = 0.0; // unwrapped torso yaw change (positive = left)
+  double mean_speed_x_mps = 0.0;   // distance_x / time walked (until the fall, if any)
+  int steps = 0;                   // controller's step count
+  sim::StepStatus final_status = sim::StepStatus::kOk;
+  bool controller_fault = false;   // the controller reported invalid input at least once
+  uint64_t trajectory_hash = 0;
+};
+
+// Everything a logger or renderer may look at after a tick.
+struct TickView {
+  int tick = 0;
+  const sim::World& world;
+  const walk::WalkCommand& command;
+  const ControllerOutput& output;
+};
+
+struct RunOptions {
+  uint64_t seed = 1;
+  double seconds = -1.0;        // < 0: the scenario's duration
+  bool stop_on_fall = true;     // the GA's early stop; a fall is final anyway
+  double settle_after_fall_s = 0.0;  // keep simulating this long after a fall (videos)
+  std::function<void(const TickView&)> on_tick;  // called after every step (logs, video)
+};
+
+class ClosedLoop {
+ public:
+  // The world is built once and re-beamed for every Run(), so an optimiser reuses it.
+  ClosedLoop(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& config);
+
+  // Beams the robot to the scenario's start (plus seeded beam noise), resets the controller,
+  // and runs. `params` resolves the scenario's "params" step entries.
+  RunSummary Run(const Scenario& scenario, Controller& controller, const walk::WalkParams& params,
+                 const RunOptions& options);
+
+  sim::World& world() { return *world_; }
+
+ private:
+  std::shared_ptr<const sim::RobotModel> model_;
+  sim::WorldConfig config_;
+  std::unique_ptr<sim::World> world_;
+  uint64_t world_seed_ = 0;
+};
+
+// The paper's fitness (minimised): f = -|dX| + |dY| + 100 if the robot fell.
+double PaperFitness(const RunSummary& summary);
+
+}  // namespace naowalk::loop

@@ -1,0 +1,49 @@
+// The controller interface: the one seam between a walk engine and the simulated robot.
+// A controller sees only what the robot's sensors report (sim::SensorReadings) and the
+// command; it returns joint targets. Ground truth never reaches it. The paper's engine
+// (paper_controller.h) is one implementation; a user's engine is another.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sim/world.h"
+#include "walk/footstep_planner.h"
+
+namespace naowalk::loop {
+
+// What a controller may report for logs and overlays (all optional, world frame of the
+// controller's own odometry).
+struct ControllerTelemetry {
+  const char* phase = "";
+  int support_foot = -1;  // 0 left, 1 right, -1 none
+  int step_count = 0;
+  Eigen::Vector3d com_ref = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_est = Eigen::Vector3d::Zero();
+  Eigen::Vector2d zmp_ref = Eigen::Vector2d::Zero();
+  Eigen::Vector2d zmp_meas = Eigen::Vector2d::Zero();
+  Eigen::Vector3d left_foot = Eigen::Vector3d::Zero();   // (x, y, yaw)
+  Eigen::Vector3d right_foot = Eigen::Vector3d::Zero();  // (x, y, yaw)
+  Eigen::Vector3d next_foothold = Eigen::Vector3d::Zero();
+  bool fault = false;
+};
+
+struct ControllerOutput {
+  std::vector<double> q_target;  // per actuated joint of the model, model order (rad)
+  ControllerTelemetry telemetry;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // Joint angles to beam the robot to before the first tick (per actuated joint, rad).
+  virtual std::vector<double> InitialPose() const = 0;
+  // Back to the state of a fresh controller.
+  virtual void Reset() = 0;
+  // One 0.02 s tick. `out.q_target` arrives sized for the model; the call must not allocate.
+  virtual void Tick(const sim::SensorReadings& sensors, const walk::WalkCommand& command,
+                    ControllerOutput& out) = 0;
+};
+
+}  // namespace naowalk::loop

@@ -1,0 +1,33 @@
+// The paper's walk engine (walk::WalkEngine) as a loop::Controller for a SimSpark Nao model:
+// maps joints by name, converts the foot sensors to the sole frame, and fills telemetry.
+#pragma once
+
+#include <array>
+
+#include "tools/loop/controller.h"
+#include "walk/engine.h"
+
+namespace naowalk::loop {
+
+class PaperWalkController : public Controller {
+ public:
+  // Throws std::invalid_argument when the model lacks one of the 22 Nao joints or the params
+  // are out of range.
+  PaperWalkController(const sim::RobotModel& model, const walk::WalkParams& params);
+
+  std::vector<double> InitialPose() const override;
+  void Reset() override;
+  void Tick(const sim::SensorReadings& sensors, const walk::WalkCommand& command,
+            ControllerOutput& out) override;
+
+  const walk::EngineOutput& last_output() const { return last_; }
+
+ private:
+  walk::LegGeometry geometry_;
+  walk::WalkEngine engine_;
+  std::array<int, walk::kJointCount> model_index_{};  // walk joint -> actuated index
+  size_t actuated_count_ = 0;
+  walk::EngineOutput last_;
+};
+
+}  // namespace naowalk::loop

@@ -1,0 +1,205 @@
+#include "tools/loop/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "sim/strict_yaml.h"
+#include "sim/world_config.h"
+#include "tools/common/summary.h"
+
+namespace naowalk::loop {
+
+using sim::ConfigError;
+using sim::YamlReader;
+
+walk::WalkCommand Scenario::CommandAt(double t_s, const walk::WalkParams& params) const {
+  const CommandSegment* active = nullptr;
+  for (const CommandSegment& c : commands)
+    if (c.at_s <= t_s + 1e-9) active = &c;
+  walk::WalkCommand command;
+  if (!active) return command;
+  command.walk = active->walk;
+  command.step_x_m = active->x_from_params ? params.step_x_m : active->step_x_m;
+  command.step_y_m = active->y_from_params ? params.step_y_m : active->step_y_m;
+  command.step_theta_rad = active->theta_from_params ? params.step_theta_rad : active->step_theta_rad;
+  return command;
+}
+
+namespace {
+
+void ReadStep(YamlReader& r, const std::string& key, double& value, bool& from_params, double limit) {
+  if (!r.Has(key)) return;
+  std::string s;
+  try {
+    r.Read(key, value, -limit, limit, key.find("theta") != std::string::npos ? "rad" : "m");
+  } catch (const ConfigError&) {
+    r.Read(key, s, {"params"});  // not a number: only the word "params" is allowed
+    from_params = true;
+  }
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {
+  const YAML::Node root = sim::ParseYamlText(yaml_text, source);
+  Scenario s;
+  YamlReader r(root, source, "");
+  r.Read("name", s.name);
+  r.Read("description", s.description);
+  r.Read("seconds", s.seconds, 0.02, 3600.0, "s");
+  r.Read("params", s.params_file);
+  r.Section("start", [&](YamlReader& st) {
+    st.Read("x_m", s.start_x_m, -15, 15, "m");
+    st.Read("y_m", s.start_y_m, -10, 10, "m");
+    st.Read("yaw_rad", s.start_yaw_rad, -M_PI, M_PI, "rad");
+  });
+  r.Section("beam_noise", [&](YamlReader& b) {
+    b.Read("xy_m", s.beam_noise_xy_m, 0, 0.5, "m");
+    b.Read("yaw_rad", s.beam_noise_yaw_rad, 0, 1, "rad");
+  });
+  const YAML::Node commands = root.IsMap() ? root["commands"] : YAML::Node();
+  if (commands.IsDefined() && !commands.IsNull()) {
+    if (!commands.IsSequence())
+      throw ConfigError(source + ": commands: expected a sequence of {at_s, walk, step_x_m, ...}, got " +
+                        sim::DescribeYaml(commands));
+    for (size_t i = 0; i < commands.size(); ++i) {
+      YamlReader c(commands[i], source, "commands[" + std::to_string(i) + "]");
+      CommandSegment seg;
+      c.Read("at_s", seg.at_s, 0, 3600, "s");
+      c.Read("walk", seg.walk);
+      ReadStep(c, "step_x_m", seg.step_x_m, seg.x_from_params, 0.2);
+      ReadStep(c, "step_y_m", seg.step_y_m, seg.y_from_params, 0.2);
+      ReadStep(c, "step_theta_rad", seg.step_theta_rad, seg.theta_from_params, 1.0);
+      c.RejectUnknownKeys();
+      if (!s.commands.empty() && seg.at_s < s.commands.back().at_s)
+        throw ConfigError(c.Where("at_s") + ": expected times in increasing order, got " +
+                          common::FormatDouble(seg.at_s) + " after " + common::FormatDouble(s.commands.back().at_s));
+      s.commands.push_back(seg);
+    }
+  }
+  const YAML::Node pushes = root.IsMap() ? root["pushes"] : YAML::Node();
+  if (pushes.IsDefined() && !pushes.IsNull()) {
+    if (!pushes.IsSequence())
+      throw ConfigError(source + ": pushes: expected a sequence of {at_s, force_n, duration_s}, got " +
+                        sim::DescribeYaml(pushes));
+    for (size_t i = 0; i < pushes.size(); ++i) {
+      YamlReader p(pushes[i], source, "pushes[" + std::to_string(i) + "]");
+      Push push;
+      std::vector<double> force{0, 0, 0};
+      p.Read("at_s", push.at_s, 0, 3600, "s");
+      p.Read("force_n", force, 3, -1e4, 1e4);
+      p.Read("duration_s", push.duration_s, 0.02, 10, "s");
+      p.RejectUnknownKeys();
+      push.force_n = Eigen::Vector3d(force[0], force[1], force[2]);
+      s.pushes.push_back(push);
+    }
+  }
+  // "commands" and "pushes" are sequences read above, so unknown keys are checked by hand.
+  if (root.IsMap()) {
+    for (const auto& item : root) {
+      const std::string key = item.first.as<std::string>();
+      static const char* kKeys[] = {"name", "description", "seconds", "params", "start", "beam_noise", "commands", "pushes"};
+      bool ok = false;
+      for (const char* k : kKeys) ok = ok || key == k;
+      if (!ok)
+        throw ConfigError(source + ": " + key +
+                          ": expected one of the keys {name, description, seconds, params, start, beam_noise, "
+                          "commands, pushes}, got unknown key \"" + key + "\"");
+    }
+  }
+  if (s.commands.empty()) throw ConfigError(source + ": commands: expected at least one command, got none");
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  const YAML::Node root = sim::LoadYamlFile(path);
+  Scenario s = ParseScenario(YAML::Dump(root), path);
+  if (s.name.empty()) s.name = std::filesystem::path(path).stem().string();
+  return s;
+}
+
+std::string ScenarioPath(const std::string& configs_dir, const std::string& name) {
+  const std::string dir = configs_dir + "/scenarios";
+  const std::string path = dir + "/" + name + ".yaml";
+  if (std::filesystem::exists(path)) return path;
+  if (name.find('/') != std::string::npos || name.find(".yaml") != std::string::npos) return name;  // a file
+  std::string known;
+  std::error_code ec;
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw ConfigError("--scenario: expected one of {" + known + "} or a scenario file, got \"" + name + "\"");
+}
+
+walk::WalkParams ParseWalkParams(const std::string& yaml_text, const std::string& source) {
+  const YAML::Node root = sim::ParseYamlText(yaml_text, source);
+  walk::WalkParams params;
+  YamlReader r(root, source, "");
+  for (const walk::ParamField& field : walk::WalkParamFields()) {
+    double value = field.Get(params);
+    if (field.int_member) {
+      int v = static_cast<int>(value);
+      r.Read(field.name, v, static_cast<int>(field.min), static_cast<int>(field.max));
+      value = v;
+    } else {
+      r.Read(field.name, value, field.min, field.max, field.unit);
+    }
+    field.Set(params, value);
+  }
+  r.RejectUnknownKeys();
+  try {
+    params.Validate();
+  } catch (const std::exception& e) {
+    throw ConfigError(source + ": " + e.what());
+  }
+  return params;
+}
+
+walk::WalkParams LoadWalkParams(const std::string& path) {
+  const YAML::Node root = sim::LoadYamlFile(path);
+  return ParseWalkParams(YAML::Dump(root), path);
+}
+
+std::string WalkParamsToYaml(const walk::WalkParams& params) {
+  std::ostringstream o;
+  for (const walk::ParamField& field : walk::WalkParamFields()) {
+    o << field.name << ": ";
+    if (field.int_member) o << static_cast<int>(field.Get(params));
+    else o << common::FormatDouble(field.Get(params));
+    o << "\n";
+  }
+  return o.str();
+}
+
+NoiseConfig LoadNoiseConfig(const std::string& path) {
+  const YAML::Node root = sim::LoadYamlFile(path);
+  NoiseConfig n;
+  YamlReader r(root, path, "");
+  r.Section("sensors", [&](YamlReader& s) {
+    s.Read("joint_angle_rad", n.joint_angle_rad, 0, 1, "rad");
+    s.Read("joint_rate_radps", n.joint_rate_radps, 0, 10, "rad/s");
+    s.Read("gyro_radps", n.gyro_radps, 0, 10, "rad/s");
+    s.Read("accel_mps2", n.accel_mps2, 0, 50, "m/s^2");
+    s.Read("foot_force_n", n.foot_force_n, 0, 100, "N");
+  });
+  r.Section("beam", [&](YamlReader& b) {
+    b.Read("xy_m", n.beam_xy_m, 0, 0.5, "m");
+    b.Read("yaw_rad", n.beam_yaw_rad, 0, 1, "rad");
+  });
+  r.RejectUnknownKeys();
+  return n;
+}
+
+std::string NoiseConfigToYaml(const NoiseConfig& n) {
+  using common::FormatDouble;
+  return "sensors:\n  joint_angle_rad: " + FormatDouble(n.joint_angle_rad) + "\n  joint_rate_radps: " +
+         FormatDouble(n.joint_rate_radps) + "\n  gyro_radps: " + FormatDouble(n.gyro_radps) +
+         "\n  accel_mps2: " + FormatDouble(n.accel_mps2) + "\n  foot_force_n: " + FormatDouble(n.foot_force_n) +
+         "\nbeam:\n  xy_m: " + FormatDouble(n.beam_xy_m) + "\n  yaw_rad: " + FormatDouble(n.beam_yaw_rad) + "\n";
+}
+
+}  // namespace naowalk::loop

@@ -1,0 +1,66 @@
+// A walking experiment: where the robot starts, what it is commanded when, what pushes it,
+// and how long it runs. Kept in configs/scenarios/<name>.yaml.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "walk/footstep_planner.h"
+#include "walk/walk_params.h"
+
+namespace naowalk::loop {
+
+// From `at_s` until the next entry the controller gets this command. A step component read
+// as "params" in the file takes the value of the walk parameters (step_x_m, ...), so an
+// optimiser can tune the step itself.
+struct CommandSegment {
+  double at_s = 0.0;
+  bool walk = false;
+  double step_x_m = 0.0, step_y_m = 0.0, step_theta_rad = 0.0;
+  bool x_from_params = false, y_from_params = false, theta_from_params = false;
+};
+
+// A constant force on the torso for `duration_s` (an impulse of force * duration).
+struct Push {
+  double at_s = 0.0;
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();
+  double duration_s = 0.1;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  double seconds = 10.0;
+  double start_x_m = 0.0, start_y_m = 0.0, start_yaw_rad = 0.0;
+  // Uniform start-pose noise, as SimSpark's beam noise (±0.05 m, ±10 deg there).
+  double beam_noise_xy_m = 0.0, beam_noise_yaw_rad = 0.0;
+  std::vector<CommandSegment> commands;
+  std::vector<Push> pushes;
+  std::string params_file;  // default walk parameters, relative to the configs directory
+
+  // The command in force at time t (s), with "params" entries resolved.
+  walk::WalkCommand CommandAt(double t_s, const walk::WalkParams& params) const;
+};
+
+// Loads and validates a scenario file; ConfigError names the file and key.
+Scenario LoadScenario(const std::string& path);
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name);
+// configs/scenarios/<name>.yaml under the data directory; a clear error lists the known names.
+std::string ScenarioPath(const std::string& configs_dir, const std::string& name);
+
+// Walk parameters from YAML: keys are the WalkParams field names (walk::WalkParamFields()),
+// every value range-checked; missing keys keep the defaults; unknown keys are errors.
+walk::WalkParams LoadWalkParams(const std::string& path);
+walk::WalkParams ParseWalkParams(const std::string& yaml_text, const std::string& source_name);
+std::string WalkParamsToYaml(const walk::WalkParams& params);
+
+// Sensor and beam noise for --noise: sensors.{joint_angle_rad, ...}, beam.{xy_m, yaw_rad}.
+struct NoiseConfig {
+  double joint_angle_rad = 0, joint_rate_radps = 0, gyro_radps = 0, accel_mps2 = 0, foot_force_n = 0;
+  double beam_xy_m = 0, beam_yaw_rad = 0;
+};
+NoiseConfig LoadNoiseConfig(const std::string& path);
+std::string NoiseConfigToYaml(const NoiseConfig& noise);
+
+}  // namespace naowalk::loop

@@ -1,0 +1,250 @@
+#include "tools/walk_outputs.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "tools/commands.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/summary.h"
+#include "walk/nao_joints.h"
+#ifdef NAOWALK_HAVE_RENDER
+#include "sim/render/image.h"
+#include "sim/render/renderer.h"
+#include "sim/render/video_writer.h"
+#endif
+
+namespace naowalk::cli {
+
+using common::FormatDouble;
+
+struct WalkOutputs::Video {
+#ifdef NAOWALK_HAVE_RENDER
+  render::RenderOptions options;
+  std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<render::VideoWriter> writer;
+  int ticks_per_frame = 2;
+  std::vector<std::array<double, 3>> com_trace, zmp_trace;
+#endif
+};
+
+namespace {
+
+void AppendRow(std::string& out, const std::vector<double>& values) {
+  for (size_t i = 0; i < values.size(); ++i) {
+    out += FormatDouble(values[i]);
+    out += i + 1 < values.size() ? "," : "\n";
+  }
+}
+
+constexpr const char* kTrajectoryColumns[] = {"t", "torso_x", "torso_y", "torso_z", "torso_qw", "torso_qx",
+                                              "torso_qy", "torso_qz", "com_x", "com_y", "com_z"};
+
+}  // namespace
+
+WalkOutputs::WalkOutputs(const common::CliArgs& a, const sim::RobotModel& model, double seconds)
+    : video_(std::make_unique<Video>()) {
+  log_path_ = a.String("log", "");
+  golden_path_ = a.String("golden", "");
+  check_path_ = a.String("check", "");
+  video_path_ = a.String("video", "");
+  tolerance_ = a.Number("tolerance", 0.0, 0.0, 1e3);
+  if (a.Has("frame")) {
+    frame_time_s_ = a.Number("frame", 0.0, 0.0, seconds);
+    if (a.positional().size() != 1) a.Fail("frame", "a time and a PNG path (--frame T OUT.png)", "no path");
+    frame_path_ = a.positional()[0];
+  } else if (!a.positional().empty()) {
+    a.Fail("scenario", "no positional arguments", "\"" + a.positional()[0] + "\"");
+  }
+  for (const std::string* p : {&log_path_, &golden_path_, &video_path_, &frame_path_})
+    if (!p->empty()) common::CheckDirectoryWritable(common::DirectoryOf(*p));
+  if (!check_path_.empty() && !std::ifstream(check_path_))
+    a.Fail("check", "a readable golden file", "no such file \"" + check_path_ + "\"");
+  for (int idx : model.actuated_joints) joint_names_.push_back(model.joints[idx].name);
+  if (!log_path_.empty()) {
+    log_ = "t,phase,com_ref_x,com_ref_y,com_est_x,com_est_y,com_true_x,com_true_y,zmp_ref_x,zmp_ref_y,"
+           "zmp_meas_x,zmp_meas_y,lfoot_x,lfoot_y,lfoot_yaw,rfoot_x,rfoot_y,rfoot_yaw,support";
+    for (const auto& n : joint_names_) log_ += ",q_target_" + n;
+    for (const auto& n : joint_names_) log_ += ",q_" + n;
+    log_ += ",torso_x,torso_y,torso_z,torso_qw,torso_qx,torso_qy,torso_qz\n";
+  }
+  const bool want_video = !video_path_.empty() || !frame_path_.empty();
+#ifdef NAOWALK_HAVE_RENDER
+  if (want_video) {
+    const auto size = render::ParseImageSize(a.String("size", "640x480"));
+    video_->options.width = size.first;
+    video_->options.height = size.second;
+    video_->options.camera = render::ParseCameraMode(a.String("camera", "follow"));
+    const double fps = a.Number("fps", 25.0, 1.0, 50.0);
+    video_->ticks_per_frame = std::max(1, static_cast<int>(std::lround(1.0 / (fps * 0.02))));
+    video_->renderer = std::make_unique<render::Renderer>(video_->options);
+    if (!video_path_.empty())
+      video_->writer = std::make_unique<render::VideoWriter>(video_path_, size.first, size.second,
+                                                             1.0 / (0.02 * video_->ticks_per_frame));
+  }
+#else
+  if (want_video) a.Fail(video_path_.empty() ? "frame" : "video", "a build with OSMesa (libosmesa6-dev)", "a build without the renderer");
+#endif
+}
+
+WalkOutputs::~WalkOutputs() = default;
+
+void WalkOutputs::WriteEffectiveConfig(const loop::Scenario& scenario, const walk::WalkParams& params,
+                                       const sim::WorldConfig& world, const loop::NoiseConfig& noise, uint64_t seed) {
+  std::string first;
+  for (const std::string* p : {&log_path_, &golden_path_, &video_path_, &frame_path_})
+    if (first.empty() && !p->empty()) first = *p;
+  if (first.empty()) return;
+  auto indent = [](const std::string& yaml) {
+    std::string out = "  ";
+    for (char c : yaml) {
+      out += c;
+      if (c == '\n') out += "  ";
+    }
+    return out.substr(0, out.size() - 2);
+  };
+  std::ostringstream o;
+  o << "# effective configuration of this naowalk walk run\nseed: " << seed << "\nscenario: " << scenario.name
+    << "\nseconds: " << FormatDouble(scenario.seconds) << "\nstart: {x_m: " << FormatDouble(scenario.start_x_m)
+    << ", y_m: " << FormatDouble(scenario.start_y_m) << ", yaw_rad: " << FormatDouble(scenario.start_yaw_rad)
+    << "}\nwalk_params:\n" << indent(loop::WalkParamsToYaml(params)) << "world:\n" << indent(sim::WorldConfigToYaml(world))
+    << "noise:\n" << indent(loop::NoiseConfigToYaml(noise));
+  common::WriteFileAtomically(first + ".config.yaml", o.str());
+}
+
+void WalkOutputs::OnTick(const loop::TickView& v) {
+  const sim::GroundTruth truth = v.world.ground_truth();
+  if (!have_start_) {
+    // Start frame: the torso at the first tick, yaw only. Truth is logged in it, so it lines
+    // up with the controller's odometry frame.
+    const double yaw = std::atan2(truth.T_WT.linear()(1, 0), truth.T_WT.linear()(0, 0));
+    T_start_ = Eigen::Translation3d(truth.T_WT.translation().x(), truth.T_WT.translation().y(), 0) *
+               Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+    have_start_ = true;
+  }
+  const Eigen::Quaterniond q(truth.T_WT.linear());
+  const Eigen::Vector3d& p = truth.T_WT.translation();
+  if (!golden_path_.empty() || !check_path_.empty())
+    AppendRow(trajectory_, {v.world.time_s(), p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), truth.p_WCom.x(),
+                            truth.p_WCom.y(), truth.p_WCom.z()});
+  const loop::ControllerTelemetry& t = v.output.telemetry;
+  if (!log_path_.empty()) {
+    const Eigen::Vector3d com_start = T_start_.inverse() * truth.p_WCom;
+    log_ += FormatDouble(v.world.time_s()) + "," + t.phase + ",";
+    std::vector<double> row{t.com_ref.x(), t.com_ref.y(), t.com_est.x(), t.com_est.y(), com_start.x(), com_start.y(),
+                            t.zmp_ref.x(), t.zmp_ref.y(), t.zmp_meas.x(), t.zmp_meas.y(), t.left_foot.x(),
+                            t.left_foot.y(), t.left_foot.z(), t.right_foot.x(), t.right_foot.y(), t.right_foot.z(),
+                            static_cast<double>(t.support_foot)};
+    for (double x : v.output.q_target) row.push_back(x);
+    for (double x : v.world.sensors().joint_angle_rad) row.push_back(x);
+    for (double x : {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) row.push_back(x);
+    AppendRow(log_, row);
+  }
+#ifdef NAOWALK_HAVE_RENDER
+  Video& video = *video_;
+  if (!video.renderer) return;
+  auto to_field = [&](double x, double y, double z) {
+    const Eigen::Vector3d w = T_start_ * Eigen::Vector3d(x, y, z);
+    return std::array<double, 3>{w.x(), w.y(), w.z()};
+  };
+  const double start_yaw = std::atan2(T_start_.linear()(1, 0), T_start_.linear()(0, 0));
+  video.com_trace.push_back({truth.p_WCom.x(), truth.p_WCom.y(), 0.002});
+  const auto zmp = to_field(t.zmp_meas.x(), t.zmp_meas.y(), 0.002);
+  video.zmp_trace.push_back(zmp);
+  const bool frame_tick = !frame_path_.empty() && std::abs(v.world.time_s() - frame_time_s_) < 0.01 + 1e-9;
+  if (v.tick % video.ticks_per_frame != 0 && !frame_tick) return;
+  sim::SceneSnapshot scene = v.world.Snapshot();
+  auto& o = scene.overlay;
+  for (const Eigen::Vector3d* f : {&t.left_foot, &t.right_foot, &t.next_foothold}) {
+    const auto w = to_field(f->x(), f->y(), 0);
+    o.planned_footholds.push_back({w[0], w[1], f->z() + start_yaw});
+  }
+  const size_t keep = 250;
+  o.com_trace.assign(video.com_trace.size() > keep ? video.com_trace.end() - keep : video.com_trace.begin(),
+                     video.com_trace.end());
+  o.zmp_trace.assign(video.zmp_trace.size() > keep ? video.zmp_trace.end() - keep : video.zmp_trace.begin(),
+                     video.zmp_trace.end());
+  o.support_foot = t.support_foot;
+  if (t.support_foot >= 0) {
+    const Eigen::Vector3d& f = t.support_foot == 0 ? t.left_foot : t.right_foot;
+    o.support_foot_p_W = to_field(f.x(), f.y(), 0.001);
+  }
+  o.phase = t.phase;
+  o.speed_x_mps = truth.v_WT.x();
+  const render::Image image = video.renderer->Render(scene);
+  if (video.writer && v.tick % video.ticks_per_frame == 0) video.writer->AddFrame(image);
+  if (frame_tick) {
+    render::WritePng(frame_path_, image);
+    frame_path_.clear();
+  }
+#endif
+}
+
+int WalkOutputs::Finish(const loop::RunSummary& r) {
+#ifdef NAOWALK_HAVE_RENDER
+  if (video_->writer) video_->writer->Close();
+  if (!frame_path_.empty())
+    throw std::runtime_error(frame_path_ + ": the run ended before --frame time " + FormatDouble(frame_time_s_) + " s");
+#endif
+  if (!log_path_.empty()) common::WriteFileAtomically(log_path_, log_);
+  std::string header;
+  header += "# naowalk golden run\n# fell: " + std::string(r.fell ? "true" : "false") +
+            "\n# steps: " + std::to_string(r.steps) + "\n# sim_time_s: " + FormatDouble(r.sim_time_s) + "\n";
+  char hash[32];
+  std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(r.trajectory_hash));
+  header += "# trajectory_hash: " + std::string(hash) + "\n";
+  std::string columns;
+  for (const char* c : kTrajectoryColumns) columns += std::string(columns.empty() ? "" : ",") + c;
+  const std::string content = header + columns + "\n" + trajectory_;
+  if (!golden_path_.empty()) {
+    common::WriteFileAtomically(golden_path_, content);
+    std::printf("golden: %s\n", golden_path_.c_str());
+  }
+  if (check_path_.empty()) return 0;
+
+  // Compare against the golden file: exactly by default, else within the tolerance.
+  std::ifstream in(check_path_);
+  std::string line;
+  std::vector<std::string> golden_lines, run_lines;
+  while (std::getline(in, line)) golden_lines.push_back(line);
+  std::istringstream run(content);
+  while (std::getline(run, line)) run_lines.push_back(line);
+  auto fail = [&](const std::string& what) {
+    std::printf("check: FAILED against %s: %s\n", check_path_.c_str(), what.c_str());
+    return 3;
+  };
+  size_t g = 0, n = 0;
+  while (g < golden_lines.size() && golden_lines[g].rfind("#", 0) == 0) ++g;
+  while (n < run_lines.size() && run_lines[n].rfind("#", 0) == 0) ++n;
+  if (g >= golden_lines.size() || golden_lines[g] != run_lines[n])
+    return fail("expected trajectory columns \"" + run_lines[n] + "\", got a different header");
+  for (size_t gh = 0; gh < g; ++gh) {
+    const std::string& gl = golden_lines[gh];
+    if (gl.rfind("# fell:", 0) == 0 || gl.rfind("# steps:", 0) == 0 ||
+        (tolerance_ == 0 && gl.rfind("# trajectory_hash:", 0) == 0)) {
+      bool found = false;
+      for (size_t rh = 0; rh < n; ++rh) found = found || run_lines[rh] == gl;
+      if (!found) return fail("summary line \"" + gl.substr(2) + "\" differs");
+    }
+  }
+  const size_t rows_g = golden_lines.size() - g - 1, rows_n = run_lines.size() - n - 1;
+  for (size_t row = 0; row < std::min(rows_g, rows_n); ++row) {
+    std::istringstream gs(golden_lines[g + 1 + row]), ns(run_lines[n + 1 + row]);
+    std::string gv, nv;
+    for (size_t col = 0; std::getline(gs, gv, ',') && std::getline(ns, nv, ','); ++col) {
+      const double a = std::strtod(gv.c_str(), nullptr), b = std::strtod(nv.c_str(), nullptr);
+      const bool same = tolerance_ == 0 ? gv == nv : std::abs(a - b) <= tolerance_;
+      if (!same)
+        return fail("tick " + std::to_string(row) + " (t = " + FormatDouble(0.02 * static_cast<double>(row + 1)) +
+                    " s): " + kTrajectoryColumns[col] + ": golden " + gv + ", got " + nv);
+    }
+  }
+  if (rows_g != rows_n)
+    return fail("expected " + std::to_string(rows_g) + " ticks, got " + std::to_string(rows_n));
+  std::printf("check: OK against %s (%zu ticks, %s)\n", check_path_.c_str(), rows_n,
+              tolerance_ == 0 ? "exact" : ("tolerance " + FormatDouble(tolerance_)).c_str());
+  return 0;
+}
+
+}  // namespace naowalk::cli

@@ -1,0 +1,41 @@
+// The optional outputs of "naowalk walk": per-tick CSV log, golden run record/check, video and
+// still frame, and the effective configuration beside them. All files are written atomically.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/world.h"
+#include "tools/common/cli_args.h"
+#include "tools/loop/closed_loop.h"
+
+namespace naowalk::cli {
+
+class WalkOutputs {
+ public:
+  // Reads --log, --golden, --check, --tolerance, --video, --fps, --size, --camera, --frame and
+  // checks every output directory before the run starts.
+  WalkOutputs(const common::CliArgs& args, const sim::RobotModel& model, double seconds);
+  ~WalkOutputs();
+
+  // Writes <first output>.config.yaml: scenario, walk params, world, noise and seed.
+  void WriteEffectiveConfig(const loop::Scenario& scenario, const walk::WalkParams& params,
+                            const sim::WorldConfig& world, const loop::NoiseConfig& noise, uint64_t seed);
+  void OnTick(const loop::TickView& view);
+  // Writes the files; returns the exit status (3 if --check found a difference).
+  int Finish(const loop::RunSummary& summary);
+
+ private:
+  struct Video;
+  std::string log_path_, golden_path_, check_path_, frame_path_, video_path_;
+  double tolerance_ = 0.0;
+  double frame_time_s_ = -1.0;
+  std::string log_, trajectory_;
+  std::vector<std::string> joint_names_;
+  bool have_start_ = false;
+  Eigen::Isometry3d T_start_ = Eigen::Isometry3d::Identity();
+  std::unique_ptr<Video> video_;
+};
+
+}  // namespace naowalk::cli
