@@ -22,3 +22,8 @@ naowalk_add_test(walk_footstep_planner_test SOURCES footstep_planner_test.cc LIB
 naowalk_add_test(walk_state_machine_test SOURCES state_machine_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_params_test SOURCES walk_params_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_lqg_experiment_test SOURCES lqg_experiment_test.cc LIBS naowalk_walk)
+
+if(NAOWALK_BUILD_BENCHMARKS)
+  add_executable(walk_benchmark walk_benchmark.cc)
+  target_link_libraries(walk_benchmark PRIVATE naowalk_walk benchmark::benchmark naowalk_warnings)
+endif()

@@ -82,8 +82,7 @@ WalkEngine::WalkEngine(const WalkParams& params, const LegGeometry& geometry)
       kf_{MakeKalman(params), MakeKalman(params)} {
   if (geometry.robot_type != params.robot_type) {
     throw std::invalid_argument("WalkEngine: geometry.robot_type: expected " +
-                                std::to_string(params.robot_type) +
-                                " (params.robot_type), got " +
+                                std::to_string(params.robot_type) + " (params.robot_type), got " +
                                 std::to_string(geometry.robot_type));
   }
   hip_mid_T_ = Eigen::Vector3d(geometry.p_T_hip.x(), 0.0, geometry.p_T_hip.z());
@@ -132,12 +131,12 @@ void WalkEngine::Reset() {
     x_cmd_[i] = ref.x_des[i];
     prev_x_des_[i] = ref.x_des[i];
     prev_u_ref_[i] = ref.u_ref[i];
-    kf_[i].Reset(ref.x_des[i], Eigen::Vector4d(params_.kf_process_x_m, params_.kf_process_xdot_mps,
-                                               params_.kf_process_theta_rad,
-                                               params_.kf_process_thetadot_radps)
-                                   .cwiseAbs2()
-                                   .asDiagonal() *
-                                   10.0);
+    kf_[i].Reset(ref.x_des[i],
+                 Eigen::Vector4d(params_.kf_process_x_m, params_.kf_process_xdot_mps,
+                                 params_.kf_process_theta_rad, params_.kf_process_thetadot_radps)
+                         .cwiseAbs2()
+                         .asDiagonal() *
+                     10.0);
   }
   bool clamped = false;
   stand_q_ = SolvePose(x_cmd_, ref, &clamped);
@@ -154,9 +153,9 @@ WalkEngine::Reference WalkEngine::ComputeReference() const {
   const double t = machine_.phase_time_s();
   const bool stepping = phase == WalkPhase::kSingleSupport || phase == WalkPhase::kDoubleSupport;
   const double t_step = params_.t_ss_s + params_.t_ds_s;
-  const SinusoidSample sin = GlobalSinusoid(stepping ? t : 0.0, t_step, params_.t_ss_s,
-                                            params_.z0_torso_m, params_.a_z_m, params_.ti_to_rad,
-                                            params_.a_to_rad);
+  const SinusoidSample sin =
+      GlobalSinusoid(stepping ? t : 0.0, t_step, params_.t_ss_s, params_.z0_torso_m, params_.a_z_m,
+                     params_.ti_to_rad, params_.a_to_rad);
   ref.z_c_m = sin.z_c_m + HipHeightOffset(geometry_);
   ref.zddot_c_mps2 = sin.zddot_c_mps2;
 
@@ -221,8 +220,8 @@ WalkEngine::Reference WalkEngine::ComputeReference() const {
     const double thd = heading[i] * sin.pitchdot_radps;
     const double thdd = heading[i] * sin.pitchddot_radps2;
     // chi = x_c + alpha l/(1+alpha) theta + offset, the quantity eq:lipm_new moves like a LIPM.
-    ref.x_des[i] = Eigen::Vector4d(chi[i].x - lean_c_ * th - offset_W[i],
-                                   chi[i].v - lean_c_ * thd, th, thd);
+    ref.x_des[i] =
+        Eigen::Vector4d(chi[i].x - lean_c_ * th - offset_W[i], chi[i].v - lean_c_ * thd, th, thd);
     ref.u_ref[i] = Eigen::Vector2d(ref.zmp_W[i] - offset_W[i], thdd);
     ref.chi[i] = chi[i].x;
   }
@@ -253,8 +252,8 @@ void WalkEngine::StartStep(bool first_step, const WalkCommand& command) {
   zmp_f_next_ = next_foothold_.pose_W.head<2>();
   // eq:com_traj_x0xf from the current chi to x_f = (f_i + f_{i+1}) / 2 over single support.
   for (int i = 0; i < 2; ++i) {
-    com_plan_[i] = ComPlan1d{zmp_f_i_[i], chi_[i], 0.5 * (zmp_f_i_[i] + zmp_f_next_[i]), 0.0,
-                             params_.t_ss_s, omega_plan_};
+    com_plan_[i] = ComPlan1d{zmp_f_i_[i], chi_[i],        0.5 * (zmp_f_i_[i] + zmp_f_next_[i]),
+                             0.0,         params_.t_ss_s, omega_plan_};
   }
   ++step_count_;
   step_x_scale_ = params_.max_step_x_m > 0.0
@@ -282,8 +281,8 @@ Eigen::Vector2d WalkEngine::MeasuredPelvis(const EngineInput& in) const {
   return sum / n;
 }
 
-JointVector WalkEngine::SolvePose(const std::array<Eigen::Vector4d, 2>& x_cmd,
-                                  const Reference& ref, bool* clamped) const {
+JointVector WalkEngine::SolvePose(const std::array<Eigen::Vector4d, 2>& x_cmd, const Reference& ref,
+                                  bool* clamped) const {
   const double yaw = ref.torso_yaw_rad;
   const Eigen::Vector2d lean_W(x_cmd[0][2], x_cmd[1][2]);
   const double pitch = std::cos(yaw) * lean_W.x() + std::sin(yaw) * lean_W.y();
@@ -341,7 +340,8 @@ EngineOutput WalkEngine::Tick(const EngineInput& in) {
   const double pitch_gyro = pitch_est_ + in.gyro_T.y() * kTickS;
   const double roll_gyro = roll_est_ + in.gyro_T.x() * kTickS;
   if (g_norm > 0.5 * kGravity && g_norm < 2.0 * kGravity) {
-    const double pitch_acc = std::atan2(-in.accel_T.x(), std::hypot(in.accel_T.y(), in.accel_T.z()));
+    const double pitch_acc =
+        std::atan2(-in.accel_T.x(), std::hypot(in.accel_T.y(), in.accel_T.z()));
     const double roll_acc = std::atan2(in.accel_T.y(), in.accel_T.z());
     pitch_est_ = a * pitch_gyro + (1.0 - a) * pitch_acc;
     roll_est_ = a * roll_gyro + (1.0 - a) * roll_acc;
@@ -369,8 +369,8 @@ EngineOutput WalkEngine::Tick(const EngineInput& in) {
   // LQG on the state of the previous tick: Kalman update with y = [x_c, theta], then
   // u = u_ref - K [x_hat - x_des; x_i] and the one-tick model prediction.
   const Eigen::Vector2d pelvis = MeasuredPelvis(in);
-  const Eigen::Vector2d lean_meas = Rz(prev_torso_yaw_).topLeftCorner<2, 2>() *
-                                    Eigen::Vector2d(pitch_est_, -roll_est_);
+  const Eigen::Vector2d lean_meas =
+      Rz(prev_torso_yaw_).topLeftCorner<2, 2>() * Eigen::Vector2d(pitch_est_, -roll_est_);
   std::array<Eigen::Vector4d, 2> x_pred;
   const Eigen::Vector2d u_fb_limit(params_.max_zmp_correction_m, kMaxThetaddotCorrection);
   for (int i = 0; i < 2; ++i) {

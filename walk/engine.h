@@ -15,9 +15,8 @@
 // Frames: W = the engine's odometry frame (origin at the feet midpoint at construction or
 // Reset, x forward, z up, ground at z = 0); T = torso frame (walk/leg_kinematics.h).
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "walk/footstep_planner.h"
 #include "walk/leg_kinematics.h"
@@ -31,7 +30,7 @@
 namespace naowalk::walk {
 
 struct FootContact {
-  double force_z_n = 0.0;                          // normal force on the sole (N)
+  double force_z_n = 0.0;                           // normal force on the sole (N)
   Eigen::Vector3d cop_F = Eigen::Vector3d::Zero();  // centre of pressure in the sole frame (m)
   bool in_contact = false;
 };
@@ -60,8 +59,8 @@ struct EngineOutput {
   // Force-weighted centre of pressure of the feet in contact (planned foot poses); the last
   // value is held while no foot reports contact.
   Eigen::Vector2d zmp_meas_W = Eigen::Vector2d::Zero();
-  Eigen::Vector3d left_foot_W = Eigen::Vector3d::Zero();   // (x, y, yaw) of the sole
-  Eigen::Vector3d right_foot_W = Eigen::Vector3d::Zero();  // (x, y, yaw)
+  Eigen::Vector3d left_foot_W = Eigen::Vector3d::Zero();      // (x, y, yaw) of the sole
+  Eigen::Vector3d right_foot_W = Eigen::Vector3d::Zero();     // (x, y, yaw)
   Eigen::Vector3d next_foothold_W = Eigen::Vector3d::Zero();  // (x, y, yaw)
   bool ik_clamped = false;  // a leg hit a joint limit or its target was unreachable
   bool fault = false;       // the input was invalid; q_target holds the last good targets
@@ -109,8 +108,8 @@ class WalkEngine {
   FootstepPlanner planner_;
   WalkStateMachine machine_;
   LqrGains lqr_;
-  double omega_plan_;   // sqrt(mu) at the nominal height (1/s), used by eq:com_traj_x0xf
-  double lean_c_;       // alpha l / (1 + alpha) (m)
+  double omega_plan_;  // sqrt(mu) at the nominal height (1/s), used by eq:com_traj_x0xf
+  double lean_c_;      // alpha l / (1 + alpha) (m)
   Eigen::Vector3d hip_mid_T_;
   JointVector stand_q_{};
 
@@ -132,7 +131,7 @@ class WalkEngine {
   std::array<ComPlan1d, 2> com_plan_;
   Eigen::Vector2d zmp_f_i_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d zmp_f_next_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d chi_ = Eigen::Vector2d::Zero();      // planned chi (see engine.cc), W
+  Eigen::Vector2d chi_ = Eigen::Vector2d::Zero();  // planned chi (see engine.cc), W
   Eigen::Vector2d chi_init_start_ = Eigen::Vector2d::Zero();
   double roll_est_ = 0.0, pitch_est_ = 0.0;
   JointVector last_q_{};

@@ -1,11 +1,26 @@
 #include "walk/engine.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <new>
 
-#include <gtest/gtest.h>
+// Counts heap allocations so a test can prove the tick path allocation free.
+namespace {
+long g_allocations = 0;
+}  // namespace
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace naowalk::walk {
 namespace {
@@ -102,8 +117,8 @@ TEST(WalkEngine, RejectsBadParams) {
   EXPECT_THROW(WalkEngine(WalkParams{}, LegGeometry::ForRobotType(2)), std::invalid_argument);
 }
 
-void WalkThenStop(const WalkParams& p, const WalkCommand& cmd, double walk_s,
-                  EngineOutput* walked, EngineOutput* stopped) {
+void WalkThenStop(const WalkParams& p, const WalkCommand& cmd, double walk_s, EngineOutput* walked,
+                  EngineOutput* stopped) {
   Loop loop(p);
   WalkPhase prev = WalkPhase::kIdle;
   int prev_steps = 0;
@@ -167,6 +182,19 @@ TEST(WalkEngine, DoubleSupportWalkAndTurn) {
   EXPECT_LT(walked.com_ref_W.y(), -0.05);   // drifted right
   EXPECT_EQ(stopped.phase, WalkPhase::kIdle);
   EXPECT_NEAR(stopped.left_foot_W.z(), stopped.right_foot_W.z(), kSideBySideTolerance);
+}
+
+TEST(WalkEngine, TickIsAllocationFreeAndIkStaysInRange) {
+  Loop loop{WalkParams{}};
+  WalkCommand cmd{true, 0.05, 0.01, 0.1};
+  int clamped = 0;
+  const long before = g_allocations;
+  for (int k = 0; k < 500; ++k) {
+    if (k > 400) cmd.walk = false;
+    clamped += loop.Tick(cmd).ik_clamped;
+  }
+  EXPECT_EQ(g_allocations - before, 0);
+  EXPECT_EQ(clamped, 0);
 }
 
 TEST(WalkEngine, DeterministicBitIdentical) {

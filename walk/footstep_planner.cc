@@ -21,8 +21,7 @@ Eigen::Vector3d RelativePose(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
   return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(b.z() - a.z())};
 }
 
-WalkCommand CommandFromVelocity(double vx_mps, double vy_mps, double omega_radps,
-                                double t_step_s) {
+WalkCommand CommandFromVelocity(double vx_mps, double vy_mps, double omega_radps, double t_step_s) {
   WalkCommand c;
   c.step_x_m = vx_mps * t_step_s;
   c.step_y_m = vy_mps * t_step_s;

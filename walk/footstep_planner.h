@@ -18,8 +18,7 @@ struct WalkCommand {
 
 // Step command that realises a body velocity vx (m/s), vy (m/s), omega (rad/s) with steps of
 // period t_step_s = T_ss + T_ds (s): step = velocity * t_step. walk = true unless all are zero.
-WalkCommand CommandFromVelocity(double vx_mps, double vy_mps, double omega_radps,
-                                double t_step_s);
+WalkCommand CommandFromVelocity(double vx_mps, double vy_mps, double omega_radps, double t_step_s);
 
 struct FootstepLimits {
   double min_step_x_m = -0.05, max_step_x_m = 0.10;
@@ -54,8 +53,7 @@ class FootstepPlanner {
   // swing foot is on the side of that motion (it leads) and 0 when it follows, so the body moves
   // (x, y, theta) per step on average. Lateral distance is clamped to the separation limits
   // (feet never cross). A zero step is the closing step: feet side by side, same yaw.
-  Footstep Plan(Foot support, const Eigen::Vector3d& support_W,
-                const Eigen::Vector3d& step) const;
+  Footstep Plan(Foot support, const Eigen::Vector3d& support_W, const Eigen::Vector3d& step) const;
 
   const FootstepLimits& limits() const { return limits_; }
 

@@ -15,6 +15,7 @@ constexpr double kInvSqrt2 = 0.70710678118654752440;
 constexpr double kIkConvergedError = 1e-13;
 constexpr double kIkReachableError = 1e-9;
 constexpr int kIkMaxIterations = 100;
+constexpr double kIkMinRelativeProgress = 1e-4;
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -137,6 +138,7 @@ double Refine(const LegGeometry& geometry, Foot foot, const Pose3& sole_T, const
     const Matrix6d JtJ = J.transpose() * J;
     const Vector6d Jte = J.transpose() * e;
     bool improved = false;
+    bool stalled = false;
     for (int attempt = 0; attempt < 20 && !improved; ++attempt) {
       Matrix6d H = JtJ;
       H.diagonal().array() += lambda * (1.0 + JtJ.diagonal().array());
@@ -148,6 +150,11 @@ double Refine(const LegGeometry& geometry, Foot foot, const Pose3& sole_T, const
       const Vector6d e_new = PoseError(sole_T, c_new.sole, c_new.R[6]);
       const double cost_new = e_new.squaredNorm();
       if (std::isfinite(cost_new) && cost_new < cost) {
+        // Creeping along a boundary of the workspace (unreachable target): give up early.
+        if (cost - cost_new < kIkMinRelativeProgress * cost &&
+            cost > kIkReachableError * kIkReachableError) {
+          stalled = true;
+        }
         q = q_new;
         c = c_new;
         e = e_new;
@@ -158,7 +165,7 @@ double Refine(const LegGeometry& geometry, Foot foot, const Pose3& sole_T, const
         lambda *= 10.0;
       }
     }
-    if (!improved) break;  // local minimum: nearest reachable pose from this seed
+    if (!improved || stalled) break;  // local minimum: nearest reachable pose from this seed
   }
   *q_io = q;
   *e_out = e;
@@ -175,8 +182,10 @@ Eigen::Matrix3d AxisRotation(const Eigen::Vector3d& axis, double angle) {
 
 LegGeometry LegGeometry::ForRobotType(int type) {
   if (type < 0 || type > 4) {
-    throw std::invalid_argument("LegGeometry::ForRobotType: robot_type: expected an integer in "
-                                "[0, 4], got " + std::to_string(type));
+    throw std::invalid_argument(
+        "LegGeometry::ForRobotType: robot_type: expected an integer in "
+        "[0, 4], got " +
+        std::to_string(type));
   }
   LegGeometry g;
   g.robot_type = type;
@@ -251,12 +260,18 @@ LegIkResult LegInverseKinematics(const LegGeometry& geometry, Foot foot, const P
   // branch the refinement can stall, so a few fixed alternative seeds (HipYawPitch spread over
   // its range, the roll joints centred) are tried in turn and the best solution kept.
   constexpr int kSeedCount = 11;
-  const double hyp_seeds[kSeedCount] = {0.0,  0.0,  -0.3, -0.7,  -1.1, -1.5,
+  const double hyp_seeds[kSeedCount] = {0.0,   0.0,  -0.3, -0.7, -1.1, -1.5,
                                         -0.15, -0.5, -0.9, -1.3, 0.0};
   LegAngles q{};
   Vector6d e = Vector6d::Constant(1e9);
   double cost = e.squaredNorm();
-  for (int seed = 0; seed < kSeedCount && std::sqrt(cost) > kIkReachableError; ++seed) {
+  // Beyond the stretched leg no other seed can help.
+  const Eigen::Vector3d p_ankle =
+      sole_T.p - sole_T.R * (geometry.roll_to_sole + geometry.ankle_to_roll);
+  const bool too_far = (geometry.HipAnchor(foot) - p_ankle).norm() >
+                       geometry.hip_to_knee.norm() + geometry.knee_to_ankle.norm() + 0.02;
+  const int seeds = too_far ? 1 : kSeedCount;
+  for (int seed = 0; seed < seeds && std::sqrt(cost) > kIkReachableError; ++seed) {
     LegAngles q_seed = guess;
     if (seed > 0) q_seed[0] = hyp_seeds[seed];
     if (seed == kSeedCount - 1) q_seed = {0.0, 0.0, guess[2], guess[3], guess[4], 0.0};
@@ -277,8 +292,8 @@ LegIkResult LegInverseKinematics(const LegGeometry& geometry, Foot foot, const P
     // A joint resting on its limit counts as clamped (the solver was held there).
     if (q[j] <= lo[j] + 1e-12 || q[j] >= hi[j] - 1e-12) result.clamped = true;
   }
-  result.reachable = e.head<3>().norm() <= kIkReachableError &&
-                     e.tail<3>().norm() <= kIkReachableError;
+  result.reachable =
+      e.head<3>().norm() <= kIkReachableError && e.tail<3>().norm() <= kIkReachableError;
   return result;
 }
 

@@ -3,10 +3,9 @@
 // (robot types 0..4), in the ROS torso frame T: origin at the torso box centre, x forward,
 // y left, z up; SI units (m, rad, kg). Source: nao_simspark.md §1.2-1.6.
 
-#include <array>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 
 #include "walk/nao_joints.h"
 

@@ -1,12 +1,12 @@
 #include "walk/leg_kinematics.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <stdexcept>
-
-#include <Eigen/SVD>
-#include <gtest/gtest.h>
 
 namespace naowalk::walk {
 namespace {

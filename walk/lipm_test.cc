@@ -1,8 +1,8 @@
 #include "walk/lipm.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace naowalk::walk {
 namespace {

@@ -1,12 +1,11 @@
 #include "walk/lqg.h"
 
-#include <cmath>
-#include <stdexcept>
-#include <string>
-
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace naowalk::walk {
 namespace {
@@ -103,8 +102,8 @@ LqrGains SolveDiscreteLqr(const Matrix6d& A, const Matrix62d& B, const Matrix6d&
   if (!out.converged) {
     throw std::invalid_argument(
         "SolveDiscreteLqr: (A, B, Q, R): expected a stabilisable, detectable pair, got DARE "
-        "residual " + std::to_string(residual) + " and closed-loop spectral radius " +
-        std::to_string(radius));
+        "residual " +
+        std::to_string(residual) + " and closed-loop spectral radius " + std::to_string(radius));
   }
   return out;
 }

@@ -31,7 +31,7 @@ AugmentedModel AugmentWithIntegrator(const LipmDiscrete& model, double dt_s);
 struct LqrGains {
   Matrix26d K = Matrix26d::Zero();
   Matrix6d P = Matrix6d::Zero();  // stabilising solution of the DARE
-  double residual = 0.0;  // ||A'PA - P - A'PB (R + B'PB)^-1 B'PA + Q||_F / max(1, ||P||_F)
+  double residual = 0.0;          // ||A'PA - P - A'PB (R + B'PB)^-1 B'PA + Q||_F / max(1, ||P||_F)
   int iterations = 0;
   bool converged = false;
 };

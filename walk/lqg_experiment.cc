@@ -50,8 +50,10 @@ double GaussianSource::Next() {
 
 LqgExperimentResult RunLqgExperiment(LqgExperiment kind, std::uint64_t seed, double duration_s) {
   if (!(duration_s > 0.0 && duration_s <= 3600.0)) {
-    throw std::invalid_argument("RunLqgExperiment: duration_s: expected a number in (0, 3600] s, "
-                                "got " + std::to_string(duration_s));
+    throw std::invalid_argument(
+        "RunLqgExperiment: duration_s: expected a number in (0, 3600] s, "
+        "got " +
+        std::to_string(duration_s));
   }
   const WalkParams p;
   const LegGeometry geometry = LegGeometry::ForRobotType(p.robot_type);
@@ -61,10 +63,9 @@ LqgExperimentResult RunLqgExperiment(LqgExperiment kind, std::uint64_t seed, dou
   const LipmDiscrete d = DiscretizeZoh(cont, kTickS);
   const AugmentedModel aug = AugmentWithIntegrator(d, kTickS);
   Vector6d qd;
-  qd << p.lqr_q_x, p.lqr_q_xdot, p.lqr_q_theta, p.lqr_q_thetadot, p.lqr_q_int_x,
-      p.lqr_q_int_theta;
-  const LqrGains lqr = SolveDiscreteLqr(aug.A, aug.B, qd.asDiagonal(),
-                                        Eigen::Vector2d(p.lqr_r_zmp, p.lqr_r_thetaddot).asDiagonal());
+  qd << p.lqr_q_x, p.lqr_q_xdot, p.lqr_q_theta, p.lqr_q_thetadot, p.lqr_q_int_x, p.lqr_q_int_theta;
+  const LqrGains lqr = SolveDiscreteLqr(
+      aug.A, aug.B, qd.asDiagonal(), Eigen::Vector2d(p.lqr_r_zmp, p.lqr_r_thetaddot).asDiagonal());
   const Eigen::Vector4d w_std(p.kf_process_x_m, p.kf_process_xdot_mps, p.kf_process_theta_rad,
                               p.kf_process_thetadot_radps);
   const Eigen::Vector2d v_std(kMeasNoiseX, kMeasNoiseTheta);
@@ -109,10 +110,9 @@ LqgExperimentResult RunLqgExperiment(LqgExperiment kind, std::uint64_t seed, dou
     x[2] += kInitialErrorTheta;
   }
   const Eigen::Matrix4d W = w_std.cwiseAbs2().asDiagonal();
-  KalmanFilter kf(W, v_std.cwiseAbs2().asDiagonal(), x_des[0],
-                  Eigen::Vector4d(kInitialErrorX, 0.05, kInitialErrorTheta, 0.2)
-                      .cwiseAbs2()
-                      .asDiagonal());
+  KalmanFilter kf(
+      W, v_std.cwiseAbs2().asDiagonal(), x_des[0],
+      Eigen::Vector4d(kInitialErrorX, 0.05, kInitialErrorTheta, 0.2).cwiseAbs2().asDiagonal());
   Eigen::Vector2d x_i = Eigen::Vector2d::Zero();
   const Matrix24d C = MeasurementC();
   for (int k = 0; k < n; ++k) {

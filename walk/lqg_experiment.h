@@ -27,8 +27,7 @@ struct LqgExperimentResult {
   // Per-tick series (index k at t = k dt).
   std::vector<double> t_s;
   std::vector<double> reference_x_m, truth_x_m, measured_x_m, estimate_x_m;
-  std::vector<double> reference_theta_rad, truth_theta_rad, measured_theta_rad,
-      estimate_theta_rad;
+  std::vector<double> reference_theta_rad, truth_theta_rad, measured_theta_rad, estimate_theta_rad;
   std::vector<double> u_zmp_m, u_thetaddot_radps2;  // applied control input
   // RMS over the whole run.
   double rms_estimate_error_x_m = 0.0;     // estimate vs truth

@@ -1,9 +1,9 @@
 #include "walk/lqg_experiment.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
-
-#include <gtest/gtest.h>
 
 namespace naowalk::walk {
 namespace {
@@ -17,11 +17,12 @@ TEST(WalkLqgExperiment, KalmanEstimateBeatsMeasurement) {
     const LqgExperimentResult r = RunLqgExperiment(LqgExperiment::kKalman, seed);
     const double ratio_x = r.rms_estimate_error_x_m / r.rms_measurement_error_x_m;
     const double ratio_theta = r.rms_estimate_error_theta_rad / r.rms_measurement_error_theta_rad;
-    std::printf("seed %llu: RMS x estimate %.4f m / measurement %.4f m = %.3f; theta %.4f / "
-                "%.4f rad = %.3f\n",
-                static_cast<unsigned long long>(seed), r.rms_estimate_error_x_m,
-                r.rms_measurement_error_x_m, ratio_x, r.rms_estimate_error_theta_rad,
-                r.rms_measurement_error_theta_rad, ratio_theta);
+    std::printf(
+        "seed %llu: RMS x estimate %.4f m / measurement %.4f m = %.3f; theta %.4f / "
+        "%.4f rad = %.3f\n",
+        static_cast<unsigned long long>(seed), r.rms_estimate_error_x_m,
+        r.rms_measurement_error_x_m, ratio_x, r.rms_estimate_error_theta_rad,
+        r.rms_measurement_error_theta_rad, ratio_theta);
     EXPECT_LT(ratio_x, kMaxKalmanRatio);
     EXPECT_LT(ratio_theta, kMaxKalmanRatio);
     // The measurement noise really has the configured size.

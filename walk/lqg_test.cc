@@ -1,10 +1,10 @@
 #include "walk/lqg.h"
 
-#include <cmath>
-#include <cstdio>
+#include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
 
 namespace naowalk::walk {
 namespace {

@@ -11,8 +11,8 @@ namespace naowalk::walk {
 // eq:zmpEquation: r = f_i for 0 <= t < T_ss, then f_i + L_s (t - T_ss) / T_ds for
 // T_ss <= t < T_ss + T_ds with L_s = f_next - f_i; r = f_next from T_ss + T_ds on. With
 // T_ds = 0 the ZMP jumps to f_next at t = T_ss. Positions in any horizontal frame (m).
-Eigen::Vector2d ZmpReference(const Eigen::Vector2d& f_i, const Eigen::Vector2d& f_next,
-                             double t_s, double t_ss_s, double t_ds_s);
+Eigen::Vector2d ZmpReference(const Eigen::Vector2d& f_i, const Eigen::Vector2d& f_next, double t_s,
+                             double t_ss_s, double t_ds_s);
 
 // Position, velocity and acceleration of a 1-D trajectory sample.
 struct Sample1d {
@@ -71,7 +71,7 @@ struct SinusoidSample {
   double pitch_rad = 0.0, pitchdot_radps = 0.0, pitchddot_radps2 = 0.0;
   double arm_phase = 0.0;
 };
-SinusoidSample GlobalSinusoid(double t_s, double t_step_s, double t_ss_s, double z0_m,
-                              double a_z_m, double ti_to_rad, double a_to_rad);
+SinusoidSample GlobalSinusoid(double t_s, double t_step_s, double t_ss_s, double z0_m, double a_z_m,
+                              double ti_to_rad, double a_to_rad);
 
 }  // namespace naowalk::walk

@@ -78,8 +78,7 @@ PhaseUpdate WalkStateMachine::Advance(double dt_s, const PhaseInputs& in) {
         } else if (in.closing_step) {
           go(WalkTrigger::kClosingStepDone, WalkPhase::kIdle, 0.0);
         } else {
-          go(WalkTrigger::kSsTimerNoDs, WalkPhase::kSingleSupport,
-             std::max(0.0, time_s_ - t_step));
+          go(WalkTrigger::kSsTimerNoDs, WalkPhase::kSingleSupport, std::max(0.0, time_s_ - t_step));
           u.step_started = true;
         }
       }

@@ -39,8 +39,8 @@ struct PhaseDurations {
 
 // What the timers and the command say this tick.
 struct PhaseInputs {
-  bool walk_requested = false;    // command.walk
-  bool closing_step = false;      // the current step is the closing step of a stop
+  bool walk_requested = false;  // command.walk
+  bool closing_step = false;    // the current step is the closing step of a stop
 };
 
 // Result of one tick of the machine.

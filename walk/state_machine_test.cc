@@ -1,8 +1,8 @@
 #include "walk/state_machine.h"
 
-#include <vector>
-
 #include <gtest/gtest.h>
+
+#include <vector>
 
 #include "walk/lipm.h"
 

@@ -107,16 +107,16 @@ void WalkParams::Validate() const {
   if (min_foot_separation_m > foot_separation_m || foot_separation_m > max_foot_separation_m) {
     throw std::invalid_argument(
         "walk params: foot_separation_m: expected a number in [min_foot_separation_m, "
-        "max_foot_separation_m] = [" + Format(min_foot_separation_m) + ", " +
-        Format(max_foot_separation_m) + "] m, got " + Format(foot_separation_m));
+        "max_foot_separation_m] = [" +
+        Format(min_foot_separation_m) + ", " + Format(max_foot_separation_m) + "] m, got " +
+        Format(foot_separation_m));
   }
   // Leave the knee at least 1 cm short of straight at the top of the height oscillation.
   const double straight = LegGeometry::ForRobotType(robot_type).StandingHeight();
   if (z0_torso_m + a_z_m > straight - 0.01) {
-    throw std::invalid_argument("walk params: z0_torso_m: expected z0_torso_m + a_z_m <= " +
-                                Format(straight - 0.01) + " m for robot_type " +
-                                std::to_string(robot_type) + ", got " +
-                                Format(z0_torso_m + a_z_m));
+    throw std::invalid_argument(
+        "walk params: z0_torso_m: expected z0_torso_m + a_z_m <= " + Format(straight - 0.01) +
+        " m for robot_type " + std::to_string(robot_type) + ", got " + Format(z0_torso_m + a_z_m));
   }
 }
 

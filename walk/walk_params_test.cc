@@ -1,11 +1,11 @@
 #include "walk/walk_params.h"
 
+#include <gtest/gtest.h>
+
 #include <cstring>
 #include <set>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace naowalk::walk {
 namespace {
@@ -24,7 +24,7 @@ TEST(WalkParams, OutOfRangeMessageNamesFieldRangeAndValue) {
   WalkParams tall;
   tall.z0_torso_m = 0.40;  // inside its own range but a straight leg for type 0
   EXPECT_THROW(tall.Validate(), std::invalid_argument);
-  tall.robot_type = 3;     // longer legs reach it
+  tall.robot_type = 3;  // longer legs reach it
   EXPECT_NO_THROW(tall.Validate());
 }
 
@@ -40,9 +40,8 @@ TEST(WalkParams, EveryFieldOutsideItsRangeIsRejected) {
 }
 
 TEST(WalkParams, GaNamesAndByNameAccess) {
-  const std::vector<std::string> expected = {"step_x_m", "step_y_m", "step_theta_rad",
-                                             "z_swing_m", "t_ss_s", "ti_to_rad", "a_z_m",
-                                             "a_to_rad"};
+  const std::vector<std::string> expected = {"step_x_m", "step_y_m",  "step_theta_rad", "z_swing_m",
+                                             "t_ss_s",   "ti_to_rad", "a_z_m",          "a_to_rad"};
   const auto& ga = GaParamNames();
   ASSERT_EQ(ga.size(), expected.size());
   for (size_t i = 0; i < ga.size(); ++i) EXPECT_EQ(expected[i], ga[i]);
