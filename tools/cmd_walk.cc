@@ -74,6 +74,8 @@ int RunWalk(const Words& words) {
   s.Add("deviation_y_m", r.deviation_y_m);
   s.Add("heading_change_rad", r.heading_change_rad);
   s.Add("mean_speed_x_mps", r.mean_speed_x_mps);
+  s.Add("body_forward_m", r.body_forward_m);
+  s.Add("body_left_m", r.body_left_m);
   s.Add("steps", r.steps);
   s.Add("status", sim::ToString(r.final_status));
   s.Add("fitness", loop::PaperFitness(r));

@@ -59,6 +59,7 @@ RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, con
   long after_fall = -1;
   const long settle_ticks = std::lround(options.settle_after_fall_s / config_.physics.step_s);
   Eigen::Vector3d fall_position = start.T_WT.translation();
+  Eigen::Vector3d previous_position = start.T_WT.translation();
   double fall_heading = 0.0;
   for (long k = 0; k < ticks; ++k) {
     const double t = static_cast<double>(k) * config_.physics.step_s;
@@ -75,6 +76,12 @@ RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, con
     const double yaw = Yaw(truth.T_WT);
     heading += std::remainder(yaw - previous_yaw, 2.0 * M_PI);
     previous_yaw = yaw;
+    if (!summary.fell) {
+      const Eigen::Vector3d d = truth.T_WT.translation() - previous_position;
+      summary.body_forward_m += std::cos(yaw) * d.x() + std::sin(yaw) * d.y();
+      summary.body_left_m += -std::sin(yaw) * d.x() + std::cos(yaw) * d.y();
+    }
+    previous_position = truth.T_WT.translation();
     if (options.on_tick) options.on_tick(TickView{static_cast<int>(k), world, command, out});
     const bool dead = status == sim::StepStatus::kNonFinite || status == sim::StepStatus::kOdeError;
     if ((world.fallen() || dead) && !summary.fell) {

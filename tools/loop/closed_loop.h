@@ -23,6 +23,10 @@ struct RunSummary {
   double deviation_y_m = 0.0;      // torso displacement along the field y axis
   double heading_change_rad = 0.0; // unwrapped torso yaw change (positive = left)
   double mean_speed_x_mps = 0.0;   // distance_x / time walked (until the fall, if any)
+  // Torso path summed in the robot's own heading frame, tick by tick: how far it went
+  // forward and to its left whatever the turning (the omnidirectional test's "diagonal").
+  double body_forward_m = 0.0;
+  double body_left_m = 0.0;
   int steps = 0;                   // controller's step count
   sim::StepStatus final_status = sim::StepStatus::kOk;
   bool controller_fault = false;   // the controller reported invalid input at least once

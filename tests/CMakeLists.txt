@@ -1,0 +1,17 @@
+# Cross-layer integration tests: the walk engine on the simulated Nao, and the CLI.
+naowalk_add_test(loop_scenarios_test SOURCES scenarios_test.cc LIBS naowalk_loop)
+
+if(NAOWALK_BUILD_TESTS)
+  # Golden runs: each scenario replayed against its recorded trajectory, bit for bit.
+  foreach(scenario forward omni lateral backward turn stop-and-go stand push)
+    add_test(NAME golden_${scenario}
+             COMMAND $<TARGET_FILE:naowalk> walk --scenario ${scenario} --quiet
+                     --check ${CMAKE_CURRENT_SOURCE_DIR}/golden/${scenario}.csv)
+  endforeach()
+  add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:naowalk>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  find_program(PYTHON3_FOR_PLOTS NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(PYTHON3_FOR_PLOTS)
+    add_test(NAME plot_script_on_samples COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/data/plots/run_plot_test.sh)
+  endif()
+endif()

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Every subcommand fed bad input: one-line error, non-zero exit, no hang.
+set -u
+naowalk=$1
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+failures=0
+expect_error() {  # expect_error <fragment> <args...>
+  local fragment=$1; shift
+  local out status
+  out=$(timeout 60 "$naowalk" "$@" 2>&1 >/dev/null); status=$?
+  if [ $status -eq 0 ] || [ $status -eq 124 ]; then
+    echo "FAIL (status $status): naowalk $*"; failures=$((failures + 1)); return
+  fi
+  if ! grep -qF -- "$fragment" <<<"$out"; then
+    echo "FAIL (message): naowalk $*"; echo "  got: $out"; failures=$((failures + 1)); return
+  fi
+  if [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ]; then
+    echo "FAIL (not one line): naowalk $*"; echo "$out"; failures=$((failures + 1)); return
+  fi
+  echo "ok: naowalk $* -> $out"
+}
+printf 'seconds: 10\ncommands:\n  - {at_s: 0, walk: tru}\n' > "$tmp/bad_scenario.yaml"
+printf 't_ss_s: 5\n' > "$tmp/bad_params.yaml"
+printf 'physics: {stepsize: 0.01}\n' > "$tmp/bad_world.yaml"
+expect_error "expected a command" fly
+expect_error "unknown option \"--speed\"" stand --speed 3
+expect_error "--seconds: expected a value" stand --seconds
+expect_error "--seconds: expected a number" stand --seconds abc
+expect_error "--seconds: expected a number" stand --seconds -1
+expect_error "--seconds: expected a number" stand --seconds 1e12
+expect_error "--seed: expected an integer" stand --seed 1.5
+expect_error "no such file" model --urdf "$tmp/none.urdf"
+expect_error "--robot-type: expected an integer in [0, 4]" model --robot-type 7
+expect_error "physics.stepsize: expected one of the keys" stand --config "$tmp/bad_world.yaml"
+expect_error "--scenario: expected a scenario name" walk
+expect_error "--scenario: expected one of {" walk --scenario moonwalk
+expect_error "commands[0].walk: expected true or false" walk --scenario "$tmp/bad_scenario.yaml"
+expect_error "t_ss_s: expected a number in" walk --scenario forward --params "$tmp/bad_params.yaml"
+expect_error "no such file" walk --scenario forward --params "$tmp/none.yaml"
+expect_error "expected a writable directory" walk --scenario forward --seconds 0.1 --log /nonexistent/dir/log.csv
+expect_error "--seconds: expected a number" walk --scenario forward --seconds 1e12
+expect_error "expected a readable golden file" walk --scenario forward --check "$tmp/none.csv"
+exit $failures

@@ -1,0 +1,170 @@
+// The paper's walk engine on the simulated Nao, closed loop, scenario by scenario.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "tools/loop/closed_loop.h"
+#include "tools/loop/paper_controller.h"
+
+namespace naowalk::loop {
+namespace {
+
+// Measured on the reference build (README): forward 0.534 m/s with configs/walk_forward.yaml.
+// The floor leaves 15% for another compiler or CPU rounding differently.
+constexpr double kForwardSpeedFloorMps = 0.45;
+
+const std::string kConfigs = std::string(NAOWALK_SOURCE_DIR) + "/configs";
+
+std::shared_ptr<const sim::RobotModel> Nao() {
+  static auto model = std::make_shared<const sim::RobotModel>(
+      sim::LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type0.urdf"));
+  return model;
+}
+
+struct Run {
+  Scenario scenario;
+  walk::WalkParams params;
+};
+
+Run Load(const std::string& name) {
+  Run r{LoadScenario(ScenarioPath(kConfigs, name)), {}};
+  r.params = LoadWalkParams(kConfigs + "/" + r.scenario.params_file);
+  return r;
+}
+
+// The noise level the GA evaluates with (configs/noise_ga.yaml).
+sim::WorldConfig NoisyWorld(Scenario& scenario) {
+  const NoiseConfig n = LoadNoiseConfig(kConfigs + "/noise_ga.yaml");
+  sim::WorldConfig config;
+  config.sensors.noise = {n.joint_angle_rad, n.joint_rate_radps, n.gyro_radps, n.accel_mps2, n.foot_force_n};
+  scenario.beam_noise_xy_m = n.beam_xy_m;
+  scenario.beam_noise_yaw_rad = n.beam_yaw_rad;
+  return config;
+}
+
+RunSummary Simulate(const std::string& name, uint64_t seed = 1, bool noisy = false) {
+  Run r = Load(name);
+  const sim::WorldConfig config = noisy ? NoisyWorld(r.scenario) : sim::WorldConfig{};
+  ClosedLoop loop(Nao(), config);
+  PaperWalkController controller(*Nao(), r.params);
+  RunOptions options;
+  options.seed = seed;
+  return loop.Run(r.scenario, controller, r.params, options);
+}
+
+TEST(ScenarioTest, ForwardIsFastAndStraight) {
+  const RunSummary s = Simulate("forward");
+  EXPECT_FALSE(s.fell);
+  EXPECT_DOUBLE_EQ(s.sim_time_s, 10.0);
+  EXPECT_GT(s.mean_speed_x_mps, kForwardSpeedFloorMps);
+  EXPECT_LT(std::abs(s.deviation_y_m), 0.15 * s.distance_x_m);
+}
+
+TEST(ScenarioTest, OmniTurnsRightWhileWalkingDiagonally) {
+  const RunSummary s = Simulate("omni");
+  EXPECT_FALSE(s.fell);
+  EXPECT_GE(s.sim_time_s, 20.0);
+  EXPECT_LT(s.heading_change_rad, -1.0);  // clockwise
+  EXPECT_GT(s.body_forward_m, 0.5);       // forward and to its left at once
+  EXPECT_GT(s.body_left_m, 0.3);
+}
+
+TEST(ScenarioTest, LateralBackwardAndTurnMoveTheCommandedWay) {
+  const RunSummary lateral = Simulate("lateral");
+  EXPECT_FALSE(lateral.fell);
+  EXPECT_GT(lateral.deviation_y_m, 0.3);
+  EXPECT_LT(std::abs(lateral.distance_x_m), 0.1);
+  const RunSummary backward = Simulate("backward");
+  EXPECT_FALSE(backward.fell);
+  EXPECT_LT(backward.distance_x_m, -0.3);
+  const RunSummary turn = Simulate("turn");
+  EXPECT_FALSE(turn.fell);
+  EXPECT_GT(turn.heading_change_rad, 2.0);
+  EXPECT_LT(std::hypot(turn.distance_x_m, turn.deviation_y_m), 0.15);
+}
+
+TEST(ScenarioTest, StandStopAndGoAndPush) {
+  const RunSummary stand = Simulate("stand");
+  EXPECT_FALSE(stand.fell);
+  EXPECT_EQ(stand.steps, 0);
+  EXPECT_LT(std::hypot(stand.distance_x_m, stand.deviation_y_m), 0.05);
+  const RunSummary stop_go = Simulate("stop-and-go");
+  EXPECT_FALSE(stop_go.fell);
+  EXPECT_GT(stop_go.distance_x_m, 0.4);
+  const RunSummary push = Simulate("push");
+  EXPECT_FALSE(push.fell);  // recovered from the shove
+}
+
+TEST(ScenarioTest, NoFallUnderSensorNoiseTenSeeds) {
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    SCOPED_TRACE(seed);
+    EXPECT_FALSE(Simulate("forward", seed, true).fell);
+    EXPECT_FALSE(Simulate("omni", seed, true).fell);
+  }
+}
+
+TEST(ScenarioDeterminismTest, SameSeedSameRunDifferentSeedDifferentRun) {
+  const RunSummary a = Simulate("forward", 7, true), b = Simulate("forward", 7, true);
+  EXPECT_EQ(a.trajectory_hash, b.trajectory_hash);
+  EXPECT_EQ(a.distance_x_m, b.distance_x_m);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_NE(a.trajectory_hash, Simulate("forward", 8, true).trajectory_hash);
+}
+
+TEST(ScenarioDeterminismTest, InterleavedWithOtherWorldsOnThreadsGivesTheSoloHash) {
+  const uint64_t solo = Simulate("forward", 3, true).trajectory_hash;
+  uint64_t threaded = 0;
+  std::thread other([] { Simulate("omni", 5, true); });
+  std::thread mine([&] { threaded = Simulate("forward", 3, true).trajectory_hash; });
+  std::thread third([] { Simulate("turn", 1, false); });
+  other.join();
+  mine.join();
+  third.join();
+  EXPECT_EQ(solo, threaded);
+}
+
+TEST(ScenarioTest, ReusedLoopRepeatsItself) {
+  Run r = Load("forward");
+  ClosedLoop loop(Nao(), sim::WorldConfig{});
+  PaperWalkController controller(*Nao(), r.params);
+  RunOptions options;
+  options.seconds = 2.0;
+  const uint64_t first = loop.Run(r.scenario, controller, r.params, options).trajectory_hash;
+  EXPECT_EQ(first, loop.Run(r.scenario, controller, r.params, options).trajectory_hash);
+}
+
+// ---- Bad input ----
+
+void ExpectConfigError(const std::function<void()>& f, const std::string& fragment) {
+  try {
+    f();
+    FAIL() << "expected an error containing " << fragment;
+  } catch (const sim::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioBadInputTest, BadScenarioAndParamFiles) {
+  ExpectConfigError([] { ParseScenario("seconds: 10\ncommands: []\n", "s.yaml"); }, "s.yaml: commands: expected at least one");
+  ExpectConfigError([] { ParseScenario("secs: 10\ncommands:\n  - {at_s: 0, walk: true}\n", "s.yaml"); },
+                    "s.yaml: secs: expected one of the keys");
+  ExpectConfigError([] { ParseScenario("commands:\n  - {at_s: 0, walk: true, step_x_m: fast}\n", "s.yaml"); },
+                    "s.yaml: commands[0].step_x_m: expected one of params, got \"fast\"");
+  ExpectConfigError([] { ParseScenario("commands:\n  - {at_s: 2, walk: true}\n  - {at_s: 1, walk: false}\n", "s.yaml"); },
+                    "commands[1].at_s: expected times in increasing order");
+  ExpectConfigError([] { ParseWalkParams("t_ss_s: 0.01\n", "p.yaml"); }, "p.yaml: t_ss_s: expected a number in");
+  ExpectConfigError([] { ParseWalkParams("step_length: 0.05\n", "p.yaml"); }, "p.yaml: step_length: expected one of the keys");
+  ExpectConfigError([] { ParseWalkParams("z_swing_m: high\n", "p.yaml"); }, "p.yaml: z_swing_m: expected a number");
+  ExpectConfigError([] { ScenarioPath(kConfigs, "moonwalk"); }, "--scenario: expected one of {backward, forward, lateral");
+}
+
+TEST(ScenarioBadInputTest, ShippedFilesAllLoad) {
+  for (const char* name : {"forward", "omni", "lateral", "backward", "turn", "stop-and-go", "stand", "push"}) {
+    SCOPED_TRACE(name);
+    EXPECT_NO_THROW(Load(name));
+  }
+}
+
+}  // namespace
+}  // namespace naowalk::loop
