@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <thread>
 
 #include "tools/loop/closed_loop.h"
@@ -22,13 +23,13 @@ std::shared_ptr<const sim::RobotModel> Nao() {
   return model;
 }
 
-struct Run {
+struct LoadedScenario {
   Scenario scenario;
   walk::WalkParams params;
 };
 
-Run Load(const std::string& name) {
-  Run r{LoadScenario(ScenarioPath(kConfigs, name)), {}};
+LoadedScenario Load(const std::string& name) {
+  LoadedScenario r{LoadScenario(ScenarioPath(kConfigs, name)), {}};
   r.params = LoadWalkParams(kConfigs + "/" + r.scenario.params_file);
   return r;
 }
@@ -44,7 +45,7 @@ sim::WorldConfig NoisyWorld(Scenario& scenario) {
 }
 
 RunSummary Simulate(const std::string& name, uint64_t seed = 1, bool noisy = false) {
-  Run r = Load(name);
+  LoadedScenario r = Load(name);
   const sim::WorldConfig config = noisy ? NoisyWorld(r.scenario) : sim::WorldConfig{};
   ClosedLoop loop(Nao(), config);
   PaperWalkController controller(*Nao(), r.params);
@@ -125,7 +126,7 @@ TEST(ScenarioDeterminismTest, InterleavedWithOtherWorldsOnThreadsGivesTheSoloHas
 }
 
 TEST(ScenarioTest, ReusedLoopRepeatsItself) {
-  Run r = Load("forward");
+  LoadedScenario r = Load("forward");
   ClosedLoop loop(Nao(), sim::WorldConfig{});
   PaperWalkController controller(*Nao(), r.params);
   RunOptions options;
