@@ -7,3 +7,9 @@ add_library(naowalk_loop
 )
 target_include_directories(naowalk_loop PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(naowalk_loop PUBLIC naowalk_sim naowalk_walk PRIVATE naowalk_common yaml-cpp naowalk_warnings)
+
+if(NAOWALK_BUILD_BENCHMARKS)
+  add_executable(loop_benchmark loop_benchmark.cc)
+  target_link_libraries(loop_benchmark PRIVATE naowalk_loop benchmark::benchmark naowalk_warnings)
+  target_compile_definitions(loop_benchmark PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
