@@ -11,12 +11,33 @@ add_executable(naowalk
   naowalk.cc
   cmd_model_stand.cc
   cmd_walk.cc
+  cmd_lqg.cc
+  cmd_optimize.cc
   walk_outputs.cc
   cmd_stubs_tmp.cc
 )
 target_compile_definitions(naowalk PRIVATE NAOWALK_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(naowalk PRIVATE naowalk_loop naowalk_sim naowalk_common naowalk_warnings)
+# naowalk_optimize is defined later (tools/optimize); with NAOWALK_WITH_MPI and MPI found it
+# carries NAOWALK_HAVE_MPI=1 and MPI::MPI_CXX as PUBLIC usage requirements, so naowalk gets
+# both from this link.
+target_link_libraries(naowalk PRIVATE naowalk_optimize)
 if(TARGET naowalk_render)
   target_link_libraries(naowalk PRIVATE naowalk_render)
   target_compile_definitions(naowalk PRIVATE NAOWALK_HAVE_RENDER)
+endif()
+
+# naowalk optimize and lqg end to end on the built binary (small runs; see the script).
+if(NAOWALK_BUILD_TESTS)
+  foreach(case threads errors resume lqg)
+    if(case STREQUAL "lqg")
+      set(name naowalk_lqg_cli_test)
+    else()
+      set(name naowalk_optimize_cli_${case}_test)
+    endif()
+    add_test(NAME ${name}
+      COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_cli_test.sh $<TARGET_FILE:naowalk>
+        ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test_${case} ${case})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+  endforeach()
 endif()

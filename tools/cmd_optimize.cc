@@ -1,0 +1,266 @@
+// naowalk optimize: tunes walk parameters of a scenario with the optimiser library
+// (tools/optimize): the genome is the parameters named in the ga.yaml bounds, each candidate
+// runs the closed loop and scores the paper's fitness f = -|dX| + |dY| + 100 fell.
+//
+// MPI: in a build with NAOWALK_HAVE_MPI, `--mpi` (or running under mpirun with more than one
+// rank, detected from OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_SIZE) splits every batch over the
+// ranks with MpiBatchEvaluator. Rank 0 runs the optimiser and writes every file; the other
+// ranks evaluate, print nothing and exit 0. The results equal a threaded run's.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tools/commands.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/cli_args.h"
+#include "tools/common/summary.h"
+#include "tools/loop/closed_loop.h"
+#include "tools/loop/paper_controller.h"
+#include "tools/optimize/batch_evaluator.h"
+#include "tools/optimize/optimizer.h"
+#include "tools/optimize/optimizer_config.h"
+#ifdef NAOWALK_HAVE_MPI
+#include "tools/optimize/mpi_batch_evaluator.h"
+#endif
+
+namespace naowalk::cli {
+namespace {
+
+// Fitness of a candidate whose parameters fail WalkParams::Validate(): worse than any fall
+// (a fall scores at most 100 plus a few metres), so the optimiser drops it. Its metrics are
+// zero: the robot never ran.
+constexpr double kInvalidFitness = 1000.0;
+
+// The order of EvaluationResult::metrics.
+const char* const kMetricNames[] = {"distance_x_m", "deviation_y_m", "fell", "mean_speed_x_mps"};
+constexpr size_t kMetricSpeed = 3;
+
+// Continuous WalkParams fields, the names a ga.yaml bound may use (the integer robot_type
+// cannot be a gene).
+std::vector<std::string> GenomeNames() {
+  std::vector<std::string> names;
+  for (const walk::ParamField& f : walk::WalkParamFields())
+    if (f.member) names.push_back(f.name);
+  return names;
+}
+
+// A bound must stay inside the field's own range, or every candidate near it would be invalid.
+void CheckBoundsInsideFields(const optimize::OptimizerConfig& c, const std::string& where) {
+  for (size_t i = 0; i < c.bounds.size(); ++i) {
+    const auto& b = c.bounds[i];
+    for (const walk::ParamField& f : walk::WalkParamFields()) {
+      if (b.name != f.name) continue;
+      if (b.min < f.min || b.max > f.max)
+        throw std::runtime_error(where + ": bounds[" + std::to_string(i) + "] (" + b.name + "): expected min/max in [" +
+                                 common::FormatDouble(f.min) + ", " + common::FormatDouble(f.max) + "] " + f.unit +
+                                 " (the walk parameter's range), got [" + common::FormatDouble(b.min) + ", " +
+                                 common::FormatDouble(b.max) + "]");
+    }
+  }
+}
+
+walk::WalkParams WithGenome(walk::WalkParams params, const optimize::OptimizerConfig& c,
+                            const std::vector<double>& genome) {
+  for (size_t i = 0; i < c.bounds.size(); ++i) walk::SetParamByName(params, c.bounds[i].name, genome[i]);
+  return params;
+}
+
+bool UnderMpiRun() {
+  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+    if (const char* v = std::getenv(var); v && std::atoi(v) > 1) return true;
+  return false;
+}
+
+std::string Duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  return buf;
+}
+
+std::string Indent(const std::string& yaml) {
+  std::string out = "  ";
+  for (char ch : yaml) {
+    out += ch;
+    if (ch == '\n') out += "  ";
+  }
+  return out.substr(0, out.size() - 2);
+}
+
+}  // namespace
+
+int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] char** argv) {
+  const common::CliArgs a("optimize", words,
+                          {"scenario", "config", "generations", "population", "threads", "seed", "out", "params",
+                           "noise", "seconds"},
+                          {"resume", "mpi", "quiet"});
+  if (!a.positional().empty()) a.Fail("out", "no positional arguments", "\"" + a.positional()[0] + "\"");
+  if (!a.Has("scenario")) a.Fail("scenario", "a scenario name (forward, omni, ...)", "nothing");
+  if (!a.Has("out")) a.Fail("out", "an output directory", "nothing");
+  const std::string out_dir = a.String("out", "");
+  const bool resume = a.Flag("resume");
+  const bool quiet = a.Flag("quiet");
+
+  // Optimiser configuration: the file, then the command-line overrides.
+  const std::string configs = DataPath("configs");
+  const std::string config_path = a.String("config", configs + "/ga_forward.yaml");
+  const std::vector<std::string> genome_names = GenomeNames();
+  optimize::OptimizerConfig config = optimize::LoadOptimizerConfig(config_path, genome_names);
+  CheckBoundsInsideFields(config, config_path);
+  if (a.Has("population")) config.population = static_cast<int>(a.Integer("population", 0, 2, 100000));
+  if (a.Has("generations")) config.generations = static_cast<int>(a.Integer("generations", 0, 1, 1000000));
+  if (a.Has("threads")) config.threads = static_cast<int>(a.Integer("threads", 0, 0, 1024));
+  if (a.Has("seed")) config.seed = static_cast<uint64_t>(a.Integer("seed", 0, 0, (1LL << 62)));
+  try {
+    optimize::ValidateOptimizerConfig(config, genome_names, config_path + " with command-line overrides");
+  } catch (const std::runtime_error& e) {
+    throw common::UsageError(std::string("optimize: ") + e.what());
+  }
+  const int threads =
+      config.threads > 0 ? config.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+
+  // The experiment: scenario, base parameters, noise (applied as `naowalk walk --noise`).
+  const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
+  const std::string params_path =
+      a.Has("params") ? a.String("params", "")
+                      : (scenario.params_file.empty() ? configs + "/walk_default.yaml" : configs + "/" + scenario.params_file);
+  const walk::WalkParams base_params = loop::LoadWalkParams(params_path);
+  const std::string noise_path = a.String("noise", configs + "/noise_ga.yaml");
+  const loop::NoiseConfig noise = loop::LoadNoiseConfig(noise_path);
+  sim::WorldConfig world_config;
+  world_config.sensors.noise = {noise.joint_angle_rad, noise.joint_rate_radps, noise.gyro_radps, noise.accel_mps2,
+                                noise.foot_force_n};
+  loop::Scenario run_scenario = scenario;
+  run_scenario.beam_noise_xy_m = noise.beam_xy_m;
+  run_scenario.beam_noise_yaw_rad = noise.beam_yaw_rad;
+  const double seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
+
+  bool use_mpi = a.Flag("mpi") || UnderMpiRun();
+#ifndef NAOWALK_HAVE_MPI
+  if (a.Flag("mpi")) a.Fail("mpi", "a naowalk built with -DNAOWALK_WITH_MPI=ON", "a build without MPI");
+  use_mpi = false;
+#endif
+
+  // One const model shared by all workers; each worker owns its world (ClosedLoop) and builds
+  // a controller per candidate, whose constructor validates the parameters.
+  const auto model =
+      std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(base_params.robot_type)));
+  const optimize::EvaluatorFactory factory = [&]() -> optimize::Evaluator {
+    auto closed_loop = std::make_shared<loop::ClosedLoop>(model, world_config);
+    return [&, closed_loop](const std::vector<double>& genome, uint64_t evaluation_seed) {
+      const walk::WalkParams params = WithGenome(base_params, config, genome);
+      std::unique_ptr<loop::PaperWalkController> controller;
+      try {
+        params.Validate();
+        controller = std::make_unique<loop::PaperWalkController>(*model, params);
+      } catch (const std::exception&) {
+        return optimize::EvaluationResult{kInvalidFitness, {0.0, 0.0, 0.0, 0.0}};
+      }
+      loop::RunOptions options;
+      options.seed = evaluation_seed;
+      options.seconds = seconds;
+      options.stop_on_fall = true;
+      const loop::RunSummary r = closed_loop->Run(run_scenario, *controller, params, options);
+      return optimize::EvaluationResult{
+          loop::PaperFitness(r), {r.distance_x_m, r.deviation_y_m, r.fell ? 1.0 : 0.0, r.mean_speed_x_mps}};
+    };
+  };
+
+  // The MPI session is declared first so that it finalises after the evaluator is gone.
+#ifdef NAOWALK_HAVE_MPI
+  std::unique_ptr<optimize::MpiSession> mpi_session;
+#endif
+  std::unique_ptr<optimize::BatchEvaluator> evaluator;
+#ifdef NAOWALK_HAVE_MPI
+  if (use_mpi) {
+    mpi_session = std::make_unique<optimize::MpiSession>(&argc, &argv);
+    auto mpi = std::make_unique<optimize::MpiBatchEvaluator>(factory, config.threads);
+    if (!mpi->is_root()) {
+      mpi->ServeUntilStopped();
+      return 0;
+    }
+    evaluator = std::move(mpi);
+  }
+#endif
+  if (!evaluator) evaluator = std::make_unique<optimize::ThreadPoolBatchEvaluator>(factory, threads);
+
+  // effective.yaml is written once the optimiser has accepted the directory (after the first
+  // generation's checkpoint), so a refused run leaves the directory as it was.
+  bool effective_written = false;
+  auto write_effective = [&]() {
+    if (effective_written) return;
+    std::ostringstream o;
+    o << "# effective configuration of this naowalk optimize run (optimiser: config.yaml)\n"
+      << "scenario: " << scenario.name << "\nscenario_seconds: " << common::FormatDouble(seconds)
+      << "\nga_config: " << config_path << "\nparams_file: " << params_path << "\nnoise_file: " << noise_path
+      << "\nseed: " << config.seed << "\nbase_params:\n"
+      << Indent(loop::WalkParamsToYaml(base_params)) << "world:\n"
+      << Indent(sim::WorldConfigToYaml(world_config)) << "noise:\n"
+      << Indent(loop::NoiseConfigToYaml(noise));
+    common::WriteFileAtomically(out_dir + "/effective.yaml", o.str());
+    effective_written = true;
+  };
+
+  optimize::Optimizer optimizer(config, *evaluator);
+  optimize::RunOptions run_options;
+  run_options.out_dir = out_dir;
+  run_options.resume = resume;
+  double last_evals_per_second = 0.0;
+  run_options.on_generation = [&](const optimize::GenerationReport& g) {
+    write_effective();
+    last_evals_per_second = g.evals_per_second;
+    if (!quiet)
+      std::fprintf(stderr, "[optimize %s] generation %d/%d  best %.4f  mean %.4f  worst %.4f  %.1f eval/s  ETA %s\n",
+                   scenario.name.c_str(), g.generation + 1, config.generations, g.best, g.mean, g.worst,
+                   g.evals_per_second, Duration(g.eta_s).c_str());
+  };
+  const optimize::RunResult result = optimizer.Run(run_options);
+  write_effective();
+
+  // The library returns the best candidate's metrics already averaged over its repetitions
+  // (its evaluations_per_candidate seeds), so no re-evaluation is needed here.
+  const walk::WalkParams best_params = WithGenome(base_params, config, result.best_genome);
+  common::WriteFileAtomically(out_dir + "/best.yaml", loop::WalkParamsToYaml(best_params));
+
+  common::Summary s;
+  s.Add("scenario", scenario.name);
+  s.Add("algorithm", optimize::AlgorithmName(config.algorithm));
+  s.Add("best_fitness", result.best_fitness);
+  std::string genome_json = "{";
+  for (size_t i = 0; i < config.bounds.size(); ++i) {
+    s.Add("best." + config.bounds[i].name, result.best_genome[i]);
+    genome_json += (i ? ", " : "") + common::JsonEscape(config.bounds[i].name) + ": " +
+                   common::FormatDouble(result.best_genome[i]);
+  }
+  genome_json += "}";
+  s.AddRaw("best_genome", genome_json);
+  // best_mean_distance_x_m, best_mean_deviation_y_m, best_mean_fell (fraction of the
+  // repetitions), best_mean_speed_x_mps.
+  for (size_t m = 0; m < result.best_metrics.size() && m < std::size(kMetricNames); ++m)
+    s.Add(std::string("best_mean_") + (m == kMetricSpeed ? "speed_x_mps" : kMetricNames[m]), result.best_metrics[m]);
+  s.Add("evaluations", static_cast<long long>(result.evaluations));
+  s.Add("generations", result.generations_done);
+  s.Add("population", config.population);
+  s.Add("evaluations_per_candidate", config.evaluations_per_candidate);
+  s.Add("seed", static_cast<long long>(config.seed));
+  s.Add("wall_time_s", result.wall_time_s);
+  s.Add("evaluations_per_second", last_evals_per_second);
+  s.Add("threads", evaluator->Parallelism());
+  s.Add("mpi", use_mpi);
+  s.Add("out", out_dir);
+  std::fputs(s.ToText().c_str(), stdout);
+  common::WriteFileAtomically(out_dir + "/summary.json", s.ToJson());
+  return 0;
+}
+
+}  // namespace naowalk::cli
