@@ -231,6 +231,9 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   // (its evaluations_per_candidate seeds), so no re-evaluation is needed here.
   const walk::WalkParams best_params = WithGenome(base_params, config, result.best_genome);
   common::WriteFileAtomically(out_dir + "/best.yaml", loop::WalkParamsToYaml(best_params));
+  if (result.best_fitness >= kInvalidFitness)
+    std::fprintf(stderr, "naowalk optimize: warning: no candidate had valid walk parameters; %s/best.yaml is "
+                 "not a usable parameter file\n", out_dir.c_str());
 
   common::Summary s;
   s.Add("scenario", scenario.name);

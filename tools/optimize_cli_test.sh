@@ -89,6 +89,14 @@ case_errors() {
   expect_status nonzero resume_empty "$NAOWALK" optimize --scenario forward --config "$SMOKE" --seconds 0.5 --out empty --resume
   expect_stderr resume_empty "checkpoint"
 
+  # Parameter sets that fail WalkParams::Validate() (torso too high to reach) are candidates
+  # with fitness 1000, not a crash.
+  printf '%s\n' "population: 4" "generations: 2" "ga: {elite_count: 1}" "evaluations_per_candidate: 2" \
+    "bounds:" "  - {name: step_x_m, min: 0.0, max: 0.05}" "  - {name: z0_torso_m, min: 0.42, max: 0.42}" >invalid.yaml
+  expect_status 0 invalid_params "$NAOWALK" optimize --scenario forward --config invalid.yaml --seconds 0.5 --out E4 --quiet
+  [ "$(cut -d, -f2-4 E4/history.csv | tail -n +2 | sort -u)" = "1000,1000,1000" ] &&
+    pass "invalid candidates score 1000" || fail "invalid candidates: $(cat E4/history.csv)"
+
   expect_status 0 first_run "$NAOWALK" optimize --scenario forward --config "$SMOKE" --generations 1 --seconds 0.5 --out E3 --quiet
   cp E3/history.csv history.before
   expect_status nonzero second_run "$NAOWALK" optimize --scenario forward --config "$SMOKE" --generations 1 --seconds 0.5 --out E3 --quiet
