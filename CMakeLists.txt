@@ -66,3 +66,24 @@ foreach(dir tools tools/loop tools/optimize tests)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Installable package: libraries, headers, models and configs; find_package(naowalk).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS naowalk_sim naowalk_walk naowalk_loop naowalk_common naowalk_warnings
+        EXPORT naowalkTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+if(TARGET naowalk)
+  install(TARGETS naowalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+foreach(dir sim walk tools/loop tools/common)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} FILES_MATCHING PATTERN "*.h"
+          PATTERN "render" EXCLUDE)
+endforeach()
+install(DIRECTORY models configs DESTINATION ${CMAKE_INSTALL_DATADIR}/naowalk)
+install(EXPORT naowalkTargets NAMESPACE naowalk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/naowalk)
+configure_package_config_file(cmake/naowalkConfig.cmake.in ${PROJECT_BINARY_DIR}/naowalkConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/naowalk)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/naowalkConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/naowalkConfig.cmake ${PROJECT_BINARY_DIR}/naowalkConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/naowalk)

@@ -15,3 +15,9 @@ if(NAOWALK_BUILD_TESTS)
     add_test(NAME plot_script_on_samples COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/data/plots/run_plot_test.sh)
   endif()
 endif()
+
+if(NAOWALK_BUILD_TESTS)
+  add_test(NAME install_and_build_example_controller
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_example_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_and_build_example_controller PROPERTIES TIMEOUT 600)
+endif()
