@@ -5,7 +5,8 @@
 // MPI: in a build with NAOWALK_HAVE_MPI, `--mpi` (or running under mpirun with more than one
 // rank, detected from OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_SIZE) splits every batch over the
 // ranks with MpiBatchEvaluator. Rank 0 runs the optimiser and writes every file; the other
-// ranks evaluate, print nothing and exit 0. The results equal a threaded run's.
+// ranks evaluate, print nothing and exit 0. The results equal a threaded run's. Without
+// NAOWALK_HAVE_MPI, --mpi or an mpirun of several ranks is a usage error (exit 2).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -145,10 +146,10 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   run_scenario.beam_noise_yaw_rad = noise.beam_yaw_rad;
   const double seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
 
-  bool use_mpi = a.Flag("mpi") || UnderMpiRun();
+  const bool use_mpi = a.Flag("mpi") || UnderMpiRun();
 #ifndef NAOWALK_HAVE_MPI
-  if (a.Flag("mpi")) a.Fail("mpi", "a naowalk built with -DNAOWALK_WITH_MPI=ON", "a build without MPI");
-  use_mpi = false;
+  // Every rank would otherwise run the whole optimisation into the same directory.
+  if (use_mpi) a.Fail("mpi", "a naowalk built with -DNAOWALK_WITH_MPI=ON for --mpi or mpirun", "a build without MPI");
 #endif
 
   // One const model shared by all workers; each worker owns its world (ClosedLoop) and builds
