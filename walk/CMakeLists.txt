@@ -10,7 +10,7 @@ add_library(naowalk_walk
   engine.cc
   lqg_experiment.cc
 )
-target_include_directories(naowalk_walk PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(naowalk_walk PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(naowalk_walk PUBLIC Eigen3::Eigen PRIVATE naowalk_warnings)
 
 naowalk_add_test(walk_leg_kinematics_test SOURCES leg_kinematics_test.cc LIBS naowalk_walk)
