@@ -120,6 +120,7 @@ void WalkEngine::Reset() {
   zmp_f_next_.setZero();
   roll_est_ = 0.0;
   pitch_est_ = 0.0;
+  tilt_initialized_ = false;
   step_x_scale_ = 0.0;
   prev_torso_yaw_ = 0.0;
   zmp_meas_.setZero();
@@ -343,8 +344,11 @@ EngineOutput WalkEngine::Tick(const EngineInput& in) {
     const double pitch_acc =
         std::atan2(-in.accel_T.x(), std::hypot(in.accel_T.y(), in.accel_T.z()));
     const double roll_acc = std::atan2(in.accel_T.y(), in.accel_T.z());
-    pitch_est_ = a * pitch_gyro + (1.0 - a) * pitch_acc;
-    roll_est_ = a * roll_gyro + (1.0 - a) * roll_acc;
+    // The first valid reading initialises the filter (no start-up transient).
+    const double blend = tilt_initialized_ ? a : 0.0;
+    pitch_est_ = blend * pitch_gyro + (1.0 - blend) * pitch_acc;
+    roll_est_ = blend * roll_gyro + (1.0 - blend) * roll_acc;
+    tilt_initialized_ = true;
   } else {
     pitch_est_ = pitch_gyro;
     roll_est_ = roll_gyro;

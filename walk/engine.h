@@ -134,6 +134,7 @@ class WalkEngine {
   Eigen::Vector2d chi_ = Eigen::Vector2d::Zero();  // planned chi (see engine.cc), W
   Eigen::Vector2d chi_init_start_ = Eigen::Vector2d::Zero();
   double roll_est_ = 0.0, pitch_est_ = 0.0;
+  bool tilt_initialized_ = false;
   JointVector last_q_{};
   Eigen::Vector2d zmp_meas_ = Eigen::Vector2d::Zero();
   double step_x_scale_ = 0.0;  // arm swing scale, current step_x / max_step_x

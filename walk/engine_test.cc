@@ -27,6 +27,9 @@ namespace {
 
 // Feet "side by side" after a stop: same x and yaw to floating-point noise.
 constexpr double kSideBySideTolerance = 1e-9;
+// A stable loop keeps the estimate within a few cm of the reference (the reference's velocity
+// jumps at step boundaries excite it); an unstable one drifts by decimetres.
+constexpr double kBoundedLoopErrorM = 0.05;
 
 EngineInput StandingInput(const JointVector& q) {
   EngineInput in;
@@ -53,19 +56,32 @@ bool InTable(WalkPhase from, WalkTrigger trigger, WalkPhase to) {
   return false;
 }
 
-// Ticks with ideal kinematic feedback: the measured joints are the previous targets and the
-// IMU reads the commanded torso pitch.
+// Ticks with ideal feedback: the measured joints are the previous targets and the IMU reads
+// the torso orientation those joints imply with the left sole flat on the ground
+// (accelerometer = gravity in T, gyro = finite-difference rate).
 struct Loop {
   WalkEngine engine;
   JointVector q;
+  Eigen::Matrix3d R_WT_prev = Eigen::Matrix3d::Identity();
+  bool first = true;
   explicit Loop(const WalkParams& p) : engine(p, LegGeometry::ForRobotType(p.robot_type)) {
     q = engine.stand_pose();
   }
   EngineOutput Tick(const WalkCommand& cmd) {
     EngineInput in = StandingInput(q);
     in.command = cmd;
-    const double pitch = engine.params().ti_to_rad;
-    in.accel_T = kGravity * Eigen::Vector3d(-std::sin(pitch), 0.0, std::cos(pitch));
+    LegAngles ql;
+    for (int j = 0; j < 6; ++j) ql[j] = q[FirstLegJoint(Foot::kLeft) + j];
+    const Pose3 sole = LegForwardKinematics(LegGeometry::ForRobotType(engine.params().robot_type),
+                                            Foot::kLeft, ql);
+    in.accel_T = sole.R * Eigen::Vector3d(0.0, 0.0, kGravity);
+    const Eigen::Matrix3d R_WT = sole.R.transpose();
+    if (!first) {
+      const Eigen::AngleAxisd aa(Eigen::Matrix3d(R_WT_prev.transpose() * R_WT));
+      in.gyro_T = aa.angle() * aa.axis() / kTickS;
+    }
+    R_WT_prev = R_WT;
+    first = false;
     const EngineOutput out = engine.Tick(in);
     q = out.q_target;
     return out;
@@ -195,6 +211,36 @@ TEST(WalkEngine, TickIsAllocationFreeAndIkStaysInRange) {
   }
   EXPECT_EQ(g_allocations - before, 0);
   EXPECT_EQ(clamped, 0);
+}
+
+TEST(WalkEngine, ClosedLoopStaysOnReferenceForEveryFeedbackGain) {
+  // With ideal feedback the estimate must stay near the reference whatever share of the LQG
+  // correction is applied (a diverging loop would drift by decimetres and clamp the IK).
+  // The harness IMU takes the left sole as flat and fixed, which is only exact without turning,
+  // so the full gain is checked on a straight walk and the partial gains on an omni walk.
+  struct Case {
+    double gain;
+    WalkCommand cmd;
+  };
+  for (const Case& c : {Case{0.0, {true, 0.06, 0.02, -0.1}}, Case{0.5, {true, 0.06, 0.02, -0.1}},
+                        Case{1.0, {true, 0.05, 0.0, 0.0}}}) {
+    const double gain = c.gain;
+    WalkParams p;
+    p.feedback_gain = gain;
+    Loop loop{p};
+    double max_err = 0.0;
+    int clamped = 0;
+    for (int k = 0; k < 600; ++k) {
+      WalkCommand cmd = c.cmd;
+      cmd.walk = k < 450;
+      const EngineOutput out = loop.Tick(cmd);
+      max_err = std::max(max_err, (out.com_est_W - out.com_ref_W).head<2>().norm());
+      clamped += out.ik_clamped;
+    }
+    std::printf("feedback_gain %.1f: max |estimate - reference| %.4f m\n", gain, max_err);
+    EXPECT_LT(max_err, kBoundedLoopErrorM) << gain;
+    EXPECT_EQ(clamped, 0) << gain;
+  }
 }
 
 TEST(WalkEngine, DeterministicBitIdentical) {
