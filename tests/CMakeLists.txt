@@ -21,3 +21,8 @@ if(NAOWALK_BUILD_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_example_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(install_and_build_example_controller PROPERTIES TIMEOUT 600)
 endif()
+
+# Fuzz targets (NAOWALK_FUZZ) and the replay of their corpora (tests/fuzz/CMakeLists.txt).
+if((NAOWALK_FUZZ OR NAOWALK_BUILD_TESTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()

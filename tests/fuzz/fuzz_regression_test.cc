@@ -1,0 +1,128 @@
+// Replays every file under tests/fuzz/corpus/<target>/ and tests/fuzz/regressions/<target>/
+// through the fuzz target's entry function, each in a forked child so that one crashing input
+// neither hides the others nor takes the test binary down. Strict: every input must return 0
+// within kTimeoutS; a failing input is reported by path with the child's exit status.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "tests/fuzz/fuzz_targets.h"
+#include "tools/optimize/checkpoint.h"
+
+namespace naowalk::fuzz {
+namespace {
+
+namespace fs = std::filesystem;
+
+using FuzzFunction = int (*)(const uint8_t*, size_t);
+
+// An input that takes longer than this is a hang (the fuzzers use -timeout=10; sanitizer
+// builds are several times slower than libFuzzer's).
+constexpr unsigned kTimeoutS = 60;
+
+// Exit codes of the child besides 0.
+constexpr int kExitNonZeroReturn = 2;
+constexpr int kExitException = 3;
+
+std::vector<fs::path> Inputs(const std::string& target) {
+  std::vector<fs::path> files;
+  for (const char* kind : {"corpus", "regressions"}) {
+    const fs::path dir = fs::path(NAOWALK_SOURCE_DIR) / "tests/fuzz" / kind / target;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.is_regular_file() && entry.path().filename().string()[0] != '.')  // not .gitkeep
+        files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Runs one input in a child; returns "" on success or what went wrong.
+std::string RunOne(FuzzFunction function, const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) return "unreadable";
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) return std::string("fork failed: ") + std::strerror(errno);
+  if (pid == 0) {
+    alarm(kTimeoutS);
+    int rc = 0;
+    try {
+      rc = function(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: undocumented exception escaped: %s\n", path.c_str(), e.what());
+      std::fflush(stderr);
+      _exit(kExitException);
+    } catch (...) {
+      std::fprintf(stderr, "%s: undocumented non-std exception escaped\n", path.c_str());
+      std::fflush(stderr);
+      _exit(kExitException);
+    }
+    _exit(rc == 0 ? 0 : kExitNonZeroReturn);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return "waitpid failed";
+  if (WIFEXITED(status)) {
+    switch (WEXITSTATUS(status)) {
+      case 0: return "";
+      case kExitNonZeroReturn: return "target returned non-zero";
+      case kExitException: return "an undocumented exception escaped";
+      default: return "exit status " + std::to_string(WEXITSTATUS(status)) + " (sanitizer report?)";
+    }
+  }
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (sig == SIGALRM) return "hang: still running after " + std::to_string(kTimeoutS) + " s";
+    return std::string("killed by signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")";
+  }
+  return "unknown child status";
+}
+
+void ReplayAll(const std::string& target, FuzzFunction function) {
+  const std::vector<fs::path> files = Inputs(target);
+  ASSERT_FALSE(files.empty()) << "no seed corpus for " << target;
+  int failed = 0;
+  for (const fs::path& file : files) {
+    const std::string error = RunOne(function, file);
+    if (!error.empty()) {
+      ++failed;
+      ADD_FAILURE() << target << ": " << file.string() << ": " << error;
+    }
+  }
+  std::printf("%s: %zu inputs replayed, %d failed\n", target.c_str(), files.size(), failed);
+}
+
+TEST(FuzzRegression, Urdf) { ReplayAll("fuzz_urdf", FuzzUrdf); }
+TEST(FuzzRegression, WorldConfig) { ReplayAll("fuzz_world_config", FuzzWorldConfig); }
+TEST(FuzzRegression, ScenarioParams) { ReplayAll("fuzz_scenario_params", FuzzScenarioParams); }
+TEST(FuzzRegression, Checkpoint) { ReplayAll("fuzz_checkpoint", FuzzCheckpoint); }
+TEST(FuzzRegression, GaConfig) { ReplayAll("fuzz_ga_config", FuzzGaConfig); }
+
+// The seed checkpoints must be accepted, so the payload fuzzing starts from valid states:
+// the checksum the target recomputes agrees with the optimiser's own.
+TEST(FuzzRegression, SeedCheckpointsAreValid) {
+  for (const fs::path& file : Inputs("fuzz_checkpoint")) {
+    if (file.parent_path().filename() != "fuzz_checkpoint" ||
+        file.parent_path().parent_path().filename() != "corpus")
+      continue;
+    std::ifstream in(file, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (bytes.rfind("NWOPTCK1", 0) != 0) continue;  // deliberately corrupt seeds
+    EXPECT_NO_THROW(optimize::DecodeCheckpoint(bytes, file.string())) << file;
+  }
+}
+
+}  // namespace
+}  // namespace naowalk::fuzz

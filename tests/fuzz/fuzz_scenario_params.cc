@@ -1,0 +1,50 @@
+// Fuzz target: the same YAML text as a scenario and as walk parameters.
+#include <string>
+
+#include "sim/world_config.h"
+#include "tests/fuzz/fuzz_targets.h"
+#include "tools/loop/scenario.h"
+#include "walk/walk_params.h"
+
+namespace naowalk::fuzz {
+namespace {
+
+void CheckScenario(const loop::Scenario& s) {
+  if (s.commands.empty()) OracleFailure("scenario: parsed with no commands");
+  for (size_t i = 1; i < s.commands.size(); ++i)
+    if (!(s.commands[i].at_s > s.commands[i - 1].at_s))
+      OracleFailure("scenario: command times not increasing at index " + std::to_string(i));
+  // CommandAt over the whole run, "params" entries resolved from the defaults.
+  const walk::WalkParams params;
+  for (double t = 0.0; t <= s.seconds; t += s.seconds / 8) s.CommandAt(t, params);
+}
+
+}  // namespace
+
+int FuzzScenarioParams(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    CheckScenario(loop::ParseScenario(text, "fuzz_scenario.yaml"));
+  } catch (const sim::ConfigError&) {
+  }
+
+  walk::WalkParams params;
+  try {
+    params = loop::ParseWalkParams(text, "fuzz_walk.yaml");
+  } catch (const sim::ConfigError&) {
+    return 0;
+  }
+  const std::string yaml = loop::WalkParamsToYaml(params);
+  std::string again;
+  try {
+    again = loop::WalkParamsToYaml(loop::ParseWalkParams(yaml, "round_trip.yaml"));
+  } catch (const sim::ConfigError& e) {
+    OracleFailure(std::string("walk params: WalkParamsToYaml output is rejected: ") + e.what());
+  }
+  if (again != yaml) OracleFailure("walk params: YAML round trip changed the parameters:\n" + yaml + "---\n" + again);
+  return 0;
+}
+
+}  // namespace naowalk::fuzz
+
+NAOWALK_FUZZ_ENTRY(FuzzScenarioParams)

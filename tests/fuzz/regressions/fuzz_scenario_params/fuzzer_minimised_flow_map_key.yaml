@@ -1,0 +1,2 @@
+#gae}
+{at_}: {x0, step_the}

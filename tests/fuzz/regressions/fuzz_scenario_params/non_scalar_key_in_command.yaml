@@ -1,0 +1,2 @@
+commands:
+  - {at_s: 0, [x]: 0}
