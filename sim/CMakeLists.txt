@@ -6,6 +6,7 @@ find_package(yaml-cpp REQUIRED)
 
 add_library(naowalk_sim
   robot_model.cc
+  scene_from_pose.cc
   strict_yaml.cc
   world.cc
   world_config.cc
@@ -24,6 +25,7 @@ endif()
 naowalk_add_test(sim_robot_model_test SOURCES robot_model_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_world_test SOURCES world_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_world_config_test SOURCES world_config_test.cc LIBS naowalk_sim)
+naowalk_add_test(sim_scene_from_pose_test SOURCES scene_from_pose_test.cc LIBS naowalk_sim)
 if(NAOWALK_BUILD_TESTS)
   find_program(CHECK_URDF check_urdf)
   find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -10,11 +10,11 @@ target_link_libraries(naowalk_common PRIVATE naowalk_warnings)
 add_executable(naowalk
   naowalk.cc
   cmd_model_stand.cc
+  cmd_render.cc
   cmd_walk.cc
   cmd_lqg.cc
   cmd_optimize.cc
   walk_outputs.cc
-  cmd_stubs_tmp.cc
 )
 target_compile_definitions(naowalk PRIVATE NAOWALK_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(naowalk PRIVATE naowalk_loop naowalk_sim naowalk_common naowalk_warnings)
@@ -40,4 +40,16 @@ if(NAOWALK_BUILD_TESTS)
         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test_${case} ${case})
     set_tests_properties(${name} PROPERTIES TIMEOUT 600)
   endforeach()
+endif()
+
+# naowalk render from a walk log: video frame count and size, still frame, bad input, and the
+# simulation unchanged by --video.
+if(NAOWALK_BUILD_TESTS AND TARGET naowalk_render)
+  find_program(FFMPEG ffmpeg)
+  find_program(FFPROBE ffprobe)
+  if(FFMPEG AND FFPROBE)
+    add_test(NAME render_cli_from_log
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/render_cli_test.sh $<TARGET_FILE:naowalk> ${FFPROBE})
+    set_tests_properties(render_cli_from_log PROPERTIES TIMEOUT 600)
+  endif()
 endif()
