@@ -167,7 +167,10 @@ void YamlReader::Section(const std::string& key, const std::function<void(YamlRe
 void YamlReader::RejectUnknownKeys() const {
   if (!node_.IsMap()) return;
   for (const auto& item : node_) {
-    const std::string key = item.first.as<std::string>();
+    if (!item.first.IsScalar())
+      throw ConfigError(file_ + ": " + (path_.empty() ? std::string("top level") : path_) +
+                        ": expected string keys, got a key that is " + DescribeYaml(item.first));
+    const std::string key = item.first.Scalar();
     if (!known_.count(key)) {
       std::string list;
       for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;

@@ -99,7 +99,10 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
   // "commands" and "pushes" are sequences read above, so unknown keys are checked by hand.
   if (root.IsMap()) {
     for (const auto& item : root) {
-      const std::string key = item.first.as<std::string>();
+      if (!item.first.IsScalar())
+        throw ConfigError(source + ": top level: expected string keys, got a key that is " +
+                          sim::DescribeYaml(item.first));
+      const std::string key = item.first.Scalar();
       static const char* kKeys[] = {"name", "description", "seconds", "params", "start", "beam_noise", "commands", "pushes"};
       bool ok = false;
       for (const char* k : kKeys) ok = ok || key == k;
