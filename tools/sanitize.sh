@@ -29,7 +29,7 @@ rm -rf "$logs"
 mkdir -p "$logs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:log_path=$logs/asan"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan"
-lsan="report_objects=1"
+lsan="report_objects=1:print_suppressions=0"  # suppressed leaks write no log file
 if [[ -f $supp ]]; then lsan="$lsan:suppressions=$supp"; fi
 export LSAN_OPTIONS="$lsan"
 
