@@ -16,7 +16,8 @@ if(NAOWALK_BUILD_TESTS)
   endif()
 endif()
 
-if(NAOWALK_BUILD_TESTS)
+# Not under the sanitizers: the installed libraries would then need the sanitizer runtimes too.
+if(NAOWALK_BUILD_TESTS AND NOT NAOWALK_SANITIZE)
   add_test(NAME install_and_build_example_controller
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_example_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(install_and_build_example_controller PROPERTIES TIMEOUT 600)
