@@ -62,6 +62,18 @@ TEST(ScenarioTest, ForwardIsFastAndStraight) {
   EXPECT_LT(std::abs(s.deviation_y_m), 0.15 * s.distance_x_m);
 }
 
+// configs/walk_forward_ga.yaml, the GA's result: 0.834 m/s without noise, 0.80 m/s mean over
+// 40 noisy seeds (README). The floor leaves 15% as above.
+TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
+  LoadedScenario r = Load("forward");
+  r.params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");
+  ClosedLoop loop(Nao(), sim::WorldConfig{});
+  PaperWalkController controller(*Nao(), r.params);
+  const RunSummary s = loop.Run(r.scenario, controller, r.params, RunOptions{});
+  EXPECT_FALSE(s.fell);
+  EXPECT_GT(s.mean_speed_x_mps, 0.7);
+}
+
 TEST(ScenarioTest, OmniTurnsRightWhileWalkingDiagonally) {
   const RunSummary s = Simulate("omni");
   EXPECT_FALSE(s.fell);
