@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace naowalk::common {
@@ -57,6 +59,14 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     ::fsync(dir);
     ::close(dir);
   }
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": expected a readable file, got " + std::strerror(errno));
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
 }
 
 void CheckDirectoryWritable(const std::string& directory) {

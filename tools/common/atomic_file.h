@@ -13,6 +13,9 @@ void WriteFileAtomically(const std::string& path, const std::string& content);
 // Throws std::runtime_error naming the directory if files cannot be created in it.
 void CheckDirectoryWritable(const std::string& directory);
 
+// The whole file as bytes. Throws std::runtime_error naming the path if it cannot be read.
+std::string ReadFile(const std::string& path);
+
 // Directory part of a path ("." if none).
 std::string DirectoryOf(const std::string& path);
 

@@ -3,7 +3,6 @@
 find_package(yaml-cpp REQUIRED)
 
 add_library(naowalk_optimize
-  atomic_file.cc
   batch_evaluator.cc
   checkpoint.cc
   optimizer.cc
@@ -12,7 +11,7 @@ add_library(naowalk_optimize
 )
 target_include_directories(naowalk_optimize PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naowalk_optimize
-  PUBLIC Threads::Threads
+  PUBLIC Threads::Threads naowalk_common
   PRIVATE yaml-cpp Eigen3::Eigen naowalk_warnings)
 
 set(NAOWALK_OPTIMIZE_HAVE_MPI OFF)

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "tools/optimize/atomic_file.h"
+#include "tools/common/atomic_file.h"
 #include "tools/optimize/rng.h"
 
 namespace naowalk::optimize {
@@ -340,7 +340,7 @@ RunResult Optimizer::Run(const RunOptions& options) {
       if (!fs::exists(checkpoint_path))
         throw std::runtime_error(checkpoint_path +
                                  ": cannot resume: no checkpoint (run without resume to start)");
-      state = DecodeCheckpoint(ReadFile(checkpoint_path), checkpoint_path);
+      state = DecodeCheckpoint(common::ReadFile(checkpoint_path), checkpoint_path);
       if (state.fingerprint != fingerprint)
         throw std::runtime_error(checkpoint_path + ": checkpoint is from another configuration (fingerprint " +
                                  Hex(state.fingerprint) + ", expected " + Hex(fingerprint) + ")");
@@ -349,8 +349,8 @@ RunResult Optimizer::Run(const RunOptions& options) {
       throw std::runtime_error(dir + ": already holds results (checkpoint.bin or history.csv); pass "
                                "resume to continue that run or choose another directory");
     }
-    WriteFileAtomically(dir + "/config.yaml", ToYaml(c));
-    if (options.resume) WriteFileAtomically(history_path, HistoryCsv(c, state.history));
+    common::WriteFileAtomically(dir + "/config.yaml", ToYaml(c));
+    if (options.resume) common::WriteFileAtomically(history_path, HistoryCsv(c, state.history));
   }
 
   Rng rng(c.seed);
@@ -439,8 +439,8 @@ RunResult Optimizer::Run(const RunOptions& options) {
 
     // Checkpoint first, then history: a history line implies its checkpoint is on disk.
     if (!dir.empty()) {
-      WriteFileAtomically(checkpoint_path, EncodeCheckpoint(state));
-      WriteFileAtomically(history_path, HistoryCsv(c, state.history));
+      common::WriteFileAtomically(checkpoint_path, EncodeCheckpoint(state));
+      common::WriteFileAtomically(history_path, HistoryCsv(c, state.history));
     }
 
     if (options.on_generation) {

@@ -12,7 +12,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "tools/optimize/atomic_file.h"
+#include "tools/common/atomic_file.h"
 #include "tools/optimize/test_problems.h"
 
 namespace naowalk::optimize {
@@ -169,7 +169,7 @@ TEST(Optimizer, HistoryIsBitIdenticalForAnyThreadCount) {
       RunOptions options;
       options.out_dir = dir;
       results[threads] = optimizer.Run(options);
-      histories[threads] = ReadFile(dir + "/history.csv");
+      histories[threads] = common::ReadFile(dir + "/history.csv");
     }
     EXPECT_EQ(std::count(histories[1].begin(), histories[1].end(), '\n'), 16);
     for (int threads : {2, 4}) {
@@ -185,7 +185,7 @@ TEST(Optimizer, HistoryIsBitIdenticalForAnyThreadCount) {
     RunOptions options;
     options.out_dir = base + "/other_seed";
     optimizer.Run(options);
-    EXPECT_NE(ReadFile(options.out_dir + "/history.csv"), histories[1]);
+    EXPECT_NE(common::ReadFile(options.out_dir + "/history.csv"), histories[1]);
   }
 }
 
@@ -203,9 +203,9 @@ TEST(Optimizer, WritesHistoryConfigAndReportsEveryGeneration) {
   EXPECT_EQ(reports.back().evaluations_done, result.evaluations);
   EXPECT_EQ(reports.back().eta_s, 0.0);
   EXPECT_LE(reports.back().best, reports.front().best);  // elitism: never worse
-  const std::string history = ReadFile(dir + "/history.csv");
+  const std::string history = common::ReadFile(dir + "/history.csv");
   EXPECT_EQ(history.substr(0, history.find('\n')), "generation,best,mean,worst,evaluations,p0,p1");
-  EXPECT_EQ(ParseOptimizerConfig(ReadFile(dir + "/config.yaml"), "config.yaml", {}).seed, c.seed);
+  EXPECT_EQ(ParseOptimizerConfig(common::ReadFile(dir + "/config.yaml"), "config.yaml", {}).seed, c.seed);
   EXPECT_TRUE(fs::exists(dir + "/checkpoint.bin"));
   EXPECT_FALSE(fs::exists(dir + "/checkpoint.bin.tmp"));
   EXPECT_FALSE(fs::exists(dir + "/history.csv.tmp"));
@@ -215,7 +215,7 @@ TEST(Optimizer, WritesHistoryConfigAndReportsEveryGeneration) {
 
 std::map<std::string, std::string> Snapshot(const std::string& dir) {
   std::map<std::string, std::string> files;
-  for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = ReadFile(e.path().string());
+  for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = common::ReadFile(e.path().string());
   return files;
 }
 
@@ -279,7 +279,7 @@ TEST_F(OptimizerBadInput, BoundsWithMinAboveMaxAreRejected) {
 
 TEST_F(OptimizerBadInput, UnknownParameterNameIsRejectedByTheLoader) {
   const std::string path = dir_ + "/ga.yaml";
-  WriteFileAtomically(path, "bounds: [{name: knee, min: 0, max: 1}]\n");
+  common::WriteFileAtomically(path, "bounds: [{name: knee, min: 0, max: 1}]\n");
   try {
     LoadOptimizerConfig(path, {"step_x"});
     FAIL() << "no exception";
@@ -301,7 +301,7 @@ TEST_F(OptimizerBadInput, ExistingResultsAreNotOverwrittenWithoutResume) {
 
 TEST_F(OptimizerBadInput, UnwritableOutputDirectoryIsNamedBeforeAnyEvaluation) {
   // A path below a regular file cannot be created, even by root.
-  WriteFileAtomically(dir_ + "/plain_file", "x");
+  common::WriteFileAtomically(dir_ + "/plain_file", "x");
   before_ = Snapshot(dir_);
   RunOptions options;
   options.out_dir = dir_ + "/plain_file/out";
@@ -330,7 +330,7 @@ TEST_F(OptimizerBadInput, TruncatedCheckpointIsReportedAsCorrupt) {
   const std::string path = dir_ + "/checkpoint.bin";
   std::string bytes = before_.at("checkpoint.bin");
   bytes.resize(bytes.size() - 5);
-  WriteFileAtomically(path, bytes);
+  common::WriteFileAtomically(path, bytes);
   before_ = Snapshot(dir_);
   const size_t payload = before_.at("checkpoint.bin").size() + 5 - 24;
   EXPECT_EQ(Resume(config_), path + ": expected " + std::to_string(payload) + " payload bytes, got " +
@@ -344,7 +344,7 @@ TEST_F(OptimizerBadInput, FlippedByteInCheckpointIsReportedAsCorrupt) {
   for (size_t pos : {size_t{3}, size_t{40}, before_.at("checkpoint.bin").size() - 1}) {
     std::string bytes = before_.at("checkpoint.bin");
     bytes[pos] = static_cast<char>(bytes[pos] ^ 0x10);
-    WriteFileAtomically(path, bytes);
+    common::WriteFileAtomically(path, bytes);
     const auto snapshot = Snapshot(dir_);
     const std::string error = Resume(config_);
     EXPECT_EQ(error.rfind(path + ": expected ", 0), 0u) << error;
@@ -378,7 +378,7 @@ TEST_F(OptimizerBadInput, EvaluatorFailureLeavesTheLastCheckpointResumable) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("failed: sim died"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(before_.at("checkpoint.bin"), ReadFile(dir_ + "/checkpoint.bin"));
+  EXPECT_EQ(before_.at("checkpoint.bin"), common::ReadFile(dir_ + "/checkpoint.bin"));
   EXPECT_EQ(Resume(c), "");
 }
 
