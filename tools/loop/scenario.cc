@@ -73,7 +73,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
       ReadStep(c, "step_y_m", seg.step_y_m, seg.y_from_params, 0.2);
       ReadStep(c, "step_theta_rad", seg.step_theta_rad, seg.theta_from_params, 1.0);
       c.RejectUnknownKeys();
-      if (!s.commands.empty() && seg.at_s < s.commands.back().at_s)
+      if (!s.commands.empty() && seg.at_s <= s.commands.back().at_s)
         throw ConfigError(c.Where("at_s") + ": expected times in increasing order, got " +
                           common::FormatDouble(seg.at_s) + " after " + common::FormatDouble(s.commands.back().at_s));
       s.commands.push_back(seg);

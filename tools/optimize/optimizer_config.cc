@@ -1,5 +1,7 @@
 #include "tools/optimize/optimizer_config.h"
 
+#include <cctype>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -166,6 +168,10 @@ void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::st
       Fail(where, key + ".name", "one of {" + list + "}", "\"" + b.name + "\"");
     }
     CheckRange(!b.name.empty(), where, key + ".name", "a non-empty name", "\"\"");
+    // Identifiers only: names are written back unquoted to config.yaml and history.csv.
+    bool identifier = !std::isdigit(static_cast<unsigned char>(b.name[0]));
+    for (char ch : b.name) identifier = identifier && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_');
+    CheckRange(identifier, where, key + ".name", "a name of letters, digits and _", "a name with other characters");
     CheckRange(seen.insert(b.name).second, where, key + ".name", "a name not used before",
                "duplicate \"" + b.name + "\"");
     CheckRange(std::isfinite(b.min) && std::isfinite(b.max), where, key,

@@ -1,0 +1,4 @@
+# Walk # Walk +.0}ddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddd
+commands:
+  - # Wah+dddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddnds:
+  - # Vahÿÿÿÿÿÿ®®®.
