@@ -118,9 +118,10 @@ TEST(WorldTest, QuickStepOptionFailsSafely) {
   config.physics.stepper = Stepper::kQuickStep;
   World world(Nao(), config);
   StandAndHash(world, 500);
-  // Whatever QuickStep does at 0.02 s, it is reported, never an abort.
-  SUCCEED() << "QuickStep status after 10 s: fell=" << world.fallen() << " dead=" << world.dead();
-  EXPECT_EQ(world.dead(), world.Step() == StepStatus::kNonFinite || world.dead());
+  // QuickStep diverges on this model within about 10 steps (sim_benchmark); the divergence
+  // must come back as a status while the process carries on.
+  EXPECT_TRUE(world.dead() || world.fallen());
+  EXPECT_NE(world.Step(), StepStatus::kOk);
 }
 
 TEST(WorldTest, HugeImpulseIsAStatusNotACrash) {

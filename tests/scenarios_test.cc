@@ -36,11 +36,8 @@ LoadedScenario Load(const std::string& name) {
 
 // The noise level the GA evaluates with (configs/noise_ga.yaml).
 sim::WorldConfig NoisyWorld(Scenario& scenario) {
-  const NoiseConfig n = LoadNoiseConfig(kConfigs + "/noise_ga.yaml");
   sim::WorldConfig config;
-  config.sensors.noise = {n.joint_angle_rad, n.joint_rate_radps, n.gyro_radps, n.accel_mps2, n.foot_force_n};
-  scenario.beam_noise_xy_m = n.beam_xy_m;
-  scenario.beam_noise_yaw_rad = n.beam_yaw_rad;
+  ApplyNoise(LoadNoiseConfig(kConfigs + "/noise_ga.yaml"), config, scenario);
   return config;
 }
 

@@ -139,11 +139,8 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   const std::string noise_path = a.String("noise", configs + "/noise_ga.yaml");
   const loop::NoiseConfig noise = loop::LoadNoiseConfig(noise_path);
   sim::WorldConfig world_config;
-  world_config.sensors.noise = {noise.joint_angle_rad, noise.joint_rate_radps, noise.gyro_radps, noise.accel_mps2,
-                                noise.foot_force_n};
   loop::Scenario run_scenario = scenario;
-  run_scenario.beam_noise_xy_m = noise.beam_xy_m;
-  run_scenario.beam_noise_yaw_rad = noise.beam_yaw_rad;
+  loop::ApplyNoise(noise, world_config, run_scenario);
   const double seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
 
   const bool use_mpi = a.Flag("mpi") || UnderMpiRun();

@@ -32,10 +32,7 @@ int RunWalk(const Words& words) {
   loop::NoiseConfig noise;
   if (a.Has("noise")) {
     noise = loop::LoadNoiseConfig(a.String("noise", ""));
-    world_config.sensors.noise = {noise.joint_angle_rad, noise.joint_rate_radps, noise.gyro_radps, noise.accel_mps2,
-                                  noise.foot_force_n};
-    run_scenario.beam_noise_xy_m = noise.beam_xy_m;
-    run_scenario.beam_noise_yaw_rad = noise.beam_yaw_rad;
+    loop::ApplyNoise(noise, world_config, run_scenario);
   }
   loop::RunOptions options;
   options.seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));

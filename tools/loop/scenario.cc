@@ -197,6 +197,12 @@ NoiseConfig LoadNoiseConfig(const std::string& path) {
   return n;
 }
 
+void ApplyNoise(const NoiseConfig& n, sim::WorldConfig& world, Scenario& scenario) {
+  world.sensors.noise = {n.joint_angle_rad, n.joint_rate_radps, n.gyro_radps, n.accel_mps2, n.foot_force_n};
+  scenario.beam_noise_xy_m = n.beam_xy_m;
+  scenario.beam_noise_yaw_rad = n.beam_yaw_rad;
+}
+
 std::string NoiseConfigToYaml(const NoiseConfig& n) {
   using common::FormatDouble;
   return "sensors:\n  joint_angle_rad: " + FormatDouble(n.joint_angle_rad) + "\n  joint_rate_radps: " +

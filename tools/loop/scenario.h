@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/world_config.h"
 #include "walk/footstep_planner.h"
 #include "walk/walk_params.h"
 
@@ -61,6 +62,8 @@ struct NoiseConfig {
   double beam_xy_m = 0, beam_yaw_rad = 0;
 };
 NoiseConfig LoadNoiseConfig(const std::string& path);
+// Puts the sensor noise into the world configuration and the beam noise into the scenario.
+void ApplyNoise(const NoiseConfig& noise, sim::WorldConfig& world, Scenario& scenario);
 std::string NoiseConfigToYaml(const NoiseConfig& noise);
 
 }  // namespace naowalk::loop
