@@ -38,6 +38,8 @@ expect_error "commands[0].walk: expected true or false" walk --scenario "$tmp/ba
 expect_error "t_ss_s: expected a number in" walk --scenario forward --params "$tmp/bad_params.yaml"
 expect_error "no such file" walk --scenario forward --params "$tmp/none.yaml"
 expect_error "expected a writable directory" walk --scenario forward --seconds 0.1 --log /nonexistent/dir/log.csv
+printf "t,x\n1,2\n" > "$tmp/bad_golden.csv"
+expect_error "bad_golden.csv:1: expected \"# naowalk golden run\"" walk --scenario forward --seconds 0.1 --check "$tmp/bad_golden.csv"
 expect_error "--seconds: expected a number" walk --scenario forward --seconds 1e12
 expect_error "expected a readable golden file" walk --scenario forward --check "$tmp/none.csv"
 exit $failures

@@ -6,6 +6,7 @@ add_library(naowalk_common
 )
 target_include_directories(naowalk_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(naowalk_common PRIVATE naowalk_warnings)
+naowalk_add_test(common_atomic_file_test SOURCES common/atomic_file_test.cc LIBS naowalk_common)
 
 add_executable(naowalk
   naowalk.cc
@@ -29,7 +30,7 @@ endif()
 
 # naowalk optimize and lqg end to end on the built binary (small runs; see the script).
 if(NAOWALK_BUILD_TESTS)
-  foreach(case threads errors resume lqg)
+  foreach(case threads errors resume kill10 lqg)
     if(case STREQUAL "lqg")
       set(name naowalk_lqg_cli_test)
     else()

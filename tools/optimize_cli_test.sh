@@ -5,6 +5,9 @@
 #                 holds the reported best genome and `naowalk walk --params` accepts it
 #        errors   bad input fails with the documented status and leaves results untouched
 #        resume   SIGKILL mid-run, then --resume: history.csv equals an uninterrupted run
+#        kill10   SIGKILL at 10 random moments (seeded delays), resuming each time: the files
+#                 are whole after every kill and the final history.csv and best.yaml equal an
+#                 uninterrupted run's
 #        lqg      both experiments: CSV header for tools/plot.py, RMS matches the CSV, plots
 set -u
 NAOWALK=$1
@@ -126,6 +129,54 @@ case_resume() {
     fail "resumed best.yaml differs"
 }
 
+case_kill10() {
+  local args=(optimize --scenario forward --config "$SMOKE" --generations 20 --seconds 1 --threads 2 --quiet)
+  expect_status 0 uninterrupted "$NAOWALK" "${args[@]}" --out K_full
+  RANDOM=20261213  # seeded delays; where each kill lands still depends on the machine's speed
+  local kills=0 attempt
+  for attempt in $(seq 1 40); do
+    [ $kills -ge 10 ] && break
+    local mode=()
+    [ -f K/checkpoint.bin ] && mode=(--resume)
+    "$NAOWALK" "${args[@]}" --out K "${mode[@]}" >"kill$attempt.out" 2>"kill$attempt.err" &
+    local pid=$!
+    # 0.05 to 0.65 s: from start-up (before any checkpoint) to several generations in.
+    sleep "$(printf '0.%03d' $((50 + RANDOM % 600)))"
+    kill -KILL $pid 2>/dev/null
+    wait $pid 2>/dev/null
+    local rc=$?
+    if [ $rc -eq 137 ]; then  # 128 + SIGKILL
+      kills=$((kills + 1))
+    elif [ $rc -eq 0 ]; then
+      # Finished before the kill: start over so that every kill lands inside a run.
+      echo "note: attempt $attempt finished before its kill; starting over"
+      rm -rf K
+      continue
+    else
+      fail "attempt $attempt exited $rc before its kill"
+      cat "kill$attempt.err"
+      return
+    fi
+    # After every kill: history.csv, if any, is whole (a header and complete rows).
+    if [ -f K/history.csv ]; then
+      awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' K/history.csv ||
+        fail "kill $kills left a torn history.csv"
+    fi
+    echo "kill $kills after attempt $attempt: $(($( [ -f K/history.csv ] && wc -l <K/history.csv || echo 1) - 1)) generations on disk"
+  done
+  [ $kills -eq 10 ] && pass "10 kills landed inside runs" || fail "only $kills kills landed in 40 attempts"
+  local mode=()
+  [ -f K/checkpoint.bin ] && mode=(--resume)
+  expect_status 0 final "$NAOWALK" "${args[@]}" --out K "${mode[@]}"
+  cmp K_full/history.csv K/history.csv && pass "history.csv after 10 kills equals the uninterrupted run" ||
+    fail "history.csv after 10 kills differs"
+  cmp K_full/best.yaml K/best.yaml && pass "best.yaml after 10 kills equals the uninterrupted run" ||
+    fail "best.yaml after 10 kills differs"
+  local stale
+  stale=$(find K -name '*.tmp.*')
+  [ -z "$stale" ] && pass "no temporary files left" || fail "temporary files left: $stale"
+}
+
 case_lqg() {
   for exp in kalman tracking; do
     expect_status 0 lqg_$exp "$NAOWALK" lqg --experiment $exp --seed 3 --seconds 5 --csv $exp.csv --json $exp.json
@@ -160,7 +211,7 @@ EOF
 }
 
 case "$CASE" in
-  threads | errors | resume | lqg) "case_$CASE" ;;
+  threads | errors | resume | kill10 | lqg) "case_$CASE" ;;
   *) echo "unknown case $CASE"; exit 2 ;;
 esac
 echo "$failures failure(s)"

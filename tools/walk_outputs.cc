@@ -38,9 +38,6 @@ void AppendRow(std::string& out, const std::vector<double>& values) {
   }
 }
 
-constexpr const char* kTrajectoryColumns[] = {"t", "torso_x", "torso_y", "torso_z", "torso_qw", "torso_qx",
-                                              "torso_qy", "torso_qz", "com_x", "com_y", "com_z"};
-
 }  // namespace
 
 WalkOutputs::WalkOutputs(const common::CliArgs& a, const sim::RobotModel& model, double seconds)
@@ -59,8 +56,10 @@ WalkOutputs::WalkOutputs(const common::CliArgs& a, const sim::RobotModel& model,
   }
   for (const std::string* p : {&log_path_, &golden_path_, &video_path_, &frame_path_})
     if (!p->empty()) common::CheckDirectoryWritable(common::DirectoryOf(*p));
-  if (!check_path_.empty() && !std::ifstream(check_path_))
-    a.Fail("check", "a readable golden file", "no such file \"" + check_path_ + "\"");
+  if (!check_path_.empty()) {
+    if (!std::ifstream(check_path_)) a.Fail("check", "a readable golden file", "no such file \"" + check_path_ + "\"");
+    golden_ = loop::ParseGoldenRun(common::ReadFile(check_path_), check_path_);
+  }
   for (int idx : model.actuated_joints) joint_names_.push_back(model.joints[idx].name);
   if (!log_path_.empty()) {
     log_ = "t,phase,com_ref_x,com_ref_y,com_est_x,com_est_y,com_true_x,com_true_y,zmp_ref_x,zmp_ref_y,"
@@ -126,8 +125,8 @@ void WalkOutputs::OnTick(const loop::TickView& v) {
   const Eigen::Quaterniond q(truth.T_WT.linear());
   const Eigen::Vector3d& p = truth.T_WT.translation();
   if (!golden_path_.empty() || !check_path_.empty())
-    AppendRow(trajectory_, {v.world.time_s(), p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), truth.p_WCom.x(),
-                            truth.p_WCom.y(), truth.p_WCom.z()});
+    trajectory_.push_back({v.world.time_s(), p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), truth.p_WCom.x(),
+                           truth.p_WCom.y(), truth.p_WCom.z()});
   const loop::ControllerTelemetry& t = v.output.telemetry;
   if (!log_path_.empty()) {
     const Eigen::Vector3d com_start = T_start_.inverse() * truth.p_WCom;
@@ -188,61 +187,24 @@ int WalkOutputs::Finish(const loop::RunSummary& r) {
     throw std::runtime_error(frame_path_ + ": the run ended before --frame time " + FormatDouble(frame_time_s_) + " s");
 #endif
   if (!log_path_.empty()) common::WriteFileAtomically(log_path_, log_);
-  std::string header;
-  header += "# naowalk golden run\n# fell: " + std::string(r.fell ? "true" : "false") +
-            "\n# steps: " + std::to_string(r.steps) + "\n# sim_time_s: " + FormatDouble(r.sim_time_s) + "\n";
-  char hash[32];
-  std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(r.trajectory_hash));
-  header += "# trajectory_hash: " + std::string(hash) + "\n";
-  std::string columns;
-  for (const char* c : kTrajectoryColumns) columns += std::string(columns.empty() ? "" : ",") + c;
-  const std::string content = header + columns + "\n" + trajectory_;
+  loop::GoldenRun run;
+  run.fell = r.fell;
+  run.steps = r.steps;
+  run.sim_time_s = r.sim_time_s;
+  run.trajectory_hash = r.trajectory_hash;
+  run.rows = std::move(trajectory_);
   if (!golden_path_.empty()) {
-    common::WriteFileAtomically(golden_path_, content);
+    common::WriteFileAtomically(golden_path_, loop::GoldenRunToText(run));
     std::printf("golden: %s\n", golden_path_.c_str());
   }
   if (check_path_.empty()) return 0;
 
   // Compare against the golden file: exactly by default, else within the tolerance.
-  std::ifstream in(check_path_);
-  std::string line;
-  std::vector<std::string> golden_lines, run_lines;
-  while (std::getline(in, line)) golden_lines.push_back(line);
-  std::istringstream run(content);
-  while (std::getline(run, line)) run_lines.push_back(line);
-  auto fail = [&](const std::string& what) {
-    std::printf("check: FAILED against %s: %s\n", check_path_.c_str(), what.c_str());
+  if (const auto difference = loop::FirstGoldenDifference(golden_, run, tolerance_)) {
+    std::printf("check: FAILED against %s: %s\n", check_path_.c_str(), difference->c_str());
     return 3;
-  };
-  size_t g = 0, n = 0;
-  while (g < golden_lines.size() && golden_lines[g].rfind("#", 0) == 0) ++g;
-  while (n < run_lines.size() && run_lines[n].rfind("#", 0) == 0) ++n;
-  if (g >= golden_lines.size() || golden_lines[g] != run_lines[n])
-    return fail("expected trajectory columns \"" + run_lines[n] + "\", got a different header");
-  for (size_t gh = 0; gh < g; ++gh) {
-    const std::string& gl = golden_lines[gh];
-    if (gl.rfind("# fell:", 0) == 0 || gl.rfind("# steps:", 0) == 0 ||
-        (tolerance_ == 0 && gl.rfind("# trajectory_hash:", 0) == 0)) {
-      bool found = false;
-      for (size_t rh = 0; rh < n; ++rh) found = found || run_lines[rh] == gl;
-      if (!found) return fail("summary line \"" + gl.substr(2) + "\" differs");
-    }
   }
-  const size_t rows_g = golden_lines.size() - g - 1, rows_n = run_lines.size() - n - 1;
-  for (size_t row = 0; row < std::min(rows_g, rows_n); ++row) {
-    std::istringstream gs(golden_lines[g + 1 + row]), ns(run_lines[n + 1 + row]);
-    std::string gv, nv;
-    for (size_t col = 0; std::getline(gs, gv, ',') && std::getline(ns, nv, ','); ++col) {
-      const double a = std::strtod(gv.c_str(), nullptr), b = std::strtod(nv.c_str(), nullptr);
-      const bool same = tolerance_ == 0 ? gv == nv : std::abs(a - b) <= tolerance_;
-      if (!same)
-        return fail("tick " + std::to_string(row) + " (t = " + FormatDouble(0.02 * static_cast<double>(row + 1)) +
-                    " s): " + kTrajectoryColumns[col] + ": golden " + gv + ", got " + nv);
-    }
-  }
-  if (rows_g != rows_n)
-    return fail("expected " + std::to_string(rows_g) + " ticks, got " + std::to_string(rows_n));
-  std::printf("check: OK against %s (%zu ticks, %s)\n", check_path_.c_str(), rows_n,
+  std::printf("check: OK against %s (%zu ticks, %s)\n", check_path_.c_str(), run.rows.size(),
               tolerance_ == 0 ? "exact" : ("tolerance " + FormatDouble(tolerance_)).c_str());
   return 0;
 }

@@ -9,13 +9,14 @@
 #include "sim/world.h"
 #include "tools/common/cli_args.h"
 #include "tools/loop/closed_loop.h"
+#include "tools/loop/golden_run.h"
 
 namespace naowalk::cli {
 
 class WalkOutputs {
  public:
-  // Reads --log, --golden, --check, --tolerance, --video, --fps, --size, --camera, --frame and
-  // checks every output directory before the run starts.
+  // Reads --log, --golden, --check, --tolerance, --video, --fps, --size, --camera, --frame,
+  // checks every output directory and reads the --check file before the run starts.
   WalkOutputs(const common::CliArgs& args, const sim::RobotModel& model, double seconds);
   ~WalkOutputs();
 
@@ -31,7 +32,9 @@ class WalkOutputs {
   std::string log_path_, golden_path_, check_path_, frame_path_, video_path_;
   double tolerance_ = 0.0;
   double frame_time_s_ = -1.0;
-  std::string log_, trajectory_;
+  std::string log_;
+  std::vector<loop::GoldenRun::Row> trajectory_;
+  loop::GoldenRun golden_;  // the --check file, read before the run
   std::vector<std::string> joint_names_;
   bool have_start_ = false;
   Eigen::Isometry3d T_start_ = Eigen::Isometry3d::Identity();

@@ -1,5 +1,5 @@
 # Fuzzing of every reader of untrusted input (URDF, world/scenario/walk YAML, ga.yaml, GA
-# checkpoints).
+# checkpoints, golden runs).
 #
 # Normal build (NAOWALK_BUILD_TESTS): fuzz_regression_test replays tests/fuzz/corpus/*/ and
 # tests/fuzz/regressions/*/ through the same entry functions the fuzzers use.
@@ -13,7 +13,8 @@
 #     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
 # (yaml-cpp, urdfdom and ODE are the system's builds and stay uninstrumented either way).
 
-set(NAOWALK_FUZZ_TARGETS fuzz_urdf fuzz_world_config fuzz_scenario_params fuzz_checkpoint fuzz_ga_config)
+set(NAOWALK_FUZZ_TARGETS fuzz_urdf fuzz_world_config fuzz_scenario_params fuzz_checkpoint fuzz_ga_config
+    fuzz_golden_run)
 set(NAOWALK_FUZZ_SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The target bodies, without libFuzzer entry points.
@@ -24,6 +25,7 @@ add_library(naowalk_fuzz_bodies STATIC
   fuzz_scenario_params.cc
   fuzz_checkpoint.cc
   fuzz_ga_config.cc
+  fuzz_golden_run.cc
 )
 target_include_directories(naowalk_fuzz_bodies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naowalk_fuzz_bodies PUBLIC naowalk_loop naowalk_sim naowalk_walk naowalk_optimize

@@ -109,6 +109,7 @@ TEST(FuzzRegression, WorldConfig) { ReplayAll("fuzz_world_config", FuzzWorldConf
 TEST(FuzzRegression, ScenarioParams) { ReplayAll("fuzz_scenario_params", FuzzScenarioParams); }
 TEST(FuzzRegression, Checkpoint) { ReplayAll("fuzz_checkpoint", FuzzCheckpoint); }
 TEST(FuzzRegression, GaConfig) { ReplayAll("fuzz_ga_config", FuzzGaConfig); }
+TEST(FuzzRegression, GoldenRun) { ReplayAll("fuzz_golden_run", FuzzGoldenRun); }
 
 // The seed checkpoints must be accepted, so the payload fuzzing starts from valid states:
 // the checksum the target recomputes agrees with the optimiser's own.

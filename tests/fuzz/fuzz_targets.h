@@ -40,6 +40,10 @@ int FuzzCheckpoint(const uint8_t* data, size_t size);
 // optimizer_config.h).
 int FuzzGaConfig(const uint8_t* data, size_t size);
 
+// loop::ParseGoldenRun (the `naowalk walk --check` reader); accepts std::runtime_error. A
+// parsed run survives GoldenRunToText -> ParseGoldenRun unchanged, bit for bit.
+int FuzzGoldenRun(const uint8_t* data, size_t size);
+
 // Prints "fuzz oracle: <what>" to stderr and aborts: a contract violation found by a target.
 [[noreturn]] void OracleFailure(const std::string& what);
 

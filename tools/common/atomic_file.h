@@ -16,6 +16,10 @@ void CheckDirectoryWritable(const std::string& directory);
 // The whole file as bytes. Throws std::runtime_error naming the path if it cannot be read.
 std::string ReadFile(const std::string& path);
 
+// Deletes the "<name>.tmp.<pid>" files that processes no longer running (killed mid-write)
+// left in `directory`; returns how many. Files of a live process are kept.
+int RemoveStaleTemporaries(const std::string& directory);
+
 // Directory part of a path ("." if none).
 std::string DirectoryOf(const std::string& path);
 

@@ -2,6 +2,7 @@
 find_package(yaml-cpp REQUIRED)
 add_library(naowalk_loop
   closed_loop.cc
+  golden_run.cc
   paper_controller.cc
   scenario.cc
 )
@@ -13,3 +14,5 @@ if(NAOWALK_BUILD_BENCHMARKS)
   target_link_libraries(loop_benchmark PRIVATE naowalk_loop benchmark::benchmark naowalk_warnings)
   target_compile_definitions(loop_benchmark PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+naowalk_add_test(loop_golden_run_test SOURCES golden_run_test.cc LIBS naowalk_loop)

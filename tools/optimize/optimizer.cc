@@ -336,6 +336,7 @@ RunResult Optimizer::Run(const RunOptions& options) {
     if (ec || !fs::is_directory(dir))
       throw std::runtime_error(dir + ": cannot create output directory: " +
                                (ec ? ec.message() : std::string("not a directory")));
+    common::RemoveStaleTemporaries(dir);  // a run killed mid-write leaves "<file>.tmp.<pid>"
     if (options.resume) {
       if (!fs::exists(checkpoint_path))
         throw std::runtime_error(checkpoint_path +
@@ -439,8 +440,21 @@ RunResult Optimizer::Run(const RunOptions& options) {
 
     // Checkpoint first, then history: a history line implies its checkpoint is on disk.
     if (!dir.empty()) {
-      common::WriteFileAtomically(checkpoint_path, EncodeCheckpoint(state));
-      common::WriteFileAtomically(history_path, HistoryCsv(c, state.history));
+      try {
+        common::WriteFileAtomically(checkpoint_path, EncodeCheckpoint(state));
+      } catch (const std::runtime_error& e) {
+        // The previous checkpoint is intact (atomic write): only this generation is lost.
+        throw std::runtime_error(std::string(e.what()) + "; generation " + std::to_string(g + 1) + " was not saved (" +
+                                 (g == 0 ? std::string("no checkpoint exists yet); fix the cause and rerun")
+                                         : "the checkpoint still holds generation " + std::to_string(g) +
+                                               "); fix the cause and rerun with resume"));
+      }
+      try {
+        common::WriteFileAtomically(history_path, HistoryCsv(c, state.history));
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string(e.what()) + "; the checkpoint holds generation " + std::to_string(g + 1) +
+                                 ", and resume rewrites history.csv from it");
+      }
     }
 
     if (options.on_generation) {
