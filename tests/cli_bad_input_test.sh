@@ -42,4 +42,33 @@ printf "t,x\n1,2\n" > "$tmp/bad_golden.csv"
 expect_error "bad_golden.csv:1: expected \"# naowalk golden run\"" walk --scenario forward --seconds 0.1 --check "$tmp/bad_golden.csv"
 expect_error "--seconds: expected a number" walk --scenario forward --seconds 1e12
 expect_error "expected a readable golden file" walk --scenario forward --check "$tmp/none.csv"
+# Every subcommand: an unknown flag, a missing value, a wrong type, absurd numbers.
+o=(--scenario forward --out "$tmp/opt")
+expect_error "unknown option \"--speed\"" model --speed 3
+expect_error "--robot-type: expected a value" model --robot-type
+expect_error "--robot-type: expected an integer" model --robot-type two
+expect_error "unknown option \"--speed\"" walk --scenario forward --speed 3
+expect_error "--seed: expected a value" walk --scenario forward --seed
+expect_error "--seed: expected an integer" walk --scenario forward --seed -5
+expect_error "--tolerance: expected a number" walk --scenario forward --seconds 0.1 --tolerance -1
+expect_error "--fps: expected a number" walk --scenario forward --seconds 0.1 --video "$tmp/v.mp4" --fps 1e9
+expect_error "size: expected WIDTHxHEIGHT" walk --scenario forward --seconds 0.1 --video "$tmp/v.mp4" --size 100000x100000
+expect_error "camera: expected one of follow, side, fixed" walk --scenario forward --seconds 0.1 --video "$tmp/v.mp4" --camera top
+expect_error "--frame: expected a number" walk --scenario forward --seconds 1 --frame 5 "$tmp/f.png"
+expect_error "unknown option \"--gain\"" lqg --experiment kalman --gain 2
+expect_error "--experiment: expected a value" lqg --experiment
+expect_error "--seconds: expected a number" lqg --experiment kalman --seconds 1e12
+expect_error "--seed: expected an integer" lqg --experiment kalman --seed x
+expect_error "unknown option \"--pop\"" optimize "${o[@]}" --pop 4
+expect_error "--population: expected an integer" optimize "${o[@]}" --population 0
+expect_error "--population: expected an integer" optimize "${o[@]}" --population four
+expect_error "--threads: expected an integer" optimize "${o[@]}" --threads 10000
+expect_error "--generations: expected an integer" optimize "${o[@]}" --generations -1
+expect_error "--seconds: expected a number" optimize "${o[@]}" --seconds 1e12
+expect_error "--out: expected a value" optimize --scenario forward --out
+expect_error "--out: expected an output directory" optimize --scenario forward
+expect_error "unknown option \"--speed\"" render --log "$tmp/none.csv" --video "$tmp/v.mp4" --speed 2
+expect_error "--log: expected a value" render --log
+expect_error "no such file" render --log "$tmp/none.csv" --video "$tmp/v.mp4"
+[ -e "$tmp/opt" ] && { echo "FAIL: a refused optimize created its --out directory"; failures=$((failures + 1)); }
 exit $failures
