@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <thread>
 
 #include "tools/loop/closed_loop.h"
@@ -173,6 +174,69 @@ TEST(ScenarioBadInputTest, ShippedFilesAllLoad) {
   for (const char* name : {"forward", "omni", "lateral", "backward", "turn", "stop-and-go", "stand", "push"}) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(Load(name));
+  }
+}
+
+// Sensor faults on the simulated robot: NaN or Inf readings reach the paper's controller while
+// it stands or walks. It reports the fault on every such tick and holds finite targets, ODE
+// never sees a non-finite command, the robot stays up, and the walk goes on once the readings
+// are finite again.
+TEST(ScenarioTest, NonFiniteSensorReadingsAreReportedAndHeldSafely) {
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  struct Corruption {
+    const char* what;
+    std::function<void(sim::SensorReadings&)> apply;
+  };
+  const std::vector<Corruption> corruptions = {
+      {"NaN gyro", [](sim::SensorReadings& s) { s.gyro_T.x() = kNan; }},
+      {"Inf accelerometer", [](sim::SensorReadings& s) { s.accel_T.z() = kInf; }},
+      {"-Inf joint angle", [](sim::SensorReadings& s) { s.joint_angle_rad[7] = -kInf; }},
+      {"NaN joint rate", [](sim::SensorReadings& s) { s.joint_rate_radps[2] = kNan; }},
+      {"NaN foot force", [](sim::SensorReadings& s) { s.feet[1].force_F.z() = kNan; }},
+      {"Inf centre of pressure", [](sim::SensorReadings& s) { s.feet[0].cop_F.x() = kInf; }},
+  };
+  const walk::WalkParams params = LoadWalkParams(kConfigs + "/walk_forward.yaml");
+  for (const Corruption& corruption : corruptions) {
+    for (const bool walking : {false, true}) {
+      SCOPED_TRACE(std::string(corruption.what) + (walking ? ", walking" : ", standing"));
+      sim::World world(Nao(), sim::WorldConfig{});
+      PaperWalkController controller(*Nao(), params);
+      sim::BeamPose beam;
+      beam.joint_angle_rad = controller.InitialPose();
+      world.Beam(beam);
+      ControllerOutput out;
+      out.q_target = beam.joint_angle_rad;
+      const walk::WalkCommand command{walking, walking ? params.step_x_m : 0.0, 0.0, 0.0};
+      // 2 s good, then bad readings (1 s standing, 3 ticks walking), then 3 s good.
+      const int bad_from = 100, bad_ticks = walking ? 3 : 50, total = 350;
+      int faults = 0, faults_after_recovery = 0;
+      const double x_before = world.ground_truth().T_WT.translation().x();
+      for (int k = 0; k < total; ++k) {
+        sim::SensorReadings readings = world.sensors();
+        const bool bad = k >= bad_from && k < bad_from + bad_ticks;
+        if (bad) corruption.apply(readings);
+        controller.Tick(readings, command, out);
+        if (bad) {
+          EXPECT_TRUE(out.telemetry.fault) << "tick " << k;
+        }
+        faults += out.telemetry.fault;
+        faults_after_recovery += out.telemetry.fault && k >= bad_from + bad_ticks;
+        for (double q : out.q_target) ASSERT_TRUE(std::isfinite(q)) << "tick " << k;
+        world.SetJointTargets(out.q_target);
+        const sim::StepStatus status = world.Step();
+        ASSERT_TRUE(status == sim::StepStatus::kOk) << "tick " << k << ": " << sim::ToString(status);
+      }
+      EXPECT_EQ(faults, bad_ticks);
+      EXPECT_EQ(faults_after_recovery, 0);
+      EXPECT_FALSE(world.fallen());
+      const double walked = world.ground_truth().T_WT.translation().x() - x_before;
+      if (walking) {
+        EXPECT_GT(walked, 1.0);  // about 0.5 m/s for 7 s, less the start
+      } else {
+        EXPECT_LT(std::abs(walked), 0.05);
+      }
+    }
   }
 }
 

@@ -1,5 +1,6 @@
 #include "tools/loop/paper_controller.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace naowalk::loop {
@@ -22,6 +23,18 @@ std::vector<double> PaperWalkController::InitialPose() const {
   return q;
 }
 
+namespace {
+bool AllFinite(const sim::SensorReadings& s) {
+  for (double v : s.joint_angle_rad)
+    if (!std::isfinite(v)) return false;
+  for (double v : s.joint_rate_radps)
+    if (!std::isfinite(v)) return false;
+  for (const sim::FootSensor& f : s.feet)
+    if (!f.force_F.allFinite() || !f.cop_F.allFinite() || !f.force_W.allFinite() || !f.cop_W.allFinite()) return false;
+  return std::isfinite(s.time_s) && s.gyro_T.allFinite() && s.accel_T.allFinite();
+}
+}  // namespace
+
 void PaperWalkController::Reset() { engine_.Reset(); }
 
 void PaperWalkController::Tick(const sim::SensorReadings& sensors, const walk::WalkCommand& command,
@@ -38,6 +51,9 @@ void PaperWalkController::Tick(const sim::SensorReadings& sensors, const walk::W
     in.feet[side].cop_F = f.cop_F - geometry_.roll_to_sole;
   }
   in.command = command;
+  // A reading the engine does not use (joint rates, the other joints, world-frame foot values)
+  // that is not finite still means the whole frame is suspect: the engine then holds its pose.
+  in.sensors_valid = AllFinite(sensors);
   last_ = engine_.Tick(in);
   for (int j = 0; j < walk::kJointCount; ++j) out.q_target[model_index_[j]] = last_.q_target[j];
   ControllerTelemetry& t = out.telemetry;
