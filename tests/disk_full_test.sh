@@ -48,6 +48,25 @@ rc=$?
 [ ! -e small/forward.csv ] && pass "no half-written log" || fail "small/forward.csv exists ($(wc -c <small/forward.csv) bytes)"
 no_temporaries small "walk --log"
 
+# Video and still frame (builds with the renderer and ffmpeg only): the same rules.
+if command -v ffmpeg >/dev/null && "$NAOWALK" walk --scenario forward --seconds 0.1 --quiet --frame 0.04 probe.png >/dev/null 2>&1; then
+  "$NAOWALK" walk --scenario forward --seconds 4 --quiet --video small/forward.mp4 >video.out 2>video.err
+  rc=$?
+  [ $rc -ne 0 ] && pass "walk --video on a full disk exits $rc" || fail "walk --video on a full disk exits 0"
+  [ "$(wc -l <video.err)" -eq 1 ] && grep -q "small/forward.mp4" video.err &&
+    grep -q "No space left on device" video.err && pass "video error is one line naming the path and the cause: $(cat video.err)" || { fail "video error:"; cat video.err; }
+  fill small
+  "$NAOWALK" walk --scenario forward --seconds 1 --quiet --frame 0.5 small/still.png >frame.out 2>frame.err
+  rc=$?
+  [ $rc -ne 0 ] && grep -q "small/still.png" frame.err && pass "--frame on a full disk: exit $rc, $(cat frame.err)" ||
+    { fail "--frame on a full disk: exit $rc"; cat frame.err; }
+  rm -f small/filler
+  left=$(find small -name '*.part*' -o -name '*.tmp*' -o -name forward.mp4 -o -name still.png)
+  [ -z "$left" ] && pass "video and frame: no partial output left" || fail "left on the full disk: $left"
+else
+  echo "note: no renderer or no ffmpeg in this build; video and frame cases not run"
+fi
+
 # 2. optimize into a full directory: refused before the first evaluation.
 mkdir -p full && mount_tmpfs full 64k && fill full
 start=$SECONDS

@@ -10,6 +10,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -118,13 +119,16 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   const std::string ext = has_ext ? name.substr(dot) : "";
   const std::string dir_prefix = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   part_path_ = dir_prefix + stem + ".part" + ext;
-  log_path_ = part_path_ + ".log";
-
-  const int log_fd = open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // ffmpeg's own messages go to the temporary directory, not beside the video: when the
+  // video's disk fills, the reason ("No space left on device") must still have room.
+  const char* tmpdir = std::getenv("TMPDIR");
+  std::string log_template = std::string(tmpdir && *tmpdir ? tmpdir : "/tmp") + "/naowalk-ffmpeg-XXXXXX.log";
+  const int log_fd = mkostemps(log_template.data(), 4, O_CLOEXEC);
   if (log_fd < 0) {
-    throw std::runtime_error("render: video: cannot write \"" + log_path_ + "\": " +
+    throw std::runtime_error("render: video: cannot create ffmpeg's log \"" + log_template + "\": " +
                              Errno(errno));
   }
+  log_path_ = log_template;
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) {
     const int error = errno;
