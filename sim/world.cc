@@ -9,6 +9,7 @@
 #include <cstring>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace naowalk::sim {
 namespace {
@@ -25,6 +26,17 @@ struct OdeFailure {
   if (n < 0) n = 0;
   std::vsnprintf(failure.message + n, sizeof(failure.message) - static_cast<size_t>(n), msg, ap);
   throw failure;
+}
+
+// An ODE failure thrown out of a threaded step leaves that step's jobs in the threading
+// object's job list, and freeing it then fails an ODE assertion inside a destructor (which
+// would terminate the process). Such objects are kept, reachable, until the process exits:
+// a few hundred bytes per world that died of an ODE error.
+void KeepUntilExit(dThreadingImplementationID threading) {
+  static std::mutex mutex;
+  static auto* kept = new std::vector<dThreadingImplementationID>();
+  const std::lock_guard<std::mutex> lock(mutex);
+  kept->push_back(threading);
 }
 
 thread_local int ode_warning_count = 0;
@@ -118,6 +130,7 @@ struct World::Impl {
   dGeomID ground = nullptr;
   dJointGroupID contacts = nullptr;
   dThreadingImplementationID threading = nullptr;
+  bool ode_failed = false;  // ODE raised an error inside a step (see ~World)
 
   std::vector<dBodyID> bodies;                 // per link
   std::vector<dJointID> joints;                // per model joint
@@ -306,7 +319,8 @@ World::~World() {
   if (m.robot_space) dSpaceDestroy(m.robot_space);
   if (m.space) dSpaceDestroy(m.space);
   if (m.world) dWorldDestroy(m.world);
-  if (m.threading) dThreadingFreeImplementation(m.threading);
+  if (m.threading && m.ode_failed) KeepUntilExit(m.threading);
+  else if (m.threading) dThreadingFreeImplementation(m.threading);
 }
 
 void World::SetJointTargets(const std::vector<double>& angle_rad, const std::vector<double>& velocity_radps) {
@@ -336,6 +350,7 @@ void World::StepPhysicsOnly(bool with_contacts) {
     dJointGroupEmpty(m.contacts);
   } catch (const OdeFailure&) {
     dead_ = true;
+    m.ode_failed = true;
   }
 }
 
@@ -400,6 +415,7 @@ StepStatus World::Step() {
     }
   } catch (const OdeFailure&) {
     dead_ = true;
+    m.ode_failed = true;
     dJointGroupEmpty(m.contacts);
     return StepStatus::kOdeError;
   }

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 namespace naowalk::sim {
@@ -133,6 +135,28 @@ TEST(WorldTest, HugeImpulseIsAStatusNotACrash) {
     status = world.Step();
   EXPECT_TRUE(status == StepStatus::kNonFinite || status == StepStatus::kFell || status == StepStatus::kOdeError)
       << ToString(status);
+}
+
+// A model whose first step fails an ODE assertion inside a threaded job (found by fuzz_urdf):
+// the step reports kOdeError, the world stays dead, and destroying it does not terminate the
+// process (ODE's threading object cannot be freed after such a failure; see ~World).
+TEST(WorldTest, OdeErrorInsideAStepIsAStatusAndTheWorldDestroysCleanly) {
+  const std::string path =
+      std::string(NAOWALK_SOURCE_DIR) + "/tests/fuzz/regressions/fuzz_urdf/ode_failure_in_threaded_step.urdf";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto model = std::make_shared<const RobotModel>(ParseRobotModel(xml, path));
+  for (int round = 0; round < 3; ++round) {  // repeated: nothing left behind breaks the next world
+    World world(model, WorldConfig{});
+    StepStatus status = StepStatus::kOk;
+    for (int k = 0; k < 5 && status == StepStatus::kOk; ++k) status = world.Step();
+    EXPECT_EQ(status, StepStatus::kOdeError) << ToString(status);
+    EXPECT_TRUE(world.dead());
+    EXPECT_NE(world.Step(), StepStatus::kOk);
+  }
+  World healthy(Nao(), WorldConfig{});  // a normal world still works afterwards
+  EXPECT_EQ(healthy.Step(), StepStatus::kOk);
 }
 
 TEST(WorldTest, NonFiniteTargetsAreRejected) {

@@ -31,8 +31,9 @@ ClosedLoop::ClosedLoop(std::shared_ptr<const sim::RobotModel> model, const sim::
 RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, const walk::WalkParams& params,
                            const RunOptions& options) {
   // The world's sensor noise stream is seeded per run, so a rebuilt world is needed when the
-  // seed changes; a reused world with the same seed is simply re-beamed.
-  if (!world_ || world_seed_ != options.seed) {
+  // seed changes; a reused world with the same seed is simply re-beamed. A world that died
+  // (non-finite state or an ODE error) is never reused.
+  if (!world_ || world_seed_ != options.seed || world_->dead()) {
     world_ = std::make_unique<sim::World>(model_, config_, options.seed);
     world_seed_ = options.seed;
   }
