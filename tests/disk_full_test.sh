@@ -3,7 +3,7 @@
 # outside this script). Each output gets a clear error naming its path and a non-zero exit,
 # no half-written or temporary file is left, and an interrupted GA run loses at most the
 # generation in progress: once space is freed, --resume ends exactly where an uninterrupted
-# run ends.
+# run ends. Read-only directories are refused before any run.
 #   disk_full_test.sh NAOWALK SOURCE_DIR WORK_DIR
 # Exits 77 (CTest: skipped) if this machine allows no private mount namespace.
 set -u
@@ -78,6 +78,20 @@ grep -q "full/run/config.yaml: .*No space left on device" opt_full.err &&
 [ $((SECONDS - start)) -lt 5 ] && pass "refused before evaluating" || fail "took $((SECONDS - start)) s to fail"
 no_temporaries full "optimize into a full disk"
 
+# Unwritable directories (a read-only mount: root's permission override does not apply) are
+# refused before the run, naming the path.
+mkdir -p readonly && mount -t tmpfs -o size=64k,ro tmpfs readonly || { echo "cannot mount read-only tmpfs"; exit 1; }
+start=$SECONDS
+"$NAOWALK" walk --scenario forward --quiet --log readonly/forward.csv >ro_walk.out 2>ro_walk.err
+rc=$?
+[ $rc -ne 0 ] && grep -q "readonly: expected a writable directory" ro_walk.err && [ $((SECONDS - start)) -lt 5 ] &&
+  pass "walk --log into a read-only directory: exit $rc before the run: $(cat ro_walk.err)" ||
+  { fail "walk --log into a read-only directory: exit $rc"; cat ro_walk.err; }
+"$NAOWALK" optimize --scenario forward --config "$SMOKE" --out readonly/run --quiet >ro_opt.out 2>ro_opt.err
+rc=$?
+[ $rc -ne 0 ] && grep -q "readonly/run" ro_opt.err && pass "optimize into a read-only directory: exit $rc: $(cat ro_opt.err)" ||
+  { fail "optimize into a read-only directory: exit $rc"; cat ro_opt.err; }
+
 # 3. The disk fills during a GA run: the run stops at the next checkpoint with an error, the
 # previous checkpoint stays whole, and after freeing space --resume completes the run.
 args=(optimize --scenario forward --config "$SMOKE" --generations 8 --seconds 1 --threads 2 --quiet)
@@ -109,6 +123,6 @@ else
   cmp reference/best.yaml midrun/run/best.yaml && pass "resumed best.yaml equals the uninterrupted run" ||
     fail "resumed best.yaml differs"
 fi
-umount small full midrun
+umount small full midrun readonly
 echo "$failures failure(s)"
 [ $failures -eq 0 ]
