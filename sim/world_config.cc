@@ -1,5 +1,6 @@
 #include "sim/world_config.h"
 
+#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -71,6 +72,18 @@ void ValidateWorldConfig(const WorldConfig& c, const std::string& source) {
   if (c.sensors.foot_links.size() != 2)
     throw ConfigError(source + ": sensors.foot_links: expected 2 link names [left, right], got " +
                       std::to_string(c.sensors.foot_links.size()));
+  // Link names as URDFs spell them; they are written back unquoted by WorldConfigToYaml.
+  auto check_link_name = [&](const std::string& key, const std::string& name) {
+    bool ok = !name.empty();
+    for (char ch : name)
+      ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.' || ch == '/');
+    if (!ok)
+      throw ConfigError(source + ": " + key + ": expected a link name of letters, digits and _ - . /, got a name " +
+                        (name.empty() ? "that is empty" : "with other characters"));
+  };
+  for (size_t i = 0; i < c.sensors.foot_links.size(); ++i)
+    check_link_name("sensors.foot_links[" + std::to_string(i) + "]", c.sensors.foot_links[i]);
+  check_link_name("sensors.torso_link", c.sensors.torso_link);
   if (!(c.physics.step_s > 0) || c.physics.substeps < 1)
     throw ConfigError(source + ": physics.step_s/substeps: expected a positive step and >= 1 substep");
 }

@@ -49,6 +49,16 @@ TEST(WorldConfigTest, OutOfRange) {
   ExpectConfigError("physics:\n  stepper: euler\n", "expected one of world_step|quick_step");
 }
 
+// Link names are written back unquoted, so only plain names are accepted (fuzz_world_config).
+TEST(WorldConfigTest, LinkNamesArePlain) {
+  ExpectConfigError("sensors:\n  torso_link: \"to rso\"\n",
+                    "bad.yaml: sensors.torso_link: expected a link name of letters, digits and _ - . /");
+  ExpectConfigError("sensors:\n  foot_links: [lfoot, \"\"]\n", "sensors.foot_links[1]: expected a link name");
+  ExpectConfigError(std::string("sensors:\n  torso_link: \xff\n"), "sensors.torso_link: expected a link name");
+  EXPECT_EQ(ParseWorldConfig("sensors:\n  torso_link: base_link.2/x-y\n", "ok.yaml").sensors.torso_link,
+            "base_link.2/x-y");
+}
+
 TEST(WorldConfigTest, SyntaxErrorAndMissingFile) {
   ExpectConfigError("physics: [1, 2\n", "bad.yaml:");
   EXPECT_THROW(LoadWorldConfig("/nonexistent/world.yaml"), ConfigError);
