@@ -1,4 +1,4 @@
-// Fuzz target: the same YAML text as a scenario and as walk parameters.
+// Fuzz target: the same YAML text as a scenario, as walk parameters and as a noise file.
 #include <string>
 
 #include "sim/world_config.h"
@@ -25,6 +25,19 @@ int FuzzScenarioParams(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     CheckScenario(loop::ParseScenario(text, "fuzz_scenario.yaml"));
+  } catch (const sim::ConfigError&) {
+  }
+
+  try {
+    const loop::NoiseConfig noise = loop::ParseNoiseConfig(text, "fuzz_noise.yaml");
+    const std::string yaml = loop::NoiseConfigToYaml(noise);
+    std::string again;
+    try {
+      again = loop::NoiseConfigToYaml(loop::ParseNoiseConfig(yaml, "round_trip.yaml"));
+    } catch (const sim::ConfigError& e) {
+      OracleFailure(std::string("noise: NoiseConfigToYaml output is rejected: ") + e.what());
+    }
+    if (again != yaml) OracleFailure("noise: YAML round trip changed the noise:\n" + yaml + "---\n" + again);
   } catch (const sim::ConfigError&) {
   }
 

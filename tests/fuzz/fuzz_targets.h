@@ -24,9 +24,9 @@ int FuzzUrdf(const uint8_t* data, size_t size);
 // WorldConfigToYaml -> ParseWorldConfig with the same YAML.
 int FuzzWorldConfig(const uint8_t* data, size_t size);
 
-// loop::ParseScenario and loop::ParseWalkParams on the same bytes; accept sim::ConfigError.
-// A parsed scenario has at least one command, in increasing time order; parsed walk
-// parameters survive WalkParamsToYaml -> ParseWalkParams with the same YAML.
+// loop::ParseScenario, loop::ParseWalkParams and loop::ParseNoiseConfig on the same bytes;
+// accept sim::ConfigError. A parsed scenario has at least one command, in increasing time
+// order; parsed walk parameters and noise survive their ToYaml -> Parse round trip unchanged.
 int FuzzScenarioParams(const uint8_t* data, size_t size);
 
 // optimize::DecodeCheckpoint on the bytes as they are, and again with the header's length and

@@ -180,8 +180,13 @@ std::string WalkParamsToYaml(const walk::WalkParams& params) {
 
 NoiseConfig LoadNoiseConfig(const std::string& path) {
   const YAML::Node root = sim::LoadYamlFile(path);
+  return ParseNoiseConfig(YAML::Dump(root), path);
+}
+
+NoiseConfig ParseNoiseConfig(const std::string& yaml_text, const std::string& source_name) {
+  const YAML::Node root = sim::ParseYamlText(yaml_text, source_name);
   NoiseConfig n;
-  YamlReader r(root, path, "");
+  YamlReader r(root, source_name, "");
   r.Section("sensors", [&](YamlReader& s) {
     s.Read("joint_angle_rad", n.joint_angle_rad, 0, 1, "rad");
     s.Read("joint_rate_radps", n.joint_rate_radps, 0, 10, "rad/s");

@@ -62,6 +62,7 @@ struct NoiseConfig {
   double beam_xy_m = 0, beam_yaw_rad = 0;
 };
 NoiseConfig LoadNoiseConfig(const std::string& path);
+NoiseConfig ParseNoiseConfig(const std::string& yaml_text, const std::string& source_name);
 // Puts the sensor noise into the world configuration and the beam noise into the scenario.
 void ApplyNoise(const NoiseConfig& noise, sim::WorldConfig& world, Scenario& scenario);
 std::string NoiseConfigToYaml(const NoiseConfig& noise);
