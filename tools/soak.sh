@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Memory soak of a long `naowalk optimize`: runs the paper-scale GA (configs/ga_forward.yaml)
 # for SECONDS of wall time, samples the process's resident memory every INTERVAL seconds into
-# <out>/rss.csv, then stops it and reports the RSS at start, end and peak, and the growth over
-# the second half of the run. A leak shows as growth that goes on; flat memory as none.
+# <out>/rss.csv, then stops it and reports the baseline RSS (the minimum over the first and
+# the last tenth of the run) and the peak. A leak raises the baseline; flat memory does not.
 #
 #   tools/soak.sh [SECONDS=3600] [THREADS=1] [OUT=/tmp/naowalk-soak] [INTERVAL=10]
 #   NAOWALK=<binary> (default build/tools/naowalk)
-# Exit status 1 if the process died on its own or the second half grew by more than 1 MB.
+# Exit status 1 if the process died on its own or the baseline grew by more than 1 MB.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-3600}
@@ -38,11 +38,18 @@ python3 - "$out/rss.csv" <<'PY'
 import csv, sys
 rows = [(float(r["elapsed_s"]), float(r["rss_kb"]) / 1024, int(float(r["evaluations"] or 0)))
         for r in csv.DictReader(open(sys.argv[1]))]
-half = [r for r in rows if r[0] >= rows[-1][0] / 2]
-growth = half[-1][1] - half[0][1]
-print(f"soak: {rows[-1][0]:.0f} s, {len(rows)} samples, {rows[-1][2]} evaluations checkpointed")
-print(f"soak: RSS start {rows[0][1]:.1f} MB, after 60 s {next(r[1] for r in rows if r[0] >= 60 or r is rows[-1]):.1f} MB, "
-      f"end {rows[-1][1]:.1f} MB, peak {max(r[1] for r in rows):.1f} MB")
-print(f"soak: second-half growth {growth:+.2f} MB ({half[0][0]:.0f} s to {half[-1][0]:.0f} s)")
+# The baseline is the minimum RSS in a window (transient buffers come and go above it): the
+# first tenth of the run after the warm-up (60 s, or a quarter of a short run) against the
+# last tenth.
+end = rows[-1][0]
+warm = min(60.0, end / 4)
+window = (end - warm) / 10
+early = [r[1] for r in rows if warm <= r[0] <= warm + window] or [r[1] for r in rows if r[0] >= warm][:1]
+late = [r[1] for r in rows if r[0] >= end - window]
+growth = min(late) - min(early)
+print(f"soak: {end:.0f} s, {len(rows)} samples, {rows[-1][2]} evaluations checkpointed")
+print(f"soak: RSS baseline {min(early):.2f} MB after warm-up, {min(late):.2f} MB at the end; "
+      f"peak {max(r[1] for r in rows):.2f} MB")
+print(f"soak: baseline growth {growth:+.2f} MB from {warm:.0f} s to {end:.0f} s")
 sys.exit(0 if growth <= 1.0 else 1)
 PY
