@@ -8,6 +8,8 @@
 #        kill10   SIGKILL at 10 random moments (seeded delays), resuming each time: the files
 #                 are whole after every kill and the final history.csv and best.yaml equal an
 #                 uninterrupted run's
+#        mpi      (builds with MPI) mpirun -np 2 and -np 3 give the history.csv and best.yaml
+#                 of a 2-thread run byte for byte; MPIEXEC names the launcher
 #        lqg      both experiments: CSV header for tools/plot.py, RMS matches the CSV, plots
 set -u
 NAOWALK=$1
@@ -177,6 +179,20 @@ case_kill10() {
   [ -z "$stale" ] && pass "no temporary files left" || fail "temporary files left: $stale"
 }
 
+case_mpi() {
+  local mpiexec=${MPIEXEC:-mpirun}
+  local args=(optimize --scenario forward --config "$SMOKE" --seconds 1 --quiet)
+  expect_status 0 threads2 "$NAOWALK" "${args[@]}" --threads 2 --out T2
+  for np in 2 3; do
+    expect_status 0 mpi_np$np "$mpiexec" --oversubscribe --allow-run-as-root -np $np \
+      "$NAOWALK" "${args[@]}" --threads 1 --mpi --out M$np
+    cmp T2/history.csv M$np/history.csv && pass "history.csv identical for 2 threads and $np MPI ranks" ||
+      fail "history.csv differs between 2 threads and $np MPI ranks"
+    cmp T2/best.yaml M$np/best.yaml && pass "best.yaml identical for $np ranks" || fail "best.yaml differs for $np ranks"
+    grep -q '"mpi": true' M$np/summary.json && pass "summary.json records mpi" || fail "summary.json lacks \"mpi\": true"
+  done
+}
+
 case_lqg() {
   for exp in kalman tracking; do
     expect_status 0 lqg_$exp "$NAOWALK" lqg --experiment $exp --seed 3 --seconds 5 --csv $exp.csv --json $exp.json
@@ -211,7 +227,7 @@ EOF
 }
 
 case "$CASE" in
-  threads | errors | resume | kill10 | lqg) "case_$CASE" ;;
+  threads | errors | resume | kill10 | mpi | lqg) "case_$CASE" ;;
   *) echo "unknown case $CASE"; exit 2 ;;
 esac
 echo "$failures failure(s)"

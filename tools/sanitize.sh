@@ -18,7 +18,8 @@ jobs=${JOBS:-2}
 supp=$root/tests/fuzz/lsan.supp
 logs=$build/sanitizer-logs
 
-cmake -S "$root" -B "$build" -DNAOWALK_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
+# MPI stays out: OpenMPI's own allocations at MPI_Finalize are not ours to report.
+cmake -S "$root" -B "$build" -DNAOWALK_SANITIZE=ON -DNAOWALK_WITH_MPI=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
 
 start=$SECONDS
 cmake --build "$build" -j "$jobs"

@@ -48,6 +48,14 @@ if(NAOWALK_BUILD_TESTS)
         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_test
         -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_compare_test.cmake)
     set_tests_properties(optimize_mpi_matches_threads PROPERTIES TIMEOUT 300)
+    # The same for the whole CLI on the simulated Nao: mpirun -np 2 and 3 against 2 threads.
+    if(TARGET naowalk)
+      add_test(NAME naowalk_optimize_cli_mpi_test
+        COMMAND ${CMAKE_COMMAND} -E env MPIEXEC=${MPIEXEC_EXECUTABLE}
+          /bin/bash ${PROJECT_SOURCE_DIR}/tools/optimize_cli_test.sh $<TARGET_FILE:naowalk>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test_mpi mpi)
+      set_tests_properties(naowalk_optimize_cli_mpi_test PROPERTIES TIMEOUT 600)
+    endif()
   endif()
 endif()
 
