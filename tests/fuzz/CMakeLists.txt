@@ -9,7 +9,7 @@
 # here; for coverage feedback and sanitizer checks *inside* the project's libraries, those
 # must be compiled instrumented too, which this file cannot do for targets it does not own.
 # Configure the whole build for that:
-#   CXX=clang++ cmake -S . -B build-fuzz -DNAOWALK_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+#   CXX=clang++ cmake -S . -B build-fuzz -DNAOWALK_FUZZ=ON -DNAOWALK_WITH_MPI=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 #     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
 # (yaml-cpp, urdfdom and ODE are the system's builds and stay uninstrumented either way).
 
@@ -65,6 +65,8 @@ if(NAOWALK_FUZZ)
              COMMAND ${target} -max_total_time=20 -rss_limit_mb=2048 -timeout=10
                      -artifact_prefix=${_work}/ ${_work}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
              WORKING_DIRECTORY ${_work})
-    set_tests_properties(${target}_smoke PROPERTIES TIMEOUT 120 LABELS fuzz)
+    # The known third-party leaks (lsan.supp) are not findings of a smoke run either.
+    set_tests_properties(${target}_smoke PROPERTIES TIMEOUT 120 LABELS fuzz ENVIRONMENT
+                         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
   endforeach()
 endif()
