@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/scene_from_pose.h"
+
 namespace naowalk::sim {
 namespace {
 
@@ -618,24 +620,9 @@ SceneSnapshot World::Snapshot() const {
     Eigen::Isometry3d T_WL = Eigen::Isometry3d::Identity();
     T_WL.linear() = FromOde(dBodyGetRotation(m.bodies[i]));
     T_WL.translation() = Vec(dBodyGetPosition(m.bodies[i])) - T_WL.linear() * link.p_LC;
-    const auto& shapes = link.visuals.empty() ? link.collisions : link.visuals;
-    for (const CollisionShape& shape : shapes) {
-      const Eigen::Isometry3d T = T_WL * shape.T_LS;
-      const Eigen::Quaterniond qt(T.linear());
-      SceneShape s;
-      s.kind = shape.kind;
-      s.size = {shape.size.x(), shape.size.y(), shape.size.z()};
-      s.p_WS = {T.translation().x(), T.translation().y(), T.translation().z()};
-      s.q_WS = {qt.w(), qt.x(), qt.y(), qt.z()};
-      s.part = link.part;
-      s.link_name = link.name;
-      scene.shapes.push_back(s);
-    }
+    AppendLinkShapes(link, T_WL, &scene);
   }
-  const GroundTruth g = ground_truth();
-  scene.torso_p_W = {g.T_WT.translation().x(), g.T_WT.translation().y(), g.T_WT.translation().z()};
-  const Eigen::Vector3d x_axis = g.T_WT.linear().col(0);
-  scene.torso_yaw_rad = std::atan2(x_axis.y(), x_axis.x());
+  SetSceneTorso(ground_truth().T_WT, &scene);
   return scene;
 }
 
