@@ -108,7 +108,8 @@ wait $pid
 rc=$?
 saved=$(($(wc -l <midrun/run/history.csv) - 1))
 if [ "$saved" -ge 8 ]; then
-  echo "note: the run finished before the disk filled; part 3 proves nothing this time"
+  # The disk is filled after generation 2 of 8; finishing anyway means the fill did not work.
+  fail "the GA run finished all 8 generations although the disk filled after generation 2"
 else
   [ $rc -ne 0 ] && pass "disk full mid-run: exit $rc after $saved of 8 generations" || fail "disk full mid-run exits 0"
   grep -q "midrun/run/.*No space left on device" mid.err && grep -q "rerun with resume" mid.err &&
