@@ -2,6 +2,11 @@
 # §1.8, §2). These are also the built-in defaults: a run with this file and a run without it are
 # identical. Change a value only as a documented experiment; speeds are then not comparable with
 # the paper's.
+# simspark: the controller sends joint velocities that first act one cycle after they are sent,
+#   the accelerometer is one cycle older than the other perceptors, no joint rates are sent
+#   (SimSpark's agent loop; the servo runs on the controller's side).
+# ideal: an in-world servo on the true joint angle, acting in the same step (not SimSpark).
+timing: simspark
 physics:
   step_s: 0.02                 # one dWorldStep per 0.02 s cycle (SimSpark main.cpp)
   substeps: 1                  # option: >1 splits the cycle (not SimSpark)
@@ -25,8 +30,7 @@ physics:
   joint_cfm: 1.0e-8
   joint_fudge_factor: 1.0e-5
   joint_bounce: 1.0
-servo:
-  mode: position               # position (PD -> velocity command) | velocity (raw, SimSpark parity)
+servo:                         # the in-world servo of timing: ideal
   kp_per_s: 40.0
   kd: 0.0
   gate_at_limits: true         # SimSpark writes dParamVel only strictly inside the limits

@@ -5,6 +5,7 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 add_library(naowalk_sim
+  agent_servo.cc
   robot_model.cc
   scene_from_pose.cc
   strict_yaml.cc

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "sim/agent_servo.h"
 #include "sim/world.h"
 
 namespace naowalk::sim {
@@ -22,7 +23,14 @@ std::unique_ptr<World> StandingWorld(const WorldConfig& config, int settle_steps
   beam.joint_angle_rad[world->model().FindActuated("RShoulderPitch")] = M_PI / 2;
   world->Beam(beam);
   world->SetJointTargets(beam.joint_angle_rad);
-  for (int k = 0; k < settle_steps; ++k) world->Step();  // settle on the ground
+  AgentServo servo(world->model(), AgentServoSettings{});
+  std::vector<double> v;
+  for (int k = 0; k < settle_steps; ++k) {  // settle on the ground, held by an agent's servo
+    servo.Compute(world->sensors().joint_angle_rad, beam.joint_angle_rad, v);
+    world->SetJointVelocityCommands(v);
+    world->Step();
+  }
+  world->SetJointVelocityCommands(std::vector<double>(v.size(), 0.0));  // then motors hold still
   return world;
 }
 

@@ -136,8 +136,11 @@ struct World::Impl {
 
   std::vector<dBodyID> bodies;                 // per link
   std::vector<dJointID> joints;                // per model joint
-  std::vector<int> link_of_geom_body;          // unused placeholder for clarity
-  std::vector<double> target_angle, target_velocity, velocity_command;
+  // Ideal timing: the in-world servo's targets. SimSpark timing: the velocities received this
+  // cycle (velocity_command) and those received one cycle earlier, which act in this step.
+  std::vector<double> target_angle, target_velocity, velocity_command, velocity_in_flight;
+  std::vector<double> previous_perceived_angle;  // SimSpark timing: for the joint rates
+  Eigen::Vector3d accel_before_step_T = Eigen::Vector3d::Zero();  // SimSpark's stale ACC
   Eigen::Vector3d extra_torso_force = Eigen::Vector3d::Zero();
   int torso_link = 0;
   std::array<int, 2> foot_link{-1, -1};
@@ -181,6 +184,7 @@ struct World::Impl {
       const int foot = foot_of_link[link_a];
       if (foot < 0 || feedback_used >= feedback_pool.size()) continue;
       dJointFeedback* fb = &feedback_pool[feedback_used++];
+      *fb = dJointFeedback{};  // a contact of a disabled body gets no forces: it reads zero
       dJointSetFeedback(j, fb);
       contact_records.push_back({foot, Vec(contact[i].geom.pos), fb});
     }
@@ -310,6 +314,8 @@ World::World(std::shared_ptr<const RobotModel> model, const WorldConfig& config,
   m.target_angle.assign(n, 0.0);
   m.target_velocity.assign(n, 0.0);
   m.velocity_command.assign(n, 0.0);
+  m.velocity_in_flight.assign(n, 0.0);
+  m.previous_perceived_angle.assign(n, 0.0);
   sensors_.joint_angle_rad.assign(n, 0.0);
   sensors_.joint_rate_radps.assign(n, 0.0);
   Beam(BeamPose{});
@@ -363,24 +369,34 @@ StepStatus World::Step() {
   const PhysicsConfig& p = config_.physics;
   StepStatus status = StepStatus::kOk;
 
-  // Servos: one velocity command per joint for the whole period.
-  const bool position_mode = config_.servo.mode == ServoMode::kPosition;
+  // Joint motors: one velocity per joint for the whole period. SimSpark timing applies what
+  // the controller sent one cycle ago; ideal timing servos toward the target from the true
+  // angle now.
+  const bool simspark = config_.timing == Timing::kSimSpark;
   for (size_t i = 0; i < robot.actuated_joints.size(); ++i) {
     const int joint_index = robot.actuated_joints[i];
     const JointSpec& joint = robot.joints[joint_index];
     dJointID j = m.joints[joint_index];
     const double q = dJointGetHingeAngle(j);
-    double v = m.velocity_command[i];
-    if (position_mode) {
+    double v;
+    if (simspark) {
+      v = m.velocity_in_flight[i];
+      if (std::isfinite(m.velocity_command[i])) {
+        m.velocity_in_flight[i] = m.velocity_command[i];
+      } else {
+        status = StepStatus::kBadCommand;  // the joint keeps its previous command
+      }
+    } else {
       const double qd = dJointGetHingeAngleRate(j);
       v = m.target_velocity[i] + config_.servo.kp_per_s * (m.target_angle[i] - q) +
           config_.servo.kd * (m.target_velocity[i] - qd);
-    }
-    if (!std::isfinite(v)) {
-      status = StepStatus::kBadCommand;
-      continue;
+      if (!std::isfinite(v)) {
+        status = StepStatus::kBadCommand;
+        continue;
+      }
     }
     v = std::clamp(v, -joint.velocity_limit_radps, joint.velocity_limit_radps);
+    if (simspark) v = static_cast<float>(v);  // a hinge effector's value is a float
     const bool inside = joint.type == JointType::kContinuous || (q > joint.lower_rad && q < joint.upper_rad);
     if (config_.servo.gate_at_limits && !inside) continue;
     dJointSetHingeParam(j, dParamVel, v);
@@ -458,12 +474,18 @@ void World::ReadSensors() {
   const bool q = config_.sensors.quantize_like_simspark;
   const SensorNoise& noise = config_.sensors.noise;
   sensors_.time_s = static_cast<double>(step_count_ + 1) * config_.physics.step_s;
+  const bool simspark = config_.timing == Timing::kSimSpark;
   for (size_t i = 0; i < robot.actuated_joints.size(); ++i) {
     dJointID j = m.joints[robot.actuated_joints[i]];
-    sensors_.joint_angle_rad[i] =
-        Quantize(dJointGetHingeAngle(j) + m.noise.Normal(noise.joint_angle_rad), kRadToDeg, q);
-    sensors_.joint_rate_radps[i] =
-        Quantize(dJointGetHingeAngleRate(j) + m.noise.Normal(noise.joint_rate_radps), kRadToDeg, q);
+    const double angle = Quantize(dJointGetHingeAngle(j) + m.noise.Normal(noise.joint_angle_rad), kRadToDeg, q);
+    sensors_.joint_angle_rad[i] = angle;
+    if (simspark) {
+      sensors_.joint_rate_radps[i] = (angle - m.previous_perceived_angle[i]) / config_.physics.step_s;
+      m.previous_perceived_angle[i] = angle;
+    } else {
+      sensors_.joint_rate_radps[i] =
+          Quantize(dJointGetHingeAngleRate(j) + m.noise.Normal(noise.joint_rate_radps), kRadToDeg, q);
+    }
   }
   dBodyID torso = m.bodies[m.torso_link];
   const Eigen::Matrix3d R_WT = FromOde(dBodyGetRotation(torso));
@@ -473,12 +495,19 @@ void World::ReadSensors() {
   m.previous_torso_velocity = v_W;
   const Eigen::Vector3d specific_force_T =
       R_WT.transpose() * (a_W - Eigen::Vector3d(0, 0, config_.physics.gravity_mps2));
+  // SimSpark's accelerometer takes this difference before the physics step, so what it reports
+  // after the step is the one taken a cycle earlier.
+  Eigen::Vector3d accel_T = specific_force_T;
+  if (simspark) std::swap(accel_T, m.accel_before_step_T);
   for (int k = 0; k < 3; ++k) {
     sensors_.gyro_T[k] = Quantize(w_T[k] + m.noise.Normal(noise.gyro_radps), kRadToDeg, q);
-    sensors_.accel_T[k] = Quantize(specific_force_T[k] + m.noise.Normal(noise.accel_mps2), 1.0, q);
+    sensors_.accel_T[k] = Quantize(accel_T[k] + m.noise.Normal(noise.accel_mps2), 1.0, q);
   }
 
-  // Foot force and centre of pressure from the contact joints' feedback (force on body1).
+  // Foot force and centre of pressure from the contact joints' feedback (force on body1). As
+  // SimSpark's force resistance perceptor: the centre is the contact points' mean weighted by
+  // each contact force's magnitude, and a foot whose contacts carry no force (a disabled body)
+  // reports its last values.
   std::array<Eigen::Vector3d, 2> force_W{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<Eigen::Vector3d, 2> moment{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<double, 2> weight{0.0, 0.0};
@@ -486,9 +515,9 @@ void World::ReadSensors() {
   for (const auto& record : m.contact_records) {
     const Eigen::Vector3d f = Vec(record.feedback->f1);
     force_W[record.foot] += f;
-    const double fz = std::max(0.0, f.z());
-    moment[record.foot] += fz * record.p_W;
-    weight[record.foot] += fz;
+    const double magnitude = f.norm();
+    moment[record.foot] += magnitude * record.p_W;
+    weight[record.foot] += magnitude;
     contact[record.foot] = true;
   }
   for (int side = 0; side < 2; ++side) {
@@ -501,11 +530,12 @@ void World::ReadSensors() {
       s.cop_W.setZero();
       continue;
     }
+    if (!(weight[side] > 0)) continue;  // contacts without force: keep the last reading
     const int link = m.foot_link[side];
     dBodyID foot = m.bodies[link];
     const Eigen::Matrix3d R_WF = FromOde(dBodyGetRotation(foot));
     const Eigen::Vector3d p_WF = Vec(dBodyGetPosition(foot)) - R_WF * robot.links[link].p_LC;
-    const Eigen::Vector3d cop_W = weight[side] > 0 ? Eigen::Vector3d(moment[side] / weight[side]) : p_WF;
+    const Eigen::Vector3d cop_W = moment[side] / weight[side];
     Eigen::Vector3d f_noisy = force_W[side];
     for (int k = 0; k < 3; ++k) f_noisy[k] += m.noise.Normal(noise.foot_force_n);
     const Eigen::Vector3d f_F = R_WF.transpose() * f_noisy;
@@ -575,16 +605,22 @@ void World::Beam(const BeamPose& pose) {
     m.target_angle[i] = q[i];
     m.target_velocity[i] = 0.0;
     m.velocity_command[i] = 0.0;
+    m.velocity_in_flight[i] = 0.0;
   }
   m.extra_torso_force.setZero();
   m.previous_torso_velocity.setZero();
+  m.accel_before_step_T = Eigen::Vector3d(0, 0, -config_.physics.gravity_mps2);
   m.contact_records.clear();
   time_s_ = 0.0;
   step_count_ = 0;
   fallen_ = false;
   hash_ = kHashSeed;
+  for (size_t i = 0; i < robot.actuated_joints.size(); ++i)
+    m.previous_perceived_angle[i] = q[i];  // at rest: rates start at zero
   ReadSensors();
   sensors_.time_s = 0.0;
+  if (config_.timing == Timing::kSimSpark)
+    std::fill(sensors_.joint_rate_radps.begin(), sensors_.joint_rate_radps.end(), 0.0);
 }
 
 GroundTruth World::ground_truth() const {

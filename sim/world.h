@@ -40,9 +40,12 @@ struct FootSensor {
 struct SensorReadings {
   double time_s = 0.0;
   std::vector<double> joint_angle_rad;    // per actuated joint, model order
+  // Timing::kSimSpark: (this angle - the previous perceived angle) / step, as an agent computes
+  // it (SimSpark sends no rates). Timing::kIdeal: the true rate.
   std::vector<double> joint_rate_radps;
   Eigen::Vector3d gyro_T = Eigen::Vector3d::Zero();   // torso angular velocity, torso frame
-  Eigen::Vector3d accel_T = Eigen::Vector3d::Zero();  // specific force incl. gravity, torso frame
+  // Specific force incl. gravity, torso frame; one cycle older than the rest in kSimSpark.
+  Eigen::Vector3d accel_T = Eigen::Vector3d::Zero();
   std::array<FootSensor, 2> feet;                     // [left, right]
 };
 
@@ -76,15 +79,17 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  // Position-servo targets for the next steps, per actuated joint (model order). Velocity
-  // targets are optional feed-forward (empty = zero).
+  // What the controller sent in reply to the current perception, per actuated joint (model
+  // order). Timing::kSimSpark uses the velocities (rad/s): each first acts in the step after the
+  // next one, SimSpark's cycle of latency. Timing::kIdeal's in-world servo uses the target
+  // angles (and optional feed-forward velocities; empty = zero) in the next step.
   void SetJointTargets(const std::vector<double>& angle_rad, const std::vector<double>& velocity_radps = {});
-  // Raw velocity commands per actuated joint, used as-is in ServoMode::kVelocity.
   void SetJointVelocityCommands(const std::vector<double>& velocity_radps);
   // An extra force (world frame, N) on the torso COM during the next step only.
   void ApplyTorsoForce(const Eigen::Vector3d& force_W);
 
-  // One control period: collisions, servos, drag, ODE step(s), sensors, fall check.
+  // One control period, one server cycle: the joint commands due now go to the motors, then
+  // collisions, drag, ODE step(s), sensors, fall check.
   StepStatus Step();
   // Baseline for benchmarks: collision and one dWorldStep, without drag, servos, sensors,
   // checks or hashing. With `with_contacts` false, dWorldStep alone.

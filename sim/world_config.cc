@@ -40,9 +40,6 @@ void ReadPhysics(YamlReader& r, PhysicsConfig& p) {
 }
 
 void ReadServo(YamlReader& r, ServoConfig& s) {
-  std::string mode = s.mode == ServoMode::kPosition ? "position" : "velocity";
-  r.Read("mode", mode, {"position", "velocity"});
-  s.mode = mode == "position" ? ServoMode::kPosition : ServoMode::kVelocity;
   r.Read("kp_per_s", s.kp_per_s, 0, 1000, "1/s");
   r.Read("kd", s.kd, 0, 10);
   r.Read("gate_at_limits", s.gate_at_limits);
@@ -68,6 +65,8 @@ void ReadFall(YamlReader& r, FallConfig& f) {
 
 }  // namespace
 
+const char* ToString(Timing timing) { return timing == Timing::kSimSpark ? "simspark" : "ideal"; }
+
 void ValidateWorldConfig(const WorldConfig& c, const std::string& source) {
   if (c.sensors.foot_links.size() != 2)
     throw ConfigError(source + ": sensors.foot_links: expected 2 link names [left, right], got " +
@@ -92,6 +91,9 @@ WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& so
   const YAML::Node root = ParseYamlText(yaml_text, source_name);
   WorldConfig c;
   YamlReader r(root, source_name, "");
+  std::string timing = ToString(c.timing);
+  r.Read("timing", timing, {"simspark", "ideal"});
+  c.timing = timing == "simspark" ? Timing::kSimSpark : Timing::kIdeal;
   r.Section("physics", [&](YamlReader& s) { ReadPhysics(s, c.physics); });
   r.Section("servo", [&](YamlReader& s) { ReadServo(s, c.servo); });
   r.Section("sensors", [&](YamlReader& s) { ReadSensors(s, c.sensors); });
@@ -117,6 +119,7 @@ std::string WorldConfigToYaml(const WorldConfig& c) {
   };
   auto b = [](bool v) { return v ? "true" : "false"; };
   const auto& p = c.physics;
+  o << "timing: " << ToString(c.timing) << "\n";
   o << "physics:\n"
     << "  step_s: " << num(p.step_s) << "\n  substeps: " << p.substeps << "\n  stepper: "
     << (p.stepper == Stepper::kWorldStep ? "world_step" : "quick_step")
@@ -133,8 +136,7 @@ std::string WorldConfigToYaml(const WorldConfig& c) {
     << "\n  joint_fudge_factor: " << num(p.joint_fudge_factor)
     << "\n  joint_bounce: " << num(p.joint_bounce) << "\n";
   const auto& s = c.servo;
-  o << "servo:\n  mode: " << (s.mode == ServoMode::kPosition ? "position" : "velocity")
-    << "\n  kp_per_s: " << num(s.kp_per_s) << "\n  kd: " << num(s.kd)
+  o << "servo:\n  kp_per_s: " << num(s.kp_per_s) << "\n  kd: " << num(s.kd)
     << "\n  gate_at_limits: " << b(s.gate_at_limits) << "\n";
   const auto& n = c.sensors.noise;
   o << "sensors:\n  quantize_like_simspark: " << b(c.sensors.quantize_like_simspark)

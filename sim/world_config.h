@@ -46,18 +46,30 @@ struct PhysicsConfig {
   double joint_bounce = 1.0;
 };
 
-enum class ServoMode {
-  kPosition,  // target angle (and optional velocity) -> velocity command, clamped
-  kVelocity,  // raw velocity command per joint, as a SimSpark agent sends it
-};
+// When the controller's commands act, and how fresh its perceptions are.
+//
+// kSimSpark (default) is rcssserver3d's agent loop: the controller sends one velocity per
+// joint (rad/s, as a hinge effector receives it), and a command sent in reply to perception n
+// first acts in the step that perception n + 2 reports, one cycle after it was sent. The
+// accelerometer is computed before the physics step, so it is one cycle older than the other
+// perceptors. SimSpark sends no joint rates: the world reports the change of the last two
+// perceived angles over the step, which any agent can compute. Any servo law lives on the
+// controller's side (loop::AgentServo).
+//
+// kIdeal is not SimSpark: an in-world position servo (ServoConfig) acts on the true joint
+// angle in the same step, the accelerometer is fresh and joint rates are the true ones. No
+// SimSpark agent can do this; figures measured with it do not transfer to the server.
+enum class Timing { kSimSpark, kIdeal };
+const char* ToString(Timing timing);
 
 struct ServoConfig {
-  ServoMode mode = ServoMode::kPosition;
-  // Velocity command = target_velocity + kp (target - angle) + kd (target_velocity - rate).
-  // kp = 1/step_s would close the error in one period; lower is softer. Safe range 1..60.
+  // The in-world servo of Timing::kIdeal: velocity command = target_velocity +
+  // kp (target - angle) + kd (target_velocity - rate). kp = 1/step_s would close the error in
+  // one period; lower is softer. Safe range 1..60.
   double kp_per_s = 40.0;
   double kd = 0.0;  // dimensionless rate-error gain, safe range 0..1
-  // SimSpark writes a new motor velocity only while the joint is strictly inside its limits.
+  // SimSpark writes a new motor velocity only while the joint is strictly inside its limits
+  // (both timings).
   bool gate_at_limits = true;
 };
 
@@ -86,6 +98,7 @@ struct FallConfig {
 };
 
 struct WorldConfig {
+  Timing timing = Timing::kSimSpark;
   PhysicsConfig physics;
   ServoConfig servo;
   SensorConfig sensors;

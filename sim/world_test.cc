@@ -1,6 +1,8 @@
 // The simulated Nao standing, servoing, dropping, and repeating itself bit for bit.
 #include "sim/world.h"
 
+#include "sim/agent_servo.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,12 +30,22 @@ std::vector<double> ArmsDown(const RobotModel& m) {
   return q;
 }
 
+// One cycle of a SimSpark agent holding `q`: its servo's velocities (or, in the ideal timing,
+// the targets themselves) go to the world, which steps.
+StepStatus StepHolding(World& world, AgentServo& servo, const std::vector<double>& q) {
+  std::vector<double> v;
+  servo.Compute(world.sensors().joint_angle_rad, q, v);
+  world.SetJointTargets(q);
+  world.SetJointVelocityCommands(v);
+  return world.Step();
+}
+
 uint64_t StandAndHash(World& world, int steps) {
   BeamPose beam;
   beam.joint_angle_rad = ArmsDown(world.model());
   world.Beam(beam);
-  world.SetJointTargets(beam.joint_angle_rad);
-  for (int k = 0; k < steps; ++k) world.Step();
+  AgentServo servo(world.model(), AgentServoSettings{});
+  for (int k = 0; k < steps; ++k) StepHolding(world, servo, beam.joint_angle_rad);
   return world.trajectory_hash();
 }
 
@@ -61,8 +73,9 @@ TEST(WorldTest, StandsTenSecondsCarryingItsWeight) {
   }
 }
 
-TEST(WorldTest, ServoReachesTargetWithinSpeedLimit) {
+TEST(WorldTest, IdealServoReachesTargetWithinSpeedLimit) {
   WorldConfig config;
+  config.timing = Timing::kIdeal;
   config.sensors.quantize_like_simspark = false;
   World world(Nao(), config);
   StandAndHash(world, 25);
@@ -82,17 +95,77 @@ TEST(WorldTest, ServoReachesTargetWithinSpeedLimit) {
   EXPECT_GT(max_rate, 3.0);  // the step was fast, so the clamp mattered
 }
 
-TEST(WorldTest, RawVelocityModeMovesAtTheCommandedRate) {
+TEST(WorldTest, VelocityCommandsMoveAtTheCommandedRate) {
   WorldConfig config;
-  config.servo.mode = ServoMode::kVelocity;
   config.sensors.quantize_like_simspark = false;
   World world(Nao(), config);
   const int head = world.model().FindActuated("HeadYaw");
   std::vector<double> v(world.model().actuated_joints.size(), 0.0);
   v[head] = 0.5;
   world.SetJointVelocityCommands(v);
-  for (int k = 0; k < 50; ++k) world.Step();
+  for (int k = 0; k < 51; ++k) world.Step();  // the first step still runs the command before
   EXPECT_NEAR(world.sensors().joint_angle_rad[head], 0.5, 0.02);  // 0.5 rad/s for 1 s
+}
+
+// SimSpark's latency (../shared/simspark/pulse_headyaw.csv): 2 rad/s on HeadYaw sent in reply
+// to perception t moves nothing by perception t + 1 and 0.04 rad by t + 2. The ideal timing
+// acts a cycle earlier.
+TEST(WorldTest, ACommandFirstActsOneCycleAfterItIsSent) {
+  for (const Timing timing : {Timing::kSimSpark, Timing::kIdeal}) {
+    SCOPED_TRACE(ToString(timing));
+    WorldConfig config;
+    config.timing = timing;
+    World world(Nao(), config);
+    StandAndHash(world, 50);
+    const int head = world.model().FindActuated("HeadYaw");
+    const std::vector<double> hold = world.sensors().joint_angle_rad;
+    const double q_t = hold[head];
+    std::vector<double> pulse(hold.size(), 0.0), rest(hold.size(), 0.0);
+    pulse[head] = 2.0;
+    world.SetJointVelocityCommands(pulse);
+    world.SetJointTargets(hold, pulse);  // the ideal servo: feed-forward 2 rad/s, no error
+    world.Step();
+    const double q_t1 = world.sensors().joint_angle_rad[head];
+    world.SetJointVelocityCommands(rest);
+    std::vector<double> moved = hold;
+    moved[head] = q_t1;
+    world.SetJointTargets(moved);
+    world.Step();
+    const double q_t2 = world.sensors().joint_angle_rad[head];
+    if (timing == Timing::kSimSpark) {
+      EXPECT_NEAR(q_t1 - q_t, 0.0, 2e-4);   // 2e-4 rad: about one rounding step of 0.01 deg
+      EXPECT_NEAR(q_t2 - q_t, 0.04, 2e-4);
+    } else {
+      EXPECT_NEAR(q_t1 - q_t, 0.04, 2e-3);
+    }
+  }
+}
+
+// The accelerometer is one cycle older than the gyro in SimSpark timing: a world replaying
+// the same commands in both timings reports in SimSpark's, after each step, the ideal world's
+// reading of the step before.
+TEST(WorldTest, AccelerometerIsOneCycleStaleInSimSparkTiming) {
+  WorldConfig simspark_config, ideal_config;
+  ideal_config.timing = Timing::kIdeal;
+  ideal_config.servo.kp_per_s = 0.0;  // both worlds' motors then hold velocity 0: same motion
+  World simspark(Nao(), simspark_config), ideal(Nao(), ideal_config);
+  BeamPose beam;
+  beam.joint_angle_rad = ArmsDown(simspark.model());
+  beam.torso_z_m = 0.385 + 0.05;  // a drop, so the acceleration changes from step to step
+  simspark.Beam(beam);
+  ideal.Beam(beam);
+  Eigen::Vector3d previous_ideal = ideal.sensors().accel_T;
+  int differing = 0;
+  for (int k = 0; k < 30; ++k) {
+    simspark.Step();
+    ideal.Step();
+    ASSERT_EQ(simspark.trajectory_hash(), ideal.trajectory_hash()) << "step " << k;
+    EXPECT_EQ(simspark.sensors().accel_T, previous_ideal) << "step " << k;
+    EXPECT_EQ(simspark.sensors().gyro_T, ideal.sensors().gyro_T) << "step " << k;
+    differing += (ideal.sensors().accel_T - previous_ideal).norm() > 0.05;
+    previous_ideal = ideal.sensors().accel_T;
+  }
+  EXPECT_GT(differing, 3);  // the readings did change, so the shift was visible
 }
 
 TEST(WorldTest, DropFromTenCentimetresSettles) {
@@ -101,11 +174,11 @@ TEST(WorldTest, DropFromTenCentimetresSettles) {
   beam.joint_angle_rad = ArmsDown(world.model());
   beam.torso_z_m = 0.385 + 0.1;
   world.Beam(beam);
-  world.SetJointTargets(beam.joint_angle_rad);
+  AgentServo servo(world.model(), AgentServoSettings{});
   StepStatus status = StepStatus::kOk;
   double max_speed = 0.0;
   for (int k = 0; k < 150; ++k) {
-    status = world.Step();
+    status = StepHolding(world, servo, beam.joint_angle_rad);
     max_speed = std::max(max_speed, world.ground_truth().v_WT.norm());
   }
   EXPECT_TRUE(status == StepStatus::kOk || status == StepStatus::kFell) << ToString(status);
@@ -159,14 +232,24 @@ TEST(WorldTest, OdeErrorInsideAStepIsAStatusAndTheWorldDestroysCleanly) {
   EXPECT_EQ(healthy.Step(), StepStatus::kOk);
 }
 
-TEST(WorldTest, NonFiniteTargetsAreRejected) {
+TEST(WorldTest, NonFiniteCommandsAreRejected) {
   World world(Nao(), WorldConfig{});
-  std::vector<double> q = ArmsDown(world.model());
-  world.SetJointTargets(q);
-  q[0] = std::nan("");
-  world.SetJointTargets(q);
+  std::vector<double> v(world.model().actuated_joints.size(), 0.0);
+  world.SetJointVelocityCommands(v);
+  EXPECT_EQ(world.Step(), StepStatus::kOk);
+  v[0] = std::nan("");
+  world.SetJointVelocityCommands(v);
   EXPECT_EQ(world.Step(), StepStatus::kBadCommand);
   EXPECT_FALSE(world.dead());
+
+  WorldConfig ideal;
+  ideal.timing = Timing::kIdeal;
+  World ideal_world(Nao(), ideal);
+  std::vector<double> q = ArmsDown(ideal_world.model());
+  q[0] = std::nan("");
+  ideal_world.SetJointTargets(q);
+  EXPECT_EQ(ideal_world.Step(), StepStatus::kBadCommand);
+  EXPECT_FALSE(ideal_world.dead());
 }
 
 TEST(WorldTest, FallIsDetected) {
@@ -174,9 +257,9 @@ TEST(WorldTest, FallIsDetected) {
   BeamPose beam;
   beam.joint_angle_rad = ArmsDown(world.model());
   world.Beam(beam);
-  world.SetJointTargets(beam.joint_angle_rad);
+  AgentServo servo(world.model(), AgentServoSettings{});
   world.ApplyTorsoForce(Eigen::Vector3d(400, 0, 0));  // an 8 N s shove forward
-  for (int k = 0; k < 250; ++k) world.Step();
+  for (int k = 0; k < 250; ++k) StepHolding(world, servo, beam.joint_angle_rad);
   EXPECT_TRUE(world.fallen());
 }
 

@@ -167,6 +167,10 @@ TEST(ScenarioBadInputTest, BadScenarioAndParamFiles) {
   ExpectConfigError([] { ParseWalkParams("t_ss_s: 0.01\n", "p.yaml"); }, "p.yaml: t_ss_s: expected a number in");
   ExpectConfigError([] { ParseWalkParams("step_length: 0.05\n", "p.yaml"); }, "p.yaml: step_length: expected one of the keys");
   ExpectConfigError([] { ParseWalkParams("z_swing_m: high\n", "p.yaml"); }, "p.yaml: z_swing_m: expected a number");
+  ExpectConfigError([] { ParseWalkParams("servo_latency_compensation: 1.5\n", "p.yaml"); },
+                    "p.yaml: servo_latency_compensation: expected");
+  EXPECT_FALSE(ParseWalkParams("servo_latency_compensation: false\n", "p.yaml").servo_latency_compensation);
+  EXPECT_EQ(ParseWalkParams(WalkParamsToYaml(walk::WalkParams{}), "round trip").servo_kp_per_s, 40.0);
   ExpectConfigError([] { ScenarioPath(kConfigs, "moonwalk"); }, "--scenario: expected one of {backward, forward, lateral");
 }
 
@@ -207,6 +211,7 @@ TEST(ScenarioTest, NonFiniteSensorReadingsAreReportedAndHeldSafely) {
       world.Beam(beam);
       ControllerOutput out;
       out.q_target = beam.joint_angle_rad;
+      out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
       const walk::WalkCommand command{walking, walking ? params.step_x_m : 0.0, 0.0, 0.0};
       // 2 s good, then bad readings (1 s standing, 3 ticks walking), then 3 s good.
       const int bad_from = 100, bad_ticks = walking ? 3 : 50, total = 350;
@@ -223,7 +228,9 @@ TEST(ScenarioTest, NonFiniteSensorReadingsAreReportedAndHeldSafely) {
         faults += out.telemetry.fault;
         faults_after_recovery += out.telemetry.fault && k >= bad_from + bad_ticks;
         for (double q : out.q_target) ASSERT_TRUE(std::isfinite(q)) << "tick " << k;
+        for (double v : out.joint_velocity_radps) ASSERT_TRUE(std::isfinite(v)) << "tick " << k;
         world.SetJointTargets(out.q_target);
+        world.SetJointVelocityCommands(out.joint_velocity_radps);
         const sim::StepStatus status = world.Step();
         ASSERT_TRUE(status == sim::StepStatus::kOk) << "tick " << k << ": " << sim::ToString(status);
       }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "sim/agent_servo.h"
 #include "sim/world.h"
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
@@ -92,13 +93,17 @@ int RunStand(const Words& words) {
   sim::BeamPose beam;
   beam.joint_angle_rad = StandingPose(*model);
   world.Beam(beam);
-  world.SetJointTargets(beam.joint_angle_rad);
+  world.SetJointTargets(beam.joint_angle_rad);  // the ideal timing's in-world servo
+  sim::AgentServo servo(*model, sim::AgentServoSettings{});  // SimSpark timing: the agent's
+  std::vector<double> velocities;
 
   const auto start = std::chrono::steady_clock::now();
   const long steps = std::lround(seconds / config.physics.step_s);
   sim::StepStatus status = sim::StepStatus::kOk;
   double force_sum = 0.0;
   for (long k = 0; k < steps; ++k) {
+    servo.Compute(world.sensors().joint_angle_rad, beam.joint_angle_rad, velocities);
+    world.SetJointVelocityCommands(velocities);
     status = world.Step();
     if (status == sim::StepStatus::kNonFinite || status == sim::StepStatus::kOdeError) break;
   }

@@ -54,6 +54,9 @@ std::vector<ParamField> MakeFields() {
     {"feedback_gain", &P::feedback_gain, nullptr, 0.0, 1.0, "1", "share of LQG correction applied", false},
     {"max_zmp_correction_m", &P::max_zmp_correction_m, nullptr, 0.0, 0.1, "m", "largest LQR ZMP correction", false},
     {"tilt_filter_tau_s", &P::tilt_filter_tau_s, nullptr, 0.02, 5.0, "s", "tilt complementary filter time constant", false},
+    {"servo_kp_per_s", &P::servo_kp_per_s, nullptr, 0.0, 50.0, "1/s", "agent-side servo gain", false},
+    {"servo_latency_compensation", nullptr, nullptr, 0.0, 1.0, "", "servo predicts the angle when the command acts", false,
+     &P::servo_latency_compensation},
     {"robot_type", nullptr, &P::robot_type, 0.0, 4.0, "", "SimSpark robot type", false},
   };
   // clang-format on
@@ -68,12 +71,15 @@ std::string Format(double v) {
 }  // namespace
 
 double ParamField::Get(const WalkParams& p) const {
+  if (bool_member != nullptr) return p.*bool_member ? 1.0 : 0.0;
   return member != nullptr ? p.*member : static_cast<double>(p.*int_member);
 }
 
 void ParamField::Set(WalkParams& p, double value) const {
   if (member != nullptr) {
     p.*member = value;
+  } else if (bool_member != nullptr) {
+    p.*bool_member = value != 0.0;
   } else {
     p.*int_member = static_cast<int>(value);
   }
@@ -127,6 +133,7 @@ bool SetParamByName(WalkParams& params, std::string_view name, double value) {
         (!std::isfinite(value) || value != std::floor(value) || std::abs(value) > 1e6)) {
       return false;
     }
+    if (f.bool_member != nullptr && value != 0.0 && value != 1.0) return false;
     f.Set(params, value);
     return true;
   }

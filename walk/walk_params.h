@@ -103,6 +103,15 @@ struct WalkParams {
   // [0.02, 5]
   double tilt_filter_tau_s = 0.5;
 
+  // --- Agent-side joint servo (loop::AgentServo): joint targets to the velocities sent ---
+  // Servo gain (1/s): velocity = kp (target - angle). 1/step = 50 would close an error in one
+  // cycle if commands acted at once; SimSpark acts on them one cycle late, so high gains
+  // without compensation oscillate. [0, 50]
+  double servo_kp_per_s = 40.0;
+  // Predict the angle at the moment the command acts (perceived angle + velocity in flight x
+  // step) instead of using the perceived angle: removes most of SimSpark's latency. [true/false]
+  bool servo_latency_compensation = true;
+
   // SimSpark robot type 0..4 (integer); selects the leg geometry. [0, 4]
   int robot_type = 0;
 
@@ -112,7 +121,8 @@ struct WalkParams {
   void Validate() const;
 };
 
-// One row of the parameter table. Exactly one of member / int_member is set.
+// One row of the parameter table. Exactly one of member / int_member / bool_member is set; a
+// flag reads as 0 or 1.
 struct ParamField {
   const char* name;
   double WalkParams::*member;
@@ -122,6 +132,7 @@ struct ParamField {
   const char* unit;
   const char* why;
   bool ga;  // one of the paper's eight GA parameters
+  bool WalkParams::*bool_member = nullptr;
 
   double Get(const WalkParams& p) const;
   void Set(WalkParams& p, double value) const;  // no range check (Validate does that)
@@ -133,7 +144,8 @@ const std::vector<ParamField>& WalkParamFields();
 // ti_to_rad, a_z_m, a_to_rad.
 const std::vector<const char*>& GaParamNames();
 
-// Sets a field by name; false if the name is unknown or an integer field gets a non-integer.
+// Sets a field by name; false if the name is unknown, an integer field gets a non-integer or a
+// flag gets anything but 0 or 1.
 // Does not validate the range.
 bool SetParamByName(WalkParams& params, std::string_view name, double value);
 // Reads a field by name; nullopt if unknown.

@@ -30,6 +30,7 @@ TEST(WalkParams, OutOfRangeMessageNamesFieldRangeAndValue) {
 
 TEST(WalkParams, EveryFieldOutsideItsRangeIsRejected) {
   for (const ParamField& f : WalkParamFields()) {
+    if (f.bool_member != nullptr) continue;  // a flag has no value outside its range
     WalkParams p;
     f.Set(p, f.max + 1.0);
     EXPECT_THROW(p.Validate(), std::invalid_argument) << f.name;
@@ -54,13 +55,17 @@ TEST(WalkParams, GaNamesAndByNameAccess) {
   EXPECT_TRUE(SetParamByName(p, "robot_type", 3));
   EXPECT_EQ(p.robot_type, 3);
   EXPECT_FALSE(SetParamByName(p, "robot_type", 2.5));
+  EXPECT_TRUE(SetParamByName(p, "servo_latency_compensation", 0.0));
+  EXPECT_FALSE(p.servo_latency_compensation);
+  EXPECT_FALSE(SetParamByName(p, "servo_latency_compensation", 0.5));  // a flag is 0 or 1
+  EXPECT_FALSE(SetParamByName(p, "servo_latency_compensation", 2.0));
   // Names are unique and every field round-trips through the table.
   std::set<std::string> names;
   for (const ParamField& f : WalkParamFields()) {
     EXPECT_TRUE(names.insert(f.name).second) << f.name;
     EXPECT_TRUE(std::strlen(f.why) > 0);
     WalkParams r;
-    const double v = f.int_member ? 1.0 : 0.5 * (f.min + f.max);
+    const double v = f.int_member || f.bool_member ? 1.0 : 0.5 * (f.min + f.max);
     EXPECT_TRUE(SetParamByName(r, f.name, v));
     EXPECT_EQ(GetParamByName(r, f.name), v);
   }

@@ -3,19 +3,25 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/agent_servo.h"
 #include "tools/loop/closed_loop.h"
 
 using namespace naowalk;
 
 class SwayController : public loop::Controller {
  public:
-  explicit SwayController(const sim::RobotModel& model) : model_(model) {}
+  explicit SwayController(const sim::RobotModel& model) : model_(model), servo_(model, sim::AgentServoSettings{}) {}
   std::vector<double> InitialPose() const override { return Pose(0.0); }
-  void Reset() override { time_s_ = 0.0; }
+  void Reset() override {
+    time_s_ = 0.0;
+    servo_.Reset();
+  }
   void Tick(const sim::SensorReadings& sensors, const walk::WalkCommand&, loop::ControllerOutput& out) override {
     time_s_ = sensors.time_s;
     const std::vector<double> q = Pose(0.06 * std::sin(2.0 * M_PI * 0.5 * time_s_));
     for (size_t i = 0; i < q.size(); ++i) out.q_target[i] = q[i];
+    // SimSpark's joints take velocities, one cycle late: naowalk's agent-side servo makes them.
+    servo_.Compute(sensors.joint_angle_rad, out.q_target, out.joint_velocity_radps);
     out.telemetry.phase = "sway";
   }
 
@@ -36,6 +42,7 @@ class SwayController : public loop::Controller {
     return q;
   }
   const sim::RobotModel& model_;
+  sim::AgentServo servo_;
   double time_s_ = 0.0;
 };
 

@@ -55,6 +55,7 @@ RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, con
   summary.seed = options.seed;
   ControllerOutput out;
   out.q_target = beam.joint_angle_rad;
+  out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
   const double seconds = options.seconds >= 0 ? options.seconds : scenario.seconds;
   const long ticks = std::lround(seconds / config_.physics.step_s);
   long after_fall = -1;
@@ -69,6 +70,7 @@ RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, con
     summary.controller_fault = summary.controller_fault || out.telemetry.fault;
     summary.steps = out.telemetry.step_count;
     world.SetJointTargets(out.q_target);
+    world.SetJointVelocityCommands(out.joint_velocity_radps);
     for (const Push& push : scenario.pushes)
       if (t + 1e-9 >= push.at_s && t + 1e-9 < push.at_s + push.duration_s) world.ApplyTorsoForce(push.force_n);
     const sim::StepStatus status = world.Step();

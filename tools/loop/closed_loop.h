@@ -1,5 +1,19 @@
 // The closed loop: each 0.02 s the controller reads the sensors and the scenario's command,
-// its joint targets go to the servos, and the world steps. One thread, no socket, no clock.
+// its joint commands go to the world, and the world steps. One thread, no socket, no clock.
+//
+// The cycle, in SimSpark's timing (sim::Timing::kSimSpark, the default). P_n is the perception
+// of the state after n steps; A_n is the controller's reply to it (joint velocities):
+//
+//   tick n:  controller(P_n) -> A_n      world.Step(): motors <- A_{n-1}, ODE step -> P_{n+1}
+//   tick n+1: controller(P_{n+1}) -> A_{n+1}  world.Step(): motors <- A_n, ODE step -> P_{n+2}
+//
+//   so A_n first acts in the step that P_{n+2} reports: the server applies the actions it has
+//   received, sends the perception it made at the end of the previous cycle, steps, and makes
+//   the next one, while the agent is still answering the perception before. The accelerometer
+//   in P_n is the one SimSpark computed before step n, from the states after n-1 and n-2.
+//
+// In Timing::kIdeal (not SimSpark) the world's own servo acts on A_n's joint targets in the
+// step that P_{n+1} reports, from the true angle.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,7 @@
 // The controller interface: the one seam between a walk engine and the simulated robot.
 // A controller sees only what the robot's sensors report (sim::SensorReadings) and the
-// command; it returns joint targets. Ground truth never reaches it. The paper's engine
+// command; it returns the joint velocities to send (SimSpark's effectors) and its joint
+// targets. Ground truth never reaches it. The paper's engine
 // (paper_controller.h) is one implementation; a user's engine is another.
 #pragma once
 
@@ -30,7 +31,11 @@ struct ControllerTelemetry {
 };
 
 struct ControllerOutput {
-  std::vector<double> q_target;  // per actuated joint of the model, model order (rad)
+  // Per actuated joint of the model, model order. The velocities (rad/s) are what a SimSpark
+  // agent sends and what sim::Timing::kSimSpark acts on, one cycle later; an AgentServo turns
+  // targets into them. The targets (rad) feed logs and the in-world servo of Timing::kIdeal.
+  std::vector<double> joint_velocity_radps;
+  std::vector<double> q_target;
   ControllerTelemetry telemetry;
 };
 
@@ -41,7 +46,7 @@ class Controller {
   virtual std::vector<double> InitialPose() const = 0;
   // Back to the state of a fresh controller.
   virtual void Reset() = 0;
-  // One 0.02 s tick. `out.q_target` arrives sized for the model; the call must not allocate.
+  // One 0.02 s tick. `out`'s vectors arrive sized for the model; the call must not allocate.
   virtual void Tick(const sim::SensorReadings& sensors, const walk::WalkCommand& command,
                     ControllerOutput& out) = 0;
 };

@@ -47,12 +47,14 @@ void BM_PhysicsOnlyWhileWalking(benchmark::State& state) {
   world.Beam(beam);
   ControllerOutput out;
   out.q_target = beam.joint_angle_rad;
+  out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
   walk::WalkCommand command{true, params.step_x_m, 0, 0};
   long ticks = 0;
   for (auto _ : state) {
     state.PauseTiming();
     controller.Tick(world.sensors(), command, out);
     world.SetJointTargets(out.q_target);
+    world.SetJointVelocityCommands(out.joint_velocity_radps);
     state.ResumeTiming();
     world.StepPhysicsOnly(true);
     ++ticks;
@@ -75,6 +77,7 @@ void BM_ControllerTick(benchmark::State& state) {
   PaperWalkController controller(*Nao(), params);
   ControllerOutput out;
   out.q_target = controller.InitialPose();
+  out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
   walk::WalkCommand command{true, params.step_x_m, 0, 0};
   for (auto _ : state) controller.Tick(world.sensors(), command, out);
 }

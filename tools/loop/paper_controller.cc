@@ -8,6 +8,7 @@ namespace naowalk::loop {
 PaperWalkController::PaperWalkController(const sim::RobotModel& model, const walk::WalkParams& params)
     : geometry_(walk::LegGeometry::ForRobotType(params.robot_type)),
       engine_(params, geometry_),
+      servo_(model, sim::AgentServoSettings{params.servo_kp_per_s, params.servo_latency_compensation, walk::kTickS}),
       actuated_count_(model.actuated_joints.size()) {
   for (int j = 0; j < walk::kJointCount; ++j) {
     model_index_[j] = model.FindActuated(walk::kJointNames[j]);
@@ -35,7 +36,10 @@ bool AllFinite(const sim::SensorReadings& s) {
 }
 }  // namespace
 
-void PaperWalkController::Reset() { engine_.Reset(); }
+void PaperWalkController::Reset() {
+  engine_.Reset();
+  servo_.Reset();
+}
 
 void PaperWalkController::Tick(const sim::SensorReadings& sensors, const walk::WalkCommand& command,
                                ControllerOutput& out) {
@@ -56,6 +60,7 @@ void PaperWalkController::Tick(const sim::SensorReadings& sensors, const walk::W
   in.sensors_valid = AllFinite(sensors);
   last_ = engine_.Tick(in);
   for (int j = 0; j < walk::kJointCount; ++j) out.q_target[model_index_[j]] = last_.q_target[j];
+  servo_.Compute(sensors.joint_angle_rad, out.q_target, out.joint_velocity_radps);
   ControllerTelemetry& t = out.telemetry;
   t.phase = walk::ToString(last_.phase);
   t.support_foot = last_.phase == walk::WalkPhase::kSingleSupport

@@ -1,9 +1,11 @@
 // The paper's walk engine (walk::WalkEngine) as a loop::Controller for a SimSpark Nao model:
-// maps joints by name, converts the foot sensors to the sole frame, and fills telemetry.
+// maps joints by name, converts the foot sensors to the sole frame, runs the agent-side joint
+// servo (servo_kp_per_s, servo_latency_compensation) and fills telemetry.
 #pragma once
 
 #include <array>
 
+#include "sim/agent_servo.h"
 #include "tools/loop/controller.h"
 #include "walk/engine.h"
 
@@ -25,6 +27,7 @@ class PaperWalkController : public Controller {
  private:
   walk::LegGeometry geometry_;
   walk::WalkEngine engine_;
+  sim::AgentServo servo_;
   std::array<int, walk::kJointCount> model_index_{};  // walk joint -> actuated index
   size_t actuated_count_ = 0;
   walk::EngineOutput last_;

@@ -144,7 +144,11 @@ walk::WalkParams ParseWalkParams(const std::string& yaml_text, const std::string
   YamlReader r(root, source, "");
   for (const walk::ParamField& field : walk::WalkParamFields()) {
     double value = field.Get(params);
-    if (field.int_member) {
+    if (field.bool_member) {
+      bool v = value != 0.0;
+      r.Read(field.name, v);
+      value = v ? 1.0 : 0.0;
+    } else if (field.int_member) {
       int v = static_cast<int>(value);
       r.Read(field.name, v, static_cast<int>(field.min), static_cast<int>(field.max));
       value = v;
@@ -171,7 +175,8 @@ std::string WalkParamsToYaml(const walk::WalkParams& params) {
   std::ostringstream o;
   for (const walk::ParamField& field : walk::WalkParamFields()) {
     o << field.name << ": ";
-    if (field.int_member) o << static_cast<int>(field.Get(params));
+    if (field.bool_member) o << (field.Get(params) != 0.0 ? "true" : "false");
+    else if (field.int_member) o << static_cast<int>(field.Get(params));
     else o << common::FormatDouble(field.Get(params));
     o << "\n";
   }
