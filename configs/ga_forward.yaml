@@ -18,13 +18,14 @@ ga:
   mutation_rate: 0.2
   mutation_sigma_fraction: 0.1
 # Genome order; names are WalkParams fields; ranges for a SimSpark Nao, inside the fields' own
-# ranges (walk/walk_params.cc); initial = the hand-tuned configs/walk_forward.yaml.
+# ranges (walk/walk_params.cc). The run in SimSpark's timing starts from the previous GA set
+# (tuned with the ideal servo) and widens the two bounds that set sat on (t_ss_s, z_swing_m).
 bounds:
-  - {name: step_x_m,       min: 0.0,   max: 0.12,  initial: 0.095}  # m per step
-  - {name: step_y_m,       min: -0.02, max: 0.02,  initial: 0.0}    # m per step, + left
-  - {name: step_theta_rad, min: -0.1,  max: 0.1,   initial: 0.0}    # rad per step, + left
-  - {name: z_swing_m,      min: 0.005, max: 0.05,  initial: 0.02}   # m, swing apex
-  - {name: t_ss_s,         min: 0.12,  max: 0.4,   initial: 0.15}   # s, single support
-  - {name: ti_to_rad,      min: -0.05, max: 0.25,  initial: 0.05}   # rad, torso inclination
-  - {name: a_z_m,          min: 0.0,   max: 0.015, initial: 0.005}  # m, COM height amplitude
-  - {name: a_to_rad,       min: 0.0,   max: 0.08,  initial: 0.01}   # rad, torso pitch amplitude
+  - {name: step_x_m,       min: 0.0,   max: 0.12,  initial: 0.0948}  # m per step
+  - {name: step_y_m,       min: -0.02, max: 0.02,  initial: 0.0076}  # m per step, + left
+  - {name: step_theta_rad, min: -0.1,  max: 0.1,   initial: 0.0}     # rad per step, + left
+  - {name: z_swing_m,      min: 0.005, max: 0.06,  initial: 0.0487}  # m, swing apex
+  - {name: t_ss_s,         min: 0.10,  max: 0.4,   initial: 0.12}    # s, single support
+  - {name: ti_to_rad,      min: -0.05, max: 0.25,  initial: 0.0935}  # rad, torso inclination
+  - {name: a_z_m,          min: 0.0,   max: 0.015, initial: 0.0077}  # m, COM height amplitude
+  - {name: a_to_rad,       min: 0.0,   max: 0.08,  initial: 0.023}   # rad, torso pitch amplitude

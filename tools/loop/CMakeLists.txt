@@ -5,6 +5,7 @@ add_library(naowalk_loop
   golden_run.cc
   paper_controller.cc
   scenario.cc
+  simspark_recording.cc
 )
 target_include_directories(naowalk_loop PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(naowalk_loop PUBLIC naowalk_sim naowalk_walk PRIVATE naowalk_common yaml-cpp naowalk_warnings)
