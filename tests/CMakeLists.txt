@@ -8,6 +8,12 @@ if(NAOWALK_BUILD_TESTS)
              COMMAND $<TARGET_FILE:naowalk> walk --scenario ${scenario} --quiet
                      --check ${CMAKE_CURRENT_SOURCE_DIR}/golden/${scenario}.csv)
   endforeach()
+  # The ideal timing (not SimSpark) is the world naowalk had before SimSpark's: its forward walk
+  # with the parameters of that time still repeats that world's golden run bit for bit.
+  add_test(NAME golden_ideal_forward
+           COMMAND $<TARGET_FILE:naowalk> walk --scenario forward --timing ideal --quiet
+                   --params ${CMAKE_CURRENT_SOURCE_DIR}/data/simspark/walk_hand_params.yaml
+                   --check ${CMAKE_CURRENT_SOURCE_DIR}/golden/ideal_forward.csv)
   add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:naowalk>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh $<TARGET_FILE:naowalk>

@@ -14,6 +14,13 @@ namespace naowalk::cli {
 
 std::string DataPath(const std::string& relative) { return std::string(NAOWALK_DATA_DIR) + "/" + relative; }
 
+void ApplyTimingOption(const common::CliArgs& a, sim::WorldConfig& config) {
+  if (!a.Has("timing")) return;
+  const std::string timing = a.String("timing", "");
+  if (timing != "simspark" && timing != "ideal") a.Fail("timing", "simspark or ideal", "\"" + timing + "\"");
+  config.timing = timing == "simspark" ? sim::Timing::kSimSpark : sim::Timing::kIdeal;
+}
+
 std::string DefaultModelPath(int robot_type) {
   return DataPath("models/nao_type" + std::to_string(robot_type) + ".urdf");
 }
@@ -83,11 +90,12 @@ int RunModel(const Words& words) {
 }
 
 int RunStand(const Words& words) {
-  const common::CliArgs a("stand", words, {"seconds", "config", "seed", "json", "urdf", "robot-type"}, {});
+  const common::CliArgs a("stand", words, {"seconds", "config", "timing", "seed", "json", "urdf", "robot-type"}, {});
   if (!a.positional().empty()) a.Fail("seconds", "no positional arguments", "\"" + a.positional()[0] + "\"");
   const double seconds = a.Number("seconds", 10.0, 0.0, 36000.0);
   const uint64_t seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));
-  const sim::WorldConfig config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
+  sim::WorldConfig config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
+  ApplyTimingOption(a, config);
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(ModelPathFrom(a)));
   sim::World world(model, config, seed);
   sim::BeamPose beam;

@@ -103,7 +103,7 @@ std::string Indent(const std::string& yaml) {
 int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] char** argv) {
   const common::CliArgs a("optimize", words,
                           {"scenario", "config", "generations", "population", "threads", "seed", "out", "params",
-                           "noise", "seconds"},
+                           "noise", "seconds", "timing"},
                           {"resume", "mpi", "quiet"});
   if (!a.positional().empty()) a.Fail("out", "no positional arguments", "\"" + a.positional()[0] + "\"");
   if (!a.Has("scenario")) a.Fail("scenario", "a scenario name (forward, omni, ...)", "nothing");
@@ -139,6 +139,7 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   const std::string noise_path = a.String("noise", configs + "/noise_ga.yaml");
   const loop::NoiseConfig noise = loop::LoadNoiseConfig(noise_path);
   sim::WorldConfig world_config;
+  ApplyTimingOption(a, world_config);
   loop::Scenario run_scenario = scenario;
   loop::ApplyNoise(noise, world_config, run_scenario);
   const double seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);

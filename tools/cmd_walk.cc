@@ -16,7 +16,7 @@ namespace naowalk::cli {
 
 int RunWalk(const Words& words) {
   const common::CliArgs a("walk", words,
-                          {"scenario", "params", "seconds", "seed", "noise", "log", "json", "config", "golden",
+                          {"scenario", "params", "seconds", "seed", "noise", "log", "json", "config", "timing", "golden",
                            "check", "tolerance", "video", "fps", "size", "camera", "frame"},
                           {"quiet"});
   if (!a.Has("scenario")) a.Fail("scenario", "a scenario name (forward, omni, ...)", "nothing");
@@ -28,6 +28,7 @@ int RunWalk(const Words& words) {
                       : (scenario.params_file.empty() ? configs + "/walk_default.yaml" : configs + "/" + scenario.params_file);
   const walk::WalkParams params = loop::LoadWalkParams(params_path);
   sim::WorldConfig world_config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
+  ApplyTimingOption(a, world_config);
   loop::Scenario run_scenario = scenario;
   loop::NoiseConfig noise;
   if (a.Has("noise")) {
@@ -64,6 +65,7 @@ int RunWalk(const Words& words) {
   common::Summary s;
   s.Add("scenario", r.scenario);
   s.Add("seed", static_cast<long long>(r.seed));
+  s.Add("timing", sim::ToString(world_config.timing));
   s.Add("sim_time_s", r.sim_time_s);
   s.Add("fell", r.fell);
   s.Add("fall_time_s", r.fall_time_s);

@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "sim/world_config.h"
+#include "tools/common/cli_args.h"
+
 namespace naowalk::cli {
 
 using Words = std::vector<std::string>;
@@ -19,6 +22,8 @@ int RunRender(const Words& args);
 // models/nao_type<N>.urdf inside the data directory naowalk was built from or installed to.
 std::string DefaultModelPath(int robot_type);
 std::string DataPath(const std::string& relative);
+// --timing simspark|ideal, when given, overrides the world's agent timing (sim::Timing).
+void ApplyTimingOption(const common::CliArgs& a, sim::WorldConfig& config);
 // Writes text to a file atomically, or to stdout for "-".
 void WriteOutput(const std::string& path, const std::string& text);
 

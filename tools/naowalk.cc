@@ -14,17 +14,19 @@ constexpr const char* kUsage =
     "usage: naowalk <command> [options]\n"
     "commands:\n"
     "  model     [--urdf F | --robot-type N] [--json OUT]      describe a robot model\n"
-    "  stand     [--seconds S] [--config F] [--seed N] [--json OUT] [--urdf F | --robot-type N]\n"
-    "  walk      --scenario NAME [--params F] [--seconds S] [--seed N] [--noise F] [--config F]\n"
+    "  stand     [--seconds S] [--config F] [--timing T] [--seed N] [--json OUT] [--urdf F | --robot-type N]\n"
+    "  walk      --scenario NAME [--params F] [--seconds S] [--seed N] [--noise F] [--config F] [--timing T]\n"
     "            [--log OUT.csv] [--json OUT] [--golden F | --check F [--tolerance T]]\n"
     "            [--video OUT.mp4] [--fps F] [--size WxH] [--camera follow|side|fixed]\n"
     "            [--frame T OUT.png] [--quiet]\n"
     "  lqg       --experiment kalman|tracking [--seed N] [--seconds S] [--csv OUT] [--json OUT]\n"
     "  optimize  --scenario NAME --out DIR [--config ga.yaml] [--generations G] [--population P]\n"
     "            [--threads T] [--seed S] [--params F] [--noise F] [--seconds S] [--resume]\n"
-    "            [--mpi] [--quiet]\n"
+    "            [--timing T] [--mpi] [--quiet]\n"
     "  render    --log RUN.csv (--video OUT.mp4 | --frame T OUT.png) [--fps F] [--size WxH]\n"
-    "            [--camera MODE] [--urdf F | --robot-type N] [--quiet]\n";
+    "            [--camera MODE] [--urdf F | --robot-type N] [--quiet]\n"
+    "--timing simspark (default: SimSpark's agent loop, commands act one cycle after they are sent)\n"
+    "       | ideal (not SimSpark: an in-world servo on the true angle, no delay)\n";
 
 }  // namespace
 

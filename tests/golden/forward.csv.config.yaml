@@ -4,12 +4,12 @@ scenario: forward
 seconds: 10
 start: {x_m: -10, y_m: 0, yaw_rad: 0}
 walk_params:
-  step_x_m: 0.095
+  step_x_m: 0.1
   step_y_m: 0
   step_theta_rad: 0
-  z_swing_m: 0.02
-  t_ss_s: 0.15
-  ti_to_rad: 0.05
+  z_swing_m: 0.035
+  t_ss_s: 0.14
+  ti_to_rad: 0.09
   a_z_m: 0.005
   a_to_rad: 0.01
   t_ds_s: 0
@@ -44,8 +44,11 @@ walk_params:
   feedback_gain: 0.5
   max_zmp_correction_m: 0.03
   tilt_filter_tau_s: 0.5
+  servo_kp_per_s: 45
+  servo_latency_compensation: true
   robot_type: 0
 world:
+  timing: simspark
   physics:
     step_s: 0.02
     substeps: 1
@@ -70,7 +73,6 @@ world:
     joint_fudge_factor: 1.0000000000000001e-05
     joint_bounce: 1
   servo:
-    mode: position
     kp_per_s: 40
     kd: 0
     gate_at_limits: true

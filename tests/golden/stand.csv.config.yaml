@@ -44,8 +44,11 @@ walk_params:
   feedback_gain: 0.5
   max_zmp_correction_m: 0.03
   tilt_filter_tau_s: 0.5
+  servo_kp_per_s: 40
+  servo_latency_compensation: true
   robot_type: 0
 world:
+  timing: simspark
   physics:
     step_s: 0.02
     substeps: 1
@@ -70,7 +73,6 @@ world:
     joint_fudge_factor: 1.0000000000000001e-05
     joint_bounce: 1
   servo:
-    mode: position
     kp_per_s: 40
     kd: 0
     gate_at_limits: true
