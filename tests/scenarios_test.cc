@@ -175,9 +175,36 @@ TEST(ScenarioBadInputTest, BadScenarioAndParamFiles) {
 }
 
 TEST(ScenarioBadInputTest, ShippedFilesAllLoad) {
-  for (const char* name : {"forward", "omni", "lateral", "backward", "turn", "stop-and-go", "stand", "push"}) {
+  for (const char* name : {"forward", "omni", "lateral", "backward", "turn", "stop-and-go", "stand", "push",
+                           "push-recovery"}) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(Load(name));
+  }
+}
+
+// The push-recovery walk (0.5 m/s, hand-tuned set) survives 1.0 N s on the torso over 0.1 s
+// from the front, back, left and right on two noise seeds (the README's table, from
+// build/tools/loop/push_recovery, bisects the limit over 10 seeds), and falls at 6 N s.
+TEST(ScenarioTest, PushRecoveryWalkSurvivesOneNewtonSecondFromEverySide) {
+  LoadedScenario r = Load("push-recovery");
+  sim::WorldConfig config;
+  ApplyNoise(LoadNoiseConfig(kConfigs + "/noise_ga.yaml"), config, r.scenario);
+  ClosedLoop loop(Nao(), config);
+  PaperWalkController controller(*Nao(), r.params);
+  for (const Eigen::Vector3d& direction : {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0),
+                                           Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 1, 0)}) {
+    for (const double impulse_ns : {1.0, 6.0}) {
+      Scenario pushed = r.scenario;
+      pushed.pushes = {{4.0, direction * impulse_ns / 0.1, 0.1}};
+      for (uint64_t seed : {3001u, 3002u}) {
+        SCOPED_TRACE(testing::Message() << "push " << direction.transpose() << " " << impulse_ns << " N s, seed " << seed);
+        RunOptions options;
+        options.seed = seed;
+        const RunSummary s = loop.Run(pushed, controller, r.params, options);
+        EXPECT_EQ(s.fell, impulse_ns > 5.0);
+        if (impulse_ns > 5.0) break;  // one seed shows that the push is felt
+      }
+    }
   }
 }
 

@@ -19,4 +19,9 @@ if(NAOWALK_BUILD_BENCHMARKS)
   target_compile_definitions(loop_memory PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# The push-recovery table (README): a tool, not a test.
+add_executable(push_recovery push_recovery.cc)
+target_link_libraries(push_recovery PRIVATE naowalk_loop naowalk_warnings)
+target_compile_definitions(push_recovery PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 naowalk_add_test(loop_golden_run_test SOURCES golden_run_test.cc LIBS naowalk_loop)
