@@ -120,7 +120,7 @@ Proposal GaBreed(const OptimizerConfig& c, Rng& rng, const OptimizerState& s) {
   for (int e = 0; e < c.elite_count; ++e) {
     const int k = order[e];
     p.genomes.push_back(s.population[k]);
-    p.needs_eval.push_back(false);
+    p.needs_eval.push_back(c.reevaluate_elites);
     p.fitness.push_back(s.fitness[k]);
     p.metrics.push_back(s.metrics[k]);
   }

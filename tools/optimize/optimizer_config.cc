@@ -70,6 +70,14 @@ class MapReader {
     *value = static_cast<int>(v);
   }
 
+  void Bool(const std::string& key, bool* value) const {
+    const YAML::Node n = node_[key];
+    if (!n) return;
+    const std::string v = n.IsScalar() ? n.Scalar() : "";
+    if (v != "true" && v != "false") Fail(where_, Key(key), "true or false", Describe(n));
+    *value = v == "true";
+  }
+
   void U64(const std::string& key, uint64_t* value) const {
     const YAML::Node n = node_[key];
     if (!n) return;
@@ -219,9 +227,10 @@ OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::st
   top.Int("evaluations_per_candidate", 1, 1000, &c.evaluations_per_candidate);
   if (top.Has("ga")) {
     const MapReader ga(top.Get("ga"), where, "ga",
-                       {"elite_count", "tournament_size", "crossover_rate", "blend_alpha",
-                        "mutation_rate", "mutation_sigma_fraction"});
+                       {"elite_count", "reevaluate_elites", "tournament_size", "crossover_rate",
+                        "blend_alpha", "mutation_rate", "mutation_sigma_fraction"});
     ga.Int("elite_count", 0, c.population - 1, &c.elite_count);
+    ga.Bool("reevaluate_elites", &c.reevaluate_elites);
     ga.Int("tournament_size", 1, c.population, &c.tournament_size);
     ga.Double("crossover_rate", 0, 1, false, &c.crossover_rate);
     ga.Double("blend_alpha", 0, 2, false, &c.blend_alpha);
@@ -289,6 +298,9 @@ std::string ToYamlImpl(const OptimizerConfig& c, bool for_fingerprint) {
   o << "evaluations_per_candidate: " << c.evaluations_per_candidate << "\n";
   o << "ga:\n";
   o << "  elite_count: " << c.elite_count << "\n";
+  // Written only when set, so that the runs and checkpoints from before the key keep their
+  // fingerprint.
+  if (c.reevaluate_elites) o << "  reevaluate_elites: true\n";
   o << "  tournament_size: " << c.tournament_size << "\n";
   o << "  crossover_rate: " << FormatDouble(c.crossover_rate) << "\n";
   o << "  blend_alpha: " << FormatDouble(c.blend_alpha) << "\n";

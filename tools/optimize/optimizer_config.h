@@ -37,6 +37,10 @@ struct OptimizerConfig {
   // GA: best candidates copied unchanged (and not re-evaluated) into the next generation.
   // More: faster convergence, less diversity. Safe range 1..population/5.
   int elite_count = 2;
+  // GA: evaluate the elites again each generation with fresh noise seeds instead of keeping
+  // their old fitness (the paper keeps it), so that a lucky draw does not survive and
+  // robustness is selected. Costs elite_count x evaluations_per_candidate walks a generation.
+  bool reevaluate_elites = false;
   // GA: candidates drawn (with replacement) per tournament. More: stronger selection
   // pressure. Safe range 2..5.
   int tournament_size = 3;
@@ -78,7 +82,8 @@ void ValidateOptimizerConfig(const OptimizerConfig& config,
 //   population: int >= 2         generations: int >= 1
 //   seed: unsigned 64-bit int    threads: int in [0, 1024]
 //   evaluations_per_candidate: int in [1, 1000]
-//   ga:     {elite_count: int in [0, population-1], tournament_size: int in [1, population],
+//   ga:     {elite_count: int in [0, population-1], reevaluate_elites: bool,
+//            tournament_size: int in [1, population],
 //            crossover_rate: [0,1], blend_alpha: [0,2], mutation_rate: [0,1],
 //            mutation_sigma_fraction: (0,1]}
 //   cma_es: {initial_sigma_fraction: (0,1]}

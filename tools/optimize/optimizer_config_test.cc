@@ -113,6 +113,7 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
        "evaluations_per_candidate, ga, generations, population, seed, threads}, got unknown key "
        "\"populaton\""},
       {b + "population: 1\n", "ga.yaml: population: expected an integer in [2, 1000000], got 1"},
+      {b + "ga: {reevaluate_elites: sometimes}\n", "ga.yaml: ga.reevaluate_elites: expected true or false, got \"sometimes\""},
       {b + "population: many\n",
        "ga.yaml: population: expected an integer in [2, 1000000], got \"many\""},
       {b + "population: 2.5\n",
@@ -128,7 +129,7 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
        "ga.yaml: ga.mutation_rate: expected a number in [0, 1], got -0.10000000000000001"},
       {b + "ga: {elite: 2}\n",
        "ga.yaml: ga.elite: expected one of the keys {blend_alpha, crossover_rate, elite_count, "
-       "mutation_rate, mutation_sigma_fraction, tournament_size}, got unknown key \"elite\""},
+       "mutation_rate, mutation_sigma_fraction, reevaluate_elites, tournament_size}, got unknown key \"elite\""},
       {b + "ga: [1, 2]\n", "ga.yaml: ga: expected a map, got a sequence"},
       {"population: 4\n", "ga.yaml: bounds: expected a non-empty sequence of bounds, got nothing"},
       {"bounds: [{name: step_x, min: 0.2, max: 0.1}]\n",
@@ -176,6 +177,14 @@ TEST(OptimizerConfig, ShippedExampleLoads) {
   for (size_t i = 0; i < 8; ++i) EXPECT_EQ(c.bounds[i].name, paper[i]);
   EXPECT_EQ(c.evaluations_per_candidate, 3);
   EXPECT_EQ(c.initial_guess.size(), 8u);
+}
+
+TEST(OptimizerConfig, ReevaluateElitesIsReadAndRoundTrips) {
+  const std::string b = "bounds: [{name: step_x, min: 0, max: 1}]\n";
+  EXPECT_FALSE(ParseOptimizerConfig(b, "ga.yaml", kNames).reevaluate_elites);
+  const OptimizerConfig c = ParseOptimizerConfig(b + "ga: {reevaluate_elites: true}\n", "ga.yaml", kNames);
+  EXPECT_TRUE(c.reevaluate_elites);
+  EXPECT_TRUE(ParseOptimizerConfig(ToYaml(c), "config.yaml", kNames).reevaluate_elites);
 }
 
 TEST(OptimizerConfig, EmptyAllowedListAcceptsAnyName) {

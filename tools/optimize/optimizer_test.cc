@@ -67,6 +67,31 @@ TEST(Optimizer, GaFindsTheShiftedSphereMinimumIn8D) {
   EXPECT_EQ(r.evaluations, 60 + 149 * (60 - c.elite_count));
 }
 
+// Re-evaluated elites (ga.reevaluate_elites) are scored again, with fresh seeds, every
+// generation: every candidate of every generation costs an evaluation.
+TEST(Optimizer, GaReevaluatedElitesAreScoredAgainEveryGeneration) {
+  OptimizerConfig c = Config(Algorithm::kGa, 2, 20, 30);
+  c.reevaluate_elites = true;
+  int calls = 0;
+  std::mutex mutex;
+  ThreadPoolBatchEvaluator pool(
+      [&] {
+        return Evaluator([&](const std::vector<double>& x, uint64_t seed) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          ++calls;
+          // Noise of +-1 from the evaluation seed on a sphere: a lucky draw scores up to -1.
+          return EvaluationResult{x[0] * x[0] + x[1] * x[1] + (static_cast<double>(seed % 2001) / 1000.0 - 1.0), {}};
+        });
+      },
+      2);
+  Optimizer optimizer(c, pool);
+  const RunResult r = optimizer.Run(RunOptions{});
+  EXPECT_EQ(r.evaluations, 20 * 30);
+  EXPECT_EQ(calls, 20 * 30);
+  c.reevaluate_elites = false;
+  EXPECT_EQ(Minimise(c, testing::ShiftedSphere).evaluations, 20 + 29 * (20 - c.elite_count));
+}
+
 // GA, 2-D Rosenbrock: the curved valley makes x converge slowly; 0.1 per coordinate.
 constexpr double kGaRosenbrockXTol = 0.1;
 TEST(Optimizer, GaFindsTheRosenbrockMinimumIn2D) {
