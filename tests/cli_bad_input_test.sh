@@ -17,6 +17,11 @@ expect_error() {  # expect_error <fragment> <args...>
   if [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ]; then
     echo "FAIL (not one line): naowalk $*"; echo "$out"; failures=$((failures + 1)); return
   fi
+  # Input is quoted as an excerpt (one line, 80 bytes), so no message grows with the input
+  # (the longest, a list of the known keys, is about 450 characters).
+  if [ ${#out} -gt 600 ]; then
+    echo "FAIL (${#out} characters, over 600): naowalk $*"; echo "$out"; failures=$((failures + 1)); return
+  fi
   echo "ok: naowalk $* -> $out"
 }
 printf 'seconds: 10\ncommands:\n  - {at_s: 0, walk: tru}\n' > "$tmp/bad_scenario.yaml"
@@ -37,6 +42,14 @@ expect_error "--scenario: expected one of {" walk --scenario moonwalk
 expect_error "commands[0].walk: expected true or false" walk --scenario "$tmp/bad_scenario.yaml"
 expect_error "t_ss_s: expected a number in" walk --scenario forward --params "$tmp/bad_params.yaml"
 expect_error "no such file" walk --scenario forward --params "$tmp/none.yaml"
+for i in $(seq 100); do echo "user$i:x:$i:$i:User $i:/home/user$i:/bin/sh"; done > "$tmp/passwd"
+expect_error "passwd: top level: expected a mapping of keys, got \"$(tr '\n' ' ' <"$tmp/passwd" | head -c 80)...\"" \
+  walk --scenario forward --params "$tmp/passwd"
+expect_error "...\"" optimize --scenario forward --out "$tmp/opt" --config "$tmp/passwd"
+expect_error "--seconds: expected a number in [0.000000, 36000.000000], got \"$(printf '9%.0s' $(seq 80))...\"" \
+  stand --seconds "$(printf '9%.0s' $(seq 2000))"
+expect_error "expected a command (model, stand, walk, lqg, optimize, render), got \"$(printf 'x%.0s' $(seq 80))...\"" \
+  "$(printf 'x%.0s' $(seq 1000))"
 expect_error "expected a writable directory" walk --scenario forward --seconds 0.1 --log /nonexistent/dir/log.csv
 printf "t,x\n1,2\n" > "$tmp/bad_golden.csv"
 expect_error "bad_golden.csv:1: expected \"# naowalk golden run\"" walk --scenario forward --seconds 0.1 --check "$tmp/bad_golden.csv"

@@ -47,7 +47,7 @@ std::string ToCsv(const walk::LqgExperimentResult& r) {
 
 int RunLqg(const Words& words) {
   const common::CliArgs a("lqg", words, {"experiment", "seed", "csv", "json", "seconds"}, {});
-  if (!a.positional().empty()) a.Fail("experiment", "no positional arguments", "\"" + a.positional()[0] + "\"");
+  if (!a.positional().empty()) a.Fail("experiment", "no positional arguments", common::QuoteInput(a.positional()[0]));
   const std::string name = a.String("experiment", "");
   walk::LqgExperiment kind = walk::LqgExperiment::kKalman;
   if (name == "kalman")
@@ -55,7 +55,7 @@ int RunLqg(const Words& words) {
   else if (name == "tracking")
     kind = walk::LqgExperiment::kTracking;
   else
-    a.Fail("experiment", "one of kalman, tracking", name.empty() ? "nothing" : "\"" + name + "\"");
+    a.Fail("experiment", "one of kalman, tracking", name.empty() ? "nothing" : common::QuoteInput(name));
   const auto seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));
   const double seconds = a.Number("seconds", 10.0, 0.02, 3600.0);
 

@@ -49,7 +49,7 @@ std::vector<double> StandingPose(const sim::RobotModel& model) {
 
 int RunModel(const Words& words) {
   const common::CliArgs a("model", words, {"urdf", "robot-type", "json"}, {});
-  if (!a.positional().empty()) a.Fail("urdf", "no positional arguments", "\"" + a.positional()[0] + "\"");
+  if (!a.positional().empty()) a.Fail("urdf", "no positional arguments", common::QuoteInput(a.positional()[0]));
   const sim::RobotModel model = sim::LoadRobotModel(ModelPathFrom(a));
   const std::vector<double> zero(model.actuated_joints.size(), 0.0);
   const auto poses = model.LinkPosesInRoot(zero);
@@ -83,7 +83,7 @@ int RunModel(const Words& words) {
 
 int RunStand(const Words& words) {
   const common::CliArgs a("stand", words, {"seconds", "config", "seed", "json", "urdf", "robot-type"}, {});
-  if (!a.positional().empty()) a.Fail("seconds", "no positional arguments", "\"" + a.positional()[0] + "\"");
+  if (!a.positional().empty()) a.Fail("seconds", "no positional arguments", common::QuoteInput(a.positional()[0]));
   const double seconds = a.Number("seconds", 10.0, 0.0, 36000.0);
   const uint64_t seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));
   const sim::WorldConfig config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};

@@ -105,7 +105,7 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
                           {"scenario", "config", "generations", "population", "threads", "seed", "out", "params",
                            "noise", "seconds"},
                           {"resume", "mpi", "quiet"});
-  if (!a.positional().empty()) a.Fail("out", "no positional arguments", "\"" + a.positional()[0] + "\"");
+  if (!a.positional().empty()) a.Fail("out", "no positional arguments", common::QuoteInput(a.positional()[0]));
   if (!a.Has("scenario")) a.Fail("scenario", "a scenario name (forward, omni, ...)", "nothing");
   if (!a.Has("out")) a.Fail("out", "an output directory", "nothing");
   const std::string out_dir = a.String("out", "");

@@ -106,7 +106,7 @@ std::vector<LogRow> ReadLog(const std::string& path, const sim::RobotModel& mode
       errno = 0;
       const double v = std::strtod(text.c_str(), &end);
       if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
-        throw std::runtime_error(where(col) + ": expected a finite number, got \"" + text + "\"");
+        throw std::runtime_error(where(col) + ": expected a finite number, got " + common::QuoteInput(text));
       return v;
     };
     LogRow row;
@@ -208,7 +208,7 @@ int RunRender(const Words& words) {
     if (a.positional().size() != 1) a.Fail("frame", "a time and a PNG path (--frame T OUT.png)", "no path");
     out_path = a.positional()[0];
   } else if (!a.positional().empty()) {
-    a.Fail("video", "no positional arguments", "\"" + a.positional()[0] + "\"");
+    a.Fail("video", "no positional arguments", common::QuoteInput(a.positional()[0]));
   }
   if (a.Has("urdf") && a.Has("robot-type")) a.Fail("urdf", "either --urdf or --robot-type", "both");
   const double fps = a.Number("fps", 25.0, 1.0, 50.0);

@@ -7,6 +7,7 @@
 
 #include "tools/commands.h"
 #include "tools/common/cli_args.h"
+#include "tools/common/summary.h"
 
 namespace {
 
@@ -43,8 +44,8 @@ int main(int argc, char** argv) {
     if (command == "lqg") return cli::RunLqg(args);
     if (command == "optimize") return cli::RunOptimize(args, argc, argv);
     if (command == "render") return cli::RunRender(args);
-    std::fprintf(stderr, "naowalk: expected a command (model, stand, walk, lqg, optimize, render), got \"%s\"\n",
-                 command.c_str());
+    std::fprintf(stderr, "naowalk: expected a command (model, stand, walk, lqg, optimize, render), got %s\n",
+                 common::QuoteInput(command).c_str());
     return 2;
   } catch (const common::UsageError& e) {
     std::fprintf(stderr, "%s\n", e.what());

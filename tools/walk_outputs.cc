@@ -52,7 +52,7 @@ WalkOutputs::WalkOutputs(const common::CliArgs& a, const sim::RobotModel& model,
     if (a.positional().size() != 1) a.Fail("frame", "a time and a PNG path (--frame T OUT.png)", "no path");
     frame_path_ = a.positional()[0];
   } else if (!a.positional().empty()) {
-    a.Fail("scenario", "no positional arguments", "\"" + a.positional()[0] + "\"");
+    a.Fail("scenario", "no positional arguments", common::QuoteInput(a.positional()[0]));
   }
   for (const std::string* p : {&log_path_, &golden_path_, &video_path_, &frame_path_})
     if (!p->empty()) common::CheckDirectoryWritable(common::DirectoryOf(*p));

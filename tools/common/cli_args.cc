@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "tools/common/summary.h"
+
 namespace naowalk::common {
 
 CliArgs::CliArgs(const std::string& command, const std::vector<std::string>& args,
@@ -23,7 +25,7 @@ CliArgs::CliArgs(const std::string& command, const std::vector<std::string>& arg
       name = name.substr(0, eq);
     }
     if (flags.count(name)) {
-      if (inline_value) Fail(name, "no value", "\"" + value + "\"");
+      if (inline_value) Fail(name, "no value", QuoteInput(value));
       flags_.insert(name);
     } else if (value_options.count(name)) {
       if (!inline_value) {
@@ -37,7 +39,7 @@ CliArgs::CliArgs(const std::string& command, const std::vector<std::string>& arg
       for (const auto& o : value_options) known += " --" + o;
       for (const auto& f : flags) known += " --" + f;
       throw UsageError("naowalk " + command_ + ": expected one of the options" + known +
-                       ", got unknown option \"" + a + "\"");
+                       ", got unknown option " + QuoteInput(a));
     }
   }
 }
@@ -68,7 +70,7 @@ double CliArgs::Number(const std::string& name, double fallback, double min, dou
   const double v = std::strtod(s->c_str(), &end);
   const std::string expected = "a number in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
   if (end != s->c_str() + s->size() || errno == ERANGE || !std::isfinite(v) || v < min || v > max)
-    Fail(name, expected, "\"" + *s + "\"");
+    Fail(name, expected, QuoteInput(*s));
   return v;
 }
 
@@ -80,7 +82,7 @@ long long CliArgs::Integer(const std::string& name, long long fallback, long lon
   const long long v = std::strtoll(s->c_str(), &end, 10);
   const std::string expected = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
   if (end != s->c_str() + s->size() || errno == ERANGE || v < min || v > max)
-    Fail(name, expected, "\"" + *s + "\"");
+    Fail(name, expected, QuoteInput(*s));
   return v;
 }
 

@@ -31,5 +31,9 @@ class Summary {
 
 std::string JsonEscape(const std::string& s);
 std::string FormatDouble(double v);  // shortest text that reads back to the same double
+// `text` in double quotes for an error message: its first line, at most 80 bytes (never
+// splitting a UTF-8 character), then "..." if anything was left out; other control
+// characters show as '?'. A message quoting a whole file would otherwise be the file.
+std::string QuoteInput(const std::string& text);
 
 }  // namespace naowalk::common

@@ -109,7 +109,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
       if (!ok)
         throw ConfigError(source + ": " + key +
                           ": expected one of the keys {name, description, seconds, params, start, beam_noise, "
-                          "commands, pushes}, got unknown key \"" + key + "\"");
+                          "commands, pushes}, got unknown key " + sim::QuoteInput(key));
     }
   }
   if (s.commands.empty()) throw ConfigError(source + ": commands: expected at least one command, got none");
@@ -135,7 +135,7 @@ std::string ScenarioPath(const std::string& configs_dir, const std::string& name
     if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
   for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw ConfigError("--scenario: expected one of {" + known + "} or a scenario file, got \"" + name + "\"");
+  throw ConfigError("--scenario: expected one of {" + known + "} or a scenario file, got " + sim::QuoteInput(name));
 }
 
 walk::WalkParams ParseWalkParams(const std::string& yaml_text, const std::string& source) {

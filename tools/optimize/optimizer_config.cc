@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tools/common/summary.h"
+
 namespace naowalk::optimize {
 namespace {
 
@@ -26,7 +28,7 @@ std::string Describe(const YAML::Node& node) {
     case YAML::NodeType::Null: return "null";
     case YAML::NodeType::Sequence: return "a sequence";
     case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Scalar: return "\"" + node.Scalar() + "\"";
+    case YAML::NodeType::Scalar: return common::QuoteInput(node.Scalar());
     default: return "nothing";
   }
 }
@@ -51,7 +53,7 @@ class MapReader {
       if (!known.count(key)) {
         std::string list;
         for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        Fail(where_, Key(key), "one of the keys {" + list + "}", "unknown key \"" + key + "\"");
+        Fail(where_, Key(key), "one of the keys {" + list + "}", "unknown key " + common::QuoteInput(key));
       }
     }
   }
@@ -165,7 +167,7 @@ void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::st
     if (!allowed_set.empty() && !allowed_set.count(b.name)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      Fail(where, key + ".name", "one of {" + list + "}", "\"" + b.name + "\"");
+      Fail(where, key + ".name", "one of {" + list + "}", common::QuoteInput(b.name));
     }
     CheckRange(!b.name.empty(), where, key + ".name", "a non-empty name", "\"\"");
     // Identifiers only: names are written back unquoted to config.yaml and history.csv.
