@@ -10,6 +10,7 @@ if(NAOWALK_BUILD_TESTS)
   endforeach()
   add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:naowalk>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME cli_usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_test.sh $<TARGET_FILE:naowalk>)
   add_test(NAME disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh $<TARGET_FILE:naowalk>
            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/disk_full)
   set_tests_properties(disk_full PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -50,6 +50,13 @@ expect_error "--seconds: expected a number in [0.000000, 36000.000000], got \"$(
   stand --seconds "$(printf '9%.0s' $(seq 2000))"
 expect_error "expected a command (model, stand, walk, lqg, optimize, render), got \"$(printf 'x%.0s' $(seq 80))...\"" \
   "$(printf 'x%.0s' $(seq 1000))"
+mkdir "$tmp/mine"
+printf 'params: my_walk.yaml\ncommands:\n  - {at_s: 0, walk: true}\n' > "$tmp/mine/relative.yaml"
+expect_error "relative.yaml: params: expected a readable walk parameter file, got \"my_walk.yaml\" (tried $tmp/mine/my_walk.yaml, " \
+  walk --scenario "$tmp/mine/relative.yaml" --seconds 0.1
+printf 'params: %s\ncommands:\n  - {at_s: 0, walk: true}\n' "$tmp/none.yaml" > "$tmp/mine/absolute.yaml"
+expect_error "absolute.yaml: params: expected a readable walk parameter file, got \"$tmp/none.yaml\" (tried $tmp/none.yaml)" \
+  optimize --scenario "$tmp/mine/absolute.yaml" --out "$tmp/opt"
 expect_error "expected a writable directory" walk --scenario forward --seconds 0.1 --log /nonexistent/dir/log.csv
 printf "t,x\n1,2\n" > "$tmp/bad_golden.csv"
 expect_error "bad_golden.csv:1: expected \"# naowalk golden run\"" walk --scenario forward --seconds 0.1 --check "$tmp/bad_golden.csv"

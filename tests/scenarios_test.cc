@@ -1,7 +1,11 @@
 // The paper's walk engine on the simulated Nao, closed loop, scenario by scenario.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <thread>
@@ -31,7 +35,7 @@ struct LoadedScenario {
 
 LoadedScenario Load(const std::string& name) {
   LoadedScenario r{LoadScenario(ScenarioPath(kConfigs, name)), {}};
-  r.params = LoadWalkParams(kConfigs + "/" + r.scenario.params_file);
+  r.params = LoadWalkParams(ParamsPath(r.scenario, kConfigs));
   return r;
 }
 
@@ -168,6 +172,54 @@ TEST(ScenarioBadInputTest, BadScenarioAndParamFiles) {
   ExpectConfigError([] { ParseWalkParams("step_length: 0.05\n", "p.yaml"); }, "p.yaml: step_length: expected one of the keys");
   ExpectConfigError([] { ParseWalkParams("z_swing_m: high\n", "p.yaml"); }, "p.yaml: z_swing_m: expected a number");
   ExpectConfigError([] { ScenarioPath(kConfigs, "moonwalk"); }, "--scenario: expected one of {backward, forward, lateral");
+}
+
+// A scenario's `params:` path: absolute as given; relative beside the scenario file first,
+// then in the configs directory; otherwise an error naming every path tried.
+class ScenarioParamsPathTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("naowalk_params_path_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& text) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  Scenario ScenarioWithParams(const std::string& params) {
+    return LoadScenario(Write("s.yaml", "params: " + params + "\ncommands:\n  - {at_s: 0, walk: false}\n"));
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ScenarioParamsPathTest, AbsolutePathIsUsedAsGiven) {
+  const std::string params = Write("elsewhere.yaml", "t_ss_s: 0.2\n");
+  EXPECT_EQ(ParamsPath(ScenarioWithParams(params), kConfigs), params);
+}
+
+TEST_F(ScenarioParamsPathTest, RelativePathBesideTheScenarioComesFirst) {
+  Write("walk_forward.yaml", "t_ss_s: 0.2\n");  // also in configs/: the scenario's folder wins
+  EXPECT_EQ(ParamsPath(ScenarioWithParams("walk_forward.yaml"), kConfigs), (dir_ / "walk_forward.yaml").string());
+  EXPECT_DOUBLE_EQ(LoadWalkParams(ParamsPath(ScenarioWithParams("walk_forward.yaml"), kConfigs)).t_ss_s, 0.2);
+}
+
+TEST_F(ScenarioParamsPathTest, RelativePathFallsBackToTheConfigsDirectory) {
+  EXPECT_EQ(ParamsPath(ScenarioWithParams("walk_omni.yaml"), kConfigs), kConfigs + "/walk_omni.yaml");
+  EXPECT_EQ(ParamsPath(LoadScenario(ScenarioPath(kConfigs, "forward")), kConfigs), kConfigs + "/walk_forward.yaml");
+  EXPECT_EQ(ParamsPath(ParseScenario("commands:\n  - {at_s: 0, walk: false}\n", "s.yaml"), kConfigs),
+            kConfigs + "/walk_default.yaml");
+}
+
+TEST_F(ScenarioParamsPathTest, MissingFileNamesTheScenarioAndEveryPathTried) {
+  const std::string scenario = (dir_ / "s.yaml").string();
+  ExpectConfigError([&] { ParamsPath(ScenarioWithParams("my_walk.yaml"), kConfigs); },
+                    scenario + ": params: expected a readable walk parameter file, got \"my_walk.yaml\" (tried " +
+                        (dir_ / "my_walk.yaml").string() + ", " + kConfigs + "/my_walk.yaml)");
+  ExpectConfigError([&] { ParamsPath(ScenarioWithParams("/nonexistent/walk.yaml"), kConfigs); },
+                    scenario + ": params: expected a readable walk parameter file, got \"/nonexistent/walk.yaml\" "
+                               "(tried /nonexistent/walk.yaml)");
 }
 
 TEST(ScenarioBadInputTest, ShippedFilesAllLoad) {

@@ -24,8 +24,7 @@ int RunWalk(const Words& words) {
   const std::string configs = DataPath("configs");
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
   const std::string params_path =
-      a.Has("params") ? a.String("params", "")
-                      : (scenario.params_file.empty() ? configs + "/walk_default.yaml" : configs + "/" + scenario.params_file);
+      a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
   const walk::WalkParams params = loop::LoadWalkParams(params_path);
   sim::WorldConfig world_config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
   loop::Scenario run_scenario = scenario;

@@ -120,7 +120,29 @@ Scenario LoadScenario(const std::string& path) {
   const YAML::Node root = sim::LoadYamlFile(path);
   Scenario s = ParseScenario(YAML::Dump(root), path);
   if (s.name.empty()) s.name = std::filesystem::path(path).stem().string();
+  s.source_path = path;
   return s;
+}
+
+std::string ParamsPath(const Scenario& scenario, const std::string& configs_dir) {
+  namespace fs = std::filesystem;
+  if (scenario.params_file.empty()) return configs_dir + "/walk_default.yaml";
+  const fs::path p(scenario.params_file);
+  std::vector<std::string> tried;
+  if (p.is_absolute()) {
+    tried.push_back(p.string());
+  } else {
+    if (!scenario.source_path.empty()) tried.push_back((fs::path(scenario.source_path).parent_path() / p).string());
+    tried.push_back((fs::path(configs_dir) / p).string());
+  }
+  std::error_code ec;
+  for (const std::string& candidate : tried)
+    if (fs::is_regular_file(candidate, ec)) return candidate;
+  std::string list;
+  for (const std::string& candidate : tried) list += (list.empty() ? "" : ", ") + candidate;
+  const std::string where = scenario.source_path.empty() ? "scenario " + scenario.name : scenario.source_path;
+  throw ConfigError(where + ": params: expected a readable walk parameter file, got " +
+                    sim::QuoteInput(scenario.params_file) + " (tried " + list + ")");
 }
 
 std::string ScenarioPath(const std::string& configs_dir, const std::string& name) {

@@ -38,7 +38,10 @@ struct Scenario {
   double beam_noise_xy_m = 0.0, beam_noise_yaw_rad = 0.0;
   std::vector<CommandSegment> commands;
   std::vector<Push> pushes;
-  std::string params_file;  // default walk parameters, relative to the configs directory
+  // Default walk parameters as the file's `params:` key spells it (see ParamsPath).
+  std::string params_file;
+  // The file LoadScenario read; empty for ParseScenario.
+  std::string source_path;
 
   // The command in force at time t (s), with "params" entries resolved.
   walk::WalkCommand CommandAt(double t_s, const walk::WalkParams& params) const;
@@ -49,6 +52,11 @@ Scenario LoadScenario(const std::string& path);
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name);
 // configs/scenarios/<name>.yaml under the data directory; a clear error lists the known names.
 std::string ScenarioPath(const std::string& configs_dir, const std::string& name);
+// The walk parameter file of a scenario: <configs_dir>/walk_default.yaml without a `params:`
+// key; an absolute `params:` path as given; a relative one in the scenario file's folder if it
+// exists there, else in configs_dir (where the shipped scenarios keep theirs). Throws
+// ConfigError naming the scenario file and every path tried if none exists.
+std::string ParamsPath(const Scenario& scenario, const std::string& configs_dir);
 
 // Walk parameters from YAML: keys are the WalkParams field names (walk::WalkParamFields()),
 // every value range-checked; missing keys keep the defaults; unknown keys are errors.
