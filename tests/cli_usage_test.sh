@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# naowalk used as a new user would: a scenario file outside configs/ with its params: beside
-# it or absolute.
+# naowalk used as a new user would: progress on standard error in a log (one line per
+# simulated second, no carriage returns), with --quiet and on a terminal; a scenario file
+# outside configs/ with its params: beside it or absolute.
 # Usage: cli_usage_test.sh NAOWALK
 set -u
 naowalk=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
@@ -8,6 +9,29 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 failures=0
 pass() { echo "ok: $*"; }
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# ---- Progress ----
+# Standard error is a file here: one line per simulated second, no carriage return.
+"$naowalk" walk --scenario forward --seconds 3 >/dev/null 2>"$tmp/progress"
+lines=$(grep -c '^\[walk forward\] t= [123]\.00 s  x=' "$tmp/progress")
+if grep -q $'\r' "$tmp/progress"; then
+  fail "walk progress in a file holds carriage returns"
+elif [ "$lines" -ne 3 ] || [ "$(wc -l <"$tmp/progress")" -ne 3 ]; then
+  fail "walk progress in a file: expected 3 lines at t = 1, 2, 3 s, got: $(cat "$tmp/progress")"
+else
+  pass "walk progress in a file: 3 lines"
+fi
+"$naowalk" walk --scenario forward --seconds 3 --quiet >/dev/null 2>"$tmp/progress"
+[ -s "$tmp/progress" ] && fail "walk --quiet printed: $(cat "$tmp/progress")" || pass "walk --quiet prints nothing"
+# On a terminal (script(1) gives one): ten updates rewriting one line, then one newline.
+if command -v script >/dev/null; then
+  script -qec "$naowalk walk --scenario forward --seconds 2 >/dev/null" /dev/null >"$tmp/tty" </dev/null
+  updates=$(grep -o $'\r\[walk forward\]' "$tmp/tty" | wc -l)
+  [ "$updates" -eq 10 ] && [ "$(wc -l <"$tmp/tty")" -eq 1 ] && pass "walk progress on a terminal: 10 updates, 1 line" ||
+    fail "walk progress on a terminal: expected 10 rewrites of one line, got $updates in: $(od -c "$tmp/tty" | head)"
+else
+  echo "note: script(1) not found, the terminal case is not checked"
+fi
 
 # ---- A scenario's params: path ----
 # Beside the scenario file (t_ss_s 0.2 tells it from configs/walk_default.yaml), and absolute.

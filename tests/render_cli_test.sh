@@ -1,6 +1,7 @@
 #!/bin/bash
-# naowalk render end to end: a 2 s forward walk log becomes a 640x480 video of 50 frames and a
-# PNG still; a missing log and a bad size fail; and rendering never changes the simulation.
+# naowalk render end to end: a 2 s forward walk log becomes a 640x480 video of 50 frames (with
+# progress lines in a log) and a PNG still; a missing log and a bad size fail; and rendering
+# never changes the simulation.
 # Usage: render_cli_test.sh NAOWALK FFPROBE
 set -euo pipefail
 naowalk=$1
@@ -20,7 +21,12 @@ rows=$(($(wc -l <"$dir/L.csv") - 1))
 
 # Video: the log's 2 s at 25 fps is 50 frames (t = 0.02, 0.06, ..., 1.98 s); ffmpeg may add or
 # drop one at the end, hence +-1.
-"$naowalk" render --log "$dir/L.csv" --video "$dir/V.mp4" --fps 25 --quiet >"$dir/render.txt"
+"$naowalk" render --log "$dir/L.csv" --video "$dir/V.mp4" --fps 25 >"$dir/render.txt" 2>"$dir/progress.txt"
+# Progress with standard error in a file: one line per second of video, no carriage return.
+if grep -q $'\r' "$dir/progress.txt" || [ "$(wc -l <"$dir/progress.txt")" -ne 2 ] ||
+  ! grep -q '^\[render\] frame 25/50  t=' "$dir/progress.txt" || ! grep -q '^\[render\] frame 50/50  t=' "$dir/progress.txt"; then
+  fail "expected two progress lines (frames 25 and 50) without carriage returns, got: $(od -c "$dir/progress.txt" | head)"
+fi
 probe=$("$ffprobe" -v error -count_frames -select_streams v:0 \
   -show_entries stream=nb_read_frames,width,height -of csv=p=0 "$dir/V.mp4")
 echo "ffprobe width,height,frames: $probe"

@@ -2,11 +2,13 @@
 add_library(naowalk_common
   common/atomic_file.cc
   common/cli_args.cc
+  common/progress.cc
   common/summary.cc
 )
 target_include_directories(naowalk_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(naowalk_common PRIVATE naowalk_warnings)
 naowalk_add_test(common_atomic_file_test SOURCES common/atomic_file_test.cc LIBS naowalk_common)
+naowalk_add_test(common_progress_test SOURCES common/progress_test.cc LIBS naowalk_common)
 naowalk_add_test(common_summary_test SOURCES common/summary_test.cc LIBS naowalk_common)
 
 add_executable(naowalk

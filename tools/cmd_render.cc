@@ -19,6 +19,7 @@
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/cli_args.h"
+#include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #ifdef NAOWALK_HAVE_RENDER
 #include "sim/render/image.h"
@@ -233,7 +234,7 @@ int RunRender(const Words& words) {
   const std::vector<LogRow> rows = ReadLog(log_path, model);
   render::Renderer renderer(options);
   const double t_first = rows.front().t, t_last = rows.back().t;
-  const bool quiet = a.Flag("quiet");
+  common::Progress progress(a.Flag("quiet"));
 
   common::Summary s;
   s.Add("log", log_path);
@@ -250,17 +251,18 @@ int RunRender(const Words& words) {
     s.Add("frame", out_path);
     s.Add("frame_time_s", rows[i].t);
   } else {
-    // Frame k shows the row nearest t_first + k / fps, up to the last row.
+    // Frame k shows the row nearest t_first + k / fps, up to the last row. Progress every 25
+    // frames on a terminal, one line per second of video in a log.
     const long frames = 1 + static_cast<long>(std::floor((t_last - t_first) * fps + 1e-6));
+    const long progress_every = progress.terminal() ? 25 : std::max(1L, std::lround(fps));
     render::VideoWriter writer(out_path, options.width, options.height, fps);
     for (long k = 0; k < frames; ++k) {
       const size_t i = NearestRow(rows, t_first + static_cast<double>(k) / fps);
       writer.AddFrame(renderer.Render(FrameScene(model, rows, i)));
-      if (!quiet && (k + 1) % 25 == 0)
-        std::fprintf(stderr, "\r[render] frame %ld/%ld  t=%5.2f s", k + 1, frames, rows[i].t);
+      if ((k + 1) % progress_every == 0) progress.Update("[render] frame %ld/%ld  t=%5.2f s", k + 1, frames, rows[i].t);
     }
     writer.Close();
-    if (!quiet) std::fprintf(stderr, "\n");
+    progress.Finish();
     s.Add("video", out_path);
     s.Add("frames", static_cast<long long>(writer.frames_written()));
     s.Add("fps", fps);

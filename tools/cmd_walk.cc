@@ -7,6 +7,7 @@
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/cli_args.h"
+#include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/paper_controller.h"
@@ -36,7 +37,7 @@ int RunWalk(const Words& words) {
   loop::RunOptions options;
   options.seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));
   options.seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
-  const bool quiet = a.Flag("quiet");
+  common::Progress progress(a.Flag("quiet"));
 
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
   loop::PaperWalkController controller(*model, params);
@@ -44,21 +45,23 @@ int RunWalk(const Words& words) {
 
   WalkOutputs outputs(a, *model, options.seconds);  // log, golden/check, video, frame
   outputs.WriteEffectiveConfig(run_scenario, params, world_config, noise, options.seed);
-  const long ticks_total = std::lround(options.seconds / world_config.physics.step_s);
-  const long progress_every = std::max(1L, ticks_total / 10);
+  // Progress: ten updates of the line on a terminal, one line per simulated second in a log.
+  const double progress_every_s = progress.terminal() ? options.seconds / 10.0 : 1.0;
+  double next_progress_s = progress_every_s;
   options.on_tick = [&](const loop::TickView& view) {
     outputs.OnTick(view);
-    if (!quiet && (view.tick + 1) % progress_every == 0) {
+    if (!progress.quiet() && view.world.time_s() >= next_progress_s - 1e-9) {
+      next_progress_s += progress_every_s;
       const auto truth = view.world.ground_truth();
-      std::fprintf(stderr, "\r[walk %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(),
-                   view.world.time_s(), truth.T_WT.translation().x(), truth.T_WT.translation().y(),
-                   view.output.telemetry.phase);
+      progress.Update("[walk %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(),
+                      view.world.time_s(), truth.T_WT.translation().x(), truth.T_WT.translation().y(),
+                      view.output.telemetry.phase);
     }
   };
   const auto start = std::chrono::steady_clock::now();
   const loop::RunSummary r = closed_loop.Run(run_scenario, controller, params, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!quiet) std::fprintf(stderr, "\n");
+  progress.Finish();
 
   common::Summary s;
   s.Add("scenario", r.scenario);
