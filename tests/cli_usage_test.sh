@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# naowalk used as a new user would: progress on standard error in a log (one line per
-# simulated second, no carriage returns), with --quiet and on a terminal; a scenario file
-# outside configs/ with its params: beside it or absolute.
+# naowalk used as a new user would: every command's --help and -h; progress on standard error
+# in a log (one line per simulated second, no carriage returns), with --quiet and on a
+# terminal; a scenario file outside configs/ with its params: beside it or absolute.
 # Usage: cli_usage_test.sh NAOWALK
 set -u
 naowalk=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
@@ -9,6 +9,44 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 failures=0
 pass() { echo "ok: $*"; }
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# ---- Help ----
+# Each command: --help and -h, alone, after other options and after an unknown option, print
+# the command's usage on standard output and exit 0; the help names every option the parser
+# accepts (listed by its unknown-option error).
+for cmd in model stand walk lqg optimize render; do
+  known=$("$naowalk" "$cmd" --no-such-option 2>&1 >/dev/null |
+    sed -n 's/.*expected one of the options \(.*\), got unknown option.*/\1/p')
+  [ -n "$known" ] || fail "$cmd: no option list in the unknown-option error"
+  reference=$("$naowalk" "$cmd" --help 2>/dev/null)
+  for form in "--help" "-h" "--seed 3 --help" "--no-such-option -h"; do
+    # shellcheck disable=SC2086  # $form is several words on purpose
+    out=$(timeout 20 "$naowalk" "$cmd" $form 2>"$tmp/err"); status=$?
+    if [ $status -ne 0 ]; then
+      fail "naowalk $cmd $form: expected exit 0, got $status: $(cat "$tmp/err")"
+    elif [ -s "$tmp/err" ]; then
+      fail "naowalk $cmd $form: expected nothing on standard error, got: $(cat "$tmp/err")"
+    elif [ "$(head -n 1 <<<"$out" | cut -d' ' -f1-3)" != "usage: naowalk $cmd" ]; then
+      fail "naowalk $cmd $form: expected \"usage: naowalk $cmd ...\", got: $(head -n 1 <<<"$out")"
+    elif [ "$out" != "$reference" ]; then
+      fail "naowalk $cmd $form: the help differs from naowalk $cmd --help"
+    else
+      pass "naowalk $cmd $form"
+    fi
+  done
+  for option in $known; do
+    grep -qE -- "^  $option( |,|$)" <<<"$reference" || fail "naowalk $cmd --help does not describe $option"
+  done
+  [ "$("$naowalk" help "$cmd")" = "$reference" ] || fail "naowalk help $cmd differs from naowalk $cmd --help"
+  grep -qE "^  $cmd " <<<"$("$naowalk" --help)" || fail "naowalk --help does not list $cmd"
+done
+# A value spelled -h is a value: here a log file name, so walk runs and writes it.
+(cd "$tmp" && "$naowalk" walk --scenario stand --seconds 0.1 --log -h --quiet >/dev/null 2>&1) &&
+  [ -s "$tmp/-h" ] && pass "walk --log -h writes the file -h" || fail "walk --log -h did not write the file -h"
+"$naowalk" -h >/dev/null 2>&1 && pass "naowalk -h exits 0" || fail "naowalk -h: expected exit 0"
+"$naowalk" >/dev/null 2>"$tmp/err"; status=$?
+[ $status -eq 2 ] && grep -q "^usage: naowalk <command>" "$tmp/err" && pass "naowalk alone: usage, exit 2" ||
+  fail "naowalk alone: expected the usage on standard error and exit 2, got $status"
 
 # ---- Progress ----
 # Standard error is a file here: one line per simulated second, no carriage return.

@@ -45,6 +45,15 @@ std::string ToCsv(const walk::LqgExperimentResult& r) {
 
 }  // namespace
 
+const CommandHelp kLqgHelp = {
+    "lqg", "--experiment kalman|tracking [options]",
+    "Runs one of the paper's low-level controller experiments and prints its RMS errors.",
+    "  --experiment E     kalman (state estimator) or tracking (controller in noise)\n"
+    "  --seed N           seed of the noise (default 1)\n"
+    "  --seconds S        simulated time in s (default 10)\n"
+    "  --csv OUT          the time series for tools/plot.py lqg (- for standard output)\n"
+    "  --json OUT         the summary as JSON (- for standard output)\n"};
+
 int RunLqg(const Words& words) {
   const common::CliArgs a("lqg", words, {"experiment", "seed", "csv", "json", "seconds"}, {});
   if (!a.positional().empty()) a.Fail("experiment", "no positional arguments", common::QuoteInput(a.positional()[0]));

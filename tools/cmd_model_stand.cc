@@ -47,6 +47,28 @@ std::vector<double> StandingPose(const sim::RobotModel& model) {
 
 }  // namespace
 
+const CommandHelp kModelHelp = {
+    "model", "[--urdf F | --robot-type N] [--json OUT]",
+    "Loads a robot model and prints its links, joints, mass and centre of mass.",
+    "  --urdf F           URDF file (default models/nao_type0.urdf)\n"
+    "  --robot-type N     models/nao_type<N>.urdf, N in 0..4\n"
+    "  --json OUT         the summary as JSON (- for standard output)\n"};
+
+const CommandHelp kStandHelp = {
+    "stand", "[options]",
+    "Holds the robot standing in the simulated world and prints where it ends up.",
+    "  --seconds S        simulated time in s (default 10)\n"
+    "  --config F         world YAML (physics, servos, sensors)\n"
+    "  --seed N           seed of every random draw (default 1)\n"
+    "  --json OUT         the summary as JSON (- for standard output)\n"
+    "  --urdf F           URDF file (default models/nao_type0.urdf)\n"
+    "  --robot-type N     models/nao_type<N>.urdf, N in 0..4\n"};
+
+std::string HelpText(const CommandHelp& help) {
+  return std::string("usage: naowalk ") + help.name + " " + help.synopsis + "\n" + help.summary + "\n\noptions:\n" +
+         help.options + "  --help, -h         this help\n";
+}
+
 int RunModel(const Words& words) {
   const common::CliArgs a("model", words, {"urdf", "robot-type", "json"}, {});
   if (!a.positional().empty()) a.Fail("urdf", "no positional arguments", common::QuoteInput(a.positional()[0]));

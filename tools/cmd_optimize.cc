@@ -100,6 +100,23 @@ std::string Indent(const std::string& yaml) {
 
 }  // namespace
 
+const CommandHelp kOptimizeHelp = {
+    "optimize", "--scenario NAME --out DIR [options]",
+    "Tunes a scenario's walk parameters with a GA or CMA-ES, writing the results to DIR.",
+    "  --scenario NAME    a scenario name or file, as for naowalk walk\n"
+    "  --out DIR          output directory (refused if it holds results, unless --resume)\n"
+    "  --config F         optimiser YAML (default configs/ga_forward.yaml)\n"
+    "  --generations G    override the config's generations\n"
+    "  --population P     override the config's population\n"
+    "  --threads T        evaluation threads, 0 = all cores (results do not depend on it)\n"
+    "  --seed S           override the config's seed\n"
+    "  --params F         base walk parameters YAML (default: the scenario's)\n"
+    "  --noise F          noise of every evaluation (default configs/noise_ga.yaml)\n"
+    "  --seconds S        simulated time per evaluation in s (default: the scenario's)\n"
+    "  --resume           continue the run in DIR from its checkpoint\n"
+    "  --mpi              split every generation over MPI ranks (builds with MPI)\n"
+    "  --quiet            no per-generation progress on standard error\n"};
+
 int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] char** argv) {
   const common::CliArgs a("optimize", words,
                           {"scenario", "config", "generations", "population", "threads", "seed", "out", "params",

@@ -198,6 +198,19 @@ size_t NearestRow(const std::vector<LogRow>& rows, double t_s) {
 }  // namespace
 #endif
 
+const CommandHelp kRenderHelp = {
+    "render", "--log RUN.csv (--video OUT.mp4 | --frame T OUT.png) [options]",
+    "Draws a \"naowalk walk --log\" run as a video or a still frame, without simulating.",
+    "  --log RUN.csv      the log to draw\n"
+    "  --video OUT.mp4    write a video\n"
+    "  --frame T OUT.png  write the frame nearest log time T s\n"
+    "  --fps F            video frames per second, 1 to 50 (default 25)\n"
+    "  --size WxH         image size in pixels (default 640x480)\n"
+    "  --camera MODE      follow, side or fixed (default follow)\n"
+    "  --urdf F           robot model of the log (default models/nao_type0.urdf)\n"
+    "  --robot-type N     models/nao_type<N>.urdf, N in 0..4\n"
+    "  --quiet            no progress on standard error\n"};
+
 int RunRender(const Words& words) {
   const common::CliArgs a("render", words, {"log", "video", "frame", "fps", "size", "camera", "urdf", "robot-type"},
                           {"quiet"});

@@ -15,6 +15,29 @@
 
 namespace naowalk::cli {
 
+const CommandHelp kWalkHelp = {
+    "walk", "--scenario NAME [options]",
+    "Runs one scenario closed loop on the simulated Nao and prints its summary.",
+    "  --scenario NAME    forward, omni, lateral, backward, turn, stop-and-go, stand, push,\n"
+    "                     or a scenario YAML file\n"
+    "  --params F         walk parameters YAML (default: the scenario's params:, relative to\n"
+    "                     its file, then to configs/; else configs/walk_default.yaml)\n"
+    "  --seconds S        simulated time in s (default: the scenario's)\n"
+    "  --seed N           seed of every random draw (default 1)\n"
+    "  --noise F          sensor and start-pose noise YAML (e.g. configs/noise_ga.yaml)\n"
+    "  --config F         world YAML: physics, servos, sensors (default: configs/world.yaml's values)\n"
+    "  --log OUT.csv      per-tick log for tools/plot.py walk and naowalk render\n"
+    "  --json OUT         the summary as JSON (- for standard output)\n"
+    "  --golden F         record the trajectory as a golden run\n"
+    "  --check F          compare with a golden run; exit 3 if it differs\n"
+    "  --tolerance T      allowed difference for --check (default 0: bit for bit)\n"
+    "  --video OUT.mp4    render a video (needs a build with OSMesa)\n"
+    "  --fps F            video frames per second, 1 to 50 (default 25)\n"
+    "  --size WxH         video or frame size in pixels (default 640x480)\n"
+    "  --camera MODE      follow, side or fixed (default follow)\n"
+    "  --frame T OUT.png  a still frame at simulated time T s\n"
+    "  --quiet            no progress on standard error\n"};
+
 int RunWalk(const Words& words) {
   const common::CliArgs a("walk", words,
                           {"scenario", "params", "seconds", "seed", "noise", "log", "json", "config", "golden",

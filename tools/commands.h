@@ -9,6 +9,18 @@ namespace naowalk::cli {
 
 using Words = std::vector<std::string>;
 
+// The help of one subcommand, kept beside its argument parsing. "naowalk <command> --help"
+// (or -h) prints HelpText(); "naowalk --help" lists every command's summary.
+struct CommandHelp {
+  const char* name;      // "walk"
+  const char* synopsis;  // what follows "usage: naowalk walk "
+  const char* summary;   // one line: what the command does
+  const char* options;   // one or more lines per option, each "  --name VALUE  meaning"
+};
+extern const CommandHelp kModelHelp, kStandHelp, kWalkHelp, kLqgHelp, kOptimizeHelp, kRenderHelp;
+// "usage: naowalk <name> <synopsis>", the summary, then "options:" and the options.
+std::string HelpText(const CommandHelp& help);
+
 int RunModel(const Words& args);
 int RunStand(const Words& args);
 int RunWalk(const Words& args);

@@ -11,31 +11,57 @@
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: naowalk <command> [options]\n"
-    "commands:\n"
-    "  model     [--urdf F | --robot-type N] [--json OUT]      describe a robot model\n"
-    "  stand     [--seconds S] [--config F] [--seed N] [--json OUT] [--urdf F | --robot-type N]\n"
-    "  walk      --scenario NAME [--params F] [--seconds S] [--seed N] [--noise F] [--config F]\n"
-    "            [--log OUT.csv] [--json OUT] [--golden F | --check F [--tolerance T]]\n"
-    "            [--video OUT.mp4] [--fps F] [--size WxH] [--camera follow|side|fixed]\n"
-    "            [--frame T OUT.png] [--quiet]\n"
-    "  lqg       --experiment kalman|tracking [--seed N] [--seconds S] [--csv OUT] [--json OUT]\n"
-    "  optimize  --scenario NAME --out DIR [--config ga.yaml] [--generations G] [--population P]\n"
-    "            [--threads T] [--seed S] [--params F] [--noise F] [--seconds S] [--resume]\n"
-    "            [--mpi] [--quiet]\n"
-    "  render    --log RUN.csv (--video OUT.mp4 | --frame T OUT.png) [--fps F] [--size WxH]\n"
-    "            [--camera MODE] [--urdf F | --robot-type N] [--quiet]\n";
+using naowalk::cli::CommandHelp;
+
+const CommandHelp* const kCommands[] = {&naowalk::cli::kModelHelp, &naowalk::cli::kStandHelp,
+                                        &naowalk::cli::kWalkHelp,  &naowalk::cli::kLqgHelp,
+                                        &naowalk::cli::kOptimizeHelp, &naowalk::cli::kRenderHelp};
+
+const CommandHelp* FindCommand(const std::string& name) {
+  for (const CommandHelp* c : kCommands)
+    if (name == c->name) return c;
+  return nullptr;
+}
+
+// The overall usage: every command with its summary.
+std::string Usage() {
+  std::string out = "usage: naowalk <command> [options]\ncommands:\n";
+  for (const CommandHelp* c : kCommands) {
+    char name[16];
+    std::snprintf(name, sizeof name, "  %-10s", c->name);
+    out += name + std::string(c->summary) + "\n";
+  }
+  return out + "\"naowalk <command> --help\" (or -h) prints the options of one command.\n";
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace naowalk;
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
-    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+  const bool help = argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
+                                  !std::strcmp(argv[1], "help"));
+  if (argc < 2 || (help && argc == 2)) {
+    std::fputs(Usage().c_str(), argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
-  const std::string command = argv[1];
+  // "naowalk help walk" is "naowalk walk --help".
+  if (help && argc > 3) {
+    std::fprintf(stderr, "naowalk %s: expected one command name, got %d words\n", argv[1], argc - 2);
+    return 2;
+  }
+  const std::string command = help ? argv[2] : argv[1];
+  const CommandHelp* const known = FindCommand(command);
+  if (!known) {
+    std::string names;
+    for (const CommandHelp* c : kCommands) names += std::string(names.empty() ? "" : ", ") + c->name;
+    std::fprintf(stderr, "naowalk: expected a command (%s), got %s\n", names.c_str(),
+                 common::QuoteInput(command).c_str());
+    return 2;
+  }
+  if (help) {
+    std::fputs(cli::HelpText(*known).c_str(), stdout);
+    return 0;
+  }
   const cli::Words args(argv + 2, argv + argc);
   try {
     if (command == "model") return cli::RunModel(args);
@@ -43,10 +69,10 @@ int main(int argc, char** argv) {
     if (command == "walk") return cli::RunWalk(args);
     if (command == "lqg") return cli::RunLqg(args);
     if (command == "optimize") return cli::RunOptimize(args, argc, argv);
-    if (command == "render") return cli::RunRender(args);
-    std::fprintf(stderr, "naowalk: expected a command (model, stand, walk, lqg, optimize, render), got %s\n",
-                 common::QuoteInput(command).c_str());
-    return 2;
+    return cli::RunRender(args);
+  } catch (const common::HelpRequested&) {
+    std::fputs(cli::HelpText(*known).c_str(), stdout);
+    return 0;
   } catch (const common::UsageError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

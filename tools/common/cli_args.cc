@@ -12,6 +12,12 @@ CliArgs::CliArgs(const std::string& command, const std::vector<std::string>& arg
                  const std::set<std::string>& value_options, const std::set<std::string>& flags)
     : command_(command) {
   for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--help" || args[i] == "-h") throw HelpRequested();
+    // The value of "--name value" is skipped: "--log -h" names a file.
+    if (args[i].rfind("--", 0) == 0 && args[i].find('=') == std::string::npos && value_options.count(args[i].substr(2)))
+      ++i;
+  }
+  for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a.rfind("--", 0) != 0) {
       positional_.push_back(a);

@@ -1,6 +1,7 @@
 // Command-line options of the naowalk subcommands: "--name value" pairs and "--flag" switches.
 // Every problem (unknown flag, missing value, wrong type, out of range) throws UsageError with
-// one line naming the subcommand, the option, what was expected and what was found.
+// one line naming the subcommand, the option, what was expected and what was found. "--help"
+// or "-h" anywhere but as an option's value throws HelpRequested instead.
 #pragma once
 
 #include <map>
@@ -17,9 +18,16 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The command line asks for the command's help: print it and exit 0.
+class HelpRequested : public std::runtime_error {
+ public:
+  HelpRequested() : std::runtime_error("help requested") {}
+};
+
 class CliArgs {
  public:
-  // `flags` take no value; every other "--name" takes exactly one value.
+  // `flags` take no value; every other "--name" takes exactly one value. Throws HelpRequested
+  // before any UsageError, so "naowalk walk --bad --help" shows the help.
   CliArgs(const std::string& command, const std::vector<std::string>& args,
           const std::set<std::string>& value_options, const std::set<std::string>& flags);
 
