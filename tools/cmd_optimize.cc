@@ -38,9 +38,11 @@ namespace {
 // zero: the robot never ran.
 constexpr double kInvalidFitness = 1000.0;
 
-// The order of EvaluationResult::metrics.
-const char* const kMetricNames[] = {"distance_x_m", "deviation_y_m", "fell", "mean_speed_x_mps"};
-constexpr size_t kMetricSpeed = 3;
+// The order of EvaluationResult::metrics: torso displacement along x and y (m), 1 if the robot
+// fell, mean forward speed until the end or the fall (m/s). history.csv has best.<name>,
+// median.<name> and mean.<name> of each per generation (mean.fell: the fraction of the
+// generation's walks that fell), which tools/plot.py ga draws.
+const std::vector<std::string> kMetricNames = {"distance_x_m", "deviation_y_m", "fell", "speed_x_mps"};
 
 // Continuous WalkParams fields, the names a ga.yaml bound may use (the integer robot_type
 // cannot be a gene).
@@ -229,6 +231,7 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   optimize::RunOptions run_options;
   run_options.out_dir = out_dir;
   run_options.resume = resume;
+  run_options.metric_names = kMetricNames;
   double last_evals_per_second = 0.0;
   run_options.on_generation = [&](const optimize::GenerationReport& g) {
     write_effective();
@@ -263,8 +266,8 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   s.AddRaw("best_genome", genome_json);
   // best_mean_distance_x_m, best_mean_deviation_y_m, best_mean_fell (fraction of the
   // repetitions), best_mean_speed_x_mps.
-  for (size_t m = 0; m < result.best_metrics.size() && m < std::size(kMetricNames); ++m)
-    s.Add(std::string("best_mean_") + (m == kMetricSpeed ? "speed_x_mps" : kMetricNames[m]), result.best_metrics[m]);
+  for (size_t m = 0; m < result.best_metrics.size() && m < kMetricNames.size(); ++m)
+    s.Add("best_mean_" + kMetricNames[m], result.best_metrics[m]);
   s.Add("evaluations", static_cast<long long>(result.evaluations));
   s.Add("generations", result.generations_done);
   s.Add("population", config.population);

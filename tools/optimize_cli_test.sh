@@ -71,6 +71,15 @@ for name, value in s["best_genome"].items():
     assert float(best[name]) == value, (name, best[name], value)
 rows = list(csv.DictReader(open(f"{d}/history.csv")))
 assert min(float(r["best"]) for r in rows) == s["best_fitness"], s["best_fitness"]
+# Per generation the metrics of the best candidate and the median and mean over all of them
+# (tools/plot.py ga draws best.speed_x_mps, median.speed_x_mps and mean.fell).
+best_row = min(rows, key=lambda r: float(r["best"]))
+assert float(best_row["best.speed_x_mps"]) == s["best_mean_speed_x_mps"], best_row
+for r in rows:
+    for metric in ("distance_x_m", "deviation_y_m", "fell", "speed_x_mps"):
+        for stat in ("best", "median", "mean"):
+            float(r[f"{stat}.{metric}"])
+    assert 0.0 <= float(r["mean.fell"]) <= 1.0, r["mean.fell"]
 assert s["generations"] == 3 and s["threads"] == 1
 EOF
   expect_status 0 walk_best "$NAOWALK" walk --scenario forward --params D1/best.yaml --seconds 1 --quiet

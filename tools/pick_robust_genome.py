@@ -37,7 +37,10 @@ def main():
     a = p.parse_args()
     with open(a.history) as f:
         rows = list(csv.DictReader(f))
-    names = [c for c in rows[0].keys() if c not in ("generation", "best", "mean", "worst", "evaluations")]
+    # The genome: every column but the fitness statistics and the metric statistics
+    # (best.<metric>, median.<metric>, mean.<metric>; parameter names never hold a dot).
+    names = [c for c in rows[0].keys()
+             if c not in ("generation", "best", "mean", "worst", "evaluations") and "." not in c]
     genomes = []
     for r in rows:
         g = tuple(r[n] for n in names)

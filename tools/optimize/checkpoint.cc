@@ -7,7 +7,9 @@
 namespace naowalk::optimize {
 namespace {
 
-constexpr char kMagic[8] = {'N', 'W', 'O', 'P', 'T', 'C', 'K', '1'};
+constexpr char kMagic[8] = {'N', 'W', 'O', 'P', 'T', 'C', 'K', '2'};
+// Version 1: history rows without metrics.
+constexpr char kMagicV1[8] = {'N', 'W', 'O', 'P', 'T', 'C', 'K', '1'};
 constexpr size_t kHeaderSize = 8 + 8 + 8;
 
 uint64_t Fnv1a64(const char* data, size_t n) {
@@ -132,6 +134,9 @@ std::string EncodeCheckpoint(const OptimizerState& s) {
     w.F64(r.worst);
     w.I64(r.evaluations);
     w.Vec(r.best_genome);
+    w.Vec(r.best_metrics);
+    w.Vec(r.median_metrics);
+    w.Vec(r.mean_metrics);
   }
   w.Vec(s.cma.mean);
   w.F64(s.cma.sigma);
@@ -147,8 +152,9 @@ std::string EncodeCheckpoint(const OptimizerState& s) {
 }
 
 OptimizerState DecodeCheckpoint(const std::string& bytes, const std::string& where) {
-  if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
-    throw std::runtime_error(where + ": expected a naowalk checkpoint (magic NWOPTCK1, " +
+  const bool v1 = bytes.size() >= kHeaderSize && std::memcmp(bytes.data(), kMagicV1, sizeof(kMagicV1)) == 0;
+  if (bytes.size() < kHeaderSize || (!v1 && std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0))
+    throw std::runtime_error(where + ": expected a naowalk checkpoint (magic NWOPTCK2 or NWOPTCK1, " +
                              std::to_string(kHeaderSize) + "-byte header), got " +
                              std::to_string(bytes.size()) + " bytes without it (corrupt)");
   Reader header(bytes, 8, where);
@@ -174,7 +180,7 @@ OptimizerState DecodeCheckpoint(const std::string& bytes, const std::string& whe
   s.best_genome = r.Vec();
   s.best_fitness = r.F64();
   s.best_metrics = r.Vec();
-  s.history.resize(r.Count(8 * 6));
+  s.history.resize(r.Count(8 * (v1 ? 6 : 9)));
   for (HistoryRow& row : s.history) {
     row.generation = static_cast<int>(r.I64());
     row.best = r.F64();
@@ -182,6 +188,10 @@ OptimizerState DecodeCheckpoint(const std::string& bytes, const std::string& whe
     row.worst = r.F64();
     row.evaluations = r.I64();
     row.best_genome = r.Vec();
+    if (v1) continue;
+    row.best_metrics = r.Vec();
+    row.median_metrics = r.Vec();
+    row.mean_metrics = r.Vec();
   }
   s.cma.mean = r.Vec();
   s.cma.sigma = r.F64();

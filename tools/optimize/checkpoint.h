@@ -3,10 +3,12 @@
 // Full optimiser state after a generation, and its binary checkpoint format.
 //
 // checkpoint.bin layout (integers little-endian, doubles as IEEE-754 bit patterns):
-//   8 bytes  magic "NWOPTCK1"
+//   8 bytes  magic "NWOPTCK2"
 //   u64      payload length in bytes
 //   u64      FNV-1a 64 checksum of the payload
 //   payload  the fields of OptimizerState in declaration order
+// Version 1 ("NWOPTCK1", before HistoryRow had metrics) is still read; its history rows then
+// have no metrics.
 
 #include <cstdint>
 #include <string>
@@ -24,6 +26,12 @@ struct HistoryRow {
   int64_t evaluations = 0;
   // Best candidate of this generation, in parameter units.
   std::vector<double> best_genome;
+  // Per metric (EvaluationResult::metrics order, each a candidate's mean over its
+  // repetitions): the best candidate's value, and the median and mean over the generation's
+  // candidates. Empty in rows of a version 1 checkpoint.
+  std::vector<double> best_metrics;
+  std::vector<double> median_metrics;
+  std::vector<double> mean_metrics;
 };
 
 // CMA-ES state in normalised [0, 1]^n coordinates (Hansen, "The CMA Evolution Strategy:

@@ -291,20 +291,47 @@ void CheckShape(const OptimizerConfig& c, const OptimizerState& s, const std::st
                              " parameters, got a checkpoint of another shape (corrupt)");
 }
 
+// Per metric over the candidates: the median (mean of the two middle values for an even
+// count; NaN sorts last) and the mean, summed in candidate order.
+void MetricStatistics(const std::vector<std::vector<double>>& metrics, std::vector<double>* median,
+                      std::vector<double>* mean) {
+  const size_t count = metrics.empty() ? 0 : metrics.front().size();
+  median->assign(count, 0.0);
+  mean->assign(count, 0.0);
+  std::vector<double> values(metrics.size());
+  for (size_t m = 0; m < count; ++m) {
+    double sum = 0.0;
+    for (size_t k = 0; k < metrics.size(); ++k) {
+      values[k] = metrics[k][m];
+      sum += values[k];
+    }
+    (*mean)[m] = sum / static_cast<double>(values.size());
+    std::sort(values.begin(), values.end(), [](double a, double b) { return a < b || (!std::isnan(a) && std::isnan(b)); });
+    const size_t h = values.size() / 2;
+    (*median)[m] = values.size() % 2 ? values[h] : 0.5 * (values[h - 1] + values[h]);
+  }
+}
+
 }  // namespace
 
-std::string HistoryCsvHeader(const OptimizerConfig& config) {
+std::string HistoryCsvHeader(const OptimizerConfig& config, const std::vector<std::string>& metric_names) {
   std::string h = "generation,best,mean,worst,evaluations";
   for (const auto& b : config.bounds) h += "," + b.name;
+  for (const char* stat : {"best.", "median.", "mean."})
+    for (const std::string& name : metric_names) h += "," + (stat + name);
   return h;
 }
 
-std::string HistoryCsv(const OptimizerConfig& config, const std::vector<HistoryRow>& rows) {
-  std::string out = HistoryCsvHeader(config) + "\n";
+std::string HistoryCsv(const OptimizerConfig& config, const std::vector<HistoryRow>& rows,
+                       const std::vector<std::string>& metric_names) {
+  std::string out = HistoryCsvHeader(config, metric_names) + "\n";
   for (const HistoryRow& r : rows) {
     out += std::to_string(r.generation) + "," + FormatDouble(r.best) + "," + FormatDouble(r.mean) +
            "," + FormatDouble(r.worst) + "," + std::to_string(r.evaluations);
     for (double v : r.best_genome) out += "," + FormatDouble(v);
+    for (const std::vector<double>* stat : {&r.best_metrics, &r.median_metrics, &r.mean_metrics})
+      for (size_t m = 0; m < metric_names.size(); ++m)
+        out += "," + (m < stat->size() ? FormatDouble((*stat)[m]) : std::string());
     out += "\n";
   }
   return out;
@@ -351,7 +378,7 @@ RunResult Optimizer::Run(const RunOptions& options) {
                                "resume to continue that run or choose another directory");
     }
     common::WriteFileAtomically(dir + "/config.yaml", ToYaml(c));
-    if (options.resume) common::WriteFileAtomically(history_path, HistoryCsv(c, state.history));
+    if (options.resume) common::WriteFileAtomically(history_path, HistoryCsv(c, state.history, options.metric_names));
   }
 
   Rng rng(c.seed);
@@ -409,6 +436,10 @@ RunResult Optimizer::Run(const RunOptions& options) {
       p.fitness[k] = sum / reps;
       p.metrics[k] = std::move(metric_sum);
     }
+    if (!options.metric_names.empty() && options.metric_names.size() != metric_count)
+      throw std::runtime_error("optimizer: metric_names: expected " + std::to_string(metric_count) +
+                               " names, one per metric of the evaluator, got " +
+                               std::to_string(options.metric_names.size()));
     state.evaluations += static_cast<int64_t>(tasks.size());
     session_evaluations += static_cast<int64_t>(tasks.size());
 
@@ -428,6 +459,8 @@ RunResult Optimizer::Run(const RunOptions& options) {
     row.mean = sum / c.population;
     row.evaluations = state.evaluations;
     row.best_genome = state.population[order.front()];
+    row.best_metrics = state.metrics[order.front()];
+    MetricStatistics(state.metrics, &row.median_metrics, &row.mean_metrics);
     if (!state.has_best || row.best < state.best_fitness) {
       state.has_best = true;
       state.best_fitness = row.best;
@@ -450,7 +483,7 @@ RunResult Optimizer::Run(const RunOptions& options) {
                                                "); fix the cause and rerun with resume"));
       }
       try {
-        common::WriteFileAtomically(history_path, HistoryCsv(c, state.history));
+        common::WriteFileAtomically(history_path, HistoryCsv(c, state.history, options.metric_names));
       } catch (const std::runtime_error& e) {
         throw std::runtime_error(std::string(e.what()) + "; the checkpoint holds generation " + std::to_string(g + 1) +
                                  ", and resume rewrites history.csv from it");

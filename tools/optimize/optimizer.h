@@ -39,6 +39,11 @@ struct RunOptions {
   bool resume = false;
   // Called on the caller's thread after each generation's checkpoint is written.
   std::function<void(const GenerationReport&)> on_generation;
+  // Names of the evaluator's metrics, one per metric in EvaluationResult::metrics order:
+  // history.csv then has the columns best.<name>, median.<name> and mean.<name> of each
+  // (see HistoryRow). Empty: no metric columns. Names are not part of the checkpoint's
+  // fingerprint.
+  std::vector<std::string> metric_names;
 };
 
 struct RunResult {
@@ -84,9 +89,12 @@ class Optimizer {
   BatchEvaluator& evaluator_;
 };
 
-// Header of history.csv: "generation,best,mean,worst,evaluations,<param names...>".
-std::string HistoryCsvHeader(const OptimizerConfig& config);
-// history.csv contents for the rows, numbers printed with %.17g.
-std::string HistoryCsv(const OptimizerConfig& config, const std::vector<HistoryRow>& rows);
+// Header of history.csv: "generation,best,mean,worst,evaluations,<param names...>", then for
+// each metric name "best.<name>", for each "median.<name>", for each "mean.<name>".
+std::string HistoryCsvHeader(const OptimizerConfig& config, const std::vector<std::string>& metric_names = {});
+// history.csv contents for the rows, numbers printed with %.17g; a row without metrics (from a
+// version 1 checkpoint) has empty metric fields.
+std::string HistoryCsv(const OptimizerConfig& config, const std::vector<HistoryRow>& rows,
+                       const std::vector<std::string>& metric_names = {});
 
 }  // namespace naowalk::optimize

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -209,6 +210,82 @@ TEST(Optimizer, WritesHistoryConfigAndReportsEveryGeneration) {
   EXPECT_TRUE(fs::exists(dir + "/checkpoint.bin"));
   EXPECT_FALSE(fs::exists(dir + "/checkpoint.bin.tmp"));
   EXPECT_FALSE(fs::exists(dir + "/history.csv.tmp"));
+}
+
+// history.csv with metric names: per generation the best candidate's metrics and the median
+// and mean over the candidates. Metric 0 is the fitness itself and metric 1 whether it is
+// above 10, so the last row can be checked against the checkpoint's last generation.
+TEST(Optimizer, HistoryHoldsBestMedianAndMeanOfEachMetric) {
+  const std::string dir = ScratchDir("metrics");
+  OptimizerConfig c = Config(Algorithm::kGa, 2, 7, 3);
+  ThreadPoolBatchEvaluator pool(
+      [] {
+        return Evaluator([](const std::vector<double>& x, uint64_t) {
+          const double f = testing::ShiftedSphere(x);
+          return EvaluationResult{f, {f, f > 10.0 ? 1.0 : 0.0}};
+        });
+      },
+      2);
+  Optimizer optimizer(c, pool);
+  RunOptions options;
+  options.out_dir = dir;
+  options.metric_names = {"f", "high"};
+  optimizer.Run(options);
+  const std::string history = common::ReadFile(dir + "/history.csv");
+  EXPECT_EQ(history.substr(0, history.find('\n')),
+            "generation,best,mean,worst,evaluations,p0,p1,best.f,best.high,median.f,median.high,mean.f,mean.high");
+
+  const OptimizerState state = DecodeCheckpoint(common::ReadFile(dir + "/checkpoint.bin"), "checkpoint.bin");
+  ASSERT_EQ(state.history.size(), 3u);
+  std::vector<double> f = state.fitness;
+  std::sort(f.begin(), f.end());
+  const double high = static_cast<double>(std::count_if(f.begin(), f.end(), [](double v) { return v > 10.0; })) / 7;
+  const HistoryRow& last = state.history.back();
+  EXPECT_EQ(last.best_metrics, (std::vector<double>{last.best, last.best > 10.0 ? 1.0 : 0.0}));
+  EXPECT_EQ(last.median_metrics, (std::vector<double>{f[3], f[3] > 10.0 ? 1.0 : 0.0}));
+  EXPECT_DOUBLE_EQ(last.mean_metrics[0], last.mean);
+  EXPECT_DOUBLE_EQ(last.mean_metrics[1], high);
+  // The CSV line is the row, %.17g.
+  const std::string expected = HistoryCsv(c, state.history, options.metric_names);
+  EXPECT_EQ(history, expected);
+  const std::string last_line = history.substr(history.rfind('\n', history.size() - 2) + 1);
+  char tail[128];
+  std::snprintf(tail, sizeof tail, ",%.17g,%.17g\n", last.mean_metrics[0], last.mean_metrics[1]);
+  EXPECT_EQ(last_line.substr(last_line.size() - std::strlen(tail)), tail);
+}
+
+TEST(Optimizer, MetricNamesMustMatchTheEvaluatorsMetrics) {
+  OptimizerConfig c = Config(Algorithm::kGa, 2, 4, 2);
+  ThreadPoolBatchEvaluator pool([] { return testing::NoisySphere(0.0); }, 1);  // 2 metrics
+  Optimizer optimizer(c, pool);
+  RunOptions options;
+  options.metric_names = {"clean"};
+  try {
+    optimizer.Run(options);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "optimizer: metric_names: expected 2 names, one per metric of the evaluator, got 1");
+  }
+}
+
+// A checkpoint of version 1 (NWOPTCK1, history rows without metrics) still reads; written
+// again it is version 2, and its rows have empty metric fields in history.csv.
+TEST(Optimizer, Version1CheckpointReadsWithoutRowMetrics) {
+  const std::string v1 =
+      common::ReadFile(std::string(NAOWALK_SOURCE_DIR) + "/tests/fuzz/corpus/fuzz_checkpoint/ga_2gen.bin");
+  ASSERT_EQ(v1.substr(0, 8), "NWOPTCK1");
+  const OptimizerState state = DecodeCheckpoint(v1, "ga_2gen.bin");
+  ASSERT_FALSE(state.history.empty());
+  for (const HistoryRow& row : state.history) {
+    EXPECT_TRUE(row.best_metrics.empty() && row.median_metrics.empty() && row.mean_metrics.empty());
+  }
+  const std::string v2 = EncodeCheckpoint(state);
+  EXPECT_EQ(v2.substr(0, 8), "NWOPTCK2");
+  EXPECT_EQ(EncodeCheckpoint(DecodeCheckpoint(v2, "v2")), v2);
+  OptimizerConfig c = Config(Algorithm::kGa, static_cast<int>(state.history[0].best_genome.size()), 2, 2);
+  const std::string csv = HistoryCsv(c, state.history, {"a", "b"});
+  const std::string first_row = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
+  EXPECT_EQ(first_row.substr(first_row.size() - 6), ",,,,,,") << first_row;
 }
 
 // ---- Bad input: each throws the documented message and leaves existing files untouched.
