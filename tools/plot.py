@@ -8,7 +8,13 @@ Subcommands:
   walk --csv F --out-prefix P    P_topview.png (COM, ZMP, footsteps seen from above),
        [--joint NAME]            P_timeseries.png (COM and ZMP x, y against time) and, with
                                  --joint, P_joint.png (q_target_NAME and q_NAME against time).
-  ga   --csv F --out PNG         fitness per generation (generation, best, mean, worst).
+  ga   --csv F --out PNG         per generation of a "naowalk optimize" history.csv: forward
+       [--fitness]               speed of the best and the median candidate (best.speed_x_mps,
+                                 median.speed_x_mps), the share of walks that fell (mean.fell)
+                                 and the evaluations so far on the top axis. --fitness draws the
+                                 raw fitness instead (best, mean, worst, with the +100 fall
+                                 penalty); so does a history without the speed columns (from a
+                                 naowalk before they existed), with a note on stderr.
 
 All logs use SI units: seconds, metres, radians (joint angles are drawn in degrees).
 Exit status: 0 on success, 2 on bad arguments, a missing or unreadable file, a missing
@@ -22,6 +28,7 @@ import os
 import sys
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
@@ -40,6 +47,7 @@ WALK_COLUMNS = ("t", "phase", "com_ref_x", "com_ref_y", "com_est_x", "com_est_y"
                 "zmp_meas_y", "lfoot_x", "lfoot_y", "lfoot_yaw", "rfoot_x", "rfoot_y",
                 "rfoot_yaw")
 GA_COLUMNS = ("generation", "best", "mean", "worst")
+GA_SPEED_COLUMNS = ("generation", "best.speed_x_mps", "median.speed_x_mps", "mean.fell")
 
 
 class PlotError(Exception):
@@ -85,9 +93,14 @@ class Log:
             out.append(row[i].strip())
         return out
 
-    def numbers(self, name):
+    def numbers(self, name, empty_is_nan=False):
+        """The column as floats; with empty_is_nan an empty field (a generation resumed from
+        an older checkpoint has no metrics) reads as NaN, a gap in the plot."""
         out = []
         for line, text in enumerate(self.strings(name), start=2):
+            if empty_is_nan and not text:
+                out.append(math.nan)
+                continue
             try:
                 out.append(float(text))
             except ValueError:
@@ -251,8 +264,25 @@ def plot_walk(args):
         save(fig, f"{args.out_prefix}_joint.png")
 
 
-def plot_ga(args):
-    log = Log(args.csv)
+def add_evaluations_axis(ax, log, generation):
+    """Evaluations so far as a second x axis on top of `ax`, if the history has them."""
+    if not log.has("evaluations") or len(generation) < 2:
+        return
+    evaluations = log.numbers("evaluations")
+    if any(b <= a for a, b in zip(evaluations, evaluations[1:])):
+        return  # not a cumulative count: no mapping to draw
+    # Piecewise linear between generations, extended linearly past both ends.
+    far = 1e9
+    g = [generation[0] - far] + generation + [generation[-1] + far]
+    first = (evaluations[1] - evaluations[0]) / (generation[1] - generation[0])
+    last = (evaluations[-1] - evaluations[-2]) / (generation[-1] - generation[-2])
+    e = [evaluations[0] - far * first] + evaluations + [evaluations[-1] + far * last]
+    top = ax.secondary_xaxis("top", functions=(lambda x: np.interp(x, g, e),
+                                               lambda x: np.interp(x, e, g)))
+    top.set_xlabel("evaluations so far [-]")
+
+
+def plot_ga_fitness(args, log):
     log.require(*GA_COLUMNS)
     generation, best, mean, worst = (log.numbers(c) for c in GA_COLUMNS)
     fig, ax = plt.subplots(figsize=(8, 5))
@@ -263,10 +293,45 @@ def plot_ga(args):
     ax.plot(generation, worst, "-", color="tab:red", lw=1.0, label="worst")
     ax.set_xlabel("generation [-]")
     ax.set_ylabel(f"fitness [{args.fitness_unit}]")
-    ax.set_title("GA fitness evolution")
+    ax.set_title("GA fitness evolution (lower is better; a fall adds 100)")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best")
-    save(fig, args.out)
+    add_evaluations_axis(ax, log, generation)
+    return fig
+
+
+def plot_ga_speed(log):
+    generation = log.numbers("generation")
+    best, median, fell = (log.numbers(c, empty_is_nan=True) for c in GA_SPEED_COLUMNS[1:])
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6), sharex=True,
+                                      gridspec_kw={"height_ratios": [2, 1]})
+    top.plot(generation, best, ".-", color="tab:green", lw=1.8, ms=4,
+             label=f"best candidate (last: {best[-1]:.3f} m/s)")
+    top.plot(generation, median, ".-", color="tab:blue", lw=1.2, ms=4,
+             label=f"median candidate (last: {median[-1]:.3f} m/s)")
+    top.set_ylabel("forward speed [m/s]")
+    top.set_title("GA: forward speed per generation")
+    top.legend(loc="best")
+    bottom.bar(generation, [100.0 * f for f in fell], width=1.0, color="tab:red", alpha=0.6)
+    bottom.set_ylim(0.0, 100.0)
+    bottom.set_ylabel("walks that fell [%]")
+    bottom.set_xlabel("generation [-]")
+    for ax in (top, bottom):
+        ax.grid(True, alpha=0.3)
+    add_evaluations_axis(top, log, generation)
+    return fig
+
+
+def plot_ga(args):
+    log = Log(args.csv)
+    fitness = args.fitness
+    if not fitness and not log.has(*GA_SPEED_COLUMNS):
+        missing = [c for c in GA_SPEED_COLUMNS if not log.has(c)]
+        print(f"plot.py: note: {args.csv} has no column{'s' if len(missing) > 1 else ''} "
+              f"{', '.join(missing)} (a history from before naowalk optimize wrote them); "
+              f"drawing the fitness as with --fitness", file=sys.stderr)
+        fitness = True
+    save(plot_ga_fitness(args, log) if fitness else plot_ga_speed(log), args.out)
 
 
 class Parser(argparse.ArgumentParser):
@@ -293,9 +358,11 @@ def main(argv=None):
     walk.add_argument("--joint", help="joint name, e.g. LKneePitch: also writes PREFIX_joint.png")
     walk.set_defaults(func=plot_walk)
 
-    ga = sub.add_parser("ga", help="fitness per generation")
-    ga.add_argument("--csv", required=True, help="history CSV")
+    ga = sub.add_parser("ga", help="speed and falls per generation of a GA history")
+    ga.add_argument("--csv", required=True, help="history.csv of naowalk optimize")
     ga.add_argument("--out", required=True, help="output PNG")
+    ga.add_argument("--fitness", action="store_true",
+                    help="draw the raw fitness (best, mean, worst, with the fall penalty)")
     ga.add_argument("--fitness-unit", default="-", help="unit of the fitness (default -)")
     ga.set_defaults(func=plot_ga)
 

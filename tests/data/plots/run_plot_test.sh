@@ -1,7 +1,9 @@
 #!/bin/sh
-# Runs every tools/plot.py subcommand on the sample CSVs beside this script and checks
-# that each PNG exists, is non-empty and starts with the PNG signature; then checks that a
-# missing file and a missing column exit with status 2 and name the file and the column.
+# Runs every tools/plot.py subcommand on the sample CSVs beside this script (and ga on the
+# committed docs/ga_forward_history.csv) and checks that each PNG exists, is non-empty and
+# starts with the PNG signature; plot_ga_test.py checks what the ga figures plot; then checks
+# that a missing file, a missing column and a bad value exit with status 2 and name the file
+# and the column.
 # Usage: sh tests/data/plots/run_plot_test.sh   (from anywhere; PYTHON overrides the
 # interpreter, default /usr/bin/python3)
 set -u
@@ -65,6 +67,17 @@ check_png "$out/nojoint_topview.png"
 [ -e "$out/nojoint_joint.png" ] && fail "walk without --joint wrote a joint figure"
 run ga --csv "$here/ga_history.csv" --out "$out/ga.png"
 check_png "$out/ga.png"
+# The speed view of a history with the metric columns, its --fitness view, and the committed
+# history (no speed columns: drawn as fitness, with a note).
+run ga --csv "$here/ga_history_speed.csv" --out "$out/ga_speed.png"
+check_png "$out/ga_speed.png"
+run ga --csv "$here/ga_history_speed.csv" --out "$out/ga_speed_fitness.png" --fitness
+check_png "$out/ga_speed_fitness.png"
+run ga --csv "$root/docs/ga_forward_history.csv" --out "$out/ga_docs.png"
+check_png "$out/ga_docs.png"
+grep -qF "has no columns best.speed_x_mps" "$out/stderr" || fail "ga on an old history: no note on stderr"
+# What the ga figures show, checked on the figure objects.
+"$python" "$here/plot_ga_test.py" >"$out/ga_test.txt" 2>&1 || fail "plot_ga_test.py: $(cat "$out/ga_test.txt")"
 
 expect_error 2 "$out/nope.csv" -- ga --csv "$out/nope.csv" --out "$out/x.png"
 expect_error 2 "$here/ga_history.csv" "generation" -- lqg --csv "$here/ga_history.csv" --out "$out/x.png"
@@ -73,6 +86,8 @@ expect_error 2 "$here/walk.csv" "q_target_NoSuchJoint" -- \
 cut -d, -f1,2,4 "$here/ga_history.csv" >"$out/no_mean.csv"
 expect_error 2 "$out/no_mean.csv" "mean" -- ga --csv "$out/no_mean.csv" --out "$out/x.png"
 expect_error 2 "--csv" -- ga --out "$out/x.png"
+sed '3s/^\(\([^,]*,\)\{16\}\)[^,]*/\1fast/' "$here/ga_history_speed.csv" >"$out/bad_speed.csv"
+expect_error 2 "$out/bad_speed.csv" "line 3" "best.speed_x_mps" "\"fast\"" -- ga --csv "$out/bad_speed.csv" --out "$out/x.png"
 [ -e "$out/x.png" ] && fail "a failed run wrote $out/x.png"
 
 if [ "$failures" -ne 0 ]; then
