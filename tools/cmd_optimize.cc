@@ -38,9 +38,11 @@ namespace {
 // zero: the robot never ran.
 constexpr double kInvalidFitness = 1000.0;
 
-// The order of EvaluationResult::metrics.
-const char* const kMetricNames[] = {"distance_x_m", "deviation_y_m", "fell", "mean_speed_x_mps"};
-constexpr size_t kMetricSpeed = 3;
+// The order of EvaluationResult::metrics: torso displacement along x and y (m), 1 if the robot
+// fell, mean forward speed until the end or the fall (m/s). history.csv has best.<name>,
+// median.<name> and mean.<name> of each per generation (mean.fell: the fraction of the
+// generation's walks that fell), which tools/plot.py ga draws.
+const std::vector<std::string> kMetricNames = {"distance_x_m", "deviation_y_m", "fell", "speed_x_mps"};
 
 // Continuous WalkParams fields, the names a ga.yaml bound may use (the integer robot_type
 // cannot be a gene).
@@ -100,12 +102,31 @@ std::string Indent(const std::string& yaml) {
 
 }  // namespace
 
+const CommandHelp kOptimizeHelp = {
+    "optimize", "--scenario NAME --out DIR [options]",
+    "Tunes a scenario's walk parameters with a GA or CMA-ES, writing the results to DIR.",
+    "  --scenario NAME    a scenario name or file, as for naowalk walk\n"
+    "  --out DIR          output directory (refused if it holds results, unless --resume)\n"
+    "  --config F         optimiser YAML (default configs/ga_forward.yaml)\n"
+    "  --generations G    override the config's generations\n"
+    "  --population P     override the config's population\n"
+    "  --threads T        evaluation threads, 0 = all cores (results do not depend on it)\n"
+    "  --seed S           override the config's seed\n"
+    "  --params F         base walk parameters YAML (default: the scenario's)\n"
+    "  --noise F          noise of every evaluation (default configs/noise_ga.yaml)\n"
+    "  --seconds S        simulated time per evaluation in s (default: the scenario's)\n"
+    "  --timing T         simspark (default: SimSpark's agent loop, commands act one cycle\n"
+    "                     after they are sent) or ideal (not SimSpark: in-world servo, no delay)\n"
+    "  --resume           continue the run in DIR from its checkpoint\n"
+    "  --mpi              split every generation over MPI ranks (builds with MPI)\n"
+    "  --quiet            no per-generation progress on standard error\n"};
+
 int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] char** argv) {
   const common::CliArgs a("optimize", words,
                           {"scenario", "config", "generations", "population", "threads", "seed", "out", "params",
                            "noise", "seconds", "timing"},
                           {"resume", "mpi", "quiet"});
-  if (!a.positional().empty()) a.Fail("out", "no positional arguments", "\"" + a.positional()[0] + "\"");
+  if (!a.positional().empty()) a.Fail("out", "no positional arguments", common::QuoteInput(a.positional()[0]));
   if (!a.Has("scenario")) a.Fail("scenario", "a scenario name (forward, omni, ...)", "nothing");
   if (!a.Has("out")) a.Fail("out", "an output directory", "nothing");
   const std::string out_dir = a.String("out", "");
@@ -133,8 +154,7 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   // The experiment: scenario, base parameters, noise (applied as `naowalk walk --noise`).
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
   const std::string params_path =
-      a.Has("params") ? a.String("params", "")
-                      : (scenario.params_file.empty() ? configs + "/walk_default.yaml" : configs + "/" + scenario.params_file);
+      a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
   const walk::WalkParams base_params = loop::LoadWalkParams(params_path);
   const std::string noise_path = a.String("noise", configs + "/noise_ga.yaml");
   const loop::NoiseConfig noise = loop::LoadNoiseConfig(noise_path);
@@ -214,6 +234,7 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   optimize::RunOptions run_options;
   run_options.out_dir = out_dir;
   run_options.resume = resume;
+  run_options.metric_names = kMetricNames;
   double last_evals_per_second = 0.0;
   run_options.on_generation = [&](const optimize::GenerationReport& g) {
     write_effective();
@@ -248,8 +269,8 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   s.AddRaw("best_genome", genome_json);
   // best_mean_distance_x_m, best_mean_deviation_y_m, best_mean_fell (fraction of the
   // repetitions), best_mean_speed_x_mps.
-  for (size_t m = 0; m < result.best_metrics.size() && m < std::size(kMetricNames); ++m)
-    s.Add(std::string("best_mean_") + (m == kMetricSpeed ? "speed_x_mps" : kMetricNames[m]), result.best_metrics[m]);
+  for (size_t m = 0; m < result.best_metrics.size() && m < kMetricNames.size(); ++m)
+    s.Add("best_mean_" + kMetricNames[m], result.best_metrics[m]);
   s.Add("evaluations", static_cast<long long>(result.evaluations));
   s.Add("generations", result.generations_done);
   s.Add("population", config.population);

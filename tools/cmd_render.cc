@@ -19,6 +19,7 @@
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/cli_args.h"
+#include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #ifdef NAOWALK_HAVE_RENDER
 #include "sim/render/image.h"
@@ -106,7 +107,7 @@ std::vector<LogRow> ReadLog(const std::string& path, const sim::RobotModel& mode
       errno = 0;
       const double v = std::strtod(text.c_str(), &end);
       if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
-        throw std::runtime_error(where(col) + ": expected a finite number, got \"" + text + "\"");
+        throw std::runtime_error(where(col) + ": expected a finite number, got " + common::QuoteInput(text));
       return v;
     };
     LogRow row;
@@ -197,6 +198,19 @@ size_t NearestRow(const std::vector<LogRow>& rows, double t_s) {
 }  // namespace
 #endif
 
+const CommandHelp kRenderHelp = {
+    "render", "--log RUN.csv (--video OUT.mp4 | --frame T OUT.png) [options]",
+    "Draws a \"naowalk walk --log\" run as a video or a still frame, without simulating.",
+    "  --log RUN.csv      the log to draw\n"
+    "  --video OUT.mp4    write a video\n"
+    "  --frame T OUT.png  write the frame nearest log time T s\n"
+    "  --fps F            video frames per second, 1 to 50 (default 25)\n"
+    "  --size WxH         image size in pixels (default 640x480)\n"
+    "  --camera MODE      follow, side or fixed (default follow)\n"
+    "  --urdf F           robot model of the log (default models/nao_type0.urdf)\n"
+    "  --robot-type N     models/nao_type<N>.urdf, N in 0..4\n"
+    "  --quiet            no progress on standard error\n"};
+
 int RunRender(const Words& words) {
   const common::CliArgs a("render", words, {"log", "video", "frame", "fps", "size", "camera", "urdf", "robot-type"},
                           {"quiet"});
@@ -208,7 +222,7 @@ int RunRender(const Words& words) {
     if (a.positional().size() != 1) a.Fail("frame", "a time and a PNG path (--frame T OUT.png)", "no path");
     out_path = a.positional()[0];
   } else if (!a.positional().empty()) {
-    a.Fail("video", "no positional arguments", "\"" + a.positional()[0] + "\"");
+    a.Fail("video", "no positional arguments", common::QuoteInput(a.positional()[0]));
   }
   if (a.Has("urdf") && a.Has("robot-type")) a.Fail("urdf", "either --urdf or --robot-type", "both");
   const double fps = a.Number("fps", 25.0, 1.0, 50.0);
@@ -233,7 +247,7 @@ int RunRender(const Words& words) {
   const std::vector<LogRow> rows = ReadLog(log_path, model);
   render::Renderer renderer(options);
   const double t_first = rows.front().t, t_last = rows.back().t;
-  const bool quiet = a.Flag("quiet");
+  common::Progress progress(a.Flag("quiet"));
 
   common::Summary s;
   s.Add("log", log_path);
@@ -250,17 +264,18 @@ int RunRender(const Words& words) {
     s.Add("frame", out_path);
     s.Add("frame_time_s", rows[i].t);
   } else {
-    // Frame k shows the row nearest t_first + k / fps, up to the last row.
+    // Frame k shows the row nearest t_first + k / fps, up to the last row. Progress every 25
+    // frames on a terminal, one line per second of video in a log.
     const long frames = 1 + static_cast<long>(std::floor((t_last - t_first) * fps + 1e-6));
+    const long progress_every = progress.terminal() ? 25 : std::max(1L, std::lround(fps));
     render::VideoWriter writer(out_path, options.width, options.height, fps);
     for (long k = 0; k < frames; ++k) {
       const size_t i = NearestRow(rows, t_first + static_cast<double>(k) / fps);
       writer.AddFrame(renderer.Render(FrameScene(model, rows, i)));
-      if (!quiet && (k + 1) % 25 == 0)
-        std::fprintf(stderr, "\r[render] frame %ld/%ld  t=%5.2f s", k + 1, frames, rows[i].t);
+      if ((k + 1) % progress_every == 0) progress.Update("[render] frame %ld/%ld  t=%5.2f s", k + 1, frames, rows[i].t);
     }
     writer.Close();
-    if (!quiet) std::fprintf(stderr, "\n");
+    progress.Finish();
     s.Add("video", out_path);
     s.Add("frames", static_cast<long long>(writer.frames_written()));
     s.Add("fps", fps);

@@ -7,12 +7,39 @@
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/cli_args.h"
+#include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/walk_outputs.h"
 
 namespace naowalk::cli {
+
+const CommandHelp kWalkHelp = {
+    "walk", "--scenario NAME [options]",
+    "Runs one scenario closed loop on the simulated Nao and prints its summary.",
+    "  --scenario NAME    forward, omni, lateral, backward, turn, stop-and-go, stand, push,\n"
+    "                     push-recovery,\n"
+    "                     or a scenario YAML file\n"
+    "  --params F         walk parameters YAML (default: the scenario's params:, relative to\n"
+    "                     its file, then to configs/; else configs/walk_default.yaml)\n"
+    "  --seconds S        simulated time in s (default: the scenario's)\n"
+    "  --seed N           seed of every random draw (default 1)\n"
+    "  --noise F          sensor and start-pose noise YAML (e.g. configs/noise_ga.yaml)\n"
+    "  --config F         world YAML: physics, servos, sensors (default: configs/world.yaml's values)\n"
+    "  --timing T         simspark (default: SimSpark's agent loop, commands act one cycle\n"
+    "                     after they are sent) or ideal (not SimSpark: in-world servo, no delay)\n"
+    "  --log OUT.csv      per-tick log for tools/plot.py walk and naowalk render\n"
+    "  --json OUT         the summary as JSON (- for standard output)\n"
+    "  --golden F         record the trajectory as a golden run\n"
+    "  --check F          compare with a golden run; exit 3 if it differs\n"
+    "  --tolerance T      allowed difference for --check (default 0: bit for bit)\n"
+    "  --video OUT.mp4    render a video (needs a build with OSMesa)\n"
+    "  --fps F            video frames per second, 1 to 50 (default 25)\n"
+    "  --size WxH         video or frame size in pixels (default 640x480)\n"
+    "  --camera MODE      follow, side or fixed (default follow)\n"
+    "  --frame T OUT.png  a still frame at simulated time T s\n"
+    "  --quiet            no progress on standard error\n"};
 
 int RunWalk(const Words& words) {
   const common::CliArgs a("walk", words,
@@ -24,8 +51,7 @@ int RunWalk(const Words& words) {
   const std::string configs = DataPath("configs");
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
   const std::string params_path =
-      a.Has("params") ? a.String("params", "")
-                      : (scenario.params_file.empty() ? configs + "/walk_default.yaml" : configs + "/" + scenario.params_file);
+      a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
   const walk::WalkParams params = loop::LoadWalkParams(params_path);
   sim::WorldConfig world_config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
   ApplyTimingOption(a, world_config);
@@ -38,7 +64,7 @@ int RunWalk(const Words& words) {
   loop::RunOptions options;
   options.seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));
   options.seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
-  const bool quiet = a.Flag("quiet");
+  common::Progress progress(a.Flag("quiet"));
 
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
   loop::PaperWalkController controller(*model, params);
@@ -46,21 +72,23 @@ int RunWalk(const Words& words) {
 
   WalkOutputs outputs(a, *model, options.seconds);  // log, golden/check, video, frame
   outputs.WriteEffectiveConfig(run_scenario, params, world_config, noise, options.seed);
-  const long ticks_total = std::lround(options.seconds / world_config.physics.step_s);
-  const long progress_every = std::max(1L, ticks_total / 10);
+  // Progress: ten updates of the line on a terminal, one line per simulated second in a log.
+  const double progress_every_s = progress.terminal() ? options.seconds / 10.0 : 1.0;
+  double next_progress_s = progress_every_s;
   options.on_tick = [&](const loop::TickView& view) {
     outputs.OnTick(view);
-    if (!quiet && (view.tick + 1) % progress_every == 0) {
+    if (!progress.quiet() && view.world.time_s() >= next_progress_s - 1e-9) {
+      next_progress_s += progress_every_s;
       const auto truth = view.world.ground_truth();
-      std::fprintf(stderr, "\r[walk %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(),
-                   view.world.time_s(), truth.T_WT.translation().x(), truth.T_WT.translation().y(),
-                   view.output.telemetry.phase);
+      progress.Update("[walk %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(),
+                      view.world.time_s(), truth.T_WT.translation().x(), truth.T_WT.translation().y(),
+                      view.output.telemetry.phase);
     }
   };
   const auto start = std::chrono::steady_clock::now();
   const loop::RunSummary r = closed_loop.Run(run_scenario, controller, params, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!quiet) std::fprintf(stderr, "\n");
+  progress.Finish();
 
   common::Summary s;
   s.Add("scenario", r.scenario);

@@ -4,11 +4,19 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "tools/common/summary.h"
+
 namespace naowalk::common {
 
 CliArgs::CliArgs(const std::string& command, const std::vector<std::string>& args,
                  const std::set<std::string>& value_options, const std::set<std::string>& flags)
     : command_(command) {
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--help" || args[i] == "-h") throw HelpRequested();
+    // The value of "--name value" is skipped: "--log -h" names a file.
+    if (args[i].rfind("--", 0) == 0 && args[i].find('=') == std::string::npos && value_options.count(args[i].substr(2)))
+      ++i;
+  }
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a.rfind("--", 0) != 0) {
@@ -23,7 +31,7 @@ CliArgs::CliArgs(const std::string& command, const std::vector<std::string>& arg
       name = name.substr(0, eq);
     }
     if (flags.count(name)) {
-      if (inline_value) Fail(name, "no value", "\"" + value + "\"");
+      if (inline_value) Fail(name, "no value", QuoteInput(value));
       flags_.insert(name);
     } else if (value_options.count(name)) {
       if (!inline_value) {
@@ -37,7 +45,7 @@ CliArgs::CliArgs(const std::string& command, const std::vector<std::string>& arg
       for (const auto& o : value_options) known += " --" + o;
       for (const auto& f : flags) known += " --" + f;
       throw UsageError("naowalk " + command_ + ": expected one of the options" + known +
-                       ", got unknown option \"" + a + "\"");
+                       ", got unknown option " + QuoteInput(a));
     }
   }
 }
@@ -68,7 +76,7 @@ double CliArgs::Number(const std::string& name, double fallback, double min, dou
   const double v = std::strtod(s->c_str(), &end);
   const std::string expected = "a number in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
   if (end != s->c_str() + s->size() || errno == ERANGE || !std::isfinite(v) || v < min || v > max)
-    Fail(name, expected, "\"" + *s + "\"");
+    Fail(name, expected, QuoteInput(*s));
   return v;
 }
 
@@ -80,7 +88,7 @@ long long CliArgs::Integer(const std::string& name, long long fallback, long lon
   const long long v = std::strtoll(s->c_str(), &end, 10);
   const std::string expected = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
   if (end != s->c_str() + s->size() || errno == ERANGE || v < min || v > max)
-    Fail(name, expected, "\"" + *s + "\"");
+    Fail(name, expected, QuoteInput(*s));
   return v;
 }
 

@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# naowalk used as a new user would: every command's --help and -h; progress on standard error
+# in a log (one line per simulated second, no carriage returns), with --quiet and on a
+# terminal; a scenario file outside configs/ with its params: beside it or absolute.
+# Usage: cli_usage_test.sh NAOWALK
+set -u
+naowalk=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+failures=0
+pass() { echo "ok: $*"; }
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# ---- Help ----
+# Each command: --help and -h, alone, after other options and after an unknown option, print
+# the command's usage on standard output and exit 0; the help names every option the parser
+# accepts (listed by its unknown-option error).
+for cmd in model stand walk lqg optimize render; do
+  known=$("$naowalk" "$cmd" --no-such-option 2>&1 >/dev/null |
+    sed -n 's/.*expected one of the options \(.*\), got unknown option.*/\1/p')
+  [ -n "$known" ] || fail "$cmd: no option list in the unknown-option error"
+  reference=$("$naowalk" "$cmd" --help 2>/dev/null)
+  for form in "--help" "-h" "--seed 3 --help" "--no-such-option -h"; do
+    # shellcheck disable=SC2086  # $form is several words on purpose
+    out=$(timeout 20 "$naowalk" "$cmd" $form 2>"$tmp/err"); status=$?
+    if [ $status -ne 0 ]; then
+      fail "naowalk $cmd $form: expected exit 0, got $status: $(cat "$tmp/err")"
+    elif [ -s "$tmp/err" ]; then
+      fail "naowalk $cmd $form: expected nothing on standard error, got: $(cat "$tmp/err")"
+    elif [ "$(head -n 1 <<<"$out" | cut -d' ' -f1-3)" != "usage: naowalk $cmd" ]; then
+      fail "naowalk $cmd $form: expected \"usage: naowalk $cmd ...\", got: $(head -n 1 <<<"$out")"
+    elif [ "$out" != "$reference" ]; then
+      fail "naowalk $cmd $form: the help differs from naowalk $cmd --help"
+    else
+      pass "naowalk $cmd $form"
+    fi
+  done
+  for option in $known; do
+    grep -qE -- "^  $option( |,|$)" <<<"$reference" || fail "naowalk $cmd --help does not describe $option"
+  done
+  [ "$("$naowalk" help "$cmd")" = "$reference" ] || fail "naowalk help $cmd differs from naowalk $cmd --help"
+  grep -qE "^  $cmd " <<<"$("$naowalk" --help)" || fail "naowalk --help does not list $cmd"
+done
+# A value spelled -h is a value: here a log file name, so walk runs and writes it.
+(cd "$tmp" && "$naowalk" walk --scenario stand --seconds 0.1 --log -h --quiet >/dev/null 2>&1) &&
+  [ -s "$tmp/-h" ] && pass "walk --log -h writes the file -h" || fail "walk --log -h did not write the file -h"
+"$naowalk" -h >/dev/null 2>&1 && pass "naowalk -h exits 0" || fail "naowalk -h: expected exit 0"
+"$naowalk" >/dev/null 2>"$tmp/err"; status=$?
+[ $status -eq 2 ] && grep -q "^usage: naowalk <command>" "$tmp/err" && pass "naowalk alone: usage, exit 2" ||
+  fail "naowalk alone: expected the usage on standard error and exit 2, got $status"
+
+# ---- Progress ----
+# Standard error is a file here: one line per simulated second, no carriage return.
+"$naowalk" walk --scenario forward --seconds 3 >/dev/null 2>"$tmp/progress"
+lines=$(grep -c '^\[walk forward\] t= [123]\.00 s  x=' "$tmp/progress")
+if grep -q $'\r' "$tmp/progress"; then
+  fail "walk progress in a file holds carriage returns"
+elif [ "$lines" -ne 3 ] || [ "$(wc -l <"$tmp/progress")" -ne 3 ]; then
+  fail "walk progress in a file: expected 3 lines at t = 1, 2, 3 s, got: $(cat "$tmp/progress")"
+else
+  pass "walk progress in a file: 3 lines"
+fi
+"$naowalk" walk --scenario forward --seconds 3 --quiet >/dev/null 2>"$tmp/progress"
+[ -s "$tmp/progress" ] && fail "walk --quiet printed: $(cat "$tmp/progress")" || pass "walk --quiet prints nothing"
+# On a terminal (script(1) gives one): ten updates rewriting one line, then one newline.
+if command -v script >/dev/null; then
+  script -qec "$naowalk walk --scenario forward --seconds 2 >/dev/null" /dev/null >"$tmp/tty" </dev/null
+  updates=$(grep -o $'\r\[walk forward\]' "$tmp/tty" | wc -l)
+  [ "$updates" -eq 10 ] && [ "$(wc -l <"$tmp/tty")" -eq 1 ] && pass "walk progress on a terminal: 10 updates, 1 line" ||
+    fail "walk progress on a terminal: expected 10 rewrites of one line, got $updates in: $(od -c "$tmp/tty" | head)"
+else
+  echo "note: script(1) not found, the terminal case is not checked"
+fi
+
+# ---- A scenario's params: path ----
+# Beside the scenario file (t_ss_s 0.2 tells it from configs/walk_default.yaml), and absolute.
+mkdir "$tmp/mine"
+sed 's/^t_ss_s: .*/t_ss_s: 0.2/' "$(dirname "$0")/../configs/walk_forward.yaml" >"$tmp/mine/my_walk.yaml"
+printf 'params: my_walk.yaml\ncommands:\n  - {at_s: 0, walk: true}\n' >"$tmp/mine/beside.yaml"
+printf 'params: %s\ncommands:\n  - {at_s: 0, walk: true}\n' "$tmp/mine/my_walk.yaml" >"$tmp/absolute.yaml"
+for scenario in "$tmp/mine/beside.yaml" "$tmp/absolute.yaml"; do
+  if ! (cd / && "$naowalk" walk --scenario "$scenario" --seconds 0.1 --quiet --log "$tmp/l.csv" >/dev/null 2>"$tmp/err"); then
+    fail "walk --scenario $scenario: $(cat "$tmp/err")"
+  elif ! grep -qx "  t_ss_s: 0.2" "$tmp/l.csv.config.yaml"; then
+    fail "walk --scenario $scenario did not use $tmp/mine/my_walk.yaml: $(grep t_ss_s "$tmp/l.csv.config.yaml")"
+  else
+    pass "walk --scenario $scenario reads $tmp/mine/my_walk.yaml"
+  fi
+done
+
+exit $failures
