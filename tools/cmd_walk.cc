@@ -51,9 +51,9 @@ int RunWalk(const Words& words) {
   options.on_tick = [&](const loop::TickView& view) {
     outputs.OnTick(view);
     if (!quiet && (view.tick + 1) % progress_every == 0) {
-      const auto truth = view.world.ground_truth();
+      const auto& truth = view.truth;
       std::fprintf(stderr, "\r[walk %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(),
-                   view.world.time_s(), truth.T_WT.translation().x(), truth.T_WT.translation().y(),
+                   view.time_s, truth.T_WT.translation().x(), truth.T_WT.translation().y(),
                    view.output.telemetry.phase);
     }
   };

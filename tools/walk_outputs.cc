@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/scene_from_pose.h"
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/summary.h"
@@ -41,7 +42,7 @@ void AppendRow(std::string& out, const std::vector<double>& values) {
 }  // namespace
 
 WalkOutputs::WalkOutputs(const common::CliArgs& a, const sim::RobotModel& model, double seconds)
-    : video_(std::make_unique<Video>()) {
+    : model_(&model), video_(std::make_unique<Video>()) {
   log_path_ = a.String("log", "");
   golden_path_ = a.String("golden", "");
   check_path_ = a.String("check", "");
@@ -113,7 +114,7 @@ void WalkOutputs::WriteEffectiveConfig(const loop::Scenario& scenario, const wal
 }
 
 void WalkOutputs::OnTick(const loop::TickView& v) {
-  const sim::GroundTruth truth = v.world.ground_truth();
+  const sim::GroundTruth& truth = v.truth;
   if (!have_start_) {
     // Start frame: the torso at the first tick, yaw only. Truth is logged in it, so it lines
     // up with the controller's odometry frame.
@@ -125,18 +126,18 @@ void WalkOutputs::OnTick(const loop::TickView& v) {
   const Eigen::Quaterniond q(truth.T_WT.linear());
   const Eigen::Vector3d& p = truth.T_WT.translation();
   if (!golden_path_.empty() || !check_path_.empty())
-    trajectory_.push_back({v.world.time_s(), p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), truth.p_WCom.x(),
+    trajectory_.push_back({v.time_s, p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), truth.p_WCom.x(),
                            truth.p_WCom.y(), truth.p_WCom.z()});
   const loop::ControllerTelemetry& t = v.output.telemetry;
   if (!log_path_.empty()) {
     const Eigen::Vector3d com_start = T_start_.inverse() * truth.p_WCom;
-    log_ += FormatDouble(v.world.time_s()) + "," + t.phase + ",";
+    log_ += FormatDouble(v.time_s) + "," + t.phase + ",";
     std::vector<double> row{t.com_ref.x(), t.com_ref.y(), t.com_est.x(), t.com_est.y(), com_start.x(), com_start.y(),
                             t.zmp_ref.x(), t.zmp_ref.y(), t.zmp_meas.x(), t.zmp_meas.y(), t.left_foot.x(),
                             t.left_foot.y(), t.left_foot.z(), t.right_foot.x(), t.right_foot.y(), t.right_foot.z(),
                             static_cast<double>(t.support_foot)};
     for (double x : v.output.q_target) row.push_back(x);
-    for (double x : v.world.sensors().joint_angle_rad) row.push_back(x);
+    for (double x : v.sensors.joint_angle_rad) row.push_back(x);
     for (double x : {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) row.push_back(x);
     AppendRow(log_, row);
   }
@@ -151,9 +152,11 @@ void WalkOutputs::OnTick(const loop::TickView& v) {
   video.com_trace.push_back({truth.p_WCom.x(), truth.p_WCom.y(), 0.002});
   const auto zmp = to_field(t.zmp_meas.x(), t.zmp_meas.y(), 0.002);
   video.zmp_trace.push_back(zmp);
-  const bool frame_tick = !frame_path_.empty() && std::abs(v.world.time_s() - frame_time_s_) < 0.01 + 1e-9;
+  const bool frame_tick = !frame_path_.empty() && std::abs(v.time_s - frame_time_s_) < 0.01 + 1e-9;
   if (v.tick % video.ticks_per_frame != 0 && !frame_tick) return;
-  sim::SceneSnapshot scene = v.world.Snapshot();
+  // A server's robot is drawn from its logged pose, as naowalk render draws a log.
+  sim::SceneSnapshot scene =
+      v.world ? v.world->Snapshot() : sim::SceneFromPose(*model_, truth.T_WT, v.sensors.joint_angle_rad, v.time_s);
   auto& o = scene.overlay;
   for (const Eigen::Vector3d* f : {&t.left_foot, &t.right_foot, &t.next_foothold}) {
     const auto w = to_field(f->x(), f->y(), 0);

@@ -1,5 +1,6 @@
-// The optional outputs of "naowalk walk": per-tick CSV log, golden run record/check, video and
-// still frame, and the effective configuration beside them. All files are written atomically.
+// The optional outputs of "naowalk walk" (and of "naowalk agent", which takes --log only): per-tick
+// CSV log, golden run record/check, video and still frame, and the effective configuration
+// beside them. All files are written atomically.
 #pragma once
 
 #include <memory>
@@ -38,6 +39,7 @@ class WalkOutputs {
   std::vector<std::string> joint_names_;
   bool have_start_ = false;
   Eigen::Isometry3d T_start_ = Eigen::Isometry3d::Identity();
+  const sim::RobotModel* model_;
   std::unique_ptr<Video> video_;
 };
 

@@ -85,7 +85,8 @@ RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, con
       summary.body_left_m += -std::sin(yaw) * d.x() + std::cos(yaw) * d.y();
     }
     previous_position = truth.T_WT.translation();
-    if (options.on_tick) options.on_tick(TickView{static_cast<int>(k), world, command, out});
+    if (options.on_tick)
+      options.on_tick(TickView{static_cast<int>(k), world.time_s(), world.sensors(), truth, command, out, &world});
     const bool dead = status == sim::StepStatus::kNonFinite || status == sim::StepStatus::kOdeError;
     if ((world.fallen() || dead) && !summary.fell) {
       summary.fell = true;

@@ -47,12 +47,18 @@ struct RunSummary {
   uint64_t trajectory_hash = 0;
 };
 
-// Everything a logger or renderer may look at after a tick.
+// Everything a logger or renderer may look at after a tick, whoever simulates the robot: the
+// perception made after the tick's step, the ground truth, the command and the controller's
+// reply. For naowalk's world the truth is exact; an agent playing a server fills it from what
+// the server tells it (tools/agent/agent_run.h). `world` is the in-process world, if any.
 struct TickView {
   int tick = 0;
-  const sim::World& world;
+  double time_s = 0.0;  // of the perception below: the step's end
+  const sim::SensorReadings& sensors;
+  const sim::GroundTruth& truth;
   const walk::WalkCommand& command;
   const ControllerOutput& output;
+  const sim::World* world = nullptr;
 };
 
 struct RunOptions {
