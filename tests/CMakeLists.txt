@@ -37,3 +37,12 @@ if((NAOWALK_FUZZ OR NAOWALK_BUILD_TESTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/
   add_subdirectory(fuzz)
 endif()
 naowalk_add_test(simspark_fidelity_test SOURCES simspark_fidelity_test.cc LIBS naowalk_loop)
+
+# naowalk agent (tools/agent/): the perception reader against the recorded transcripts and
+# naowalk's world, and sessions against a loopback server that replays them.
+if(NAOWALK_BUILD_TESTS)
+  add_library(naowalk_agent_testing STATIC agent_support.cc)
+  target_link_libraries(naowalk_agent_testing PUBLIC naowalk_agent naowalk_loop PRIVATE naowalk_warnings)
+  target_compile_definitions(naowalk_agent_testing PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+naowalk_add_test(agent_perception_test SOURCES agent_perception_test.cc LIBS naowalk_agent_testing)

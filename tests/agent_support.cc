@@ -1,0 +1,306 @@
+#include "tests/agent_support.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+
+#include "tools/agent/sexp.h"
+#include "tools/loop/simspark_recording.h"
+
+namespace naowalk::agent::testing {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr int kSessionTimeoutMs = 60000;
+
+std::string Unescape(const std::string& text, const std::string& where) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\\') {
+      out += text[i];
+      continue;
+    }
+    if (i + 1 >= text.size()) throw std::runtime_error(where + ": a lone backslash at the end");
+    const char c = text[++i];
+    if (c == '\\') out += '\\';
+    else if (c == 'n') out += '\n';
+    else if (c == 'r') out += '\r';
+    else if (c == 't') out += '\t';
+    else if (c == 'x' && i + 2 < text.size()) {
+      out += static_cast<char>(std::stoi(text.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      throw std::runtime_error(where + ": unknown escape \\" + std::string(1, c));
+    }
+  }
+  return out;
+}
+
+// Reads exactly n bytes within the session timeout; false on EOF, error or timeout.
+bool ReadAll(int fd, char* data, size_t n) {
+  size_t done = 0;
+  while (done < n) {
+    pollfd p{fd, POLLIN, 0};
+    if (poll(&p, 1, kSessionTimeoutMs) <= 0) return false;
+    const ssize_t got = recv(fd, data + done, n - done, 0);
+    if (got <= 0) return false;
+    done += static_cast<size_t>(got);
+  }
+  return true;
+}
+
+bool WriteAll(int fd, const char* data, size_t n) {
+  while (n > 0) {
+    const ssize_t sent = send(fd, data, n, MSG_NOSIGNAL);
+    if (sent <= 0) return false;
+    data += sent;
+    n -= static_cast<size_t>(sent);
+  }
+  return true;
+}
+
+bool WriteMessage(int fd, const std::string& payload) {
+  const uint32_t length = htonl(static_cast<uint32_t>(payload.size()));
+  return WriteAll(fd, reinterpret_cast<const char*>(&length), 4) && WriteAll(fd, payload.data(), payload.size());
+}
+
+bool ReadMessage(int fd, std::string& payload) {
+  unsigned char prefix[4];
+  if (!ReadAll(fd, reinterpret_cast<char*>(prefix), 4)) return false;
+  const uint32_t length = (uint32_t{prefix[0]} << 24) | (uint32_t{prefix[1]} << 16) | (uint32_t{prefix[2]} << 8) | prefix[3];
+  if (length > (1u << 20)) return false;
+  payload.resize(length);
+  return ReadAll(fd, payload.data(), length);
+}
+
+void Append(std::string& out, const char* format, double a) {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, a);
+  out += text;
+}
+
+void AppendVector(std::string& out, const char* key, const Eigen::Vector3d& v) {
+  char text[160];
+  std::snprintf(text, sizeof(text), "(%s %.2f %.2f %.2f)", key, v.x(), v.y(), v.z());
+  out += text;
+}
+
+}  // namespace
+
+std::vector<TranscriptLine> LoadTranscript(const std::string& name) {
+  const std::string path = std::string(NAOWALK_SOURCE_DIR) + "/tests/data/simspark/transcripts/" + name;
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": no such file");
+  std::vector<TranscriptLine> lines;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::string where = path + ":" + std::to_string(number);
+    const size_t space = line.find(' ', 2);
+    if (line.size() < 4 || (line[0] != 'S' && line[0] != 'A') || line[1] != ' ' || space == std::string::npos)
+      throw std::runtime_error(where + ": expected 'S <n> <msg>' or 'A <n> <msg>'");
+    lines.push_back({line[0], std::stoi(line.substr(2, space - 2)), Unescape(line.substr(space + 1), where)});
+  }
+  return lines;
+}
+
+std::vector<std::string> ServerMessages(const std::vector<TranscriptLine>& lines) {
+  std::vector<std::string> out;
+  for (const TranscriptLine& l : lines)
+    if (l.from == 'S') out.push_back(l.payload);
+  return out;
+}
+
+RobotFixture LoadRobot(int robot_type) {
+  RobotFixture f;
+  const std::string root = NAOWALK_SOURCE_DIR;
+  f.model = std::make_shared<const sim::RobotModel>(
+      sim::LoadRobotModel(root + "/models/nao_type" + std::to_string(robot_type) + ".urdf"));
+  f.joints = MapJoints(*f.model, loop::LoadJointMap(root + "/models/nao_joint_map.csv"), "models/nao_joint_map.csv");
+  for (const AgentJoint& j : f.joints) f.has_toes = f.has_toes || j.perceptor == "llj7";
+  return f;
+}
+
+std::string WritePerception(const std::vector<AgentJoint>& joints, const std::array<Eigen::Vector3d, 2>& foot_centre,
+                            const sim::SensorReadings& s, double now_s, const sim::GroundTruth* mypos) {
+  std::string out;
+  Append(out, "(time (now %.2f))", now_s);
+  out += "(GS (sl 0) (sr 0) (t 0.00) (pm BeforeKickOff))";
+  out += "(GYR (n torso) ";
+  AppendVector(out, "rt", ToSimSparkFrame(s.gyro_T) * kRadToDeg);
+  out += ")(ACC (n torso) ";
+  AppendVector(out, "a", ToSimSparkFrame(s.accel_T));
+  out += ")";
+  if (mypos) {
+    out += "(See ";
+    AppendVector(out, "mypos", mypos->T_WT.translation());
+    Append(out, " (myorien %.2f))",
+           std::atan2(mypos->T_WT.linear()(1, 0), mypos->T_WT.linear()(0, 0)) * kRadToDeg);
+  }
+  for (size_t i = 0; i < joints.size(); ++i) {
+    out += "(HJ (n " + joints[i].perceptor + ") ";
+    Append(out, "(ax %.2f))", joints[i].sign * s.joint_angle_rad[i] * kRadToDeg);
+  }
+  const char* names[2] = {"lf", "rf"};
+  for (int side = 0; side < 2; ++side) {
+    const sim::FootSensor& f = s.feet[static_cast<size_t>(side)];
+    if (!f.in_contact) continue;
+    out += std::string("(FRP (n ") + names[side] + ") ";
+    AppendVector(out, "c", ToSimSparkFrame(f.cop_F - foot_centre[static_cast<size_t>(side)]));
+    out += " ";
+    AppendVector(out, "f", ToSimSparkFrame(f.force_F));
+    out += ")";
+  }
+  return out;
+}
+
+std::vector<std::string> CheckEffectorReply(const std::string& reply, const std::vector<AgentJoint>& joints) {
+  std::vector<std::string> problems;
+  const std::string syn = "(syn)";
+  if (reply.size() < syn.size() || reply.compare(reply.size() - syn.size(), syn.size(), syn) != 0)
+    problems.push_back("does not end with (syn)");
+  if (reply.find(syn) != reply.size() - syn.size()) problems.push_back("has more than one (syn)");
+  SexpParser parser;
+  if (!parser.Parse(reply)) {
+    problems.push_back("malformed: " + parser.error());
+    return problems;
+  }
+  std::set<std::string> seen;
+  for (int i = parser.first_top(); i >= 0; i = parser.node(i).next) {
+    const SexpNode& list = parser.node(i);
+    const std::string name(ListName(parser, list));
+    if (name == "syn") continue;
+    size_t j = 0;
+    while (j < joints.size() && joints[j].effector != name) ++j;
+    if (j == joints.size()) {
+      problems.push_back("unknown effector \"" + name + "\"");
+      continue;
+    }
+    if (!seen.insert(name).second) problems.push_back("effector " + name + " twice");
+    const int value = list.first_child >= 0 ? parser.node(list.first_child).next : -1;
+    if (value < 0 || parser.node(value).is_list || parser.node(value).next >= 0) {
+      problems.push_back(name + ": expected one value");
+      continue;
+    }
+    const std::string text(parser.node(value).atom);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size() || !std::isfinite(v)) {
+      problems.push_back(name + ": not a finite number: " + text);
+    } else if (std::abs(v) > joints[j].velocity_limit_radps + 5e-6) {  // printed with 5 decimals
+      problems.push_back(name + ": " + text + " beyond the limit " + std::to_string(joints[j].velocity_limit_radps));
+    }
+  }
+  for (const AgentJoint& j : joints)
+    if (!seen.count(j.effector)) problems.push_back("effector " + j.effector + " missing");
+  return problems;
+}
+
+int UnusedPort() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  socklen_t len = sizeof(a);
+  if (bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) != 0 ||
+      getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0)
+    throw std::runtime_error(std::string("UnusedPort: ") + std::strerror(errno));
+  close(fd);
+  return ntohs(a.sin_port);
+}
+
+ReplayServer::ReplayServer(std::vector<std::string> perceptions, std::vector<AgentJoint> joints, int robot_type,
+                           Fault fault, size_t fault_at)
+    : perceptions_(std::move(perceptions)),
+      joints_(std::move(joints)),
+      robot_type_(robot_type),
+      fault_(fault),
+      fault_at_(fault_at) {
+  listen_fd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  const int one = 1;
+  setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof(a);
+  if (bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a)) != 0 || listen(listen_fd_, 1) != 0 ||
+      getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len) != 0)
+    throw std::runtime_error(std::string("ReplayServer: ") + std::strerror(errno));
+  port_ = ntohs(a.sin_port);
+  thread_ = std::thread([this] { Serve(); });
+}
+
+ReplayServer::~ReplayServer() {
+  if (thread_.joinable()) thread_.join();
+  if (listen_fd_ >= 0) close(listen_fd_);
+}
+
+ReplayReport ReplayServer::Finish() {
+  if (thread_.joinable()) thread_.join();
+  return report_;
+}
+
+void ReplayServer::Serve() {
+  pollfd p{listen_fd_, POLLIN, 0};
+  if (poll(&p, 1, kSessionTimeoutMs) <= 0) return;
+  const int fd = accept(listen_fd_, nullptr, nullptr);
+  if (fd < 0) return;
+  report_.accepted = true;
+  const int one = 1;
+  setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
+  std::string reply;
+  const std::string scene = "(scene rsg/agent/nao/nao_hetero.rsg " + std::to_string(robot_type_) + ")";
+  for (size_t next = 0; ReadMessage(fd, reply); ++next) {
+    report_.replies.push_back(reply);
+    const std::string where = "reply " + std::to_string(next) + ": ";
+    if (next == 0) {
+      if (reply != scene) report_.problems.push_back(where + "expected \"" + scene + "\", got \"" + reply + "\"");
+    } else if (next == 1) {
+      if (reply.rfind("(init (unum ", 0) != 0 || reply.find("(teamname ") == std::string::npos ||
+          reply.size() < 5 || reply.compare(reply.size() - 5, 5, "(syn)") != 0)
+        report_.problems.push_back(where + "expected (init (unum N)(teamname T))(syn), got \"" + reply + "\"");
+    } else if (next == 2) {
+      if (reply.rfind("(beam ", 0) != 0 || reply.compare(reply.size() - 5, 5, "(syn)") != 0)
+        report_.problems.push_back(where + "expected (beam X Y DEG)(syn), got \"" + reply + "\"");
+    } else {
+      for (const std::string& problem : CheckEffectorReply(reply, joints_)) report_.problems.push_back(where + problem);
+    }
+    if (next >= perceptions_.size()) break;  // the reply to the last perception
+    if (fault_ != Fault::kNone && next == fault_at_) {
+      const std::string& m = perceptions_[next];
+      if (fault_ == Fault::kSilent) {
+        while (ReadMessage(fd, reply)) report_.replies.push_back(reply);  // until the agent gives up
+      } else if (fault_ == Fault::kTruncated) {
+        const uint32_t length = htonl(static_cast<uint32_t>(m.size()));
+        WriteAll(fd, reinterpret_cast<const char*>(&length), 4);
+        WriteAll(fd, m.data(), m.size() / 2);
+      } else if (fault_ == Fault::kMalformed) {
+        WriteMessage(fd, m.substr(0, m.size() / 2));  // cut inside a list: it never closes
+        while (ReadMessage(fd, reply)) report_.replies.push_back(reply);
+      } else if (fault_ == Fault::kOversized) {
+        const unsigned char prefix[4] = {0x80, 0, 0, 0};
+        WriteAll(fd, reinterpret_cast<const char*>(prefix), 4);
+        while (ReadMessage(fd, reply)) report_.replies.push_back(reply);
+      }
+      break;  // kDisconnect and the others end here
+    }
+    if (!WriteMessage(fd, perceptions_[next])) break;
+    ++report_.perceptions_sent;
+  }
+  close(fd);
+}
+
+}  // namespace naowalk::agent::testing

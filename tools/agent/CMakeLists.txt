@@ -1,0 +1,8 @@
+# naowalk_agent: a loop::Controller playing one robot on an rcssserver3d over TCP.
+add_library(naowalk_agent
+  messages.cc
+  perception.cc
+  sexp.cc
+)
+target_include_directories(naowalk_agent PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(naowalk_agent PUBLIC naowalk_loop naowalk_sim PRIVATE naowalk_warnings)

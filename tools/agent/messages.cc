@@ -1,0 +1,54 @@
+#include "tools/agent/messages.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace naowalk::agent {
+namespace {
+
+// "(lle4 -6.13950)": the longest effector name is 4 bytes, the longest value 9.
+constexpr size_t kBytesPerEffector = 24;
+
+}  // namespace
+
+std::string SceneMessage(const std::string& rsg_path, int robot_type) {
+  return "(scene " + rsg_path + " " + std::to_string(robot_type) + ")";
+}
+
+std::string InitMessage(int unum, const std::string& team) {
+  return "(init (unum " + std::to_string(unum) + ")(teamname " + team + "))(syn)";
+}
+
+std::string BeamMessage(double x_m, double y_m, double yaw_deg) {
+  char text[128];
+  std::snprintf(text, sizeof(text), "(beam %.4f %.4f %.4f)(syn)", x_m, y_m, yaw_deg);
+  return text;
+}
+
+EffectorWriter::EffectorWriter(std::vector<AgentJoint> joints) : joints_(std::move(joints)), sent_(joints_.size(), 0.0) {
+  buffer_.reserve(joints_.size() * kBytesPerEffector + 8);
+}
+
+std::string_view EffectorWriter::Write(const std::vector<double>& velocity_radps) {
+  buffer_.clear();
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    const AgentJoint& j = joints_[i];
+    const double v = i < velocity_radps.size() && std::isfinite(velocity_radps[i]) ? velocity_radps[i] : 0.0;
+    sent_[i] = std::clamp(v, -j.velocity_limit_radps, j.velocity_limit_radps);
+    char item[64];
+    const int n = std::snprintf(item, sizeof(item), "(%s %.5f)", j.effector.c_str(), j.sign * sent_[i] + 0.0);
+    if (n > 0) buffer_.append(item, static_cast<size_t>(std::min(n, static_cast<int>(sizeof(item)) - 1)));
+  }
+  buffer_ += "(syn)";
+  return buffer_;
+}
+
+bool IsValidTeamName(const std::string& team) {
+  if (team.empty() || team.size() > 64) return false;
+  return std::all_of(team.begin(), team.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+
+}  // namespace naowalk::agent

@@ -1,0 +1,42 @@
+// What a naowalk agent sends to SimSpark: the handshake messages and, once per perception, every
+// hinge effector's velocity followed by (syn), which lets a sync-mode server step.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tools/agent/perception.h"
+
+namespace naowalk::agent {
+
+// "(scene PATH TYPE)", sent without (syn): the server builds the robot and answers by itself.
+std::string SceneMessage(const std::string& rsg_path, int robot_type);
+// "(init (unum N)(teamname NAME))(syn)".
+std::string InitMessage(int unum, const std::string& team);
+// "(beam X Y DEG)(syn)": field frame, m and degrees.
+std::string BeamMessage(double x_m, double y_m, double yaw_deg);
+
+// An effector message per cycle into one reused buffer.
+class EffectorWriter {
+ public:
+  explicit EffectorWriter(std::vector<AgentJoint> joints);
+
+  // "(he1 V)(he2 V)...(syn)" with one entry per joint in model order: V = sign * v as %.5f,
+  // where v is velocity_radps[i] clamped to the joint's velocity limit, or 0 if it is not
+  // finite (or missing). The view stays valid until the next call. No allocation.
+  std::string_view Write(const std::vector<double>& velocity_radps);
+
+  // The values actually sent by the last Write(), naowalk's sign (after clamping).
+  const std::vector<double>& sent_radps() const { return sent_; }
+
+ private:
+  std::vector<AgentJoint> joints_;
+  std::vector<double> sent_;
+  std::string buffer_;
+};
+
+// A team name the server accepts as one atom: 1..64 bytes of [A-Za-z0-9_-].
+bool IsValidTeamName(const std::string& team);
+
+}  // namespace naowalk::agent
