@@ -15,10 +15,11 @@ add_executable(naowalk
   cmd_walk.cc
   cmd_lqg.cc
   cmd_optimize.cc
+  cmd_agent.cc
   walk_outputs.cc
 )
 target_compile_definitions(naowalk PRIVATE NAOWALK_DATA_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(naowalk PRIVATE naowalk_loop naowalk_sim naowalk_common naowalk_warnings)
+target_link_libraries(naowalk PRIVATE naowalk_agent naowalk_loop naowalk_sim naowalk_common naowalk_warnings)
 # naowalk_optimize is defined later (tools/optimize); with NAOWALK_WITH_MPI and MPI found it
 # carries NAOWALK_HAVE_MPI=1 and MPI::MPI_CXX as PUBLIC usage requirements, so naowalk gets
 # both from this link.

@@ -18,6 +18,7 @@ int RunWalk(const Words& args);
 int RunLqg(const Words& args);
 int RunOptimize(const Words& args, int argc, char** argv);
 int RunRender(const Words& args);
+int RunAgent(const Words& args);
 
 // models/nao_type<N>.urdf inside the data directory naowalk was built from or installed to.
 std::string DefaultModelPath(int robot_type);

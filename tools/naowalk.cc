@@ -25,6 +25,9 @@ constexpr const char* kUsage =
     "            [--timing T] [--mpi] [--quiet]\n"
     "  render    --log RUN.csv (--video OUT.mp4 | --frame T OUT.png) [--fps F] [--size WxH]\n"
     "            [--camera MODE] [--urdf F | --robot-type N] [--quiet]\n"
+    "  agent     --scenario NAME [--host 127.0.0.1] [--port 3100] [--team naowalk] [--unum 1]\n"
+    "            [--robot-type N] [--params F] [--seconds S] [--settle-s 2] [--timeout-s 5]\n"
+    "            [--log OUT.csv] [--json OUT] [--quiet]   play one robot on an rcssserver3d 0.7.x\n"
     "--timing simspark (default: SimSpark's agent loop, commands act one cycle after they are sent)\n"
     "       | ideal (not SimSpark: an in-world servo on the true angle, no delay)\n";
 
@@ -45,7 +48,8 @@ int main(int argc, char** argv) {
     if (command == "lqg") return cli::RunLqg(args);
     if (command == "optimize") return cli::RunOptimize(args, argc, argv);
     if (command == "render") return cli::RunRender(args);
-    std::fprintf(stderr, "naowalk: expected a command (model, stand, walk, lqg, optimize, render), got \"%s\"\n",
+    if (command == "agent") return cli::RunAgent(args);
+    std::fprintf(stderr, "naowalk: expected a command (model, stand, walk, lqg, optimize, render, agent), got \"%s\"\n",
                  command.c_str());
     return 2;
   } catch (const common::UsageError& e) {

@@ -1,0 +1,130 @@
+// naowalk agent: the paper's controller playing one robot on an rcssserver3d, with the summary
+// and per-tick log of naowalk walk.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "tools/agent/agent_run.h"
+#include "tools/agent/messages.h"
+#include "tools/commands.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/cli_args.h"
+#include "tools/common/summary.h"
+#include "tools/loop/paper_controller.h"
+#include "tools/loop/simspark_recording.h"
+#include "tools/walk_outputs.h"
+
+namespace naowalk::cli {
+namespace {
+
+// <log>.config.yaml: what this run asked of which server, and the walk parameters.
+void WriteAgentConfig(const std::string& log_path, const agent::AgentOptions& o, const loop::Scenario& scenario,
+                      const walk::WalkParams& params, double seconds) {
+  if (log_path.empty()) return;
+  std::string walk_yaml;
+  for (char c : loop::WalkParamsToYaml(params)) {
+    if (walk_yaml.empty() || walk_yaml.back() == '\n') walk_yaml += "  ";
+    walk_yaml += c;
+  }
+  std::ostringstream out;
+  out << "# effective configuration of this naowalk agent run\nserver: {host: " << o.host << ", port: " << o.port
+      << ", team: " << o.team << ", unum: " << o.unum << ", scene: " << o.scene << ", robot_type: " << o.robot_type
+      << "}\nscenario: " << scenario.name << "\nseconds: " << common::FormatDouble(seconds)
+      << "\nsettle_s: " << common::FormatDouble(o.settle_s) << "\ntimeout_s: " << common::FormatDouble(o.timeout_s)
+      << "\nbeam: {x_m: " << common::FormatDouble(scenario.start_x_m) << ", y_m: " << common::FormatDouble(scenario.start_y_m)
+      << ", yaw_rad: " << common::FormatDouble(scenario.start_yaw_rad) << "}\nwalk_params:\n" << walk_yaml;
+  common::WriteFileAtomically(log_path + ".config.yaml", out.str());
+}
+
+}  // namespace
+
+int RunAgent(const Words& words) {
+  const common::CliArgs a("agent", words,
+                          {"host", "port", "team", "unum", "robot-type", "scenario", "params", "seconds", "log", "json",
+                           "timeout-s", "settle-s"},
+                          {"quiet"});
+  if (!a.Has("scenario")) a.Fail("scenario", "a scenario name (forward, omni, ...)", "nothing");
+  const std::string configs = DataPath("configs");
+  const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
+  const std::string params_path =
+      a.Has("params") ? a.String("params", "")
+                      : (scenario.params_file.empty() ? configs + "/walk_default.yaml" : configs + "/" + scenario.params_file);
+  walk::WalkParams params = loop::LoadWalkParams(params_path);
+  params.robot_type = static_cast<int>(a.Integer("robot-type", params.robot_type, 0, 4));
+
+  agent::AgentOptions options;
+  options.host = a.String("host", options.host);
+  options.port = static_cast<int>(a.Integer("port", options.port, 1, 65535));
+  options.team = a.String("team", options.team);
+  if (!agent::IsValidTeamName(options.team))
+    a.Fail("team", "1..64 letters, digits, '_' or '-'", "\"" + options.team + "\"");
+  options.unum = static_cast<int>(a.Integer("unum", options.unum, 1, 11));
+  options.robot_type = params.robot_type;
+  options.seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
+  options.timeout_s = a.Number("timeout-s", options.timeout_s, 0.01, 3600.0);
+  options.settle_s = a.Number("settle-s", options.settle_s, 0.0, 60.0);
+  const bool quiet = a.Flag("quiet");
+
+  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
+  const std::string map_path = DataPath("models/nao_joint_map.csv");
+  const std::vector<agent::AgentJoint> joints = agent::MapJoints(*model, loop::LoadJointMap(map_path), map_path);
+  loop::PaperWalkController controller(*model, params);
+
+  WalkOutputs outputs(a, *model, options.seconds);  // --log, checked before connecting
+  WriteAgentConfig(a.String("log", ""), options, scenario, params, options.seconds);
+  const long progress_every = std::max(1L, std::lround(options.seconds / 0.02) / 10);
+  options.on_tick = [&](const loop::TickView& view) {
+    outputs.OnTick(view);
+    if (!quiet && (view.tick + 1) % progress_every == 0)
+      std::fprintf(stderr, "\r[agent %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(),
+                   view.time_s, view.truth.T_WT.translation().x(), view.truth.T_WT.translation().y(),
+                   view.output.telemetry.phase);
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const agent::AgentResult result = agent::RunAgent(*model, joints, scenario, params, controller, options);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!quiet) std::fprintf(stderr, "\n");
+
+  if (result.status == agent::AgentStatus::kNotConnected) {  // nothing was played
+    std::fprintf(stderr, "naowalk agent: %s\n", result.error.c_str());
+    return 1;
+  }
+  // naowalk walk's keys, then the agent's own.
+  const loop::RunSummary& r = result.summary;
+  common::Summary s;
+  s.Add("scenario", r.scenario);
+  s.Add("seed", 0LL);  // the server owns its randomness (beam noise)
+  s.Add("timing", "server");
+  s.Add("sim_time_s", r.sim_time_s);
+  s.Add("fell", r.fell);
+  s.Add("fall_time_s", r.fall_time_s);
+  s.Add("distance_x_m", r.distance_x_m);
+  s.Add("deviation_y_m", r.deviation_y_m);
+  s.Add("heading_change_rad", r.heading_change_rad);
+  s.Add("mean_speed_x_mps", r.mean_speed_x_mps);
+  s.Add("body_forward_m", r.body_forward_m);
+  s.Add("body_left_m", r.body_left_m);
+  s.Add("steps", r.steps);
+  s.Add("status", agent::ToString(result.status));
+  s.Add("fitness", loop::PaperFitness(r));
+  s.Add("wall_time_s", wall);
+  s.Add("realtime_factor", wall > 0 ? r.sim_time_s / wall : 0.0);
+  s.AddHash("trajectory_hash", r.trajectory_hash);
+  s.Add("ground_truth", result.ground_truth_from_server ? "server" : "odometry");
+  s.Add("server", options.host + ":" + std::to_string(options.port));
+  s.Add("robot_type", options.robot_type);
+  s.Add("messages_received", static_cast<long long>(result.messages_received));
+  s.Add("walk_ticks", static_cast<long long>(result.walk_ticks));
+  std::fputs(s.ToText().c_str(), stdout);
+  if (auto json = a.OptionalString("json")) WriteOutput(*json, s.ToJson());
+  outputs.Finish(r);  // the log of the ticks played, even after a fault
+  if (agent::IsFault(result.status)) {
+    std::fprintf(stderr, "naowalk agent: %s\n", result.error.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace naowalk::cli
