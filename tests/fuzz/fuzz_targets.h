@@ -44,6 +44,11 @@ int FuzzGaConfig(const uint8_t* data, size_t size);
 // parsed run survives GoldenRunToText -> ParseGoldenRun unchanged, bit for bit.
 int FuzzGoldenRun(const uint8_t* data, size_t size);
 
+// agent::PerceptionParser on the bytes as one server message, for robot types 0 and 4, then
+// agent::SensorConversion on what it accepts. Nothing may throw; a rejection gives one line of
+// error; an accepted message converts to finite readings.
+int FuzzPerception(const uint8_t* data, size_t size);
+
 // Prints "fuzz oracle: <what>" to stderr and aborts: a contract violation found by a target.
 [[noreturn]] void OracleFailure(const std::string& what);
 

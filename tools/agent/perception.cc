@@ -15,10 +15,14 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 
 constexpr std::string_view kFrpNames[4] = {"lf", "rf", "lf1", "rf1"};
 
+// No perceptor of a robot reads more than this (SimSpark's largest are impact forces of a few
+// thousand N); bounding it keeps every sum, norm and rate of the conversion finite.
+constexpr double kMaxMagnitude = 1e9;
+
 bool ToNumber(std::string_view text, double* value) {
   const char* end = text.data() + text.size();
   const auto result = std::from_chars(text.data(), end, *value);
-  return result.ec == std::errc() && result.ptr == end && std::isfinite(*value);
+  return result.ec == std::errc() && result.ptr == end && std::abs(*value) <= kMaxMagnitude;
 }
 
 double Quantize(double value) { return std::round(value * 100.0) / 100.0; }
@@ -61,7 +65,7 @@ bool PerceptionParser::ReadNumbers(const SexpNode& list, std::string_view key, i
   }
   if (ok && item < 0) return true;
   return Fail(list, element, id,
-              "(" + std::string(key) + (count == 1 ? " X" : " X Y Z") + ") with finite numbers");
+              "(" + std::string(key) + (count == 1 ? " X" : " X Y Z") + ") with finite numbers (|x| <= 1e9)");
 }
 
 bool PerceptionParser::Parse(std::string_view message, Perception& out) {

@@ -68,7 +68,8 @@ class PerceptionParser {
 
   // Parses one message into `out`; its vectors keep their capacity, so a reused Perception
   // and parser stop allocating after the first messages. Returns false on a malformed message
-  // or one that lacks time, GYR, ACC or an HJ of the model; error() then names the element,
+  // (numbers must be finite, |x| <= 1e9) or one that lacks time, GYR, ACC or an HJ of the
+  // model; error() then names the element,
   // what was expected and what was found. Unknown top-level elements (GS, hear, ...) are
   // skipped once they are well formed.
   bool Parse(std::string_view message, Perception& out);
