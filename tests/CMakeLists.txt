@@ -38,3 +38,20 @@ if((NAOWALK_FUZZ OR NAOWALK_BUILD_TESTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/
   add_subdirectory(fuzz)
 endif()
 naowalk_add_test(simspark_fidelity_test SOURCES simspark_fidelity_test.cc LIBS naowalk_loop)
+
+# naowalk agent (tools/agent/): the perception reader against the recorded transcripts and
+# naowalk's world, and sessions against a loopback server that replays them.
+if(NAOWALK_BUILD_TESTS)
+  add_library(naowalk_agent_testing STATIC agent_support.cc)
+  target_link_libraries(naowalk_agent_testing PUBLIC naowalk_agent naowalk_loop PRIVATE naowalk_warnings)
+  target_compile_definitions(naowalk_agent_testing PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+naowalk_add_test(agent_perception_test SOURCES agent_perception_test.cc LIBS naowalk_agent_testing)
+naowalk_add_test(agent_session_test SOURCES agent_session_test.cc LIBS naowalk_agent_testing)
+if(NAOWALK_BUILD_TESTS)
+  add_executable(agent_replay_server agent_replay_server_main.cc)
+  target_link_libraries(agent_replay_server PRIVATE naowalk_agent_testing naowalk_warnings)
+  add_test(NAME agent_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/agent_cli_test.sh $<TARGET_FILE:naowalk>
+           $<TARGET_FILE:agent_replay_server> ${CMAKE_CURRENT_BINARY_DIR}/agent_cli)
+  set_tests_properties(agent_cli PROPERTIES TIMEOUT 600)
+endif()

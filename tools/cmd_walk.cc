@@ -77,11 +77,11 @@ int RunWalk(const Words& words) {
   double next_progress_s = progress_every_s;
   options.on_tick = [&](const loop::TickView& view) {
     outputs.OnTick(view);
-    if (!progress.quiet() && view.world.time_s() >= next_progress_s - 1e-9) {
+    if (!progress.quiet() && view.time_s >= next_progress_s - 1e-9) {
       next_progress_s += progress_every_s;
-      const auto truth = view.world.ground_truth();
+      const auto& truth = view.truth;
       progress.Update("[walk %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(),
-                      view.world.time_s(), truth.T_WT.translation().x(), truth.T_WT.translation().y(),
+                      view.time_s, truth.T_WT.translation().x(), truth.T_WT.translation().y(),
                       view.output.telemetry.phase);
     }
   };

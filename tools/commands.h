@@ -20,7 +20,7 @@ struct CommandHelp {
   const char* summary;   // one line: what the command does
   const char* options;   // one or more lines per option, each "  --name VALUE  meaning"
 };
-extern const CommandHelp kModelHelp, kStandHelp, kWalkHelp, kLqgHelp, kOptimizeHelp, kRenderHelp;
+extern const CommandHelp kModelHelp, kStandHelp, kWalkHelp, kLqgHelp, kOptimizeHelp, kRenderHelp, kAgentHelp;
 // "usage: naowalk <name> <synopsis>", the summary, then "options:" and the options.
 std::string HelpText(const CommandHelp& help);
 
@@ -30,6 +30,7 @@ int RunWalk(const Words& args);
 int RunLqg(const Words& args);
 int RunOptimize(const Words& args, int argc, char** argv);
 int RunRender(const Words& args);
+int RunAgent(const Words& args);
 
 // models/nao_type<N>.urdf inside the data directory naowalk was built from or installed to.
 std::string DefaultModelPath(int robot_type);

@@ -15,7 +15,8 @@ using naowalk::cli::CommandHelp;
 
 const CommandHelp* const kCommands[] = {&naowalk::cli::kModelHelp, &naowalk::cli::kStandHelp,
                                         &naowalk::cli::kWalkHelp,  &naowalk::cli::kLqgHelp,
-                                        &naowalk::cli::kOptimizeHelp, &naowalk::cli::kRenderHelp};
+                                        &naowalk::cli::kOptimizeHelp, &naowalk::cli::kRenderHelp,
+                                        &naowalk::cli::kAgentHelp};
 
 const CommandHelp* FindCommand(const std::string& name) {
   for (const CommandHelp* c : kCommands)
@@ -69,7 +70,8 @@ int main(int argc, char** argv) {
     if (command == "walk") return cli::RunWalk(args);
     if (command == "lqg") return cli::RunLqg(args);
     if (command == "optimize") return cli::RunOptimize(args, argc, argv);
-    return cli::RunRender(args);
+    if (command == "render") return cli::RunRender(args);
+    return cli::RunAgent(args);
   } catch (const common::HelpRequested&) {
     std::fputs(cli::HelpText(*known).c_str(), stdout);
     return 0;
