@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/quote_input.h"
+
 namespace naowalk::sim {
 
 class YamlReader {
@@ -49,10 +51,6 @@ YAML::Node LoadYamlFile(const std::string& path);
 // A node for messages: a scalar's text quoted by QuoteInput ("\"1.5\""), else "a sequence",
 // "a mapping" or "nothing".
 std::string DescribeYaml(const YAML::Node& node);
-// `text` in double quotes for an error message: its first line, at most 80 bytes (never
-// splitting a UTF-8 character), then "..." if anything was left out; other control
-// characters show as '?'. A message quoting a whole file would otherwise be the file.
-// (The same rule as common::QuoteInput, which the tools use; sim does not link them.)
-std::string QuoteInput(const std::string& text);
+using naowalk::QuoteInput;  // sim/quote_input.h
 
 }  // namespace naowalk::sim

@@ -114,24 +114,8 @@ int RunAgent(const Words& words) {
   // naowalk walk's keys, then the agent's own.
   const loop::RunSummary& r = result.summary;
   common::Summary s;
-  s.Add("scenario", r.scenario);
-  s.Add("seed", 0LL);  // the server owns its randomness (beam noise)
-  s.Add("timing", "server");
-  s.Add("sim_time_s", r.sim_time_s);
-  s.Add("fell", r.fell);
-  s.Add("fall_time_s", r.fall_time_s);
-  s.Add("distance_x_m", r.distance_x_m);
-  s.Add("deviation_y_m", r.deviation_y_m);
-  s.Add("heading_change_rad", r.heading_change_rad);
-  s.Add("mean_speed_x_mps", r.mean_speed_x_mps);
-  s.Add("body_forward_m", r.body_forward_m);
-  s.Add("body_left_m", r.body_left_m);
-  s.Add("steps", r.steps);
-  s.Add("status", agent::ToString(result.status));
-  s.Add("fitness", loop::PaperFitness(r));
-  s.Add("wall_time_s", wall);
-  s.Add("realtime_factor", wall > 0 ? r.sim_time_s / wall : 0.0);
-  s.AddHash("trajectory_hash", r.trajectory_hash);
+  // seed 0: the server owns its randomness (beam noise); the timing is the server's own.
+  AddRunSummary(r, 0, "server", agent::ToString(result.status), wall, s);
   s.Add("ground_truth", result.ground_truth_from_server ? "server" : "odometry");
   s.Add("server", options.host + ":" + std::to_string(options.port));
   s.Add("robot_type", options.robot_type);

@@ -91,24 +91,8 @@ int RunWalk(const Words& words) {
   progress.Finish();
 
   common::Summary s;
-  s.Add("scenario", r.scenario);
-  s.Add("seed", static_cast<long long>(r.seed));
-  s.Add("timing", sim::ToString(world_config.timing));
-  s.Add("sim_time_s", r.sim_time_s);
-  s.Add("fell", r.fell);
-  s.Add("fall_time_s", r.fall_time_s);
-  s.Add("distance_x_m", r.distance_x_m);
-  s.Add("deviation_y_m", r.deviation_y_m);
-  s.Add("heading_change_rad", r.heading_change_rad);
-  s.Add("mean_speed_x_mps", r.mean_speed_x_mps);
-  s.Add("body_forward_m", r.body_forward_m);
-  s.Add("body_left_m", r.body_left_m);
-  s.Add("steps", r.steps);
-  s.Add("status", sim::ToString(r.final_status));
-  s.Add("fitness", loop::PaperFitness(r));
-  s.Add("wall_time_s", wall);
-  s.Add("realtime_factor", wall > 0 ? r.sim_time_s / wall : 0.0);
-  s.AddHash("trajectory_hash", r.trajectory_hash);
+  AddRunSummary(r, static_cast<long long>(r.seed), sim::ToString(world_config.timing), sim::ToString(r.final_status),
+                wall, s);
   std::fputs(s.ToText().c_str(), stdout);
   if (auto json = a.OptionalString("json")) WriteOutput(*json, s.ToJson());
   return outputs.Finish(r);

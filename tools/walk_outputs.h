@@ -9,10 +9,16 @@
 
 #include "sim/world.h"
 #include "tools/common/cli_args.h"
+#include "tools/common/summary.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/golden_run.h"
 
 namespace naowalk::cli {
+
+// The summary keys of a run, as naowalk walk prints them (naowalk agent adds its own after
+// them); `timing` and `status` are the caller's words for the world and how the run ended.
+void AddRunSummary(const loop::RunSummary& run, long long seed, const std::string& timing, const std::string& status,
+                   double wall_time_s, common::Summary& summary);
 
 class WalkOutputs {
  public:

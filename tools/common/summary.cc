@@ -18,23 +18,6 @@ std::string FormatDouble(double v) {
   return buf;
 }
 
-std::string QuoteInput(const std::string& text) {
-  constexpr size_t kMaxShown = 80;
-  size_t end = std::min(text.find_first_of("\r\n"), text.size());
-  bool cut = end < text.size();
-  if (end > kMaxShown) {
-    end = kMaxShown;
-    cut = true;
-    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;  // not inside a UTF-8 character
-  }
-  std::string out = "\"";
-  for (size_t i = 0; i < end; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    out += c < 0x20 || c == 0x7f ? '?' : text[i];
-  }
-  return out + (cut ? "...\"" : "\"");
-}
-
 std::string JsonEscape(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {

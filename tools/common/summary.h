@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/quote_input.h"
+
 namespace naowalk::common {
 
 class Summary {
@@ -31,9 +33,6 @@ class Summary {
 
 std::string JsonEscape(const std::string& s);
 std::string FormatDouble(double v);  // shortest text that reads back to the same double
-// `text` in double quotes for an error message: its first line, at most 80 bytes (never
-// splitting a UTF-8 character), then "..." if anything was left out; other control
-// characters show as '?'. A message quoting a whole file would otherwise be the file.
-std::string QuoteInput(const std::string& text);
+using naowalk::QuoteInput;  // sim/quote_input.h, header-only: common does not link sim
 
 }  // namespace naowalk::common
