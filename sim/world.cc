@@ -615,11 +615,9 @@ void World::Beam(const BeamPose& pose) {
   step_count_ = 0;
   fallen_ = false;
   hash_ = kHashSeed;
-  for (size_t i = 0; i < robot.actuated_joints.size(); ++i)
-    m.previous_perceived_angle[i] = q[i];  // at rest: rates start at zero
-  ReadSensors();
+  ReadSensors();  // also remembers these angles for the next perceived rates
   sensors_.time_s = 0.0;
-  if (config_.timing == Timing::kSimSpark)
+  if (config_.timing == Timing::kSimSpark)  // at rest after the beam
     std::fill(sensors_.joint_rate_radps.begin(), sensors_.joint_rate_radps.end(), 0.0);
 }
 

@@ -9,6 +9,7 @@
 #include "sim/agent_servo.h"
 #include "tools/agent/messages.h"
 #include "tools/agent/server_link.h"
+#include "tools/common/fnv1a.h"
 
 namespace naowalk::agent {
 namespace {
@@ -16,7 +17,6 @@ namespace {
 constexpr double kStepS = 0.02;          // SimSpark's cycle
 constexpr int kTiltWindow = 25;          // accelerometer ticks averaged for the up direction (0.5 s)
 constexpr double kMinGravityMps2 = 1.0;  // a mean specific force below this gives no direction
-constexpr uint64_t kHashSeed = 0xcbf29ce484222325ull;
 
 double Yaw(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
@@ -131,11 +131,6 @@ AgentStatus FromLink(LinkStatus status) {
   return AgentStatus::kIoError;
 }
 
-uint64_t HashBytes(uint64_t h, std::string_view bytes) {
-  for (char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
-  return h;
-}
-
 }  // namespace
 
 const char* ToString(AgentStatus status) {
@@ -185,7 +180,7 @@ AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>
   sim::SensorReadings sensors;
   std::string message;
   message.reserve(options.max_message_bytes < 4096 ? options.max_message_bytes : 4096);
-  uint64_t hash = kHashSeed;
+  uint64_t hash = common::kFnv1aOffset;
   bool walking = false;
   AgentStatus failed = AgentStatus::kOk;
 
@@ -205,7 +200,7 @@ AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>
       return false;
     }
     ++result.messages_received;
-    if (walking) hash = HashBytes(hash, message);
+    if (walking) hash = common::Fnv1a64(message, hash);
     if (!parser.Parse(message, perception)) {
       failed = AgentStatus::kMalformed;
       result.error = link->peer() + ": message " + std::to_string(result.messages_received - 1) +
@@ -245,7 +240,7 @@ AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>
 
   // The walk: time runs from the first walk perception's server time.
   walking = true;
-  hash = HashBytes(hash, message);
+  hash = common::Fnv1a64(message, hash);
   controller.Reset();
   const double now_start = perception.now_s;
   sensors.time_s = 0.0;

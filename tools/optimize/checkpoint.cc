@@ -3,6 +3,9 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
+
+#include "tools/common/fnv1a.h"
 
 namespace naowalk::optimize {
 namespace {
@@ -11,15 +14,6 @@ constexpr char kMagic[8] = {'N', 'W', 'O', 'P', 'T', 'C', 'K', '2'};
 // Version 1: history rows without metrics.
 constexpr char kMagicV1[8] = {'N', 'W', 'O', 'P', 'T', 'C', 'K', '1'};
 constexpr size_t kHeaderSize = 8 + 8 + 8;
-
-uint64_t Fnv1a64(const char* data, size_t n) {
-  uint64_t h = 0xcbf29ce484222325ULL;
-  for (size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 std::string Hex(uint64_t v) {
   char buf[32];
@@ -147,7 +141,7 @@ std::string EncodeCheckpoint(const OptimizerState& s) {
   Writer header;
   header.bytes().append(kMagic, sizeof(kMagic));
   header.U64(payload.size());
-  header.U64(Fnv1a64(payload.data(), payload.size()));
+  header.U64(common::Fnv1a64(payload));
   return header.bytes() + payload;
 }
 
@@ -163,7 +157,7 @@ OptimizerState DecodeCheckpoint(const std::string& bytes, const std::string& whe
   if (bytes.size() - kHeaderSize != length)
     throw std::runtime_error(where + ": expected " + std::to_string(length) + " payload bytes, got " +
                              std::to_string(bytes.size() - kHeaderSize) + " (truncated or corrupt)");
-  const uint64_t actual = Fnv1a64(bytes.data() + kHeaderSize, length);
+  const uint64_t actual = common::Fnv1a64(std::string_view(bytes).substr(kHeaderSize, length));
   if (actual != checksum)
     throw std::runtime_error(where + ": expected payload checksum " + Hex(checksum) + ", got " +
                              Hex(actual) + " (corrupt)");

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tools/common/fnv1a.h"
 #include "tools/common/summary.h"
 
 namespace naowalk::optimize {
@@ -331,13 +332,6 @@ std::string ToYamlImpl(const OptimizerConfig& c, bool for_fingerprint) {
 
 std::string ToYaml(const OptimizerConfig& config) { return ToYamlImpl(config, false); }
 
-uint64_t ConfigFingerprint(const OptimizerConfig& config) {
-  uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char ch : ToYamlImpl(config, true)) {
-    h ^= ch;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+uint64_t ConfigFingerprint(const OptimizerConfig& config) { return common::Fnv1a64(ToYamlImpl(config, true)); }
 
 }  // namespace naowalk::optimize
