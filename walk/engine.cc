@@ -123,6 +123,8 @@ void WalkEngine::Reset() {
   tilt_initialized_ = false;
   step_x_scale_ = 0.0;
   prev_torso_yaw_ = 0.0;
+  yaw_est_ = 0.0;
+  heading_target_ = 0.0;
   zmp_meas_.setZero();
   for (int i = 0; i < 2; ++i) x_i_[i].setZero();
 
@@ -245,8 +247,16 @@ void WalkEngine::StartStep(bool first_step, const WalkCommand& command) {
   step_applied_ = planner_.Ramp(step_applied_, target);
   closing_step_ = !command.walk && step_applied_.cwiseAbs().maxCoeff() < 1e-12;
   if (closing_step_) step_applied_.setZero();
+  // Heading hold: the ramped command turns the target heading; the step turns back a share of
+  // the measured yaw error on top of it.
+  heading_target_ += step_applied_.z();
+  Eigen::Vector3d step = step_applied_;
+  if (params_.heading_gain > 0.0 && !closing_step_) {
+    const double correction = -params_.heading_gain * WrapAngle(yaw_est_ - heading_target_);
+    step.z() = std::clamp(step.z() + correction, -params_.max_step_theta_rad, params_.max_step_theta_rad);
+  }
   const Foot swing = Other(support_);
-  next_foothold_ = planner_.Plan(support_, feet_W_[FootIndex(support_)], step_applied_);
+  next_foothold_ = planner_.Plan(support_, feet_W_[FootIndex(support_)], step);
   swing_ = SwingTrajectory{feet_W_[FootIndex(swing)], next_foothold_.pose_W, params_.z_swing_m,
                            params_.t_ss_s};
   zmp_f_i_ = feet_W_[FootIndex(support_)].head<2>();
@@ -353,6 +363,10 @@ EngineOutput WalkEngine::Tick(const EngineInput& in) {
     pitch_est_ = pitch_gyro;
     roll_est_ = roll_gyro;
   }
+
+  // Torso yaw from the gyro: yawdot = (sin(roll) w_y + cos(roll) w_z) / cos(pitch).
+  yaw_est_ += kTickS * (std::sin(roll_est_) * in.gyro_T.y() + std::cos(roll_est_) * in.gyro_T.z()) /
+              std::max(std::cos(pitch_est_), 0.1);
 
   // Measured ZMP: force-weighted COP of the feet in contact, at their planned poses.
   {

@@ -139,6 +139,8 @@ class WalkEngine {
   Eigen::Vector2d zmp_meas_ = Eigen::Vector2d::Zero();
   double step_x_scale_ = 0.0;  // arm swing scale, current step_x / max_step_x
   double prev_torso_yaw_ = 0.0;
+  double yaw_est_ = 0.0;         // torso yaw integrated from the gyro since Reset (rad)
+  double heading_target_ = 0.0;  // commanded turns summed since Reset (rad)
   EngineOutput last_out_;
 };
 

@@ -259,6 +259,41 @@ TEST(WalkEngine, DeterministicBitIdentical) {
   }
 }
 
+// The robot slips left at a constant 0.05 rad/s on top of the turn its feet are planned to make;
+// the gyro measures both. Without the heading hold the planned feet never turn and the slip
+// adds up; with it the steps turn right and the torso's real yaw stays near zero.
+TEST(WalkEngine, HeadingHoldTurnsBackAMeasuredYawDrift) {
+  const double drift_radps = 0.05, walk_s = 4.0;
+  double planned_yaw[2], real_yaw[2];
+  for (int hold = 0; hold < 2; ++hold) {
+    WalkParams p;
+    p.heading_gain = hold ? 0.3 : 0.0;
+    WalkEngine engine(p, LegGeometry::ForRobotType(0));
+    EngineOutput out;
+    JointVector q = engine.stand_pose();
+    double yaw_planned = 0.0, gyro_yaw_radps = drift_radps, t = 0.0;
+    for (int k = 0; k * kTickS < walk_s; ++k) {
+      EngineInput in = StandingInput(q);
+      in.command = WalkCommand{true, 0.04, 0.0, 0.0};
+      in.gyro_T.z() = gyro_yaw_radps;
+      out = engine.Tick(in);
+      q = out.q_target;
+      t += kTickS;
+      // What the gyro reads next: the turn the planned feet made plus the slip.
+      const double previous = yaw_planned;
+      yaw_planned = 0.5 * (out.left_foot_W.z() + out.right_foot_W.z());
+      gyro_yaw_radps = (yaw_planned - previous) / kTickS + drift_radps;
+    }
+    EXPECT_GT(out.step_count, 8);
+    planned_yaw[hold] = yaw_planned;
+    real_yaw[hold] = yaw_planned + drift_radps * t;
+  }
+  EXPECT_NEAR(planned_yaw[0], 0.0, 1e-12);
+  EXPECT_NEAR(real_yaw[0], drift_radps * walk_s, 0.03);
+  EXPECT_LT(planned_yaw[1], -0.5 * drift_radps * walk_s);
+  EXPECT_LT(std::abs(real_yaw[1]), 0.3 * drift_radps * walk_s);
+}
+
 TEST(WalkEngine, ToStringNamesPhases) {
   EXPECT_STREQ(ToString(WalkPhase::kIdle), "Idle");
   EXPECT_STREQ(ToString(WalkPhase::kDoubleSupport), "DoubleSupport");

@@ -206,7 +206,7 @@ LegGeometry LegGeometry::ForRobotType(int type) {
       g.elbow_x_m = 0.145736848;
       break;
     case 4:
-      g.ankle_to_roll = Eigen::Vector3d(-0.0177588, 0.0, -0.005);
+      g.ankle_to_roll = Eigen::Vector3d(-0.017758828, 0.0, -0.005);  // half the toe length back
       g.has_toe = true;
       break;
     default:

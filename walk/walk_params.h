@@ -102,6 +102,10 @@ struct WalkParams {
   // Complementary-filter time constant for torso roll/pitch (s): larger trusts the gyro more.
   // [0.02, 5]
   double tilt_filter_tau_s = 0.5;
+  // Heading hold, not in the paper: share of the torso's yaw error (gyro-integrated yaw minus
+  // the commanded turns summed) that each step turns back; 0 = the paper's open-loop heading.
+  // [0, 1]
+  double heading_gain = 0.0;
 
   // --- Agent-side joint servo (loop::AgentServo): joint targets to the velocities sent ---
   // Servo gain (1/s): velocity = kp (target - angle). 1/step = 50 would close an error in one

@@ -25,3 +25,4 @@ target_link_libraries(push_recovery PRIVATE naowalk_loop naowalk_warnings)
 target_compile_definitions(push_recovery PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 naowalk_add_test(loop_golden_run_test SOURCES golden_run_test.cc LIBS naowalk_loop)
+naowalk_add_test(loop_robot_description_test SOURCES robot_description_test.cc LIBS naowalk_loop)

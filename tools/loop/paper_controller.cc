@@ -5,9 +5,60 @@
 
 namespace naowalk::loop {
 
+walk::LegGeometry LegGeometryOfModel(const sim::RobotModel& model, int preferred_type) {
+  const char* foot_links[2] = {"lfoot", "rfoot"};
+  // Zero pose and a bent one (HipPitch, KneePitch, AnklePitch; HipRoll, AnkleRoll).
+  const walk::LegAngles poses[2] = {{0, 0, 0, 0, 0, 0}, {-0.3, 0.1, -0.5, 1.0, -0.4, -0.1}};
+  constexpr double kToleranceM = 1e-6;
+  const int candidates[6] = {preferred_type, 0, 1, 2, 3, 4};
+  for (int type : candidates) {
+    if (type < 0 || type > 4) continue;
+    const walk::LegGeometry g = walk::LegGeometry::ForRobotType(type);
+    bool match = true;
+    for (const walk::LegAngles& leg : poses) {
+      std::vector<double> q(model.actuated_joints.size(), 0.0);
+      for (walk::Foot foot : {walk::Foot::kLeft, walk::Foot::kRight}) {
+        for (int j = 0; j < 6; ++j) {
+          const int i = model.FindActuated(walk::kJointNames[walk::FirstLegJoint(foot) + j]);
+          if (i < 0)
+            throw std::invalid_argument(model.source + ": expected joint '" +
+                                        walk::kJointNames[walk::FirstLegJoint(foot) + j] +
+                                        "' of a Nao leg, got no such joint");
+          // The bent pose's roll angles mirror on the right leg, so both stay in range.
+          const bool roll = j == 1 || j == 5;
+          q[i] = foot == walk::Foot::kRight && roll ? -leg[j] : leg[j];
+        }
+      }
+      const std::vector<Eigen::Isometry3d> links = model.LinkPosesInRoot(q);
+      for (walk::Foot foot : {walk::Foot::kLeft, walk::Foot::kRight}) {
+        const int link = model.FindLink(foot_links[foot == walk::Foot::kLeft ? 0 : 1]);
+        if (link < 0)
+          throw std::invalid_argument(model.source + ": expected link '" +
+                                      foot_links[foot == walk::Foot::kLeft ? 0 : 1] + "' of a Nao foot, got no such link");
+        walk::LegAngles q_leg;
+        for (int j = 0; j < 6; ++j) q_leg[j] = q[model.FindActuated(walk::kJointNames[walk::FirstLegJoint(foot) + j])];
+        const walk::Pose3 sole = walk::LegForwardKinematics(g, foot, q_leg);
+        const Eigen::Vector3d sole_in_foot(g.roll_to_sole.x(), 0.0, g.roll_to_sole.z());
+        if ((sole.p - links[link] * sole_in_foot).norm() > kToleranceM) match = false;
+      }
+    }
+    if (match) return g;
+  }
+  throw std::invalid_argument(model.source +
+                              ": expected the legs of a SimSpark Nao of robot type 0..4, got a leg "
+                              "geometry that matches none");
+}
+
+namespace {
+walk::WalkParams WithRobotType(walk::WalkParams params, int robot_type) {
+  params.robot_type = robot_type;
+  return params;
+}
+}  // namespace
+
 PaperWalkController::PaperWalkController(const sim::RobotModel& model, const walk::WalkParams& params)
-    : geometry_(walk::LegGeometry::ForRobotType(params.robot_type)),
-      engine_(params, geometry_),
+    : geometry_(LegGeometryOfModel(model, params.robot_type)),
+      engine_(WithRobotType(params, geometry_.robot_type), geometry_),
       servo_(model, sim::AgentServoSettings{params.servo_kp_per_s, params.servo_latency_compensation, walk::kTickS}),
       actuated_count_(model.actuated_joints.size()) {
   for (int j = 0; j < walk::kJointCount; ++j) {

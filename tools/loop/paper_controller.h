@@ -11,10 +11,17 @@
 
 namespace naowalk::loop {
 
+// The engine's leg geometry (walk::LegGeometry) of the model: that of the first SimSpark robot
+// type, `preferred_type` tried first, whose sole poses match the model's at a few leg poses
+// (types 0 and 2 share their legs). Throws std::invalid_argument naming the model when none
+// does or a Nao leg joint or foot link is missing.
+walk::LegGeometry LegGeometryOfModel(const sim::RobotModel& model, int preferred_type);
+
 class PaperWalkController : public Controller {
  public:
-  // Throws std::invalid_argument when the model lacks one of the 22 Nao joints or the params
-  // are out of range.
+  // The engine's geometry, and so params.robot_type, comes from the model (LegGeometryOfModel).
+  // Throws std::invalid_argument when the model lacks one of the 22 Nao joints or is no Nao
+  // type, or the params are out of range.
   PaperWalkController(const sim::RobotModel& model, const walk::WalkParams& params);
 
   std::vector<double> InitialPose() const override;
