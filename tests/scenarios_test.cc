@@ -188,6 +188,50 @@ TEST(ScenarioBadInputTest, BadScenarioAndParamFiles) {
   ExpectConfigError([] { ScenarioPath(kConfigs, "moonwalk"); }, "--scenario: expected one of {backward, forward, lateral");
 }
 
+TEST(ScenarioBadInputTest, ObjectiveNeedsOneDirectionOrTurn) {
+  const std::string commands = "commands:\n  - {at_s: 0, walk: true}\n";
+  ExpectConfigError([&] { ParseScenario("objective: {}\n" + commands, "s.yaml"); },
+                    "s.yaml: objective.direction_deg: expected exactly one of direction_deg (a walking direction) or "
+                    "turn (left or right) in objective, got neither");
+  ExpectConfigError([&] { ParseScenario("objective: {direction_deg: 90, turn: left}\n" + commands, "s.yaml"); },
+                    "got both");
+  ExpectConfigError([&] { ParseScenario("objective: {turn: around}\n" + commands, "s.yaml"); },
+                    "s.yaml: objective.turn: expected one of left|right, got \"around\"");
+  ExpectConfigError([&] { ParseScenario("objective: {direction_deg: 270}\n" + commands, "s.yaml"); },
+                    "s.yaml: objective.direction_deg: expected a number in [-180, 180] deg, got \"270\"");
+  ExpectConfigError([&] { ParseScenario("objective: {direction_deg: 90, speed: 1}\n" + commands, "s.yaml"); },
+                    "s.yaml: objective.speed: expected one of the keys {direction_deg, turn}");
+}
+
+// Progress along the objective and the penalty across it, from the same displacement.
+TEST(ScenarioObjectiveTest, ScoresProgressAlongTheObjective) {
+  RunSummary r;
+  r.sim_time_s = 10.0;
+  r.distance_x_m = 1.0;
+  r.deviation_y_m = 3.0;
+  r.heading_change_rad = -2.0;
+  Scenario scenario;
+  ScoreObjective(scenario, r);  // the paper's: -|dX| + |dY|
+  EXPECT_DOUBLE_EQ(r.fitness, -1.0 + 3.0);
+  EXPECT_DOUBLE_EQ(r.progress, 1.0);
+  scenario.objective.kind = Objective::Kind::kDirection;
+  scenario.objective.direction_rad = M_PI / 2;  // left
+  ScoreObjective(scenario, r);
+  EXPECT_NEAR(r.progress, 3.0, 1e-12);
+  EXPECT_NEAR(r.off_course_m, -1.0, 1e-12);
+  EXPECT_NEAR(r.progress_rate, 0.3, 1e-12);
+  EXPECT_NEAR(r.fitness, -3.0 + 1.0, 1e-12);
+  scenario.objective.kind = Objective::Kind::kTurn;
+  scenario.objective.turn_sign = -1.0;  // right
+  r.fell = true;
+  r.fall_time_s = 4.0;
+  ScoreObjective(scenario, r);
+  EXPECT_DOUBLE_EQ(r.progress, 2.0);
+  EXPECT_NEAR(r.off_course_m, std::sqrt(10.0), 1e-12);
+  EXPECT_DOUBLE_EQ(r.progress_rate, 0.5);
+  EXPECT_NEAR(r.fitness, -2.0 + std::sqrt(10.0) + 100.0, 1e-12);
+}
+
 // A scenario's `params:` path: absolute as given; relative beside the scenario file first,
 // then in the configs directory; otherwise an error naming every path tried.
 class ScenarioParamsPathTest : public ::testing::Test {
@@ -238,7 +282,8 @@ TEST_F(ScenarioParamsPathTest, MissingFileNamesTheScenarioAndEveryPathTried) {
 
 TEST(ScenarioBadInputTest, ShippedFilesAllLoad) {
   for (const char* name : {"forward", "omni", "lateral", "backward", "turn", "stop-and-go", "stand", "push",
-                           "push-recovery"}) {
+                           "push-recovery", "map-forward-left", "map-left", "map-back-left", "map-backward",
+                           "map-back-right", "map-right", "map-forward-right", "map-turn-left", "map-turn-right"}) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(Load(name));
   }

@@ -191,7 +191,7 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
       options.stop_on_fall = true;
       const loop::RunSummary r = closed_loop->Run(run_scenario, *controller, params, options);
       return optimize::EvaluationResult{
-          loop::PaperFitness(r), {r.distance_x_m, r.deviation_y_m, r.fell ? 1.0 : 0.0, r.mean_speed_x_mps}};
+          r.fitness, {r.distance_x_m, r.deviation_y_m, r.fell ? 1.0 : 0.0, r.mean_speed_x_mps}};
     };
   };
 

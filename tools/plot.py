@@ -334,6 +334,40 @@ def plot_ga(args):
     save(plot_ga_fitness(args, log) if fitness else plot_ga_speed(log), args.out)
 
 
+def plot_speed_map(args):
+    """Polar plot of the fastest validated walk per direction, and the turn in place as text."""
+    log = Log(args.csv)
+    log.require("direction", "direction_deg", "mean_progress_rate", "min_progress_rate", "falls")
+    names = log.strings("direction")
+    degrees = log.strings("direction_deg")
+    mean = log.numbers("mean_progress_rate")
+    low = log.numbers("min_progress_rate")
+    falls = log.numbers("falls")
+    walks = [(float(d), m, l, f, n) for d, m, l, f, n in zip(degrees, mean, low, falls, names) if d != "turn"]
+    turns = [(n, m, f) for d, m, f, n in zip(degrees, mean, falls, names) if d == "turn"]
+    if not walks:
+        raise PlotError(f"{args.csv}: expected rows with a numeric direction_deg, got none")
+    walks.sort()
+    angles = [math.radians(w[0]) for w in walks] + [math.radians(walks[0][0]) + 2 * math.pi]
+    means = [w[1] for w in walks] + [walks[0][1]]
+    lows = [w[2] for w in walks] + [walks[0][2]]
+    fig = plt.figure(figsize=(6, 6))
+    ax = fig.add_subplot(projection="polar")
+    ax.plot(angles, means, "o-", color="tab:blue", label="mean over fresh seeds")
+    ax.plot(angles, lows, "--", color="tab:gray", label="slowest seed")
+    for a, m, (_, _, _, f, _) in zip(angles, means, walks):
+        if f > 0:
+            ax.annotate(f"{int(f)} falls", (a, m), color="tab:red", fontsize=8)
+    ax.set_theta_zero_location("N")  # forward (+x) up, left (+y) to the left
+    ax.set_title("Fastest stable walk per direction (m/s)")
+    text = "; ".join(f"{n.replace('_', ' ')}: {m:.2f} rad/s" + (f" ({int(f)} falls)" if f else "")
+                     for n, m, f in turns)
+    if text:
+        fig.text(0.5, 0.02, "Turn in place: " + text, ha="center", fontsize=9)
+    ax.legend(loc="lower right", bbox_to_anchor=(1.1, -0.05), fontsize=8)
+    save(fig, args.out)
+
+
 class Parser(argparse.ArgumentParser):
     def error(self, message):
         self.print_usage(sys.stderr)
@@ -365,6 +399,11 @@ def main(argv=None):
                     help="draw the raw fitness (best, mean, worst, with the fall penalty)")
     ga.add_argument("--fitness-unit", default="-", help="unit of the fitness (default -)")
     ga.set_defaults(func=plot_ga)
+
+    speed_map = sub.add_parser("speed-map", help="polar plot of tools/speed_map.sh's out/speed_map.csv")
+    speed_map.add_argument("csv", help="out/speed_map.csv")
+    speed_map.add_argument("out", help="output PNG")
+    speed_map.set_defaults(func=plot_speed_map)
 
     args = parser.parse_args(argv)
     try:

@@ -226,9 +226,12 @@ void AddRunSummary(const loop::RunSummary& r, long long seed, const std::string&
   s.Add("mean_speed_x_mps", r.mean_speed_x_mps);
   s.Add("body_forward_m", r.body_forward_m);
   s.Add("body_left_m", r.body_left_m);
+  s.Add("progress", r.progress);
+  s.Add("off_course_m", r.off_course_m);
+  s.Add("progress_rate", r.progress_rate);
   s.Add("steps", r.steps);
   s.Add("status", status);
-  s.Add("fitness", loop::PaperFitness(r));
+  s.Add("fitness", r.fitness);
   s.Add("wall_time_s", wall);
   s.Add("realtime_factor", wall > 0 ? r.sim_time_s / wall : 0.0);
   s.AddHash("trajectory_hash", r.trajectory_hash);

@@ -25,6 +25,23 @@ double PaperFitness(const RunSummary& s) {
   return -std::abs(s.distance_x_m) + std::abs(s.deviation_y_m) + (s.fell ? 100.0 : 0.0);
 }
 
+void ScoreObjective(const Scenario& scenario, RunSummary& summary) {
+  const Objective& objective = scenario.objective;
+  if (objective.kind == Objective::Kind::kTurn) {
+    summary.progress = objective.turn_sign * summary.heading_change_rad;
+    summary.off_course_m = std::hypot(summary.distance_x_m, summary.deviation_y_m);
+  } else {
+    const double c = std::cos(objective.direction_rad), s = std::sin(objective.direction_rad);
+    summary.progress = c * summary.distance_x_m + s * summary.deviation_y_m;
+    summary.off_course_m = -s * summary.distance_x_m + c * summary.deviation_y_m;
+  }
+  const double walked = summary.fell ? summary.fall_time_s : summary.sim_time_s;
+  summary.progress_rate = walked > 0 ? summary.progress / walked : 0.0;
+  summary.fitness = objective.kind == Objective::Kind::kPaper
+                        ? PaperFitness(summary)
+                        : -summary.progress + std::abs(summary.off_course_m) + (summary.fell ? 100.0 : 0.0);
+}
+
 ClosedLoop::ClosedLoop(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& config)
     : model_(std::move(model)), config_(config) {}
 
@@ -106,6 +123,7 @@ RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, con
   summary.heading_change_rad = summary.fell ? fall_heading : heading;
   const double walked = summary.fell ? summary.fall_time_s : summary.sim_time_s;
   summary.mean_speed_x_mps = walked > 0 ? summary.distance_x_m / walked : 0.0;
+  ScoreObjective(scenario, summary);
   summary.trajectory_hash = world.trajectory_hash();
   return summary;
 }

@@ -37,6 +37,13 @@ struct RunSummary {
   double deviation_y_m = 0.0;      // torso displacement along the field y axis
   double heading_change_rad = 0.0; // unwrapped torso yaw change (positive = left)
   double mean_speed_x_mps = 0.0;   // distance_x / time walked (until the fall, if any)
+  // Along the scenario's objective (Objective): for kPaper and kDirection the displacement
+  // along its direction and across it (m), for kTurn the heading turned its way (rad) and the
+  // displacement (m); progress_rate is progress / time walked (m/s or rad/s).
+  double progress = 0.0;
+  double off_course_m = 0.0;
+  double progress_rate = 0.0;
+  double fitness = 0.0;  // ScenarioFitness (minimised)
   // Torso path summed in the robot's own heading frame, tick by tick: how far it went
   // forward and to its left whatever the turning (the omnidirectional test's "diagonal").
   double body_forward_m = 0.0;
@@ -90,5 +97,9 @@ class ClosedLoop {
 
 // The paper's fitness (minimised): f = -|dX| + |dY| + 100 if the robot fell.
 double PaperFitness(const RunSummary& summary);
+// Fills progress, off_course_m, progress_rate and fitness from the scenario's objective and the
+// summary's displacement, heading and fall. The fitness (minimised) is -progress +
+// |off_course| + 100 if fallen; for kPaper exactly PaperFitness.
+void ScoreObjective(const Scenario& scenario, RunSummary& summary);
 
 }  // namespace naowalk::loop

@@ -29,6 +29,16 @@ struct Push {
   double duration_s = 0.1;
 };
 
+// What a run is scored on (ScenarioFitness). kPaper: the paper's forward test, -|dX| + |dY|.
+// kDirection: progress along a field direction minus the sideways deviation from it. kTurn:
+// the heading turned one way (left or right) minus the torso's displacement. A fall adds 100.
+struct Objective {
+  enum class Kind { kPaper, kDirection, kTurn };
+  Kind kind = Kind::kPaper;
+  double direction_rad = 0.0;  // kDirection: field direction, 0 = +x, pi/2 = +y (left)
+  double turn_sign = 1.0;      // kTurn: +1 left (counter-clockwise), -1 right
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -38,6 +48,7 @@ struct Scenario {
   double beam_noise_xy_m = 0.0, beam_noise_yaw_rad = 0.0;
   std::vector<CommandSegment> commands;
   std::vector<Push> pushes;
+  Objective objective;
   // Default walk parameters as the file's `params:` key spells it (see ParamsPath).
   std::string params_file;
   // The file LoadScenario read; empty for ParseScenario.
