@@ -8,6 +8,7 @@ project(naowalk VERSION 0.1.0 LANGUAGES CXX)
 #   sim/render/      naowalk_render    OSMesa renderer of sim scene snapshots (optional)
 #   tools/loop/      naowalk_loop      the one layer coupling walk and sim; scenarios
 #   tools/optimize/  naowalk_optimize  GA / CMA-ES batch optimiser (threads, optional MPI)
+#   tools/python/    naowalk_envs      learning environments; the naowalk Python module (optional)
 #   tools/           naowalk           the CLI
 
 set(CMAKE_CXX_STANDARD 17)
@@ -61,7 +62,7 @@ endfunction()
 add_subdirectory(walk)
 add_subdirectory(sim)
 set(NAOWALK_SKIP_DIRS "" CACHE STRING "Developer aid: subdirectories to leave out of the build")
-foreach(dir tools tools/loop tools/agent tools/optimize tests)
+foreach(dir tools tools/loop tools/agent tools/optimize tools/python tests)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST NAOWALK_SKIP_DIRS)
     add_subdirectory(${dir})
   endif()

@@ -2,6 +2,7 @@
 add_library(naowalk_common
   common/atomic_file.cc
   common/cli_args.cc
+  common/data_dir.cc
   common/progress.cc
   common/summary.cc
 )
@@ -10,6 +11,7 @@ target_link_libraries(naowalk_common PRIVATE naowalk_warnings)
 naowalk_add_test(common_atomic_file_test SOURCES common/atomic_file_test.cc LIBS naowalk_common)
 naowalk_add_test(common_progress_test SOURCES common/progress_test.cc LIBS naowalk_common)
 naowalk_add_test(common_summary_test SOURCES common/summary_test.cc LIBS naowalk_common)
+naowalk_add_test(common_data_dir_test SOURCES common/data_dir_test.cc LIBS naowalk_common)
 
 add_executable(naowalk
   naowalk.cc
@@ -21,7 +23,12 @@ add_executable(naowalk
   cmd_agent.cc
   walk_outputs.cc
 )
-target_compile_definitions(naowalk PRIVATE NAOWALK_DATA_DIR="${PROJECT_SOURCE_DIR}")
+# The CLI finds its data at <exe>/../share/naowalk (tools/common/data_dir.h): installed, that is
+# <prefix>/share/naowalk; in the build tree, build/share/naowalk linking to the source tree.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/naowalk)
+foreach(dir models configs)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/share/naowalk/${dir} SYMBOLIC)
+endforeach()
 target_link_libraries(naowalk PRIVATE naowalk_agent naowalk_loop naowalk_sim naowalk_common naowalk_warnings)
 # naowalk_optimize is defined later (tools/optimize); with NAOWALK_WITH_MPI and MPI found it
 # carries NAOWALK_HAVE_MPI=1 and MPI::MPI_CXX as PUBLIC usage requirements, so naowalk gets

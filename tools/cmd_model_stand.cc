@@ -8,11 +8,12 @@
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/cli_args.h"
+#include "tools/common/data_dir.h"
 #include "tools/common/summary.h"
 
 namespace naowalk::cli {
 
-std::string DataPath(const std::string& relative) { return std::string(NAOWALK_DATA_DIR) + "/" + relative; }
+std::string DataPath(const std::string& relative) { return common::DataDir() + "/" + relative; }
 
 void ApplyTimingOption(const common::CliArgs& a, sim::WorldConfig& config) {
   if (!a.Has("timing")) return;

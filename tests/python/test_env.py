@@ -1,0 +1,146 @@
+"""naowalk.Env keeps Gymnasium's API contract: spaces, types, shapes, seeding, errors."""
+import numpy as np
+import pytest
+
+import naowalk
+
+TASKS = ["walk-residual", "walk-direct"]
+
+
+def rollout(env, seed, steps, action_seed=0):
+    obs, _ = env.reset(seed=seed)
+    rng = np.random.default_rng(action_seed)
+    trace = [obs]
+    for _ in range(steps):
+        low, high = env.action_space.low, env.action_space.high
+        action = rng.uniform(low, high).astype(np.float32) if env.task == "walk-residual" else \
+            env.world.sensors["joint_angle_rad"].astype(np.float32)
+        obs, reward, terminated, truncated, _ = env.step(action)
+        trace.append(np.append(obs, reward))
+        if terminated or truncated:
+            break
+    return np.concatenate(trace)
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_spaces_and_step_types(task):
+    env = naowalk.Env(task)
+    n = 22
+    assert env.action_space.shape == (n,) and env.action_space.dtype == np.float32
+    assert env.action_space.low.shape == (n,) and env.action_space.high.shape == (n,)
+    assert np.all(env.action_space.low < env.action_space.high)
+    assert env.observation_space.dtype == np.float32
+    assert len(env.observation_names) == env.observation_space.shape[0]
+    obs, info = env.reset(seed=0)
+    assert isinstance(obs, np.ndarray) and obs.dtype == np.float32 and obs.shape == env.observation_space.shape
+    assert isinstance(info, dict)
+    action = env.action_space.sample()
+    assert env.action_space.contains(action)
+    result = env.step(action)
+    assert len(result) == 5
+    obs, reward, terminated, truncated, info = result
+    assert obs.dtype == np.float32 and obs.shape == env.observation_space.shape
+    assert isinstance(reward, float) and isinstance(terminated, bool) and isinstance(truncated, bool)
+    assert isinstance(info, dict) and "time_s" in info
+
+
+def test_residual_bounds_and_direct_bounds_are_the_joint_limits():
+    assert np.all(naowalk.Env("walk-residual").action_space.low == -1.0)
+    direct = naowalk.Env("walk-direct")
+    limits = naowalk.load_robot(0).joint_limits_rad.astype(np.float32)
+    assert np.array_equal(direct.action_space.low, limits[:, 0])
+    assert np.array_equal(direct.action_space.high, limits[:, 1])
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_same_seed_same_episode_other_seed_other_episode(task):
+    env = naowalk.Env(task, noise="noise_ga.yaml", episode_seconds=0.6)
+    a = rollout(env, seed=5, steps=30)
+    b = rollout(naowalk.Env(task, noise="noise_ga.yaml", episode_seconds=0.6), seed=5, steps=30)
+    c = rollout(env, seed=6, steps=30)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, c)
+
+
+def test_reset_without_seed_continues_the_seed_stream():
+    one = naowalk.Env(noise="noise_ga.yaml")
+    two = naowalk.Env(noise="noise_ga.yaml")
+    one.reset(seed=9)
+    two.reset(seed=9)
+    first, info_one = one.reset()
+    second, info_two = two.reset()
+    assert np.array_equal(first, second) and info_one["episode_seed"] == info_two["episode_seed"] != 9
+
+
+def test_episode_truncates_after_episode_seconds_then_needs_reset():
+    env = naowalk.Env(episode_seconds=0.1)
+    env.reset(seed=1)
+    zeros = np.zeros(22, np.float32)
+    flags = [env.step(zeros)[3] for _ in range(5)]
+    assert flags == [False] * 4 + [True]
+    with pytest.raises(ValueError, match="reset"):
+        env.step(zeros)
+    env.reset()
+    env.step(zeros)
+
+
+def test_zero_residual_walks_like_the_paper_closed_loop():
+    env = naowalk.Env(episode_seconds=2.0)
+    env.reset(seed=1)
+    total = 0.0
+    while True:
+        _, reward, terminated, truncated, info = env.step(np.zeros(22, np.float32))
+        total += reward
+        if terminated or truncated:
+            break
+    summary = naowalk.run_scenario("forward", params="walk_forward.yaml", seconds=2.0, seed=1)
+    assert env.world.trajectory_hash == summary["trajectory_hash"]
+    assert info["distance_x_m"] == pytest.approx(summary["distance_x_m"], abs=1e-12)
+    assert total == pytest.approx(info["episode_return"])
+
+
+def test_bad_actions_raise_and_leave_the_world_untouched():
+    env = naowalk.Env()
+    env.reset(seed=0)
+    env.step(np.zeros(22, np.float32))
+    state = (env.world.trajectory_hash, env.world.time_s, env.world.sensors["joint_angle_rad"].copy())
+    with pytest.raises(ValueError, match=r"expected shape \(22,\), got \(21,\)"):
+        env.step(np.zeros(21, np.float32))
+    with pytest.raises(ValueError, match=r"expected shape \(22,\), got \(2, 22\)"):
+        env.step(np.zeros((2, 22)))
+    bad = np.zeros(22, np.float32)
+    bad[7] = np.nan
+    with pytest.raises(ValueError, match=r"action\[7\] \(\w+\): expected a finite number, got nan"):
+        env.step(bad)
+    bad[7] = np.inf
+    with pytest.raises(ValueError, match="finite"):
+        env.step(bad)
+    with pytest.raises(TypeError, match="expected a float array"):
+        env.step("forward")
+    assert env.world.trajectory_hash == state[0] and env.world.time_s == state[1]
+    assert np.array_equal(env.world.sensors["joint_angle_rad"], state[2])
+    env.step(np.zeros(22))  # float64 is converted
+
+
+def test_bad_options_raise():
+    with pytest.raises(ValueError, match="walk-residual, walk-direct"):
+        naowalk.Env("run")
+    with pytest.raises(TypeError, match="unknown option 'speed'"):
+        naowalk.Env(speed=2)
+    with pytest.raises(ValueError, match="residual_scale_rad"):
+        naowalk.Env(residual_scale_rad=5)
+    with pytest.raises(ValueError, match="render_mode"):
+        naowalk.Env(render_mode="human")
+
+
+@pytest.mark.skipif(not naowalk.has_renderer, reason="naowalk built without OSMesa")
+def test_render_gives_an_rgb_array():
+    env = naowalk.Env(render_mode="rgb_array", render_size=(160, 120))
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
+    assert len(np.unique(frame.reshape(-1, 3), axis=0)) > 10
+    env.step(np.zeros(22, np.float32))
+    assert env.render().shape == (120, 160, 3)
+    with pytest.raises(ValueError, match="rgb_array"):
+        naowalk.Env().render()

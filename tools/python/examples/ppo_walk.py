@@ -1,0 +1,223 @@
+#!/usr/bin/env python3
+"""A compact PPO (PyTorch) that learns a residual on top of the paper's walk engine.
+
+    /usr/bin/python3 tools/python/examples/ppo_walk.py [--iterations 150] [--out out/ppo]
+
+Task walk-residual (naowalk.VectorEnv, sensor and beam noise of configs/noise_ga.yaml): the
+engine walks forward with configs/walk_forward.yaml and the policy adds bounded offsets to its
+joint targets. Reward: forward velocity minus effort and fall penalties. At the end the
+deterministic policy and the engine alone (zero residual) walk the 10 s forward scenario on
+the same evaluation seeds; out/ppo/ holds the learning curve (curve.csv, curve.png), the
+result (result.json) and the policy (policy.pt).
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+from torch import nn
+
+import naowalk
+
+
+class RunningNorm:
+    """Observation normalisation by running mean and variance (Welford, batched)."""
+
+    def __init__(self, size):
+        self.mean = np.zeros(size)
+        self.var = np.ones(size)
+        self.count = 1e-4
+
+    def update(self, batch):
+        mean, var, count = batch.mean(0), batch.var(0), batch.shape[0]
+        delta, total = mean - self.mean, self.count + count
+        self.mean = self.mean + delta * count / total
+        self.var = (self.var * self.count + var * count + delta ** 2 * self.count * count / total) / total
+        self.count = total
+
+    def __call__(self, obs):
+        return np.clip((obs - self.mean) / np.sqrt(self.var + 1e-8), -10.0, 10.0).astype(np.float32)
+
+
+class ActorCritic(nn.Module):
+    def __init__(self, obs_size, action_size, hidden=64):
+        super().__init__()
+        self.actor = nn.Sequential(nn.Linear(obs_size, hidden), nn.Tanh(), nn.Linear(hidden, hidden), nn.Tanh(),
+                                   nn.Linear(hidden, action_size))
+        self.critic = nn.Sequential(nn.Linear(obs_size, hidden), nn.Tanh(), nn.Linear(hidden, hidden), nn.Tanh(),
+                                    nn.Linear(hidden, 1))
+        # Start as the engine alone: a zero mean residual with small exploration.
+        nn.init.zeros_(self.actor[-1].bias)
+        self.actor[-1].weight.data.mul_(0.01)
+        self.log_std = nn.Parameter(torch.full((action_size,), -1.0))
+
+    def distribution(self, obs):
+        return torch.distributions.Normal(self.actor(obs), self.log_std.exp())
+
+    def value(self, obs):
+        return self.critic(obs).squeeze(-1)
+
+
+def evaluate(policy, norm, seeds, seconds, env_options):
+    """Mean forward speed (m/s) and falls over `seeds` of the deterministic policy (None: engine alone)."""
+    speeds, falls = [], 0
+    env = naowalk.Env("walk-residual", episode_seconds=seconds, **env_options)
+    for seed in seeds:
+        obs, _ = env.reset(seed=int(seed))
+        while True:
+            if policy is None:
+                action = np.zeros(22, np.float32)
+            else:
+                with torch.no_grad():
+                    action = policy.actor(torch.from_numpy(norm(obs[None])))[0].clamp(-1, 1).numpy()
+            obs, _, terminated, truncated, info = env.step(action)
+            if terminated or truncated:
+                break
+        falls += int(terminated)
+        speeds.append(info["distance_x_m"] / info["time_s"])
+    return float(np.mean(speeds)), falls, speeds
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--iterations", type=int, default=150)
+    parser.add_argument("--envs", type=int, default=8)
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--steps-per-env", type=int, default=128, help="rollout length per iteration")
+    parser.add_argument("--episode-seconds", type=float, default=10.0)
+    parser.add_argument("--residual-scale", type=float, default=0.05, help="rad per unit action")
+    parser.add_argument("--epochs", type=int, default=4)
+    parser.add_argument("--minibatch", type=int, default=256)
+    parser.add_argument("--lr", type=float, default=3e-4)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--eval-seeds", type=int, default=10, help="evaluation episodes (seeds 1000...)")
+    parser.add_argument("--eval-seconds", type=float, default=10.0)
+    parser.add_argument("--out", default="out/ppo")
+    args = parser.parse_args()
+
+    torch.manual_seed(args.seed)
+    torch.set_num_threads(1)  # the simulator has the cores
+    env_options = dict(noise="noise_ga.yaml", residual_scale_rad=args.residual_scale)
+    vec = naowalk.VectorEnv(args.envs, "walk-residual", threads=args.threads, episode_seconds=args.episode_seconds,
+                            **env_options)
+    obs_size, action_size = vec.single_observation_space.shape[0], vec.single_action_space.shape[0]
+    model = ActorCritic(obs_size, action_size)
+    optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
+    norm = RunningNorm(obs_size)
+    gamma, lam, clip = 0.99, 0.95, 0.2
+    T, N = args.steps_per_env, args.envs
+
+    obs, _ = vec.reset(seed=args.seed)
+    norm.update(obs)
+    curve = []  # iteration, env steps, mean episode speed, mean return, episodes
+    recent_speeds, recent_returns = [], []
+    start = time.time()
+    for iteration in range(args.iterations):
+        buf_obs = np.zeros((T, N, obs_size), np.float32)
+        buf_act = np.zeros((T, N, action_size), np.float32)
+        buf_logp = np.zeros((T, N), np.float32)
+        buf_val = np.zeros((T + 1, N), np.float32)
+        buf_rew = np.zeros((T, N), np.float32)
+        buf_done = np.zeros((T, N), np.float32)
+        for t in range(T):
+            o = norm(obs)
+            with torch.no_grad():
+                ot = torch.from_numpy(o)
+                dist = model.distribution(ot)
+                action = dist.sample()
+                buf_logp[t] = dist.log_prob(action).sum(-1).numpy()
+                buf_val[t] = model.value(ot).numpy()
+            buf_obs[t], buf_act[t] = o, action.numpy()
+            obs, reward, terminated, truncated, info = vec.step(action.clamp(-1, 1).numpy())
+            reward = reward.astype(np.float32)
+            if truncated.any():  # bootstrap through the time limit from the episode's last observation
+                with torch.no_grad():
+                    last = model.value(torch.from_numpy(norm(info["final_observation"]))).numpy()
+                reward = reward + gamma * last * truncated
+            buf_rew[t], buf_done[t] = reward, (terminated | truncated)
+            if info:
+                done = info["_final_observation"]
+                recent_speeds += list(info["episode_distance_x_m"][done] / (info["episode_length"][done] * 0.02))
+                recent_returns += list(info["episode_return"][done])
+            norm.update(obs)
+        with torch.no_grad():
+            buf_val[T] = model.value(torch.from_numpy(norm(obs))).numpy()
+        # Generalised advantage estimation.
+        adv = np.zeros((T, N), np.float32)
+        gae = np.zeros(N, np.float32)
+        for t in reversed(range(T)):
+            not_done = 1.0 - buf_done[t]
+            delta = buf_rew[t] + gamma * buf_val[t + 1] * not_done - buf_val[t]
+            gae = delta + gamma * lam * not_done * gae
+            adv[t] = gae
+        ret = adv + buf_val[:T]
+        b_obs, b_act = torch.from_numpy(buf_obs.reshape(T * N, -1)), torch.from_numpy(buf_act.reshape(T * N, -1))
+        b_logp, b_adv, b_ret = (torch.from_numpy(x.reshape(-1)) for x in (buf_logp, adv, ret))
+        for _ in range(args.epochs):
+            for idx in torch.randperm(T * N).split(args.minibatch):
+                dist = model.distribution(b_obs[idx])
+                ratio = (dist.log_prob(b_act[idx]).sum(-1) - b_logp[idx]).exp()
+                a = (b_adv[idx] - b_adv[idx].mean()) / (b_adv[idx].std() + 1e-8)
+                policy_loss = -torch.min(ratio * a, ratio.clamp(1 - clip, 1 + clip) * a).mean()
+                value_loss = ((model.value(b_obs[idx]) - b_ret[idx]) ** 2).mean()
+                optimizer.zero_grad()
+                (policy_loss + 0.5 * value_loss).backward()
+                nn.utils.clip_grad_norm_(model.parameters(), 0.5)
+                optimizer.step()
+        if recent_speeds:
+            curve.append((iteration + 1, (iteration + 1) * T * N, float(np.mean(recent_speeds)),
+                          float(np.mean(recent_returns)), len(recent_speeds)))
+            print("iteration %4d  steps %7d  episode speed %.4f m/s  return %7.2f  (%d episodes, %.0f s)" %
+                  (curve[-1][0], curve[-1][1], curve[-1][2], curve[-1][3], curve[-1][4], time.time() - start),
+                  flush=True)
+            recent_speeds, recent_returns = [], []
+
+    seeds = range(1000, 1000 + args.eval_seeds)
+    base_speed, base_falls, base_all = evaluate(None, norm, seeds, args.eval_seconds, env_options)
+    learned_speed, learned_falls, learned_all = evaluate(model, norm, seeds, args.eval_seconds, env_options)
+    result = {
+        "engine_alone_speed_mps": base_speed, "engine_alone_falls": base_falls,
+        "with_residual_speed_mps": learned_speed, "with_residual_falls": learned_falls,
+        "improvement": learned_speed / base_speed - 1.0 if base_speed > 0 else None,
+        "eval_seeds": list(seeds), "eval_seconds": args.eval_seconds,
+        "engine_alone_speeds": base_all, "with_residual_speeds": learned_all,
+        "iterations": args.iterations, "env_steps": args.iterations * T * N, "wall_s": time.time() - start,
+        "args": vars(args),
+    }
+    print("forward speed over %d seeds, %.0f s: engine alone %.4f m/s (%d falls), with the learned residual "
+          "%.4f m/s (%d falls)" % (len(seeds), args.eval_seconds, base_speed, base_falls, learned_speed, learned_falls))
+
+    os.makedirs(args.out, exist_ok=True)
+    with open(os.path.join(args.out, "result.json"), "w") as f:
+        json.dump(result, f, indent=2)
+    with open(os.path.join(args.out, "curve.csv"), "w") as f:
+        f.write("iteration,env_steps,episode_speed_mps,episode_return,episodes\n")
+        for row in curve:
+            f.write("%d,%d,%.6f,%.6f,%d\n" % row)
+    torch.save({"model": model.state_dict(), "obs_mean": norm.mean, "obs_var": norm.var}, os.path.join(args.out, "policy.pt"))
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6.4, 3.6))
+        if curve:
+            c = np.array(curve)
+            ax.plot(c[:, 1], c[:, 2], label="training episodes (noise, stochastic policy)")
+        ax.axhline(base_speed, color="grey", linestyle="--", label="engine alone, eval %.3f m/s" % base_speed)
+        ax.axhline(learned_speed, color="tab:green", linestyle=":", label="with residual, eval %.3f m/s" % learned_speed)
+        ax.set_xlabel("environment steps (0.02 s)")
+        ax.set_ylabel("forward speed (m/s)")
+        ax.set_title("PPO residual on the paper's walk engine (walk-residual)")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.out, "curve.png"), dpi=120)
+    except ImportError:
+        print("matplotlib not found: no curve.png", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,165 @@
+"""Gymnasium-style environments of the simulated Nao; the task logic runs in C++
+(tools/python/walk_env.h), this layer only adapts it to Gymnasium's API.
+
+Tasks (observation, action, reward, termination: see TASKS and the README):
+  walk-residual  the paper's engine walks (params from configs/walk_forward.yaml by default);
+                 the action in [-1, 1]^22 adds residual_scale_rad * action to its joint targets.
+  walk-direct    the action is the 22 joint targets (rad, within the joint limits).
+"""
+
+import numpy as np
+
+from . import _core
+
+try:
+    import gymnasium as _gym
+    from gymnasium.spaces import Box
+    _EnvBase = _gym.Env
+except ImportError:  # Debian has no gymnasium: the same API without it.
+    _gym = None
+    from .spaces import Box
+    _EnvBase = object
+
+TASKS = {
+    "walk-residual": "the paper's engine walks forward; action = bounded offsets of its joint targets",
+    "walk-direct": "action = the joint targets themselves (rad)",
+}
+
+_SETTINGS = ("episode_seconds", "residual_scale_rad", "effort_weight", "fall_penalty")
+
+
+def _spec(task, robot=None, params="walk_forward.yaml", scenario="forward", config=None, timing=None, noise=None,
+          **settings):
+    """Loads everything a WalkEnv needs; unknown options are errors."""
+    import naowalk
+
+    task_settings = _core.TaskSettings()
+    task_settings.task = task
+    for key, value in settings.items():
+        if key not in _SETTINGS:
+            raise TypeError("naowalk: Env: unknown option %r; expected one of robot, params, scenario, config, "
+                            "timing, noise, render_mode, render_size, camera, %s" % (key, ", ".join(_SETTINGS)))
+        setattr(task_settings, key, float(value))
+    walk_params = naowalk.load_walk_params(params)
+    model = naowalk.load_robot(walk_params.robot_type if robot is None else robot)
+    world_config, scenario = naowalk._apply_noise(noise, naowalk.load_world_config(config, timing),
+                                                  naowalk.load_scenario(scenario))
+    return (model, world_config, scenario, walk_params, task_settings)
+
+
+def _observation_space(size):
+    return Box(low=-np.inf, high=np.inf, shape=(size,), dtype=np.float32)
+
+
+class Env(_EnvBase):
+    """One simulated Nao with Gymnasium's API.
+
+    Env(task, robot=None, params="walk_forward.yaml", scenario="forward", config=None, timing=None,
+        noise=None, episode_seconds=10, residual_scale_rad=0.05, effort_weight=0.05, fall_penalty=5,
+        render_mode=None, render_size=(320, 240), camera="follow")
+
+    reset(seed=None, options=None) -> (obs, info); step(action) -> (obs, reward, terminated,
+    truncated, info); render() -> (H, W, 3) uint8 with render_mode="rgb_array". The same seed
+    gives the same episode bit for bit; reset() without a seed continues the seed stream.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+
+    def __init__(self, task="walk-residual", render_mode=None, render_size=(320, 240), camera="follow", **options):
+        if task not in TASKS:
+            raise ValueError("naowalk: Env: task: expected one of %s, got %r" % (", ".join(TASKS), task))
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError("naowalk: Env: render_mode: expected None or 'rgb_array', got %r" % (render_mode,))
+        self.task = task
+        self.render_mode = render_mode
+        self._render_size = tuple(render_size)
+        self._camera = camera
+        self._renderer = None
+        self._spec_args = _spec(task, **options)
+        self._core = _core.WalkEnv(*self._spec_args)
+        self.observation_space = _observation_space(self._core.observation_size)
+        self.action_space = Box(low=self._core.action_low, high=self._core.action_high, dtype=np.float32)
+        self.observation_names = self._core.observation_names
+        self.joint_names = self._spec_args[0].joint_names
+
+    def reset(self, seed=None, options=None):
+        if _gym is not None:
+            super().reset(seed=seed)
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
+            raise TypeError("naowalk: Env.reset: seed: expected None or an integer >= 0, got %r" % (seed,))
+        if options:
+            raise ValueError("naowalk: Env.reset: options: expected None (none are defined yet), got %r" % (options,))
+        obs = self._core.reset(None if seed is None else int(seed))
+        return obs, self._core.info()
+
+    def step(self, action):
+        obs, reward, terminated, truncated = self._core.step(action)
+        return obs, reward, terminated, truncated, self._core.info()
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            raise ValueError("naowalk: Env.render: expected render_mode='rgb_array' at construction, got %r"
+                             % (self.render_mode,))
+        if not _core.has_renderer:
+            raise RuntimeError("naowalk: Env.render: this naowalk was built without the renderer "
+                               "(install OSMesa and libpng: tools/install_deps.sh, then rebuild)")
+        if self._renderer is None:
+            self._renderer = _core.Renderer(self._render_size[0], self._render_size[1], self._camera)
+        info = self._core.info()
+        speed = info["distance_x_m"] / info["time_s"] if info["time_s"] > 0 else 0.0
+        return self._renderer.render(self._core.world, self.task, speed)
+
+    @property
+    def world(self):
+        """The underlying naowalk world (read-only use: sensors, ground_truth(), trajectory_hash)."""
+        return self._core.world
+
+    def close(self):
+        self._renderer = None
+
+
+class VectorEnv:
+    """n environments stepped in C++ on `threads` threads with the GIL released.
+
+    VectorEnv(n, task, threads=1, **options) with Env's options. reset(seed=None) seeds
+    environment i with seed + i. step(actions (n, 22)) -> batched (obs, reward, terminated,
+    truncated, info); an environment whose episode ends is reset in the same step: its row of
+    obs is the new episode's first observation, info["final_observation"][i] its last one
+    (valid where info["_final_observation"][i]), with info["episode_return"], ["episode_length"]
+    and ["episode_distance_x_m"]. Results do not depend on the thread count.
+    """
+
+    metadata = {"autoreset_mode": "same-step"}
+
+    def __init__(self, n, task="walk-residual", threads=1, **options):
+        if task not in TASKS:
+            raise ValueError("naowalk: VectorEnv: task: expected one of %s, got %r" % (", ".join(TASKS), task))
+        self.task = task
+        self.num_envs = int(n)
+        self._core = _core.VectorWalkEnv(*_spec(task, **options), n=int(n), threads=int(threads))
+        one = self._core.env(0)
+        self.single_observation_space = _observation_space(one.observation_size)
+        self.single_action_space = Box(low=one.action_low, high=one.action_high, dtype=np.float32)
+        self.observation_space = Box(low=-np.inf, high=np.inf, shape=(self.num_envs, one.observation_size),
+                                     dtype=np.float32)
+        self.action_space = Box(low=np.tile(one.action_low, (self.num_envs, 1)),
+                                high=np.tile(one.action_high, (self.num_envs, 1)), dtype=np.float32)
+        self.threads = self._core.threads
+
+    def reset(self, seed=None, options=None):
+        if options:
+            raise ValueError("naowalk: VectorEnv.reset: options: expected None, got %r" % (options,))
+        return self._core.reset(None if seed is None else int(seed)), {}
+
+    def step(self, actions):
+        obs, reward, terminated, truncated, final_obs, final_return, final_length, final_distance = \
+            self._core.step(actions)
+        done = terminated | truncated
+        info = {}
+        if done.any():
+            info = {"final_observation": final_obs, "_final_observation": done, "episode_return": final_return,
+                    "episode_length": final_length, "episode_distance_x_m": final_distance}
+        return obs, reward, terminated, truncated, info
+
+    def close(self):
+        pass

@@ -1,0 +1,223 @@
+#include "tools/python/walk_env.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace naowalk::envs {
+namespace {
+
+// Uniform in [-half_width, half_width) from a SplitMix64 stream, as the closed loop draws its
+// beam noise (so a zero residual reproduces `naowalk walk` bit for bit).
+double Uniform(uint64_t& state, double half_width) {
+  const double u = static_cast<double>(NextSeed(state) >> 11) * 0x1.0p-53;
+  return (2.0 * u - 1.0) * half_width;
+}
+
+constexpr int kSensorExtras = 3 + 3 + 2 + 2 + 2 + 1;  // gyro, accel, contacts, forces, clock, time
+constexpr int kEngineExtras = 4 + 1 + 1;              // phase one-hot, support foot, phase time
+
+void CheckRange(const char* name, double value, double low, double high) {
+  if (!(value >= low && value <= high))
+    throw std::invalid_argument(std::string("naowalk env: ") + name + ": expected a number in [" +
+                                std::to_string(low) + ", " + std::to_string(high) + "], got " +
+                                std::to_string(value));
+}
+
+}  // namespace
+
+uint64_t NextSeed(uint64_t& state) {
+  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+Task ParseTask(const std::string& name) {
+  if (name == "walk-residual") return Task::kWalkResidual;
+  if (name == "walk-direct") return Task::kWalkDirect;
+  throw std::invalid_argument("naowalk env: task: expected walk-residual or walk-direct, got \"" + name + "\"");
+}
+
+const char* ToString(Task task) { return task == Task::kWalkResidual ? "walk-residual" : "walk-direct"; }
+
+WalkEnv::WalkEnv(const EnvSpec& spec)
+    : spec_(spec),
+      controller_(*spec.model, spec.params),
+      servo_(*spec.model, sim::AgentServoSettings{spec.params.servo_kp_per_s, spec.params.servo_latency_compensation,
+                                                  spec.world.physics.step_s}) {
+  const TaskSettings& s = spec_.settings;
+  CheckRange("episode_seconds", s.episode_seconds, 0.02, 3600.0);
+  CheckRange("residual_scale_rad", s.residual_scale_rad, 0.0, 1.0);
+  CheckRange("effort_weight", s.effort_weight, 0.0, 100.0);
+  CheckRange("fall_penalty", s.fall_penalty, 0.0, 1e6);
+  const sim::RobotModel& model = *spec_.model;
+  const int n = static_cast<int>(model.actuated_joints.size());
+  action_size_ = n;
+  observation_size_ = 2 * n + kSensorExtras + (s.task == Task::kWalkResidual ? n + kEngineExtras : 0);
+  episode_ticks_ = std::lround(s.episode_seconds / spec_.world.physics.step_s);
+  for (int i = 0; i < n; ++i) {
+    const sim::JointSpec& joint = model.joints[model.actuated_joints[i]];
+    const bool limited = joint.type == sim::JointType::kRevolute;
+    joint_lower_rad_.push_back(limited ? joint.lower_rad : -M_PI);
+    joint_upper_rad_.push_back(limited ? joint.upper_rad : M_PI);
+    velocity_limit_radps_.push_back(joint.velocity_limit_radps > 0 ? joint.velocity_limit_radps : 1.0);
+    action_low_.push_back(s.task == Task::kWalkResidual ? -1.0f : static_cast<float>(joint_lower_rad_.back()));
+    action_high_.push_back(s.task == Task::kWalkResidual ? 1.0f : static_cast<float>(joint_upper_rad_.back()));
+  }
+  out_.q_target.assign(n, 0.0);
+  out_.joint_velocity_radps.assign(n, 0.0);
+  q_target_rad_.assign(n, 0.0);
+  velocity_radps_.assign(n, 0.0);
+}
+
+std::vector<std::string> WalkEnv::ObservationNames() const {
+  const sim::RobotModel& model = *spec_.model;
+  std::vector<std::string> names;
+  for (int j : model.actuated_joints) names.push_back("joint_angle_rad:" + model.joints[j].name);
+  for (int j : model.actuated_joints) names.push_back("joint_rate_radps:" + model.joints[j].name);
+  for (const char* name : {"gyro_T_radps:x", "gyro_T_radps:y", "gyro_T_radps:z", "accel_T_mps2:x", "accel_T_mps2:y",
+                           "accel_T_mps2:z", "foot_contact:left", "foot_contact:right", "foot_force_z_n:left",
+                           "foot_force_z_n:right", "gait_clock:sin", "gait_clock:cos", "episode_time_fraction"})
+    names.push_back(name);
+  if (spec_.settings.task == Task::kWalkResidual) {
+    for (int j : model.actuated_joints) names.push_back("engine_target_rad:" + model.joints[j].name);
+    for (const char* name : {"engine_phase:idle", "engine_phase:init", "engine_phase:ss", "engine_phase:ds",
+                             "engine_support_foot", "engine_phase_time_fraction"})
+      names.push_back(name);
+  }
+  return names;
+}
+
+void WalkEnv::Reset(std::optional<uint64_t> seed, float* obs) {
+  if (seed) seed_stream_ = *seed;
+  const uint64_t episode_seed = seed ? *seed : NextSeed(seed_stream_);
+  // The world's sensor noise is seeded at construction: a new seed needs a new world, and a
+  // world that died is never reused.
+  if (!world_ || world_seed_ != episode_seed || world_->dead()) {
+    world_ = std::make_unique<sim::World>(spec_.model, spec_.world, episode_seed);
+    world_seed_ = episode_seed;
+  }
+  episode_seed_ = episode_seed;
+  const loop::Scenario& scenario = spec_.scenario;
+  uint64_t beam_rng = episode_seed ^ 0xBEA4BEA4BEA4BEA4ull;
+  sim::BeamPose beam;
+  beam.x_m = scenario.start_x_m + Uniform(beam_rng, scenario.beam_noise_xy_m);
+  beam.y_m = scenario.start_y_m + Uniform(beam_rng, scenario.beam_noise_xy_m);
+  beam.yaw_rad = scenario.start_yaw_rad + Uniform(beam_rng, scenario.beam_noise_yaw_rad);
+  controller_.Reset();
+  servo_.Reset();
+  beam.joint_angle_rad = controller_.InitialPose();
+  world_->Beam(beam);
+  world_->SetJointTargets(beam.joint_angle_rad);
+  out_.q_target = beam.joint_angle_rad;
+  out_.telemetry = loop::ControllerTelemetry{};
+  q_target_rad_ = beam.joint_angle_rad;
+  std::fill(out_.joint_velocity_radps.begin(), out_.joint_velocity_radps.end(), 0.0);
+  std::fill(velocity_radps_.begin(), velocity_radps_.end(), 0.0);
+  x_start_m_ = x_previous_m_ = world_->ground_truth().T_WT.translation().x();
+  distance_x_m_ = 0.0;
+  episode_return_ = 0.0;
+  tick_ = 0;
+  fell_ = false;
+  episode_over_ = false;
+  // The engine ticks inside Step(), on the perception the policy saw (as in the closed loop);
+  // until then its targets are the stand pose.
+  WriteObservation(obs);
+}
+
+void WalkEnv::CheckAction(const float* action) const {
+  for (int i = 0; i < action_size_; ++i)
+    if (!std::isfinite(action[i]))
+      throw std::invalid_argument("naowalk env: action[" + std::to_string(i) + "] (" +
+                                  spec_.model->joints[spec_.model->actuated_joints[i]].name +
+                                  "): expected a finite number, got " + std::to_string(action[i]));
+}
+
+StepResult WalkEnv::Step(const float* action, float* obs) {
+  StepResult result;
+  if (episode_over_) {
+    result.terminated = fell_;
+    result.truncated = !fell_;
+    WriteObservation(obs);
+    return result;
+  }
+  sim::World& world = *world_;
+  const double step_s = spec_.world.physics.step_s;
+  const double t = static_cast<double>(tick_) * step_s;
+  const sim::SensorReadings& sensors = world.sensors();
+  double effort = 0.0;
+  if (spec_.settings.task == Task::kWalkResidual) {
+    controller_.Tick(sensors, spec_.scenario.CommandAt(t, spec_.params), out_);
+    for (int i = 0; i < action_size_; ++i) {
+      const double a = std::clamp(static_cast<double>(action[i]), -1.0, 1.0);
+      effort += a * a;
+      q_target_rad_[i] = std::clamp(out_.q_target[i] + spec_.settings.residual_scale_rad * a, joint_lower_rad_[i],
+                                    joint_upper_rad_[i]);
+    }
+  } else {
+    for (int i = 0; i < action_size_; ++i)
+      q_target_rad_[i] = std::clamp(static_cast<double>(action[i]), joint_lower_rad_[i], joint_upper_rad_[i]);
+  }
+  servo_.Compute(sensors.joint_angle_rad, q_target_rad_, velocity_radps_);
+  if (spec_.settings.task == Task::kWalkDirect)
+    for (int i = 0; i < action_size_; ++i) {
+      const double v = velocity_radps_[i] / velocity_limit_radps_[i];
+      effort += v * v;
+    }
+  world.SetJointTargets(q_target_rad_);
+  world.SetJointVelocityCommands(velocity_radps_);
+  for (const loop::Push& push : spec_.scenario.pushes)
+    if (t + 1e-9 >= push.at_s && t + 1e-9 < push.at_s + push.duration_s) world.ApplyTorsoForce(push.force_n);
+  result.status = world.Step();
+  ++tick_;
+
+  const double x = world.ground_truth().T_WT.translation().x();
+  const bool dead = result.status == sim::StepStatus::kNonFinite || result.status == sim::StepStatus::kOdeError;
+  fell_ = world.fallen() || dead;
+  const double dx = dead ? 0.0 : x - x_previous_m_;
+  x_previous_m_ = dead ? x_previous_m_ : x;
+  distance_x_m_ += dx;
+  result.reward = dx / step_s - spec_.settings.effort_weight * effort / action_size_ -
+                  (fell_ ? spec_.settings.fall_penalty : 0.0);
+  result.terminated = fell_;
+  result.truncated = !fell_ && tick_ >= episode_ticks_;
+  episode_over_ = result.terminated || result.truncated;
+  episode_return_ += result.reward;
+  WriteObservation(obs);
+  return result;
+}
+
+void WalkEnv::WriteObservation(float* obs) const {
+  const sim::SensorReadings& s = world_->sensors();
+  const int n = action_size_;
+  float* o = obs;
+  // A dead world's perception may hold NaN: the observation stays finite (zeros there).
+  auto put = [&o](double v) { *o++ = std::isfinite(v) ? static_cast<float>(v) : 0.0f; };
+  for (int i = 0; i < n; ++i) put(s.joint_angle_rad[i]);
+  for (int i = 0; i < n; ++i) put(s.joint_rate_radps[i]);
+  for (int k = 0; k < 3; ++k) put(s.gyro_T[k]);
+  for (int k = 0; k < 3; ++k) put(s.accel_T[k]);
+  for (int side = 0; side < 2; ++side) put(s.feet[side].in_contact ? 1.0 : 0.0);
+  for (int side = 0; side < 2; ++side) put(s.feet[side].force_F.z());
+  // A clock at the gait's period (two single supports), for policies without memory.
+  const double step_s = spec_.world.physics.step_s;
+  const double period_s = 2.0 * (spec_.params.t_ss_s + spec_.params.t_ds_s);
+  const double t = static_cast<double>(tick_) * step_s;
+  put(std::sin(2.0 * M_PI * t / period_s));
+  put(std::cos(2.0 * M_PI * t / period_s));
+  put(static_cast<double>(tick_) / static_cast<double>(episode_ticks_));
+  if (spec_.settings.task == Task::kWalkResidual) {
+    for (int i = 0; i < n; ++i) put(out_.q_target[i]);
+    const walk::EngineOutput& e = controller_.last_output();
+    const bool started = tick_ > 0;
+    const walk::WalkPhase phase = started ? e.phase : walk::WalkPhase::kIdle;
+    for (walk::WalkPhase p : {walk::WalkPhase::kIdle, walk::WalkPhase::kInitialize, walk::WalkPhase::kSingleSupport,
+                              walk::WalkPhase::kDoubleSupport})
+      put(phase == p ? 1.0 : 0.0);
+    put(started && phase == walk::WalkPhase::kSingleSupport ? (e.support_foot == walk::Foot::kLeft ? 1.0 : -1.0) : 0.0);
+    put(started ? e.phase_time_s / spec_.params.t_ss_s : 0.0);
+  }
+}
+
+}  // namespace naowalk::envs

@@ -1,0 +1,136 @@
+// A learning environment around one simulated Nao: the task logic (action -> joint targets,
+// observation, reward, termination) in C++, so that the Python layer above it stays thin.
+//
+// Tasks (kTask*), both in the default SimSpark timing with the agent-side servo:
+//   walk-residual  the paper's engine (loop::PaperWalkController) walks the scenario's command;
+//                  the action a in [-1, 1]^n adds residual_scale_rad * a to its joint targets
+//                  before the agent-side servo turns them into joint velocities.
+//   walk-direct    the action is the joint targets themselves (rad, within the joint limits).
+//
+// Reward per 0.02 s step: forward torso velocity (m/s, along field x)
+//   - effort_weight * effort - fall_penalty if the robot fell in this step, where effort is
+//   mean(a^2) for walk-residual and mean((v / v_limit)^2) of the sent joint velocities for
+//   walk-direct. An episode terminates when the robot falls (or the world dies) and is
+//   truncated after episode_seconds.
+//
+// Step() never throws, prints or allocates; CheckAction() is the border that rejects bad input
+// before anything changes.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/agent_servo.h"
+#include "sim/world.h"
+#include "tools/loop/paper_controller.h"
+#include "tools/loop/scenario.h"
+
+namespace naowalk::envs {
+
+enum class Task { kWalkResidual, kWalkDirect };
+// "walk-residual" or "walk-direct"; throws std::invalid_argument naming the known tasks.
+Task ParseTask(const std::string& name);
+const char* ToString(Task task);
+
+// Reward and episode settings, with why and a safe range.
+struct TaskSettings {
+  Task task = Task::kWalkResidual;
+  // Episode length (s); the forward scenario lasts 10 s. Shorter episodes learn faster.
+  double episode_seconds = 10.0;
+  // walk-residual: largest offset (rad) an action of +-1 adds to a joint target. Larger lets the
+  // policy change the gait more and fall more easily; 0.02 to 0.2.
+  double residual_scale_rad = 0.05;
+  // Weight of the effort term against the forward velocity (m/s); 0 to 1.
+  double effort_weight = 0.05;
+  // Subtracted once when the robot falls; ~ the reward of a few seconds of walking, 0 to 100.
+  double fall_penalty = 5.0;
+};
+
+// Everything a WalkEnv needs, loaded and validated by the caller (the Python module).
+struct EnvSpec {
+  std::shared_ptr<const sim::RobotModel> model;
+  sim::WorldConfig world;
+  loop::Scenario scenario;  // start pose, beam noise and the engine's command
+  walk::WalkParams params;  // the paper's engine and the agent-side servo
+  TaskSettings settings;
+};
+
+// What one Step() reports (the observation goes into the caller's buffer).
+struct StepResult {
+  double reward = 0.0;
+  bool terminated = false;  // fell, or the world died
+  bool truncated = false;   // episode_seconds reached
+  sim::StepStatus status = sim::StepStatus::kOk;
+};
+
+class WalkEnv {
+ public:
+  // Throws std::invalid_argument for bad settings or a model without the Nao joints.
+  explicit WalkEnv(const EnvSpec& spec);
+
+  int observation_size() const { return observation_size_; }
+  int action_size() const { return action_size_; }
+  // Bounds of each action component: [-1, 1] (residual) or the joint limits (rad, direct).
+  const std::vector<float>& action_low() const { return action_low_; }
+  const std::vector<float>& action_high() const { return action_high_; }
+  // Names of the observation components, in order (for documentation and debugging).
+  std::vector<std::string> ObservationNames() const;
+
+  // Starts an episode and writes its first observation into obs[0, observation_size()). Every
+  // random draw of the episode (sensor noise, beam noise) comes from its episode seed: `seed`
+  // when given (which also restarts this environment's seed stream there), else the stream's
+  // next value (SplitMix64), as Gymnasium's reset(seed=None) continues the generator.
+  // Rebuilds the world when the seed changes (allocates; not in the tick).
+  void Reset(std::optional<uint64_t> seed, float* obs);
+
+  // Throws std::invalid_argument naming the first non-finite component (size is checked by
+  // the caller, which knows the array's shape).
+  void CheckAction(const float* action) const;
+  // One 0.02 s tick with an action that passed CheckAction. Writes the next observation.
+  // Never throws, prints or allocates. After an episode ended, Reset() must come first:
+  // until then it returns terminated/truncated again without stepping.
+  StepResult Step(const float* action, float* obs);
+
+  bool episode_over() const { return episode_over_; }
+  int tick() const { return tick_; }
+  uint64_t episode_seed() const { return episode_seed_; }
+  double episode_return() const { return episode_return_; }
+  // Torso x displacement since the episode's start (m), up to the fall if it fell.
+  double distance_x_m() const { return distance_x_m_; }
+  const sim::World& world() const { return *world_; }
+  const loop::ControllerOutput& controller_output() const { return out_; }
+  const EnvSpec& spec() const { return spec_; }
+
+ private:
+  void WriteObservation(float* obs) const;
+
+  EnvSpec spec_;
+  int action_size_ = 0;
+  int observation_size_ = 0;
+  long episode_ticks_ = 0;
+  std::vector<float> action_low_, action_high_;
+  std::vector<double> joint_lower_rad_, joint_upper_rad_, velocity_limit_radps_;
+  std::unique_ptr<sim::World> world_;
+  std::optional<uint64_t> world_seed_;
+  loop::PaperWalkController controller_;
+  sim::AgentServo servo_;
+  loop::ControllerOutput out_;           // the engine's targets (residual) before the offsets
+  std::vector<double> q_target_rad_;     // what goes to the servo
+  std::vector<double> velocity_radps_;   // what the servo sends
+  uint64_t seed_stream_ = 0;
+  uint64_t episode_seed_ = 0;
+  int tick_ = 0;
+  bool episode_over_ = true;
+  bool fell_ = false;
+  double x_previous_m_ = 0.0, x_start_m_ = 0.0;
+  double distance_x_m_ = 0.0;
+  double episode_return_ = 0.0;
+};
+
+// SplitMix64: the next seed of a per-environment seed stream (state advances).
+uint64_t NextSeed(uint64_t& state);
+
+}  // namespace naowalk::envs

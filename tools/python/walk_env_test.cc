@@ -1,0 +1,118 @@
+// The learning environments: a zero residual is the paper's closed loop bit for bit, a bad
+// action changes nothing, and a vector of environments gives the same results on 1 or 3
+// threads as the environments one by one.
+#include "tools/python/walk_env.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "tools/loop/closed_loop.h"
+#include "tools/python/vector_env.h"
+
+namespace naowalk::envs {
+namespace {
+
+const std::string kConfigs = std::string(NAOWALK_SOURCE_DIR) + "/configs";
+
+EnvSpec ForwardSpec(Task task, double seconds) {
+  EnvSpec spec;
+  spec.model = std::make_shared<const sim::RobotModel>(
+      sim::LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type0.urdf"));
+  spec.scenario = loop::LoadScenario(kConfigs + "/scenarios/forward.yaml");
+  spec.params = loop::LoadWalkParams(kConfigs + "/walk_forward.yaml");
+  spec.settings.task = task;
+  spec.settings.episode_seconds = seconds;
+  return spec;
+}
+
+TEST(WalkEnv, ZeroResidualIsThePaperClosedLoopBitForBit) {
+  const EnvSpec spec = ForwardSpec(Task::kWalkResidual, 2.0);
+  WalkEnv env(spec);
+  std::vector<float> obs(env.observation_size()), action(env.action_size(), 0.0f);
+  env.Reset(7, obs.data());
+  StepResult r;
+  while (!r.truncated && !r.terminated) r = env.Step(action.data(), obs.data());
+  EXPECT_FALSE(r.terminated);
+  EXPECT_EQ(env.tick(), 100);
+
+  loop::ClosedLoop closed_loop(spec.model, spec.world);
+  loop::PaperWalkController paper(*spec.model, spec.params);
+  loop::RunOptions options;
+  options.seed = 7;
+  options.seconds = 2.0;
+  const loop::RunSummary summary = closed_loop.Run(spec.scenario, paper, spec.params, options);
+  EXPECT_EQ(env.world().trajectory_hash(), summary.trajectory_hash);
+  EXPECT_DOUBLE_EQ(env.distance_x_m(), summary.distance_x_m);
+  EXPECT_GT(env.distance_x_m(), 0.1);
+}
+
+TEST(WalkEnv, NonFiniteActionIsRejectedAndChangesNothing) {
+  WalkEnv env(ForwardSpec(Task::kWalkResidual, 1.0));
+  std::vector<float> obs(env.observation_size()), action(env.action_size(), 0.0f);
+  env.Reset(1, obs.data());
+  env.Step(action.data(), obs.data());
+  const uint64_t hash = env.world().trajectory_hash();
+  action[3] = std::nanf("");
+  EXPECT_THROW(env.CheckAction(action.data()), std::invalid_argument);
+  EXPECT_EQ(env.world().trajectory_hash(), hash);
+  EXPECT_EQ(env.tick(), 1);
+}
+
+TEST(WalkEnv, SameSeedSameEpisodeOtherSeedOtherStart) {
+  EnvSpec spec = ForwardSpec(Task::kWalkResidual, 0.5);
+  spec.scenario.beam_noise_xy_m = 0.05;
+  WalkEnv env(spec);
+  std::vector<float> a(env.observation_size()), b(env.observation_size()), c(env.observation_size());
+  auto start = [&] { return env.world().ground_truth().T_WT.translation(); };
+  env.Reset(3, a.data());
+  const Eigen::Vector3d start_a = start();
+  env.Reset(3, b.data());
+  EXPECT_EQ(start(), start_a);
+  EXPECT_EQ(a, b);
+  env.Reset(4, c.data());
+  EXPECT_NE(start(), start_a);
+}
+
+TEST(WalkEnv, UnknownTaskNamesTheKnownOnes) {
+  try {
+    ParseTask("run");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("walk-residual or walk-direct, got \"run\""), std::string::npos);
+  }
+}
+
+std::vector<double> RunVector(int threads) {
+  EnvSpec spec = ForwardSpec(Task::kWalkResidual, 0.3);
+  spec.scenario.beam_noise_xy_m = 0.02;
+  VectorWalkEnv vec(spec, 3, threads);
+  const int n = vec.count(), obs_size = vec.env(0).observation_size(), act_size = vec.env(0).action_size();
+  std::vector<float> obs(n * obs_size), final_obs(n * obs_size), actions(n * act_size);
+  std::vector<double> reward(n), final_return(n), final_distance(n);
+  bool terminated[3], truncated[3];
+  std::vector<int> final_length(n);
+  const BatchOutput out{obs.data(), reward.data(), terminated, truncated, final_obs.data(),
+                        final_return.data(), final_length.data(), final_distance.data()};
+  vec.Reset(11, obs.data());
+  std::vector<double> trace;
+  for (int k = 0; k < 40; ++k) {  // 40 steps: two auto-resets of 15-step episodes
+    for (int i = 0; i < n * act_size; ++i) actions[i] = static_cast<float>(0.5 * std::sin(0.1 * (k + i)));
+    vec.Step(actions.data(), out);
+    for (int i = 0; i < n; ++i) trace.push_back(reward[i]);
+    for (float o : obs) trace.push_back(o);
+  }
+  return trace;
+}
+
+TEST(VectorWalkEnv, ResultsDoNotDependOnTheThreadCount) {
+  const std::vector<double> one = RunVector(1);
+  EXPECT_EQ(one, RunVector(2));
+  EXPECT_EQ(one, RunVector(3));
+}
+
+}  // namespace
+}  // namespace naowalk::envs
