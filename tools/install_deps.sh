@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config python3 python3-matplotlib
           libode-dev libeigen3-dev liburdfdom-dev liburdfdom-tools libyaml-cpp-dev
           libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libpng-dev ffmpeg
-          openmpi-bin libopenmpi-dev)
+          openmpi-bin libopenmpi-dev
+          pybind11-dev python3-numpy python3-pytest python3-torch strace)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
