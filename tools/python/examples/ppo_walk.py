@@ -43,7 +43,7 @@ class RunningNorm:
 
 
 class ActorCritic(nn.Module):
-    def __init__(self, obs_size, action_size, hidden=64):
+    def __init__(self, obs_size, action_size, hidden=64, log_std=-1.0):
         super().__init__()
         self.actor = nn.Sequential(nn.Linear(obs_size, hidden), nn.Tanh(), nn.Linear(hidden, hidden), nn.Tanh(),
                                    nn.Linear(hidden, action_size))
@@ -52,7 +52,7 @@ class ActorCritic(nn.Module):
         # Start as the engine alone: a zero mean residual with small exploration.
         nn.init.zeros_(self.actor[-1].bias)
         self.actor[-1].weight.data.mul_(0.01)
-        self.log_std = nn.Parameter(torch.full((action_size,), -1.0))
+        self.log_std = nn.Parameter(torch.full((action_size,), float(log_std)))
 
     def distribution(self, obs):
         return torch.distributions.Normal(self.actor(obs), self.log_std.exp())
@@ -92,6 +92,8 @@ def main():
     parser.add_argument("--epochs", type=int, default=4)
     parser.add_argument("--minibatch", type=int, default=256)
     parser.add_argument("--lr", type=float, default=3e-4)
+    parser.add_argument("--init-log-std", type=float, default=-2.0,
+                        help="initial exploration (log of the action std); larger explores more and falls more")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--eval-seeds", type=int, default=10, help="evaluation episodes (seeds 1000...)")
     parser.add_argument("--eval-seconds", type=float, default=10.0)
@@ -104,7 +106,7 @@ def main():
     vec = naowalk.VectorEnv(args.envs, "walk-residual", threads=args.threads, episode_seconds=args.episode_seconds,
                             **env_options)
     obs_size, action_size = vec.single_observation_space.shape[0], vec.single_action_space.shape[0]
-    model = ActorCritic(obs_size, action_size)
+    model = ActorCritic(obs_size, action_size, log_std=args.init_log_std)
     optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
     norm = RunningNorm(obs_size)
     gamma, lam, clip = 0.99, 0.95, 0.2
