@@ -144,3 +144,21 @@ def test_render_gives_an_rgb_array():
     assert env.render().shape == (120, 160, 3)
     with pytest.raises(ValueError, match="rgb_array"):
         naowalk.Env().render()
+
+
+def test_residual_on_chosen_joints():
+    env = naowalk.Env(residual_joints=naowalk.SAGITTAL_LEG_JOINTS, episode_seconds=1.0)
+    assert env.action_space.shape == (6,)
+    env.reset(seed=2)
+    for _ in range(50):
+        *_, truncated, info = env.step(np.zeros(6, np.float32))
+    assert truncated
+    assert env.world.trajectory_hash == naowalk.run_scenario("forward", seconds=1.0, seed=2)["trajectory_hash"]
+    with pytest.raises(ValueError, match=r"expected shape \(6,\), got \(22,\)"):
+        env.step(np.zeros(22, np.float32))
+    with pytest.raises(ValueError, match=r"residual_joints: expected actuated joint names .*got \"LElbow\""):
+        naowalk.Env(residual_joints=["LElbow"])
+    with pytest.raises(ValueError, match="expected none for walk-direct"):
+        naowalk.Env("walk-direct", residual_joints=["LHipPitch"])
+    with pytest.raises(TypeError, match="list of joint names"):
+        naowalk.Env(residual_joints="LHipPitch")

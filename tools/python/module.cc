@@ -418,6 +418,7 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("residual_scale_rad", &envs::TaskSettings::residual_scale_rad)
       .def_readwrite("effort_weight", &envs::TaskSettings::effort_weight)
       .def_readwrite("fall_penalty", &envs::TaskSettings::fall_penalty)
+      .def_readwrite("residual_joints", &envs::TaskSettings::residual_joints)
       .def_property(
           "task", [](const envs::TaskSettings& s) { return std::string(envs::ToString(s.task)); },
           [](envs::TaskSettings& s, const std::string& t) { s.task = envs::ParseTask(t); });
@@ -438,6 +439,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("action_low", [](const envs::WalkEnv& e) { return ToArray(e.action_low()); })
       .def_property_readonly("action_high", [](const envs::WalkEnv& e) { return ToArray(e.action_high()); })
       .def_property_readonly("observation_names", &envs::WalkEnv::ObservationNames)
+      .def_property_readonly("action_joints", &envs::WalkEnv::action_joints)
       .def(
           "reset",
           [](envs::WalkEnv& e, std::optional<uint64_t> seed) {

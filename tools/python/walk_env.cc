@@ -53,7 +53,20 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   CheckRange("fall_penalty", s.fall_penalty, 0.0, 1e6);
   const sim::RobotModel& model = *spec_.model;
   const int n = static_cast<int>(model.actuated_joints.size());
-  action_size_ = n;
+  joint_count_ = n;
+  if (s.residual_joints.empty()) {
+    for (int i = 0; i < n; ++i) action_joint_.push_back(i);
+  } else {
+    if (s.task != Task::kWalkResidual)
+      throw std::invalid_argument("naowalk env: residual_joints: expected none for walk-direct (its action is every "
+                                  "joint's target), got " + std::to_string(s.residual_joints.size()));
+    for (const std::string& name : s.residual_joints) {
+      const int i = model.FindActuated(name);
+      if (i < 0) throw std::invalid_argument("naowalk env: residual_joints: expected actuated joint names of " + model.source + ", got \"" + name + "\"");
+      action_joint_.push_back(i);
+    }
+  }
+  action_size_ = static_cast<int>(action_joint_.size());
   observation_size_ = 2 * n + kSensorExtras + (s.task == Task::kWalkResidual ? n + kEngineExtras : 0);
   episode_ticks_ = std::lround(s.episode_seconds / spec_.world.physics.step_s);
   for (int i = 0; i < n; ++i) {
@@ -62,8 +75,10 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
     joint_lower_rad_.push_back(limited ? joint.lower_rad : -M_PI);
     joint_upper_rad_.push_back(limited ? joint.upper_rad : M_PI);
     velocity_limit_radps_.push_back(joint.velocity_limit_radps > 0 ? joint.velocity_limit_radps : 1.0);
-    action_low_.push_back(s.task == Task::kWalkResidual ? -1.0f : static_cast<float>(joint_lower_rad_.back()));
-    action_high_.push_back(s.task == Task::kWalkResidual ? 1.0f : static_cast<float>(joint_upper_rad_.back()));
+  }
+  for (int i : action_joint_) {
+    action_low_.push_back(s.task == Task::kWalkResidual ? -1.0f : static_cast<float>(joint_lower_rad_[i]));
+    action_high_.push_back(s.task == Task::kWalkResidual ? 1.0f : static_cast<float>(joint_upper_rad_[i]));
   }
   out_.q_target.assign(n, 0.0);
   out_.joint_velocity_radps.assign(n, 0.0);
@@ -130,7 +145,7 @@ void WalkEnv::CheckAction(const float* action) const {
   for (int i = 0; i < action_size_; ++i)
     if (!std::isfinite(action[i]))
       throw std::invalid_argument("naowalk env: action[" + std::to_string(i) + "] (" +
-                                  spec_.model->joints[spec_.model->actuated_joints[i]].name +
+                                  spec_.model->joints[spec_.model->actuated_joints[action_joint_[i]]].name +
                                   "): expected a finite number, got " + std::to_string(action[i]));
 }
 
@@ -149,21 +164,24 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
   double effort = 0.0;
   if (spec_.settings.task == Task::kWalkResidual) {
     controller_.Tick(sensors, spec_.scenario.CommandAt(t, spec_.params), out_);
-    for (int i = 0; i < action_size_; ++i) {
-      const double a = std::clamp(static_cast<double>(action[i]), -1.0, 1.0);
+    for (int i = 0; i < joint_count_; ++i) q_target_rad_[i] = out_.q_target[i];
+    for (int k = 0; k < action_size_; ++k) {
+      const int i = action_joint_[k];
+      const double a = std::clamp(static_cast<double>(action[k]), -1.0, 1.0);
       effort += a * a;
       q_target_rad_[i] = std::clamp(out_.q_target[i] + spec_.settings.residual_scale_rad * a, joint_lower_rad_[i],
                                     joint_upper_rad_[i]);
     }
+    effort /= action_size_;
   } else {
     for (int i = 0; i < action_size_; ++i)
       q_target_rad_[i] = std::clamp(static_cast<double>(action[i]), joint_lower_rad_[i], joint_upper_rad_[i]);
   }
   servo_.Compute(sensors.joint_angle_rad, q_target_rad_, velocity_radps_);
   if (spec_.settings.task == Task::kWalkDirect)
-    for (int i = 0; i < action_size_; ++i) {
+    for (int i = 0; i < joint_count_; ++i) {
       const double v = velocity_radps_[i] / velocity_limit_radps_[i];
-      effort += v * v;
+      effort += v * v / joint_count_;
     }
   world.SetJointTargets(q_target_rad_);
   world.SetJointVelocityCommands(velocity_radps_);
@@ -178,7 +196,7 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
   const double dx = dead ? 0.0 : x - x_previous_m_;
   x_previous_m_ = dead ? x_previous_m_ : x;
   distance_x_m_ += dx;
-  result.reward = dx / step_s - spec_.settings.effort_weight * effort / action_size_ -
+  result.reward = dx / step_s - spec_.settings.effort_weight * effort -
                   (fell_ ? spec_.settings.fall_penalty : 0.0);
   result.terminated = fell_;
   result.truncated = !fell_ && tick_ >= episode_ticks_;
@@ -190,7 +208,7 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
 
 void WalkEnv::WriteObservation(float* obs) const {
   const sim::SensorReadings& s = world_->sensors();
-  const int n = action_size_;
+  const int n = joint_count_;
   float* o = obs;
   // A dead world's perception may hold NaN: the observation stays finite (zeros there).
   auto put = [&o](double v) { *o++ = std::isfinite(v) ? static_cast<float>(v) : 0.0f; };

@@ -47,6 +47,9 @@ struct TaskSettings {
   double effort_weight = 0.05;
   // Subtracted once when the robot falls; ~ the reward of a few seconds of walking, 0 to 100.
   double fall_penalty = 5.0;
+  // walk-residual: the joints the action moves, in action order (empty: every actuated joint,
+  // model order). Fewer joints explore less and learn faster.
+  std::vector<std::string> residual_joints;
 };
 
 // Everything a WalkEnv needs, loaded and validated by the caller (the Python module).
@@ -73,6 +76,8 @@ class WalkEnv {
 
   int observation_size() const { return observation_size_; }
   int action_size() const { return action_size_; }
+  // Actuated joint index of each action component.
+  const std::vector<int>& action_joints() const { return action_joint_; }
   // Bounds of each action component: [-1, 1] (residual) or the joint limits (rad, direct).
   const std::vector<float>& action_low() const { return action_low_; }
   const std::vector<float>& action_high() const { return action_high_; }
@@ -108,7 +113,9 @@ class WalkEnv {
   void WriteObservation(float* obs) const;
 
   EnvSpec spec_;
+  int joint_count_ = 0;
   int action_size_ = 0;
+  std::vector<int> action_joint_;  // action component -> actuated joint
   int observation_size_ = 0;
   long episode_ticks_ = 0;
   std::vector<float> action_low_, action_high_;

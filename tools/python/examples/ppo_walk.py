@@ -5,7 +5,7 @@
 
 Task walk-residual (naowalk.VectorEnv, sensor and beam noise of configs/noise_ga.yaml): the
 engine walks forward with configs/walk_forward.yaml and the policy adds bounded offsets to its
-joint targets. Reward: forward velocity minus effort and fall penalties. At the end the
+joint targets (by default those of the six sagittal leg joints). Reward: forward velocity minus effort and fall penalties. At the end the
 deterministic policy and the engine alone (zero residual) walk the 10 s forward scenario on
 the same evaluation seeds; out/ppo/ holds the learning curve (curve.csv, curve.png), the
 result (result.json) and the policy (policy.pt).
@@ -69,7 +69,7 @@ def evaluate(policy, norm, seeds, seconds, env_options):
         obs, _ = env.reset(seed=int(seed))
         while True:
             if policy is None:
-                action = np.zeros(22, np.float32)
+                action = np.zeros(env.action_space.shape, np.float32)
             else:
                 with torch.no_grad():
                     action = policy.actor(torch.from_numpy(norm(obs[None])))[0].clamp(-1, 1).numpy()
@@ -89,6 +89,8 @@ def main():
     parser.add_argument("--steps-per-env", type=int, default=128, help="rollout length per iteration")
     parser.add_argument("--episode-seconds", type=float, default=10.0)
     parser.add_argument("--residual-scale", type=float, default=0.05, help="rad per unit action")
+    parser.add_argument("--joints", choices=["sagittal", "all"], default="sagittal",
+                        help="the residual's joints: hip, knee and ankle pitch of both legs, or all 22")
     parser.add_argument("--epochs", type=int, default=4)
     parser.add_argument("--minibatch", type=int, default=256)
     parser.add_argument("--lr", type=float, default=3e-4)
@@ -102,7 +104,8 @@ def main():
 
     torch.manual_seed(args.seed)
     torch.set_num_threads(1)  # the simulator has the cores
-    env_options = dict(noise="noise_ga.yaml", residual_scale_rad=args.residual_scale)
+    env_options = dict(noise="noise_ga.yaml", residual_scale_rad=args.residual_scale,
+                       residual_joints=naowalk.SAGITTAL_LEG_JOINTS if args.joints == "sagittal" else None)
     vec = naowalk.VectorEnv(args.envs, "walk-residual", threads=args.threads, episode_seconds=args.episode_seconds,
                             **env_options)
     obs_size, action_size = vec.single_observation_space.shape[0], vec.single_action_space.shape[0]

@@ -3,7 +3,8 @@
 
 Tasks (observation, action, reward, termination: see TASKS and the README):
   walk-residual  the paper's engine walks (params from configs/walk_forward.yaml by default);
-                 the action in [-1, 1]^22 adds residual_scale_rad * action to its joint targets.
+                 the action in [-1, 1]^k adds residual_scale_rad * action to the targets of its k
+                 residual_joints (default: all 22; SAGITTAL_LEG_JOINTS are 6).
   walk-direct    the action is the 22 joint targets (rad, within the joint limits).
 """
 
@@ -25,7 +26,9 @@ TASKS = {
     "walk-direct": "action = the joint targets themselves (rad)",
 }
 
-_SETTINGS = ("episode_seconds", "residual_scale_rad", "effort_weight", "fall_penalty")
+_SETTINGS = ("episode_seconds", "residual_scale_rad", "effort_weight", "fall_penalty", "residual_joints")
+# The sagittal leg joints: a residual there changes the stride, not the lateral balance.
+SAGITTAL_LEG_JOINTS = ["LHipPitch", "LKneePitch", "LAnklePitch", "RHipPitch", "RKneePitch", "RAnklePitch"]
 
 
 def _spec(task, robot=None, params="walk_forward.yaml", scenario="forward", config=None, timing=None, noise=None,
@@ -39,7 +42,14 @@ def _spec(task, robot=None, params="walk_forward.yaml", scenario="forward", conf
         if key not in _SETTINGS:
             raise TypeError("naowalk: Env: unknown option %r; expected one of robot, params, scenario, config, "
                             "timing, noise, render_mode, render_size, camera, %s" % (key, ", ".join(_SETTINGS)))
-        setattr(task_settings, key, float(value))
+        if key == "residual_joints":
+            if value is None:
+                continue
+            if isinstance(value, str) or not all(isinstance(name, str) for name in value):
+                raise TypeError("naowalk: Env: residual_joints: expected a list of joint names, got %r" % (value,))
+            task_settings.residual_joints = list(value)
+        else:
+            setattr(task_settings, key, float(value))
     walk_params = naowalk.load_walk_params(params)
     model = naowalk.load_robot(walk_params.robot_type if robot is None else robot)
     world_config, scenario = naowalk._apply_noise(noise, naowalk.load_world_config(config, timing),
@@ -56,6 +66,7 @@ class Env(_EnvBase):
 
     Env(task, robot=None, params="walk_forward.yaml", scenario="forward", config=None, timing=None,
         noise=None, episode_seconds=10, residual_scale_rad=0.05, effort_weight=0.05, fall_penalty=5,
+        residual_joints=None,
         render_mode=None, render_size=(320, 240), camera="follow")
 
     reset(seed=None, options=None) -> (obs, info); step(action) -> (obs, reward, terminated,
