@@ -29,7 +29,7 @@ def best_rate(run, steps, repeats):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--steps", type=int, default=2500, help="ticks per measurement (default 2500 = 50 s)")
-    parser.add_argument("--envs", type=int, default=8, help="environments of the VectorEnv rows (default 8)")
+    parser.add_argument("--envs", type=int, default=16, help="environments of the VectorEnv rows (default 16)")
     parser.add_argument("--repeats", type=int, default=3, help="measurements per row, best kept (default 3)")
     args = parser.parse_args()
     steps, repeats, n = args.steps, args.repeats, args.envs

@@ -5,7 +5,7 @@
 
 Task walk-residual (naowalk.VectorEnv, sensor and beam noise of configs/noise_ga.yaml): the
 engine walks forward with configs/walk_forward.yaml and the policy adds bounded offsets to its
-joint targets (by default those of the six sagittal leg joints). Reward: forward velocity minus effort and fall penalties. At the end the
+joint targets (all 22 by default; --joints sagittal: the six sagittal leg joints). Reward: forward velocity minus effort and fall penalties. At the end the
 deterministic policy and the engine alone (zero residual) walk the 10 s forward scenario on
 the same evaluation seeds; out/ppo/ holds the learning curve (curve.csv, curve.png), the
 result (result.json) and the policy (policy.pt).
@@ -88,13 +88,13 @@ def main():
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--steps-per-env", type=int, default=128, help="rollout length per iteration")
     parser.add_argument("--episode-seconds", type=float, default=10.0)
-    parser.add_argument("--residual-scale", type=float, default=0.05, help="rad per unit action")
-    parser.add_argument("--joints", choices=["sagittal", "all"], default="sagittal",
+    parser.add_argument("--residual-scale", type=float, default=0.1, help="rad per unit action")
+    parser.add_argument("--joints", choices=["sagittal", "all"], default="all",
                         help="the residual's joints: hip, knee and ankle pitch of both legs, or all 22")
     parser.add_argument("--epochs", type=int, default=4)
     parser.add_argument("--minibatch", type=int, default=256)
-    parser.add_argument("--lr", type=float, default=3e-4)
-    parser.add_argument("--init-log-std", type=float, default=-2.0,
+    parser.add_argument("--lr", type=float, default=1e-3)
+    parser.add_argument("--init-log-std", type=float, default=-1.6,
                         help="initial exploration (log of the action std); larger explores more and falls more")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--eval-seeds", type=int, default=10, help="evaluation episodes (seeds 1000...)")
