@@ -74,6 +74,9 @@ def test_reset_without_seed_continues_the_seed_stream():
 
 def test_episode_truncates_after_episode_seconds_then_needs_reset():
     env = naowalk.Env(episode_seconds=0.1)
+    with pytest.raises(ValueError, match="reset"):
+        env.step(np.zeros(22, np.float32))
+    assert env.world.time_s == 0.0
     env.reset(seed=1)
     zeros = np.zeros(22, np.float32)
     flags = [env.step(zeros)[3] for _ in range(5)]
@@ -136,6 +139,7 @@ def test_bad_options_raise():
 @pytest.mark.skipif(not naowalk.has_renderer, reason="naowalk built without OSMesa")
 def test_render_gives_an_rgb_array():
     env = naowalk.Env(render_mode="rgb_array", render_size=(160, 120))
+    assert env.render().shape == (120, 160, 3), "before reset: the robot at the origin"
     env.reset(seed=0)
     frame = env.render()
     assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8

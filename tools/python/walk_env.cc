@@ -80,6 +80,9 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
     action_low_.push_back(s.task == Task::kWalkResidual ? -1.0f : static_cast<float>(joint_lower_rad_[i]));
     action_high_.push_back(s.task == Task::kWalkResidual ? 1.0f : static_cast<float>(joint_upper_rad_[i]));
   }
+  // A world from the start, so that world(), render and info work before the first Reset().
+  world_ = std::make_unique<sim::World>(spec_.model, spec_.world, 0);
+  world_seed_ = 0;
   out_.q_target.assign(n, 0.0);
   out_.joint_velocity_radps.assign(n, 0.0);
   q_target_rad_.assign(n, 0.0);
