@@ -17,7 +17,7 @@ ga:
   mutation_sigma_fraction: 0.1
 bounds:
   - {name: step_x_m,       min: -0.02, max: 0.02, initial: 0}
-  - {name: step_y_m,       min: 0.01, max: 0.1, initial: 0.04}
+  - {name: step_y_m,       min: 0.01, max: 0.08, initial: 0.04}
   - {name: step_theta_rad, min: -0.02, max: 0.02, initial: 0}
   - {name: z_swing_m,      min: 0.01, max: 0.06, initial: 0.035}
   - {name: t_ss_s,         min: 0.10, max: 0.30, initial: 0.14}
