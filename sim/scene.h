@@ -33,7 +33,7 @@ struct SceneOverlay {
   std::vector<std::array<double, 3>> zmp_trace;          // recent ZMP positions (z = 0)
   int support_foot = -1;                                 // -1 none, 0 left, 1 right
   std::array<double, 3> support_foot_p_W{0.0, 0.0, 0.0};
-  std::string phase;                                     // "idle", "init", "ss", "ds"
+  std::string phase;  // the walk phase as walk::ToString names it: "Idle", "Initialize", "SingleSupport", "DoubleSupport"
   double speed_x_mps = 0.0;
 };
 

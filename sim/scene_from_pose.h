@@ -11,6 +11,12 @@
 
 namespace naowalk::sim {
 
+// The two steps World::Snapshot() and SceneFromPose() share, so their scenes cannot drift
+// apart: one SceneShape per visual of `link` (per collision if it has no visual) at link pose
+// T_WL, appended in order; and the torso position and heading from the torso pose T_WT.
+void AppendLinkShapes(const LinkSpec& link, const Eigen::Isometry3d& T_WL, SceneSnapshot* scene);
+void SetSceneTorso(const Eigen::Isometry3d& T_WT, SceneSnapshot* scene);
+
 // The snapshot of `model` with its root link (links[0], the torso in every naowalk model) at
 // `T_W_root` in the world frame W (metres) and its actuated joints at `joint_angles` (rad,
 // model order, size == model.actuated_joints.size()). Per link, in link order, one SceneShape
@@ -18,12 +24,6 @@ namespace naowalk::sim {
 // p_WS/q_WS the shape frame T_W_root * T_RL * T_LS. torso_p_W is the root link origin,
 // torso_yaw_rad the heading of its x axis, time_s is copied, the overlay is left empty.
 // Throws std::invalid_argument if joint_angles has the wrong size or a value is not finite.
-// The two steps World::Snapshot() and SceneFromPose() share, so their scenes cannot drift
-// apart: one SceneShape per visual of `link` (per collision if it has no visual) at link pose
-// T_WL, appended in order; and the torso position and heading from the torso pose T_WT.
-void AppendLinkShapes(const LinkSpec& link, const Eigen::Isometry3d& T_WL, SceneSnapshot* scene);
-void SetSceneTorso(const Eigen::Isometry3d& T_WT, SceneSnapshot* scene);
-
 SceneSnapshot SceneFromPose(const RobotModel& model, const Eigen::Isometry3d& T_W_root,
                             const std::vector<double>& joint_angles, double time_s);
 

@@ -40,7 +40,7 @@ struct Session {
   AgentResult result;
   testing::ReplayReport report;
   int rows = 0;
-  double first_com_est_x = 0, last_com_est_x = 0;
+  double first_pelvis_est_x = 0, last_pelvis_est_x = 0;
 };
 
 Session Play(const std::string& transcript, Fault fault = Fault::kNone, size_t fault_at = 0, double seconds = -1,
@@ -56,8 +56,8 @@ Session Play(const std::string& transcript, Fault fault = Fault::kNone, size_t f
   options.timeout_s = timeout_s;
   Session s;
   options.on_tick = [&](const loop::TickView& v) {
-    if (s.rows == 0) s.first_com_est_x = v.output.telemetry.com_est.x();
-    s.last_com_est_x = v.output.telemetry.com_est.x();
+    if (s.rows == 0) s.first_pelvis_est_x = v.output.telemetry.pelvis_est.x();
+    s.last_pelvis_est_x = v.output.telemetry.pelvis_est.x();
     ++s.rows;
   };
   s.result = RunAgent(*robot.model, robot.joints, scenario, params, controller, options);
@@ -104,7 +104,7 @@ TEST(AgentSession, WithoutMyposTheSummaryComesFromOdometry) {
   EXPECT_EQ(s.result.walk_ticks, 150);
   EXPECT_FALSE(s.result.ground_truth_from_server);
   // The controller's own estimate of how far its COM went, from its first to its last tick.
-  EXPECT_NEAR(s.result.summary.distance_x_m, s.last_com_est_x - s.first_com_est_x, 1e-9);
+  EXPECT_NEAR(s.result.summary.distance_x_m, s.last_pelvis_est_x - s.first_pelvis_est_x, 1e-9);
   EXPECT_NE(s.result.summary.distance_x_m, 0.0);
 }
 

@@ -42,7 +42,7 @@ DPI = 120
 
 ESTIMATOR_COLUMNS = ("t", "truth", "measured", "estimate")
 CONTROLLER_COLUMNS = ("t", "reference", "output", "control")
-WALK_COLUMNS = ("t", "phase", "com_ref_x", "com_ref_y", "com_est_x", "com_est_y",
+WALK_COLUMNS = ("t", "phase", "pelvis_ref_x", "pelvis_ref_y", "pelvis_est_x", "pelvis_est_y",
                 "com_true_x", "com_true_y", "zmp_ref_x", "zmp_ref_y", "zmp_meas_x",
                 "zmp_meas_y", "lfoot_x", "lfoot_y", "lfoot_yaw", "rfoot_x", "rfoot_y",
                 "rfoot_yaw")
@@ -206,9 +206,9 @@ def plot_walk(args):
     phase = log.strings("phase")
     v = {name: log.numbers(name) for name in WALK_COLUMNS if name not in ("t", "phase")}
     # (column prefix, legend label, line style, colour)
-    com = [("com_ref", "COM reference", "--", "black"),
-           ("com_est", "COM estimate", "-", "tab:blue"),
-           ("com_true", "COM true", "-", "tab:green")]
+    com = [("pelvis_ref", "pelvis (hip midpoint) reference", "--", "black"),
+           ("pelvis_est", "pelvis estimate", "-", "tab:blue"),
+           ("com_true", "whole-body COM, true", "-", "tab:green")]
     zmp = [("zmp_ref", "ZMP reference", "--", "darkred"),
            ("zmp_meas", "ZMP measured", "-", "tab:red")]
 

@@ -2,12 +2,13 @@
 # The omnidirectional speed map (README): the fastest stable walk in 8 directions and the
 # fastest turn in place, in SimSpark's timing.
 #
-#   tools/speed_map.sh tune       GA per direction (configs/map/ga_<dir>.yaml, from
-#                                 configs/walk_map_<dir>.yaml) into runs/map/<dir>; the best set
-#                                 replaces configs/walk_map_<dir>.yaml. The right-hand
-#                                 directions and the right turn are the mirrored left sets.
+#   tools/speed_map.sh tune [DIR...]  a GA per direction (all five, or those named:
+#                     forward_left left back_left backward turn_left), configs/map/ga_<dir>.yaml
+#                     from configs/walk_map_<dir>.yaml, into runs/map/<dir>; the best set
+#                     replaces configs/walk_map_<dir>.yaml. The right-hand directions and the
+#                     right turn are the mirrored left sets.
 #   tools/speed_map.sh validate   every set over 20 fresh noise seeds: out/speed_map.csv, a
-#                                 markdown table, and docs/speed_map.png (tools/plot.py speed-map).
+#                     markdown table, and docs/speed_map.png (tools/plot.py speed-map).
 #   tools/speed_map.sh            both.
 # Forward is configs/walk_forward_ga.yaml on the paper's forward scenario (tuned on its own).
 set -euo pipefail
@@ -16,6 +17,13 @@ cd "$root"
 naowalk=${NAOWALK:-$root/build/tools/naowalk}
 what=${1:-all}
 tuned=(forward_left left back_left backward turn_left)
+if [ "$what" = tune ] && [ $# -gt 1 ]; then
+  shift
+  for d in "$@"; do
+    [ -f "configs/map/ga_$d.yaml" ] || { echo "speed_map: expected one of ${tuned[*]}, got '$d'" >&2; exit 2; }
+  done
+  tuned=("$@")
+fi
 declare -A mirror_of=([forward_right]=forward_left [right]=left [back_right]=back_left [turn_right]=turn_left)
 
 # Copies a walk parameter file with step_y_m and step_theta_rad negated (the robot's mirror).

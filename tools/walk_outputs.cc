@@ -63,7 +63,7 @@ WalkOutputs::WalkOutputs(const common::CliArgs& a, const sim::RobotModel& model,
   }
   for (int idx : model.actuated_joints) joint_names_.push_back(model.joints[idx].name);
   if (!log_path_.empty()) {
-    log_ = "t,phase,com_ref_x,com_ref_y,com_est_x,com_est_y,com_true_x,com_true_y,zmp_ref_x,zmp_ref_y,"
+    log_ = "t,phase,pelvis_ref_x,pelvis_ref_y,pelvis_est_x,pelvis_est_y,com_true_x,com_true_y,zmp_ref_x,zmp_ref_y,"
            "zmp_meas_x,zmp_meas_y,lfoot_x,lfoot_y,lfoot_yaw,rfoot_x,rfoot_y,rfoot_yaw,support";
     for (const auto& n : joint_names_) log_ += ",q_target_" + n;
     for (const auto& n : joint_names_) log_ += ",q_" + n;
@@ -132,7 +132,7 @@ void WalkOutputs::OnTick(const loop::TickView& v) {
   if (!log_path_.empty()) {
     const Eigen::Vector3d com_start = T_start_.inverse() * truth.p_WCom;
     log_ += FormatDouble(v.time_s) + "," + t.phase + ",";
-    std::vector<double> row{t.com_ref.x(), t.com_ref.y(), t.com_est.x(), t.com_est.y(), com_start.x(), com_start.y(),
+    std::vector<double> row{t.pelvis_ref.x(), t.pelvis_ref.y(), t.pelvis_est.x(), t.pelvis_est.y(), com_start.x(), com_start.y(),
                             t.zmp_ref.x(), t.zmp_ref.y(), t.zmp_meas.x(), t.zmp_meas.y(), t.left_foot.x(),
                             t.left_foot.y(), t.left_foot.z(), t.right_foot.x(), t.right_foot.y(), t.right_foot.z(),
                             static_cast<double>(t.support_foot)};

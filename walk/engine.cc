@@ -328,8 +328,8 @@ void WalkEngine::FillOutput(const Reference& ref, EngineOutput* out) const {
   out->support_foot = support_;
   out->phase_time_s = machine_.phase_time_s();
   out->step_count = step_count_;
-  out->com_ref_W = Eigen::Vector3d(ref.x_des[0][0], ref.x_des[1][0], ref.z_c_m);
-  out->com_est_W = Eigen::Vector3d(kf_[0].x()[0], kf_[1].x()[0], ref.z_c_m);
+  out->pelvis_ref_W = Eigen::Vector3d(ref.x_des[0][0], ref.x_des[1][0], ref.z_c_m);
+  out->pelvis_est_W = Eigen::Vector3d(kf_[0].x()[0], kf_[1].x()[0], ref.z_c_m);
   out->zmp_ref_W = ref.zmp_W;
   out->zmp_meas_W = zmp_meas_;
   out->left_foot_W = Eigen::Vector3d(ref.feet[0][0], ref.feet[0][1], ref.feet[0][3]);

@@ -53,8 +53,8 @@ struct EngineOutput {
   int step_count = 0;
   // Lower-body point (hip midpoint, x_c of the model) reference and Kalman estimate in W (m);
   // z is the planned hip height.
-  Eigen::Vector3d com_ref_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d com_est_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d pelvis_ref_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d pelvis_est_W = Eigen::Vector3d::Zero();
   Eigen::Vector2d zmp_ref_W = Eigen::Vector2d::Zero();
   // Force-weighted centre of pressure of the feet in contact (planned foot poses); the last
   // value is held while no foot reports contact.

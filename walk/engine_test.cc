@@ -145,7 +145,7 @@ void WalkThenStop(const WalkParams& p, const WalkCommand& cmd, double walk_s, En
     const EngineOutput out = loop.Tick(c);
     ASSERT_TRUE(AllFinite(out.q_target)) << k;
     ASSERT_FALSE(out.fault) << k;
-    ASSERT_TRUE(out.com_ref_W.allFinite() && out.com_est_W.allFinite());
+    ASSERT_TRUE(out.pelvis_ref_W.allFinite() && out.pelvis_est_W.allFinite());
     if (out.phase != prev || out.step_count != prev_steps) {
       // Every phase change, and every new step, is a row of the transition table.
       bool ok = false;
@@ -171,14 +171,14 @@ TEST(WalkEngine, WalksForwardThenStopsWithFeetSideBySide) {
   EXPECT_GT(walked.step_count, 15);
   EXPECT_GT(walked.left_foot_W.x(), 0.4);
   EXPECT_GT(walked.right_foot_W.x(), 0.4);
-  EXPECT_GT(walked.com_ref_W.x(), 0.4);
+  EXPECT_GT(walked.pelvis_ref_W.x(), 0.4);
   EXPECT_EQ(stopped.phase, WalkPhase::kIdle);
   EXPECT_NEAR(stopped.left_foot_W.x(), stopped.right_foot_W.x(), kSideBySideTolerance);
   EXPECT_NEAR(stopped.left_foot_W.z(), stopped.right_foot_W.z(), kSideBySideTolerance);
   EXPECT_NEAR(stopped.left_foot_W.y() - stopped.right_foot_W.y(), p.foot_separation_m,
               kSideBySideTolerance);
   // The COM reference ends centred between the feet.
-  EXPECT_NEAR(stopped.com_ref_W.y(), 0.5 * (stopped.left_foot_W.y() + stopped.right_foot_W.y()),
+  EXPECT_NEAR(stopped.pelvis_ref_W.y(), 0.5 * (stopped.left_foot_W.y() + stopped.right_foot_W.y()),
               0.01);
   std::printf("5 s forward: %d steps, feet at x = %.3f / %.3f m\n", walked.step_count,
               walked.left_foot_W.x(), walked.right_foot_W.x());
@@ -195,7 +195,7 @@ TEST(WalkEngine, DoubleSupportWalkAndTurn) {
   EngineOutput walked, stopped;
   WalkThenStop(p, cmd, 4.0, &walked, &stopped);
   EXPECT_LT(walked.left_foot_W.z(), -0.5);  // turned right (clockwise)
-  EXPECT_LT(walked.com_ref_W.y(), -0.05);   // drifted right
+  EXPECT_LT(walked.pelvis_ref_W.y(), -0.05);   // drifted right
   EXPECT_EQ(stopped.phase, WalkPhase::kIdle);
   EXPECT_NEAR(stopped.left_foot_W.z(), stopped.right_foot_W.z(), kSideBySideTolerance);
 }
@@ -234,7 +234,7 @@ TEST(WalkEngine, ClosedLoopStaysOnReferenceForEveryFeedbackGain) {
       WalkCommand cmd = c.cmd;
       cmd.walk = k < 450;
       const EngineOutput out = loop.Tick(cmd);
-      max_err = std::max(max_err, (out.com_est_W - out.com_ref_W).head<2>().norm());
+      max_err = std::max(max_err, (out.pelvis_est_W - out.pelvis_ref_W).head<2>().norm());
       clamped += out.ik_clamped;
     }
     std::printf("feedback_gain %.1f: max |estimate - reference| %.4f m\n", gain, max_err);
@@ -254,7 +254,7 @@ TEST(WalkEngine, DeterministicBitIdentical) {
     const EngineOutput oa = a.Tick(cmd);
     const EngineOutput ob = b.Tick(cmd);
     ASSERT_EQ(std::memcmp(oa.q_target.data(), ob.q_target.data(), sizeof(JointVector)), 0) << k;
-    ASSERT_EQ(std::memcmp(oa.com_est_W.data(), ob.com_est_W.data(), 3 * sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(oa.pelvis_est_W.data(), ob.pelvis_est_W.data(), 3 * sizeof(double)), 0);
     ASSERT_EQ(oa.phase, ob.phase);
   }
 }

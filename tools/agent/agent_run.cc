@@ -77,9 +77,9 @@ class TruthEstimate {
       const Eigen::Matrix3d R_W_odometry = T_W_start_.linear();
       yaw_rad_ = Yaw(R_W_odometry) + yaw;
       truth.T_WT.linear() = R_W_odometry * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_tilt;
-      truth.T_WT.translation() = T_W_start_ * Eigen::Vector3d(t.com_est.x(), t.com_est.y(), 0.0) +
+      truth.T_WT.translation() = T_W_start_ * Eigen::Vector3d(t.pelvis_est.x(), t.pelvis_est.y(), 0.0) +
                                  Eigen::Vector3d(0, 0, stand_height_m_);
-      truth.p_WCom = T_W_start_ * t.com_est;
+      truth.p_WCom = T_W_start_ * t.pelvis_est;
     }
     for (int side = 0; side < 2; ++side) {
       const Eigen::Vector3d& f = side == 0 ? t.left_foot : t.right_foot;

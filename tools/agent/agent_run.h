@@ -13,7 +13,7 @@
 // they first show in P_k+2: the cycle that naowalk's world reproduces (closed_loop.h).
 //
 // Scoring: the server's ground truth when it sends the robot's own pose (a See carrying both
-// mypos and myorien), else the controller's odometry (ControllerTelemetry's com_est and foot
+// mypos and myorien), else the controller's odometry (ControllerTelemetry's pelvis_est and foot
 // yaws). Falls: the torso below the fall height (ground truth only), or the accelerometer's
 // up direction, averaged over 0.5 s, tilted past the fall limit (both).
 #pragma once

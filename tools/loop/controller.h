@@ -20,8 +20,10 @@ struct ControllerTelemetry {
   const char* phase = "";
   int support_foot = -1;  // 0 left, 1 right, -1 none
   int step_count = 0;
-  Eigen::Vector3d com_ref = Eigen::Vector3d::Zero();
-  Eigen::Vector3d com_est = Eigen::Vector3d::Zero();
+  // The pelvis (hip midpoint, the LIPM's lower-body point; not the whole-body COM): the
+  // reference and the estimate, in the controller's odometry frame (m).
+  Eigen::Vector3d pelvis_ref = Eigen::Vector3d::Zero();
+  Eigen::Vector3d pelvis_est = Eigen::Vector3d::Zero();
   Eigen::Vector2d zmp_ref = Eigen::Vector2d::Zero();
   Eigen::Vector2d zmp_meas = Eigen::Vector2d::Zero();
   Eigen::Vector3d left_foot = Eigen::Vector3d::Zero();   // (x, y, yaw)

@@ -118,8 +118,8 @@ void PaperWalkController::Tick(const sim::SensorReadings& sensors, const walk::W
                        ? (last_.support_foot == walk::Foot::kLeft ? 0 : 1)
                        : -1;
   t.step_count = last_.step_count;
-  t.com_ref = last_.com_ref_W;
-  t.com_est = last_.com_est_W;
+  t.pelvis_ref = last_.pelvis_ref_W;
+  t.pelvis_est = last_.pelvis_est_W;
   t.zmp_ref = last_.zmp_ref_W;
   t.zmp_meas = last_.zmp_meas_W;
   t.left_foot = last_.left_foot_W;
