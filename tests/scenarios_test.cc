@@ -74,7 +74,7 @@ TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
   ClosedLoop quiet(Nao(), sim::WorldConfig{});
   const RunSummary s = quiet.Run(r.scenario, controller, r.params, RunOptions{});
   EXPECT_FALSE(s.fell);
-  EXPECT_GT(s.mean_speed_x_mps, 0.7);  // measured 0.74
+  EXPECT_GT(s.mean_speed_x_mps, 0.78);  // measured 0.820
   ClosedLoop noisy(Nao(), NoisyWorld(r.scenario));
   for (uint64_t seed : {1001u, 1002u, 1003u}) {
     SCOPED_TRACE(seed);
@@ -82,7 +82,7 @@ TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
     options.seed = seed;
     const RunSummary n = noisy.Run(r.scenario, controller, r.params, options);
     EXPECT_FALSE(n.fell);
-    EXPECT_GT(n.mean_speed_x_mps, 0.65);
+    EXPECT_GT(n.mean_speed_x_mps, 0.75);  // measured 0.80-0.84
   }
 }
 
