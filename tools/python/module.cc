@@ -419,6 +419,12 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("effort_weight", &envs::TaskSettings::effort_weight)
       .def_readwrite("fall_penalty", &envs::TaskSettings::fall_penalty)
       .def_readwrite("residual_joints", &envs::TaskSettings::residual_joints)
+      .def_readwrite("step_scale_x_m", &envs::TaskSettings::step_scale_x_m)
+      .def_readwrite("step_scale_y_m", &envs::TaskSettings::step_scale_y_m)
+      .def_readwrite("step_scale_theta_rad", &envs::TaskSettings::step_scale_theta_rad)
+      .def_property(
+          "residual", [](const envs::TaskSettings& s) { return std::string(envs::ToString(s.residual)); },
+          [](envs::TaskSettings& s, const std::string& r) { s.residual = envs::ParseResidual(r); })
       .def_property(
           "task", [](const envs::TaskSettings& s) { return std::string(envs::ToString(s.task)); },
           [](envs::TaskSettings& s, const std::string& t) { s.task = envs::ParseTask(t); });
@@ -440,6 +446,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("action_high", [](const envs::WalkEnv& e) { return ToArray(e.action_high()); })
       .def_property_readonly("observation_names", &envs::WalkEnv::ObservationNames)
       .def_property_readonly("action_joints", &envs::WalkEnv::action_joints)
+      .def_property_readonly("action_names", &envs::WalkEnv::action_names)
       .def(
           "reset",
           [](envs::WalkEnv& e, std::optional<uint64_t> seed) {

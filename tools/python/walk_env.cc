@@ -41,6 +41,22 @@ Task ParseTask(const std::string& name) {
 
 const char* ToString(Task task) { return task == Task::kWalkResidual ? "walk-residual" : "walk-direct"; }
 
+Residual ParseResidual(const std::string& name) {
+  if (name == "joints") return Residual::kJoints;
+  if (name == "step") return Residual::kStep;
+  if (name == "step+joints") return Residual::kStepAndJoints;
+  throw std::invalid_argument("naowalk env: residual: expected joints, step or step+joints, got \"" + name + "\"");
+}
+
+const char* ToString(Residual residual) {
+  switch (residual) {
+    case Residual::kJoints: return "joints";
+    case Residual::kStep: return "step";
+    case Residual::kStepAndJoints: return "step+joints";
+  }
+  return "?";
+}
+
 WalkEnv::WalkEnv(const EnvSpec& spec)
     : spec_(spec),
       controller_(*spec.model, spec.params),
@@ -51,21 +67,38 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   CheckRange("residual_scale_rad", s.residual_scale_rad, 0.0, 1.0);
   CheckRange("effort_weight", s.effort_weight, 0.0, 100.0);
   CheckRange("fall_penalty", s.fall_penalty, 0.0, 1e6);
+  CheckRange("step_scale_x_m", s.step_scale_x_m, 0.0, 0.1);
+  CheckRange("step_scale_y_m", s.step_scale_y_m, 0.0, 0.1);
+  CheckRange("step_scale_theta_rad", s.step_scale_theta_rad, 0.0, 0.5);
   const sim::RobotModel& model = *spec_.model;
   const int n = static_cast<int>(model.actuated_joints.size());
   joint_count_ = n;
-  if (s.residual_joints.empty()) {
-    for (int i = 0; i < n; ++i) action_joint_.push_back(i);
-  } else {
+  if (s.task == Task::kWalkDirect && s.residual != Residual::kJoints)
+    throw std::invalid_argument(std::string("naowalk env: residual: expected joints for walk-direct (its action is "
+                                            "every joint's target), got ") + ToString(s.residual));
+  if (s.residual != Residual::kJoints) {
+    step_actions_ = 3;
+    action_joint_ = {-1, -1, -1};
+    action_names_ = {"step_x_m", "step_y_m", "step_theta_rad"};
+  }
+  const bool joint_actions = s.residual != Residual::kStep;
+  if (!s.residual_joints.empty()) {
     if (s.task != Task::kWalkResidual)
       throw std::invalid_argument("naowalk env: residual_joints: expected none for walk-direct (its action is every "
                                   "joint's target), got " + std::to_string(s.residual_joints.size()));
+    if (!joint_actions)
+      throw std::invalid_argument("naowalk env: residual_joints: expected none with residual=step (use step+joints), "
+                                  "got " + std::to_string(s.residual_joints.size()));
     for (const std::string& name : s.residual_joints) {
       const int i = model.FindActuated(name);
       if (i < 0) throw std::invalid_argument("naowalk env: residual_joints: expected actuated joint names of " + model.source + ", got \"" + name + "\"");
       action_joint_.push_back(i);
     }
+  } else if (joint_actions) {
+    for (int i = 0; i < n; ++i) action_joint_.push_back(i);
   }
+  for (size_t k = step_actions_; k < action_joint_.size(); ++k)
+    action_names_.push_back(model.joints[model.actuated_joints[action_joint_[k]]].name);
   action_size_ = static_cast<int>(action_joint_.size());
   observation_size_ = 2 * n + kSensorExtras + (s.task == Task::kWalkResidual ? n + kEngineExtras : 0);
   episode_ticks_ = std::lround(s.episode_seconds / spec_.world.physics.step_s);
@@ -147,8 +180,7 @@ void WalkEnv::Reset(std::optional<uint64_t> seed, float* obs) {
 void WalkEnv::CheckAction(const float* action) const {
   for (int i = 0; i < action_size_; ++i)
     if (!std::isfinite(action[i]))
-      throw std::invalid_argument("naowalk env: action[" + std::to_string(i) + "] (" +
-                                  spec_.model->joints[spec_.model->actuated_joints[action_joint_[i]]].name +
+      throw std::invalid_argument("naowalk env: action[" + std::to_string(i) + "] (" + action_names_[i] +
                                   "): expected a finite number, got " + std::to_string(action[i]));
 }
 
@@ -166,9 +198,24 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
   const sim::SensorReadings& sensors = world.sensors();
   double effort = 0.0;
   if (spec_.settings.task == Task::kWalkResidual) {
-    controller_.Tick(sensors, spec_.scenario.CommandAt(t, spec_.params), out_);
+    const TaskSettings& s = spec_.settings;
+    walk::WalkCommand command = spec_.scenario.CommandAt(t, spec_.params);
+    if (step_actions_ > 0) {
+      double a[3];
+      for (int k = 0; k < 3; ++k) {
+        a[k] = std::clamp(static_cast<double>(action[k]), -1.0, 1.0);
+        effort += a[k] * a[k];
+      }
+      // Only a walking command moves (a stop stays a stop); a zero action leaves it bit for bit.
+      if (command.walk) {
+        command.step_x_m += s.step_scale_x_m * a[0];
+        command.step_y_m += s.step_scale_y_m * a[1];
+        command.step_theta_rad += s.step_scale_theta_rad * a[2];
+      }
+    }
+    controller_.Tick(sensors, command, out_);
     for (int i = 0; i < joint_count_; ++i) q_target_rad_[i] = out_.q_target[i];
-    for (int k = 0; k < action_size_; ++k) {
+    for (int k = step_actions_; k < action_size_; ++k) {
       const int i = action_joint_[k];
       const double a = std::clamp(static_cast<double>(action[k]), -1.0, 1.0);
       effort += a * a;

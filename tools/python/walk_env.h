@@ -3,8 +3,14 @@
 //
 // Tasks (kTask*), both in the default SimSpark timing with the agent-side servo:
 //   walk-residual  the paper's engine (loop::PaperWalkController) walks the scenario's command;
-//                  the action a in [-1, 1]^n adds residual_scale_rad * a to its joint targets
-//                  before the agent-side servo turns them into joint velocities.
+//                  the action a in [-1, 1]^k is a bounded residual (TaskSettings::residual):
+//                    joints       residual_scale_rad * a is added to the engine's joint targets
+//                                 before the agent-side servo turns them into joint velocities;
+//                    step         (step_scale_x_m, step_scale_y_m, step_scale_theta_rad) * a is
+//                                 added to the step command (step_x_m, step_y_m, step_theta_rad)
+//                                 the engine gets each tick while the scenario walks; the engine
+//                                 reads it when a step starts and clamps it to its step limits;
+//                    step+joints  both: the 3 step components first, then the joints.
 //   walk-direct    the action is the joint targets themselves (rad, within the joint limits).
 //
 // Reward per 0.02 s step: forward torso velocity (m/s, along field x)
@@ -31,15 +37,27 @@
 namespace naowalk::envs {
 
 enum class Task { kWalkResidual, kWalkDirect };
+// What a walk-residual action moves (see the file comment).
+enum class Residual { kJoints, kStep, kStepAndJoints };
 // "walk-residual" or "walk-direct"; throws std::invalid_argument naming the known tasks.
 Task ParseTask(const std::string& name);
 const char* ToString(Task task);
+// "joints", "step" or "step+joints"; throws std::invalid_argument naming the known ones.
+Residual ParseResidual(const std::string& name);
+const char* ToString(Residual residual);
 
 // Reward and episode settings, with why and a safe range.
 struct TaskSettings {
   Task task = Task::kWalkResidual;
   // Episode length (s); the forward scenario lasts 10 s. Shorter episodes learn faster.
   double episode_seconds = 10.0;
+  // walk-residual: what the action moves.
+  Residual residual = Residual::kJoints;
+  // walk-residual with a step residual: largest offset an action of +-1 adds to the step
+  // command (m, m, rad; the forward command is 0.1 m, 0, 0). 0 to 0.1 m and 0 to 0.5 rad.
+  double step_scale_x_m = 0.03;
+  double step_scale_y_m = 0.03;
+  double step_scale_theta_rad = 0.1;
   // walk-residual: largest offset (rad) an action of +-1 adds to a joint target. Larger lets the
   // policy change the gait more and fall more easily; 0.02 to 0.2.
   double residual_scale_rad = 0.05;
@@ -47,8 +65,8 @@ struct TaskSettings {
   double effort_weight = 0.05;
   // Subtracted once when the robot falls; ~ the reward of a few seconds of walking, 0 to 100.
   double fall_penalty = 5.0;
-  // walk-residual: the joints the action moves, in action order (empty: every actuated joint,
-  // model order). Fewer joints explore less and learn faster.
+  // walk-residual with a joint residual: the joints the action moves, in action order (empty:
+  // every actuated joint, model order). Fewer joints explore less and learn faster.
   std::vector<std::string> residual_joints;
 };
 
@@ -76,8 +94,10 @@ class WalkEnv {
 
   int observation_size() const { return observation_size_; }
   int action_size() const { return action_size_; }
-  // Actuated joint index of each action component.
+  // Actuated joint index of each action component (-1 for a step component).
   const std::vector<int>& action_joints() const { return action_joint_; }
+  // Name of each action component: step_x_m, step_y_m, step_theta_rad or the joint's name.
+  const std::vector<std::string>& action_names() const { return action_names_; }
   // Bounds of each action component: [-1, 1] (residual) or the joint limits (rad, direct).
   const std::vector<float>& action_low() const { return action_low_; }
   const std::vector<float>& action_high() const { return action_high_; }
@@ -115,7 +135,9 @@ class WalkEnv {
   EnvSpec spec_;
   int joint_count_ = 0;
   int action_size_ = 0;
-  std::vector<int> action_joint_;  // action component -> actuated joint
+  std::vector<int> action_joint_;  // action component -> actuated joint (-1: step component)
+  std::vector<std::string> action_names_;
+  int step_actions_ = 0;           // 3 with a step residual (the first components), else 0
   int observation_size_ = 0;
   long episode_ticks_ = 0;
   std::vector<float> action_low_, action_high_;

@@ -50,6 +50,45 @@ TEST(WalkEnv, ZeroResidualIsThePaperClosedLoopBitForBit) {
   EXPECT_GT(env.distance_x_m(), 0.1);
 }
 
+TEST(WalkEnv, ZeroStepResidualIsThePaperClosedLoopAndLongerStepsWalkFarther) {
+  EnvSpec spec = ForwardSpec(Task::kWalkResidual, 2.0);
+  spec.settings.residual = Residual::kStep;
+  WalkEnv env(spec);
+  ASSERT_EQ(env.action_size(), 3);
+  EXPECT_EQ(env.action_names()[0], "step_x_m");
+  std::vector<float> obs(env.observation_size()), action(3, 0.0f);
+  auto walk = [&] {
+    env.Reset(7, obs.data());
+    StepResult r;
+    while (!r.truncated && !r.terminated) r = env.Step(action.data(), obs.data());
+    EXPECT_FALSE(r.terminated);
+    return env.distance_x_m();
+  };
+  const double zero = walk();
+  loop::ClosedLoop closed_loop(spec.model, spec.world);
+  loop::PaperWalkController paper(*spec.model, spec.params);
+  loop::RunOptions options;
+  options.seed = 7;
+  options.seconds = 2.0;
+  const loop::RunSummary summary = closed_loop.Run(spec.scenario, paper, spec.params, options);
+  EXPECT_EQ(env.world().trajectory_hash(), summary.trajectory_hash);
+  EXPECT_DOUBLE_EQ(zero, summary.distance_x_m);
+  action[0] = 1.0f;
+  EXPECT_GT(walk(), zero + 0.02);
+}
+
+TEST(WalkEnv, StepResidualSettingsAreChecked) {
+  EnvSpec spec = ForwardSpec(Task::kWalkResidual, 1.0);
+  spec.settings.residual = Residual::kStep;
+  spec.settings.residual_joints = {"LHipPitch"};
+  EXPECT_THROW(WalkEnv{spec}, std::invalid_argument);
+  spec.settings.residual_joints.clear();
+  spec.settings.step_scale_theta_rad = 2.0;
+  EXPECT_THROW(WalkEnv{spec}, std::invalid_argument);
+  EXPECT_EQ(ParseResidual("step+joints"), Residual::kStepAndJoints);
+  EXPECT_THROW(ParseResidual("stride"), std::invalid_argument);
+}
+
 TEST(WalkEnv, NonFiniteActionIsRejectedAndChangesNothing) {
   WalkEnv env(ForwardSpec(Task::kWalkResidual, 1.0));
   std::vector<float> obs(env.observation_size()), action(env.action_size(), 0.0f);

@@ -1,13 +1,18 @@
 #!/usr/bin/env python3
 """A compact PPO (PyTorch) that learns a residual on top of the paper's walk engine.
 
-    /usr/bin/python3 tools/python/examples/ppo_walk.py [--iterations 150] [--out out/ppo]
+    /usr/bin/python3 tools/python/examples/ppo_walk.py [--residual step] [--iterations 150] [--out out/ppo]
 
 Task walk-residual (naowalk.VectorEnv, sensor and beam noise of configs/noise_ga.yaml): the
-engine walks forward with configs/walk_forward.yaml and the policy adds bounded offsets to its
-joint targets (all 22 by default; --joints sagittal: the six sagittal leg joints). Reward: forward velocity minus effort and fall penalties. At the end the
-deterministic policy and the engine alone (zero residual) walk the 10 s forward scenario on
-the same evaluation seeds; out/ppo/ holds the learning curve (curve.csv, curve.png), the
+engine walks forward with configs/walk_forward.yaml and the policy modulates it:
+  --residual step (default)  offsets of the step command (x, y, theta; +-0.03 m, +-0.03 m,
+                             +-0.1 rad), which the engine takes at each step start;
+  --residual joints          offsets of its joint targets (--residual-scale rad; all 22 joints,
+                             or --joints sagittal: the six sagittal leg joints);
+  --residual step+joints     both.
+Reward: forward velocity minus effort and fall penalties. At the end the deterministic policy
+and the engine alone (zero action) walk the 10 s forward scenario on the same evaluation seeds
+(1000..., not used in training); out/ppo/ holds the learning curve (curve.csv, curve.png), the
 result (result.json) and the policy (policy.pt).
 """
 import argparse
@@ -62,8 +67,9 @@ class ActorCritic(nn.Module):
 
 
 def evaluate(policy, norm, seeds, seconds, env_options):
-    """Mean forward speed (m/s) and falls over `seeds` of the deterministic policy (None: engine alone)."""
-    speeds, falls = [], 0
+    """Mean forward speed (m/s), falls, every speed and the mean action over `seeds` of the
+    deterministic policy (None: the engine alone)."""
+    speeds, falls, actions = [], 0, []
     env = naowalk.Env("walk-residual", episode_seconds=seconds, **env_options)
     for seed in seeds:
         obs, _ = env.reset(seed=int(seed))
@@ -73,12 +79,13 @@ def evaluate(policy, norm, seeds, seconds, env_options):
             else:
                 with torch.no_grad():
                     action = policy.actor(torch.from_numpy(norm(obs[None])))[0].clamp(-1, 1).numpy()
+            actions.append(action)
             obs, _, terminated, truncated, info = env.step(action)
             if terminated or truncated:
                 break
         falls += int(terminated)
         speeds.append(info["distance_x_m"] / info["time_s"])
-    return float(np.mean(speeds)), falls, speeds
+    return float(np.mean(speeds)), falls, speeds, np.mean(actions, 0).tolist()
 
 
 def main():
@@ -88,14 +95,17 @@ def main():
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--steps-per-env", type=int, default=128, help="rollout length per iteration")
     parser.add_argument("--episode-seconds", type=float, default=10.0)
-    parser.add_argument("--residual-scale", type=float, default=0.1, help="rad per unit action")
+    parser.add_argument("--residual", choices=naowalk.RESIDUALS, default="step",
+                        help="what the action moves: the step command, the joint targets or both")
+    parser.add_argument("--residual-scale", type=float, default=0.1, help="joint residual: rad per unit action")
     parser.add_argument("--joints", choices=["sagittal", "all"], default="all",
                         help="the residual's joints: hip, knee and ankle pitch of both legs, or all 22")
     parser.add_argument("--epochs", type=int, default=4)
     parser.add_argument("--minibatch", type=int, default=256)
     parser.add_argument("--lr", type=float, default=1e-3)
-    parser.add_argument("--init-log-std", type=float, default=-1.6,
-                        help="initial exploration (log of the action std); larger explores more and falls more")
+    parser.add_argument("--init-log-std", type=float, default=None,
+                        help="initial exploration (log of the action std; default -1 for step, -1.6 for joints); "
+                             "larger explores more and, on joints, falls more")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--eval-seeds", type=int, default=10, help="evaluation episodes (seeds 1000...)")
     parser.add_argument("--eval-seconds", type=float, default=10.0)
@@ -104,8 +114,11 @@ def main():
 
     torch.manual_seed(args.seed)
     torch.set_num_threads(1)  # the simulator has the cores
-    env_options = dict(noise="noise_ga.yaml", residual_scale_rad=args.residual_scale,
-                       residual_joints=naowalk.SAGITTAL_LEG_JOINTS if args.joints == "sagittal" else None)
+    if args.init_log_std is None:
+        args.init_log_std = -1.0 if args.residual == "step" else -1.6
+    env_options = dict(noise="noise_ga.yaml", residual=args.residual, residual_scale_rad=args.residual_scale,
+                       residual_joints=naowalk.SAGITTAL_LEG_JOINTS
+                       if args.joints == "sagittal" and args.residual != "step" else None)
     vec = naowalk.VectorEnv(args.envs, "walk-residual", threads=args.threads, episode_seconds=args.episode_seconds,
                             **env_options)
     obs_size, action_size = vec.single_observation_space.shape[0], vec.single_action_space.shape[0]
@@ -181,19 +194,24 @@ def main():
             recent_speeds, recent_returns = [], []
 
     seeds = range(1000, 1000 + args.eval_seeds)
-    base_speed, base_falls, base_all = evaluate(None, norm, seeds, args.eval_seconds, env_options)
-    learned_speed, learned_falls, learned_all = evaluate(model, norm, seeds, args.eval_seconds, env_options)
+    base_speed, base_falls, base_all, _ = evaluate(None, norm, seeds, args.eval_seconds, env_options)
+    learned_speed, learned_falls, learned_all, mean_action = evaluate(model, norm, seeds, args.eval_seconds,
+                                                                      env_options)
     result = {
         "engine_alone_speed_mps": base_speed, "engine_alone_falls": base_falls,
         "with_residual_speed_mps": learned_speed, "with_residual_falls": learned_falls,
         "improvement": learned_speed / base_speed - 1.0 if base_speed > 0 else None,
         "eval_seeds": list(seeds), "eval_seconds": args.eval_seconds,
         "engine_alone_speeds": base_all, "with_residual_speeds": learned_all,
+        "seeds_faster": int(sum(a > b for a, b in zip(learned_all, base_all))),
+        "mean_action": dict(zip(vec.action_names, mean_action)),
         "iterations": args.iterations, "env_steps": args.iterations * T * N, "wall_s": time.time() - start,
         "args": vars(args),
     }
     print("forward speed over %d seeds, %.0f s: engine alone %.4f m/s (%d falls), with the learned residual "
-          "%.4f m/s (%d falls)" % (len(seeds), args.eval_seconds, base_speed, base_falls, learned_speed, learned_falls))
+          "%.4f m/s (%d falls), faster on %d seeds; mean action %s" %
+          (len(seeds), args.eval_seconds, base_speed, base_falls, learned_speed, learned_falls, result["seeds_faster"],
+           np.round(mean_action[:3], 3)))
 
     os.makedirs(args.out, exist_ok=True)
     with open(os.path.join(args.out, "result.json"), "w") as f:
@@ -215,7 +233,7 @@ def main():
         ax.axhline(learned_speed, color="tab:green", linestyle=":", label="with residual, eval %.3f m/s" % learned_speed)
         ax.set_xlabel("environment steps (0.02 s)")
         ax.set_ylabel("forward speed (m/s)")
-        ax.set_title("PPO residual on the paper's walk engine (walk-residual)")
+        ax.set_title("PPO on the paper's walk engine (walk-residual, residual=%s)" % args.residual)
         ax.legend(fontsize=8)
         fig.tight_layout()
         fig.savefig(os.path.join(args.out, "curve.png"), dpi=120)

@@ -137,7 +137,7 @@ def run_scenario(scenario="forward", controller=None, params=None, robot=None, c
     return _core.run_scenario(model, world_config, scenario, params, controller, seed, seconds)
 
 
-from .env import Env, VectorEnv, TASKS, SAGITTAL_LEG_JOINTS  # noqa: E402,F401
+from .env import Env, VectorEnv, TASKS, RESIDUALS, SAGITTAL_LEG_JOINTS  # noqa: E402,F401
 
 try:  # Gymnasium's registry, when gymnasium is installed (Debian has none).
     import gymnasium as _gymnasium

@@ -3,8 +3,13 @@
 
 Tasks (observation, action, reward, termination: see TASKS and the README):
   walk-residual  the paper's engine walks (params from configs/walk_forward.yaml by default);
-                 the action in [-1, 1]^k adds residual_scale_rad * action to the targets of its k
-                 residual_joints (default: all 22; SAGITTAL_LEG_JOINTS are 6).
+                 the action in [-1, 1]^k is a bounded residual, chosen by `residual`:
+                 "joints" (default): residual_scale_rad * action is added to the targets of its k
+                   residual_joints (default: all 22; SAGITTAL_LEG_JOINTS are 6);
+                 "step": the 3 components times (step_scale_x_m, step_scale_y_m,
+                   step_scale_theta_rad) = (0.03 m, 0.03 m, 0.1 rad) are added to the step command
+                   (step_x_m, step_y_m, step_theta_rad) the engine gets each tick;
+                 "step+joints": the 3 step components, then the joint residuals.
   walk-direct    the action is the 22 joint targets (rad, within the joint limits).
 """
 
@@ -26,7 +31,9 @@ TASKS = {
     "walk-direct": "action = the joint targets themselves (rad)",
 }
 
-_SETTINGS = ("episode_seconds", "residual_scale_rad", "effort_weight", "fall_penalty", "residual_joints")
+_SETTINGS = ("episode_seconds", "residual", "residual_scale_rad", "step_scale_x_m", "step_scale_y_m",
+             "step_scale_theta_rad", "effort_weight", "fall_penalty", "residual_joints")
+RESIDUALS = ("joints", "step", "step+joints")
 # The sagittal leg joints: a residual there changes the stride, not the lateral balance.
 SAGITTAL_LEG_JOINTS = ["LHipPitch", "LKneePitch", "LAnklePitch", "RHipPitch", "RKneePitch", "RAnklePitch"]
 
@@ -48,6 +55,10 @@ def _spec(task, robot=None, params="walk_forward.yaml", scenario="forward", conf
             if isinstance(value, str) or not all(isinstance(name, str) for name in value):
                 raise TypeError("naowalk: Env: residual_joints: expected a list of joint names, got %r" % (value,))
             task_settings.residual_joints = list(value)
+        elif key == "residual":
+            if value not in RESIDUALS:
+                raise ValueError("naowalk: Env: residual: expected one of %s, got %r" % (", ".join(RESIDUALS), value))
+            task_settings.residual = value
         else:
             setattr(task_settings, key, float(value))
     walk_params = naowalk.load_walk_params(params)
@@ -65,8 +76,9 @@ class Env(_EnvBase):
     """One simulated Nao with Gymnasium's API.
 
     Env(task, robot=None, params="walk_forward.yaml", scenario="forward", config=None, timing=None,
-        noise=None, episode_seconds=10, residual_scale_rad=0.05, effort_weight=0.05, fall_penalty=5,
-        residual_joints=None,
+        noise=None, episode_seconds=10, residual="joints", residual_scale_rad=0.05,
+        step_scale_x_m=0.03, step_scale_y_m=0.03, step_scale_theta_rad=0.1, effort_weight=0.05,
+        fall_penalty=5, residual_joints=None,
         render_mode=None, render_size=(320, 240), camera="follow")
 
     reset(seed=None, options=None) -> (obs, info); step(action) -> (obs, reward, terminated,
@@ -91,6 +103,7 @@ class Env(_EnvBase):
         self.observation_space = _observation_space(self._core.observation_size)
         self.action_space = Box(low=self._core.action_low, high=self._core.action_high, dtype=np.float32)
         self.observation_names = self._core.observation_names
+        self.action_names = self._core.action_names  # step_x_m, step_y_m, step_theta_rad or joint names
         self.joint_names = self._spec_args[0].joint_names
 
     def reset(self, seed=None, options=None):
@@ -156,6 +169,7 @@ class VectorEnv:
         self.action_space = Box(low=np.tile(one.action_low, (self.num_envs, 1)),
                                 high=np.tile(one.action_high, (self.num_envs, 1)), dtype=np.float32)
         self.threads = self._core.threads
+        self.action_names = one.action_names
 
     def reset(self, seed=None, options=None):
         if options:
