@@ -19,7 +19,8 @@ def test_step_action_space_and_bounds():
     assert env.action_space.shape == (3,) and env.action_space.dtype == np.float32
     assert np.all(env.action_space.low == -1.0) and np.all(env.action_space.high == 1.0)
     assert env.action_names == ["step_x_m", "step_y_m", "step_theta_rad"]
-    assert env.observation_space.shape == naowalk.Env().observation_space.shape
+    assert env.observation_space.shape == (naowalk.Env().observation_space.shape[0] + 2,)
+    assert env.observation_names[-2:] == ["engine_heading_rad", "engine_lateral_m"]
     both = naowalk.Env(residual="step+joints", residual_joints=naowalk.SAGITTAL_LEG_JOINTS)
     assert both.action_space.shape == (9,)
     assert both.action_names == ["step_x_m", "step_y_m", "step_theta_rad"] + naowalk.SAGITTAL_LEG_JOINTS

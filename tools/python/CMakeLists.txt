@@ -34,6 +34,9 @@ set(_package_dir ${CMAKE_CURRENT_BINARY_DIR}/naowalk)
 pybind11_add_module(naowalk_python MODULE module.cc)
 set_target_properties(naowalk_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${_package_dir})
 target_link_libraries(naowalk_python PRIVATE naowalk_envs naowalk_warnings)
+# pybind11 links with -flto; =auto runs its LTRANS jobs in parallel (plain -flto warns "using
+# serial compilation").
+target_link_options(naowalk_python PRIVATE -flto=auto)
 if(TARGET naowalk_render)
   target_link_libraries(naowalk_python PRIVATE naowalk_render)
   target_compile_definitions(naowalk_python PRIVATE NAOWALK_HAVE_RENDER)

@@ -77,11 +77,15 @@ py::dict SensorViews(const sim::SensorReadings& s, py::handle base) {
   return d;
 }
 
+// Takes a named GroundTruth (not a temporary) and reads members only: no Eigen expression
+// temporaries for GCC's -Wdangling-pointer / -Wmaybe-uninitialized to see through.
 py::dict GroundTruthDict(const sim::GroundTruth& g) {
   py::dict d;
   d["time_s"] = g.time_s;
   d["T_WT"] = CopyPose(g.T_WT);
-  d["p_WT"] = Copy3(g.T_WT.translation());
+  py::array_t<double> p_WT(3);
+  for (int k = 0; k < 3; ++k) p_WT.mutable_at(k) = g.T_WT.matrix()(k, 3);
+  d["p_WT"] = p_WT;
   d["v_WT"] = Copy3(g.v_WT);
   d["w_WT"] = Copy3(g.w_WT);
   d["p_WCom"] = Copy3(g.p_WCom);
@@ -365,7 +369,11 @@ PYBIND11_MODULE(_core, m) {
           "sensors", [](py::object self) { return SensorViews(self.cast<const sim::World&>().sensors(), self); },
           "What the robot perceives: a dict of live read-only numpy views (no copy; they change when the\n"
           "world steps, copy to keep).")
-      .def("ground_truth", [](const sim::World& w) { return GroundTruthDict(w.ground_truth()); },
+      .def("ground_truth",
+           [](const sim::World& w) {
+             const sim::GroundTruth truth = w.ground_truth();
+             return GroundTruthDict(truth);
+           },
            "Exact torso, COM and feet state (copies).")
       .def_property_readonly("time_s", &sim::World::time_s)
       .def_property_readonly("fallen", &sim::World::fallen)

@@ -16,6 +16,7 @@ double Uniform(uint64_t& state, double half_width) {
 
 constexpr int kSensorExtras = 3 + 3 + 2 + 2 + 2 + 1;  // gyro, accel, contacts, forces, clock, time
 constexpr int kEngineExtras = 4 + 1 + 1;              // phase one-hot, support foot, phase time
+constexpr int kStepExtras = 2;                        // the engine's planned heading and lateral offset
 
 void CheckRange(const char* name, double value, double low, double high) {
   if (!(value >= low && value <= high))
@@ -100,7 +101,8 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   for (size_t k = step_actions_; k < action_joint_.size(); ++k)
     action_names_.push_back(model.joints[model.actuated_joints[action_joint_[k]]].name);
   action_size_ = static_cast<int>(action_joint_.size());
-  observation_size_ = 2 * n + kSensorExtras + (s.task == Task::kWalkResidual ? n + kEngineExtras : 0);
+  observation_size_ = 2 * n + kSensorExtras + (s.task == Task::kWalkResidual ? n + kEngineExtras : 0) +
+                      (step_actions_ > 0 ? kStepExtras : 0);
   episode_ticks_ = std::lround(s.episode_seconds / spec_.world.physics.step_s);
   for (int i = 0; i < n; ++i) {
     const sim::JointSpec& joint = model.joints[model.actuated_joints[i]];
@@ -137,6 +139,8 @@ std::vector<std::string> WalkEnv::ObservationNames() const {
                              "engine_support_foot", "engine_phase_time_fraction"})
       names.push_back(name);
   }
+  if (step_actions_ > 0)
+    for (const char* name : {"engine_heading_rad", "engine_lateral_m"}) names.push_back(name);
   return names;
 }
 
@@ -285,6 +289,14 @@ void WalkEnv::WriteObservation(float* obs) const {
       put(phase == p ? 1.0 : 0.0);
     put(started && phase == walk::WalkPhase::kSingleSupport ? (e.support_foot == walk::Foot::kLeft ? 1.0 : -1.0) : 0.0);
     put(started ? e.phase_time_s / spec_.params.t_ss_s : 0.0);
+    if (step_actions_ > 0) {
+      // The engine's own odometry (its planned feet, from the episode's start): what the turn
+      // and sideways offsets have done so far, which the sensors above do not show.
+      put(started ? std::atan2(std::sin(e.left_foot_W.z()) + std::sin(e.right_foot_W.z()),
+                               std::cos(e.left_foot_W.z()) + std::cos(e.right_foot_W.z()))
+                  : 0.0);
+      put(started ? 0.5 * (e.left_foot_W.y() + e.right_foot_W.y()) : 0.0);
+    }
   }
 }
 

@@ -11,6 +11,9 @@
 //                                 the engine gets each tick while the scenario walks; the engine
 //                                 reads it when a step starts and clamps it to its step limits;
 //                    step+joints  both: the 3 step components first, then the joints.
+//                  With a step residual the observation ends with the engine's planned heading
+//                  (rad) and lateral offset (m) since the start (its odometry), so that a policy
+//                  can see and undo what its turn and sideways offsets did.
 //   walk-direct    the action is the joint targets themselves (rad, within the joint limits).
 //
 // Reward per 0.02 s step: forward torso velocity (m/s, along field x)

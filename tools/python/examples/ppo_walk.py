@@ -97,12 +97,14 @@ def main():
     parser.add_argument("--episode-seconds", type=float, default=10.0)
     parser.add_argument("--residual", choices=naowalk.RESIDUALS, default="step",
                         help="what the action moves: the step command, the joint targets or both")
+    parser.add_argument("--step-scales", type=float, nargs=3, default=[0.03, 0.03, 0.1], metavar=("X_M", "Y_M", "THETA_RAD"),
+                        help="step residual: offset per unit action of step x, y and turn")
     parser.add_argument("--residual-scale", type=float, default=0.1, help="joint residual: rad per unit action")
     parser.add_argument("--joints", choices=["sagittal", "all"], default="all",
                         help="the residual's joints: hip, knee and ankle pitch of both legs, or all 22")
     parser.add_argument("--epochs", type=int, default=4)
     parser.add_argument("--minibatch", type=int, default=256)
-    parser.add_argument("--lr", type=float, default=1e-3)
+    parser.add_argument("--lr", type=float, default=None, help="Adam step (default 3e-4 for step, 1e-3 for joints)")
     parser.add_argument("--init-log-std", type=float, default=None,
                         help="initial exploration (log of the action std; default -1 for step, -1.6 for joints); "
                              "larger explores more and, on joints, falls more")
@@ -114,9 +116,13 @@ def main():
 
     torch.manual_seed(args.seed)
     torch.set_num_threads(1)  # the simulator has the cores
+    if args.lr is None:
+        args.lr = 3e-4 if args.residual == "step" else 1e-3
     if args.init_log_std is None:
         args.init_log_std = -1.0 if args.residual == "step" else -1.6
     env_options = dict(noise="noise_ga.yaml", residual=args.residual, residual_scale_rad=args.residual_scale,
+                       step_scale_x_m=args.step_scales[0], step_scale_y_m=args.step_scales[1],
+                       step_scale_theta_rad=args.step_scales[2],
                        residual_joints=naowalk.SAGITTAL_LEG_JOINTS
                        if args.joints == "sagittal" and args.residual != "step" else None)
     vec = naowalk.VectorEnv(args.envs, "walk-residual", threads=args.threads, episode_seconds=args.episode_seconds,
