@@ -5,8 +5,8 @@
 
 Task walk-residual (naowalk.VectorEnv, sensor and beam noise of configs/noise_ga.yaml): the
 engine walks forward with configs/walk_forward.yaml and the policy modulates it:
-  --residual step (default)  offsets of the step command (x, y, theta; +-0.03 m, +-0.03 m,
-                             +-0.1 rad), which the engine takes at each step start;
+  --residual step (default)  offsets of the step command (x, y, theta; --step-scales, default
+                             +-0.03 m, +-0.03 m, +-0.02 rad), which the engine takes at each step start;
   --residual joints          offsets of its joint targets (--residual-scale rad; all 22 joints,
                              or --joints sagittal: the six sagittal leg joints);
   --residual step+joints     both.
@@ -97,8 +97,9 @@ def main():
     parser.add_argument("--episode-seconds", type=float, default=10.0)
     parser.add_argument("--residual", choices=naowalk.RESIDUALS, default="step",
                         help="what the action moves: the step command, the joint targets or both")
-    parser.add_argument("--step-scales", type=float, nargs=3, default=[0.03, 0.03, 0.1], metavar=("X_M", "Y_M", "THETA_RAD"),
-                        help="step residual: offset per unit action of step x, y and turn")
+    parser.add_argument("--step-scales", type=float, nargs=3, default=[0.03, 0.03, 0.02], metavar=("X_M", "Y_M", "THETA_RAD"),
+                        help="step residual: offset per unit action of step x (m), y (m) and turn (rad); the small turn "
+                             "keeps exploration from walking the robot off its heading")
     parser.add_argument("--residual-scale", type=float, default=0.1, help="joint residual: rad per unit action")
     parser.add_argument("--joints", choices=["sagittal", "all"], default="all",
                         help="the residual's joints: hip, knee and ankle pitch of both legs, or all 22")
