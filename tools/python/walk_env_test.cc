@@ -106,7 +106,11 @@ TEST(WalkEnv, SameSeedSameEpisodeOtherSeedOtherStart) {
   spec.scenario.beam_noise_xy_m = 0.05;
   WalkEnv env(spec);
   std::vector<float> a(env.observation_size()), b(env.observation_size()), c(env.observation_size());
-  auto start = [&] { return env.world().ground_truth().T_WT.translation(); };
+  // A copy: translation() of the temporary GroundTruth would dangle (GCC -Wdangling-pointer).
+  auto start = [&]() -> Eigen::Vector3d {
+    const sim::GroundTruth truth = env.world().ground_truth();
+    return truth.T_WT.translation();
+  };
   env.Reset(3, a.data());
   const Eigen::Vector3d start_a = start();
   env.Reset(3, b.data());
