@@ -77,8 +77,8 @@ py::dict SensorViews(const sim::SensorReadings& s, py::handle base) {
   return d;
 }
 
-// Takes a named GroundTruth (not a temporary) and reads members only: no Eigen expression
-// temporaries for GCC's -Wdangling-pointer / -Wmaybe-uninitialized to see through.
+// Reads members of a named GroundTruth only: no Eigen expression of a temporary (which would
+// dangle; GCC warns -Wdangling-pointer / -Wmaybe-uninitialized).
 py::dict GroundTruthDict(const sim::GroundTruth& g) {
   py::dict d;
   d["time_s"] = g.time_s;

@@ -51,7 +51,7 @@ TEST(WalkEnv, ZeroResidualIsThePaperClosedLoopBitForBit) {
 }
 
 TEST(WalkEnv, ZeroStepResidualIsThePaperClosedLoopAndLongerStepsWalkFarther) {
-  EnvSpec spec = ForwardSpec(Task::kWalkResidual, 2.0);
+  EnvSpec spec = ForwardSpec(Task::kWalkResidual, 3.0);  // 3 s: the longer steps ramp up first
   spec.settings.residual = Residual::kStep;
   WalkEnv env(spec);
   ASSERT_EQ(env.action_size(), 3);
@@ -69,12 +69,12 @@ TEST(WalkEnv, ZeroStepResidualIsThePaperClosedLoopAndLongerStepsWalkFarther) {
   loop::PaperWalkController paper(*spec.model, spec.params);
   loop::RunOptions options;
   options.seed = 7;
-  options.seconds = 2.0;
+  options.seconds = 3.0;
   const loop::RunSummary summary = closed_loop.Run(spec.scenario, paper, spec.params, options);
   EXPECT_EQ(env.world().trajectory_hash(), summary.trajectory_hash);
   EXPECT_DOUBLE_EQ(zero, summary.distance_x_m);
   action[0] = 1.0f;
-  EXPECT_GT(walk(), zero + 0.02);
+  EXPECT_GT(walk(), zero + 0.03);
 }
 
 TEST(WalkEnv, StepResidualSettingsAreChecked) {
