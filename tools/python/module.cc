@@ -77,11 +77,15 @@ py::dict SensorViews(const sim::SensorReadings& s, py::handle base) {
   return d;
 }
 
+// Reads members of a named GroundTruth only: no Eigen expression of a temporary (which would
+// dangle; GCC warns -Wdangling-pointer / -Wmaybe-uninitialized).
 py::dict GroundTruthDict(const sim::GroundTruth& g) {
   py::dict d;
   d["time_s"] = g.time_s;
   d["T_WT"] = CopyPose(g.T_WT);
-  d["p_WT"] = Copy3(g.T_WT.translation());
+  py::array_t<double> p_WT(3);
+  for (int k = 0; k < 3; ++k) p_WT.mutable_at(k) = g.T_WT.matrix()(k, 3);
+  d["p_WT"] = p_WT;
   d["v_WT"] = Copy3(g.v_WT);
   d["w_WT"] = Copy3(g.w_WT);
   d["p_WCom"] = Copy3(g.p_WCom);
@@ -365,7 +369,11 @@ PYBIND11_MODULE(_core, m) {
           "sensors", [](py::object self) { return SensorViews(self.cast<const sim::World&>().sensors(), self); },
           "What the robot perceives: a dict of live read-only numpy views (no copy; they change when the\n"
           "world steps, copy to keep).")
-      .def("ground_truth", [](const sim::World& w) { return GroundTruthDict(w.ground_truth()); },
+      .def("ground_truth",
+           [](const sim::World& w) {
+             const sim::GroundTruth truth = w.ground_truth();
+             return GroundTruthDict(truth);
+           },
            "Exact torso, COM and feet state (copies).")
       .def_property_readonly("time_s", &sim::World::time_s)
       .def_property_readonly("fallen", &sim::World::fallen)
@@ -419,6 +427,12 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("effort_weight", &envs::TaskSettings::effort_weight)
       .def_readwrite("fall_penalty", &envs::TaskSettings::fall_penalty)
       .def_readwrite("residual_joints", &envs::TaskSettings::residual_joints)
+      .def_readwrite("step_scale_x_m", &envs::TaskSettings::step_scale_x_m)
+      .def_readwrite("step_scale_y_m", &envs::TaskSettings::step_scale_y_m)
+      .def_readwrite("step_scale_theta_rad", &envs::TaskSettings::step_scale_theta_rad)
+      .def_property(
+          "residual", [](const envs::TaskSettings& s) { return std::string(envs::ToString(s.residual)); },
+          [](envs::TaskSettings& s, const std::string& r) { s.residual = envs::ParseResidual(r); })
       .def_property(
           "task", [](const envs::TaskSettings& s) { return std::string(envs::ToString(s.task)); },
           [](envs::TaskSettings& s, const std::string& t) { s.task = envs::ParseTask(t); });
@@ -440,6 +454,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("action_high", [](const envs::WalkEnv& e) { return ToArray(e.action_high()); })
       .def_property_readonly("observation_names", &envs::WalkEnv::ObservationNames)
       .def_property_readonly("action_joints", &envs::WalkEnv::action_joints)
+      .def_property_readonly("action_names", &envs::WalkEnv::action_names)
       .def(
           "reset",
           [](envs::WalkEnv& e, std::optional<uint64_t> seed) {
