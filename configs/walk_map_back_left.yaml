@@ -1,12 +1,6 @@
-# Omnidirectional speed map, back left: start set (walk_forward.yaml's gait, heading hold 0.2); tools/speed_map.sh tune replaces it with the GA's best.
-step_x_m: -0.04
-step_y_m: 0.03
-step_theta_rad: 0
-z_swing_m: 0.035
-t_ss_s: 0.14
-ti_to_rad: 0.09
-a_z_m: 0.005
-a_to_rad: 0.01
+# Omnidirectional speed map, back left: tools/speed_map.sh tune (configs/map/ga_back_left.yaml, then the
+# most robust per-generation best, tools/pick_robust_genome.py), in SimSpark's timing;
+# validated by tools/speed_map.sh validate.
 t_ds_s: 0
 z0_torso_m: 0.355
 foot_separation_m: 0.11
@@ -39,7 +33,15 @@ kf_meas_theta_rad: 0.02
 feedback_gain: 0.5
 max_zmp_correction_m: 0.03
 tilt_filter_tau_s: 0.5
-heading_gain: 0.2
-servo_kp_per_s: 45
 servo_latency_compensation: true
 robot_type: 0
+step_x_m: -0.07778797652912986
+step_y_m: 0.051235133017956659
+step_theta_rad: -0.0070905917769439591
+z_swing_m: 0.03594254469462637
+t_ss_s: 0.13100384966961326
+ti_to_rad: 0.14061331722524628
+a_z_m: 0.0041895503556518988
+a_to_rad: 0.012261755643621483
+heading_gain: 0.23551263019845148
+servo_kp_per_s: 45.278808309804568

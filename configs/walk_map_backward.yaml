@@ -1,12 +1,6 @@
-# Omnidirectional speed map, backward: start set (walk_forward.yaml's gait, heading hold 0.2); tools/speed_map.sh tune replaces it with the GA's best.
-step_x_m: -0.05
-step_y_m: 0
-step_theta_rad: 0
-z_swing_m: 0.035
-t_ss_s: 0.14
-ti_to_rad: 0.09
-a_z_m: 0.005
-a_to_rad: 0.01
+# Omnidirectional speed map, backward: tools/speed_map.sh tune (configs/map/ga_backward.yaml, then the
+# most robust per-generation best, tools/pick_robust_genome.py), in SimSpark's timing;
+# validated by tools/speed_map.sh validate.
 t_ds_s: 0
 z0_torso_m: 0.355
 foot_separation_m: 0.11
@@ -39,7 +33,15 @@ kf_meas_theta_rad: 0.02
 feedback_gain: 0.5
 max_zmp_correction_m: 0.03
 tilt_filter_tau_s: 0.5
-heading_gain: 0.2
-servo_kp_per_s: 45
 servo_latency_compensation: true
 robot_type: 0
+step_x_m: -0.077816497934561468
+step_y_m: -0.0082269750496755216
+step_theta_rad: -0.0012742235628711851
+z_swing_m: 0.033028418355599096
+t_ss_s: 0.10562172642597753
+ti_to_rad: 0.14148341200438488
+a_z_m: 0.00062278537795102393
+a_to_rad: 0.0034170119853463663
+heading_gain: 0.21689079477135662
+servo_kp_per_s: 46.608979275306766

@@ -1,12 +1,4 @@
 # Mirror image of configs/walk_map_forward_left.yaml (step_y_m and step_theta_rad negated), validated on its own.
-step_x_m: 0.05
-step_y_m: -0.03
-step_theta_rad: 0
-z_swing_m: 0.035
-t_ss_s: 0.14
-ti_to_rad: 0.09
-a_z_m: 0.005
-a_to_rad: 0.01
 t_ds_s: 0
 z0_torso_m: 0.355
 foot_separation_m: 0.11
@@ -39,7 +31,15 @@ kf_meas_theta_rad: 0.02
 feedback_gain: 0.5
 max_zmp_correction_m: 0.03
 tilt_filter_tau_s: 0.5
-heading_gain: 0.2
-servo_kp_per_s: 45
 servo_latency_compensation: true
 robot_type: 0
+step_x_m: 0.063256672079516324
+step_y_m: -0.0406462402995688
+step_theta_rad: -0.00854682703492654
+z_swing_m: 0.035590144130303335
+t_ss_s: 0.12225465998180288
+ti_to_rad: 0.0061109903774391461
+a_z_m: 0.0057100840111452373
+a_to_rad: 0.027808129171958018
+heading_gain: 0.30948974588564565
+servo_kp_per_s: 48.545667167926844

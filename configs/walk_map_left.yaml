@@ -1,12 +1,6 @@
-# Omnidirectional speed map, left: start set (walk_forward.yaml's gait, heading hold 0.2); tools/speed_map.sh tune replaces it with the GA's best.
-step_x_m: 0
-step_y_m: 0.04
-step_theta_rad: 0
-z_swing_m: 0.035
-t_ss_s: 0.14
-ti_to_rad: 0.09
-a_z_m: 0.005
-a_to_rad: 0.01
+# Omnidirectional speed map, left: tools/speed_map.sh tune (configs/map/ga_left.yaml, then the
+# most robust per-generation best, tools/pick_robust_genome.py), in SimSpark's timing;
+# validated by tools/speed_map.sh validate.
 t_ds_s: 0
 z0_torso_m: 0.355
 foot_separation_m: 0.11
@@ -39,7 +33,15 @@ kf_meas_theta_rad: 0.02
 feedback_gain: 0.5
 max_zmp_correction_m: 0.03
 tilt_filter_tau_s: 0.5
-heading_gain: 0.2
-servo_kp_per_s: 45
 servo_latency_compensation: true
 robot_type: 0
+step_x_m: -0.0031205444745656709
+step_y_m: 0.049044387174221798
+step_theta_rad: -0.003779845119181037
+z_swing_m: 0.03353106272997327
+t_ss_s: 0.10315625792566044
+ti_to_rad: 0.022578875356822847
+a_z_m: 0.0040211859537020436
+a_to_rad: 0.011443659258409115
+heading_gain: 0.17160421241482143
+servo_kp_per_s: 48.344425042707186

@@ -1,12 +1,4 @@
 # Mirror image of configs/walk_map_left.yaml (step_y_m and step_theta_rad negated), validated on its own.
-step_x_m: 0
-step_y_m: -0.04
-step_theta_rad: 0
-z_swing_m: 0.035
-t_ss_s: 0.14
-ti_to_rad: 0.09
-a_z_m: 0.005
-a_to_rad: 0.01
 t_ds_s: 0
 z0_torso_m: 0.355
 foot_separation_m: 0.11
@@ -39,7 +31,15 @@ kf_meas_theta_rad: 0.02
 feedback_gain: 0.5
 max_zmp_correction_m: 0.03
 tilt_filter_tau_s: 0.5
-heading_gain: 0.2
-servo_kp_per_s: 45
 servo_latency_compensation: true
 robot_type: 0
+step_x_m: -0.0031205444745656709
+step_y_m: -0.0490443871742218
+step_theta_rad: 0.00377984511918104
+z_swing_m: 0.03353106272997327
+t_ss_s: 0.10315625792566044
+ti_to_rad: 0.022578875356822847
+a_z_m: 0.0040211859537020436
+a_to_rad: 0.011443659258409115
+heading_gain: 0.17160421241482143
+servo_kp_per_s: 48.344425042707186

@@ -1,12 +1,6 @@
-# Omnidirectional speed map, turn left: start set (walk_forward.yaml's gait, heading hold 0.2); tools/speed_map.sh tune replaces it with the GA's best.
-step_x_m: 0
-step_y_m: 0
-step_theta_rad: 0.3
-z_swing_m: 0.035
-t_ss_s: 0.14
-ti_to_rad: 0.09
-a_z_m: 0.005
-a_to_rad: 0.01
+# Omnidirectional speed map, turn left: tools/speed_map.sh tune (configs/map/ga_turn_left.yaml), generation 16's
+# best: of the per-generation bests without a fall on seeds 3001-3020 (tools/pick_robust_genome.py),
+# the fastest without a fall on seeds 5001-5020 (the first pick fell in validation; README).
 t_ds_s: 0
 z0_torso_m: 0.355
 foot_separation_m: 0.11
@@ -39,7 +33,15 @@ kf_meas_theta_rad: 0.02
 feedback_gain: 0.5
 max_zmp_correction_m: 0.03
 tilt_filter_tau_s: 0.5
-heading_gain: 0.2
-servo_kp_per_s: 45
 servo_latency_compensation: true
 robot_type: 0
+step_x_m: 0.0022547304044681256
+step_y_m: 0.0059216746879315156
+step_theta_rad: 0.352696288242207
+z_swing_m: 0.04491286721319214
+t_ss_s: 0.12403826765750767
+ti_to_rad: -0.014345903628478304
+a_z_m: 0.00063369674149104651
+a_to_rad: 0.0057316784348232655
+heading_gain: 0.1704222380520426
+servo_kp_per_s: 44.451041601732378

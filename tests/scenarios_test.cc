@@ -86,6 +86,26 @@ TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
   }
 }
 
+// The omnidirectional speed map's sets (README, tools/speed_map.sh validate: 20 fresh seeds
+// each, no fall) walk their direction on two of those noise seeds without falling, at 85% or
+// more of the README's mean speed along the objective (m/s, rad/s for the turn).
+TEST(ScenarioTest, SpeedMapSetsWalkTheirDirection) {
+  const struct {
+    const char* scenario;
+    double readme_mean;
+  } sets[] = {{"map-forward-left", 0.596}, {"map-left", 0.406},  {"map-back-left", 0.579},
+              {"map-backward", 0.609},     {"map-back-right", 0.587}, {"map-right", 0.404},
+              {"map-forward-right", 0.599}, {"map-turn-left", 2.571}};
+  for (const auto& set : sets) {
+    for (uint64_t seed : {1001u, 1002u}) {
+      SCOPED_TRACE(std::string(set.scenario) + " seed " + std::to_string(seed));
+      const RunSummary s = Simulate(set.scenario, seed, true);
+      EXPECT_FALSE(s.fell);
+      EXPECT_GT(s.progress_rate, 0.85 * set.readme_mean);
+    }
+  }
+}
+
 TEST(ScenarioTest, OmniTurnsRightWhileWalkingDiagonally) {
   const RunSummary s = Simulate("omni");
   EXPECT_FALSE(s.fell);
@@ -283,7 +303,7 @@ TEST_F(ScenarioParamsPathTest, MissingFileNamesTheScenarioAndEveryPathTried) {
 TEST(ScenarioBadInputTest, ShippedFilesAllLoad) {
   for (const char* name : {"forward", "omni", "lateral", "backward", "turn", "stop-and-go", "stand", "push",
                            "push-recovery", "map-forward-left", "map-left", "map-back-left", "map-backward",
-                           "map-back-right", "map-right", "map-forward-right", "map-turn-left", "map-turn-right"}) {
+                           "map-back-right", "map-right", "map-forward-right", "map-turn-left"}) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(Load(name));
   }

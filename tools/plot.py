@@ -360,7 +360,7 @@ def plot_speed_map(args):
             ax.annotate(f"{int(f)} falls", (a, m), color="tab:red", fontsize=8)
     ax.set_theta_zero_location("N")  # forward (+x) up, left (+y) to the left
     ax.set_title("Fastest stable walk per direction (m/s)")
-    text = "; ".join(f"{n.replace('_', ' ')}: {m:.2f} rad/s" + (f" ({int(f)} falls)" if f else "")
+    text = "; ".join(f"{n.replace('turn_', '').replace('_', ' ')}: {m:.2f} rad/s" + (f" ({int(f)} falls)" if f else "")
                      for n, m, f in turns)
     if text:
         fig.text(0.5, 0.02, "Turn in place: " + text, ha="center", fontsize=9)

@@ -5,8 +5,9 @@
 #   tools/speed_map.sh tune [DIR...]  a GA per direction (all five, or those named:
 #                     forward_left left back_left backward turn_left), configs/map/ga_<dir>.yaml
 #                     from configs/walk_map_<dir>.yaml, into runs/map/<dir>; the best set
-#                     replaces configs/walk_map_<dir>.yaml. The right-hand directions and the
-#                     right turn are the mirrored left sets.
+#                     replaces configs/walk_map_<dir>.yaml. The right-hand directions are the
+#                     mirrored left sets. Where the pick falls in validation, README says what
+#                     was done (a second selection set).
 #   tools/speed_map.sh validate   every set over 20 fresh noise seeds: out/speed_map.csv, a
 #                     markdown table, and docs/speed_map.png (tools/plot.py speed-map).
 #   tools/speed_map.sh            both.
@@ -24,7 +25,7 @@ if [ "$what" = tune ] && [ $# -gt 1 ]; then
   done
   tuned=("$@")
 fi
-declare -A mirror_of=([forward_right]=forward_left [right]=left [back_right]=back_left [turn_right]=turn_left)
+declare -A mirror_of=([forward_right]=forward_left [right]=left [back_right]=back_left)
 
 # Copies a walk parameter file with step_y_m and step_theta_rad negated (the robot's mirror).
 mirror() {
@@ -39,9 +40,15 @@ tune() {
     echo "speed_map: tuning ${d//_/ }"
     "$naowalk" optimize --scenario "map-${d//_/-}" --config "configs/map/ga_$d.yaml" \
       --params "configs/walk_map_$d.yaml" --out "runs/map/$d" > "runs/map/$d.log"
-    { echo "# Omnidirectional speed map, ${d//_/ }: best of tools/speed_map.sh tune (configs/map/ga_$d.yaml),"
-      echo "# in SimSpark's timing; validated by tools/speed_map.sh validate."
-      grep -v '^#' "runs/map/$d/best.yaml"; } > "configs/walk_map_$d.yaml"
+    # The GA's best of 3 walks may be lucky: keep the per-generation best that falls least, then
+    # walks fastest, over 20 seeds it never saw (3001-3020; the validation uses 1001-1020).
+    /usr/bin/python3 tools/pick_robust_genome.py "runs/map/$d/history.csv" "configs/walk_map_$d.yaml" \
+      "runs/map/$d/robust.yaml" --scenario "map-${d//_/-}" --seeds 20 --first-seed 3001 > "runs/map/$d.pick.log"
+    { echo "# Omnidirectional speed map, ${d//_/ }: tools/speed_map.sh tune (configs/map/ga_$d.yaml, then the"
+      echo "# most robust per-generation best, tools/pick_robust_genome.py), in SimSpark's timing;"
+      echo "# validated by tools/speed_map.sh validate."
+      grep -v '^#' "runs/map/$d/robust.yaml"; } > "configs/walk_map_$d.yaml.new"
+    mv "configs/walk_map_$d.yaml.new" "configs/walk_map_$d.yaml"
   done
   for d in "${!mirror_of[@]}"; do mirror "configs/walk_map_${mirror_of[$d]}.yaml" "configs/walk_map_$d.yaml"; done
 }
@@ -52,7 +59,7 @@ validate() {
   echo "direction,direction_deg,scenario,params,mean_progress_rate,min_progress_rate,falls,seeds" > "$csv"
   local rows=("forward 0 forward configs/walk_forward_ga.yaml"
               "forward_left 45" "left 90" "back_left 135" "backward 180"
-              "back_right -135" "right -90" "forward_right -45" "turn_left turn" "turn_right turn")
+              "back_right -135" "right -90" "forward_right -45" "turn_left turn")
   for row in "${rows[@]}"; do
     set -- $row
     local d=$1 deg=$2 scenario=${3:-map-${1//_/-}} params=${4:-configs/walk_map_$1.yaml}

@@ -16,7 +16,7 @@ ga:
   mutation_rate: 0.3
   mutation_sigma_fraction: 0.1
 bounds:
-  - {name: step_x_m,       min: -0.1, max: -0.01, initial: -0.05}
+  - {name: step_x_m,       min: -0.08, max: -0.01, initial: -0.05}
   - {name: step_y_m,       min: -0.02, max: 0.02, initial: 0}
   - {name: step_theta_rad, min: -0.02, max: 0.02, initial: 0}
   - {name: z_swing_m,      min: 0.01, max: 0.06, initial: 0.035}

@@ -18,7 +18,7 @@ ga:
 bounds:
   - {name: step_x_m,       min: -0.02, max: 0.02, initial: 0}
   - {name: step_y_m,       min: -0.02, max: 0.02, initial: 0}
-  - {name: step_theta_rad, min: 0.1, max: 0.8, initial: 0.3}
+  - {name: step_theta_rad, min: 0.1, max: 0.6, initial: 0.3}
   - {name: z_swing_m,      min: 0.01, max: 0.06, initial: 0.035}
   - {name: t_ss_s,         min: 0.10, max: 0.30, initial: 0.14}
   - {name: ti_to_rad,      min: -0.1, max: 0.2,  initial: 0.09}
