@@ -3,6 +3,13 @@
 if(NOT NAOWALK_BUILD_TESTS)
   return()
 endif()
+# An AddressSanitizer-instrumented extension cannot load into Debian's uninstrumented python
+# (the ASan runtime must come first), so the sanitizer build leaves these out; the same C++
+# task logic runs under the sanitizers in envs_walk_env_test.
+if(NAOWALK_SANITIZE)
+  message(STATUS "naowalk Python tests: skipped in the sanitizer build (see tests/python/CMakeLists.txt)")
+  return()
+endif()
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _pytest_rc OUTPUT_QUIET ERROR_QUIET)
 if(NOT _pytest_rc EQUAL 0)
   message(STATUS "naowalk Python tests: skipped (needs python3-pytest)")
