@@ -241,7 +241,7 @@ def plot_walk(args):
             ax.plot(t, v[f"{key}_{axis}"], style, color=colour, lw=1.2, label=label)
         ax.set_ylabel(f"{axis} [m]")
         ax.grid(True, alpha=0.3)
-    axes[0].set_title("COM and ZMP" + (" (grey: double support)" if spans else ""))
+    axes[0].set_title("Pelvis, COM and ZMP" + (" (grey: double support)" if spans else ""))
     axes[0].legend(loc="best", fontsize=8, ncol=2)
     axes[1].set_xlabel("time [s]")
     save(fig, f"{args.out_prefix}_timeseries.png")
