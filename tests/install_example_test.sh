@@ -16,23 +16,11 @@ cmake -S "$source_dir/tools/example_controller" -B "$tmp/build" -DCMAKE_PREFIX_P
 cmake --build "$tmp/build" -j2 >/dev/null
 mkdir "$tmp/run"; cd "$tmp/run"
 
-# In the sanitizer build the runs keep the sanitizers' settings, with the leak suppressions
-# copied out of the source tree; the Python module is not imported there (an instrumented
-# extension cannot load into the uninstrumented python; tests/python/CMakeLists.txt).
-sanitizer_env=()
-sanitized=false
-if grep -q '^NAOWALK_SANITIZE:BOOL=ON' "$build_dir/CMakeCache.txt"; then
-  cp "$source_dir/tests/fuzz/lsan.supp" "$tmp/lsan.supp"
-  sanitizer_env=(ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-                 LSAN_OPTIONS=report_objects=1:print_suppressions=0:suppressions=$tmp/lsan.supp)
-  sanitized=true
-fi
-
 # Runs a command with a clean environment; with strace, fails if it opened a source or build file.
 run_isolated() {
   local trace=$tmp/trace.$RANDOM
   if command -v strace >/dev/null; then
-    env -i PATH=/usr/bin:/bin HOME="$tmp/run" "${sanitizer_env[@]}" strace -f -qq -e trace=open,openat,stat,newfstatat,access,execve \
+    env -i PATH=/usr/bin:/bin HOME="$tmp/run" strace -f -qq -e trace=open,openat,stat,newfstatat,access,execve \
         -o "$trace" "$@"
     if grep -E "\"($source_dir|$build_dir)[/\"]" "$trace"; then
       echo "install test: $1 opened files of the source or build tree (above)" >&2
@@ -41,7 +29,7 @@ run_isolated() {
     rm -f "$trace"
   else
     echo "install test: strace not found, the source/build isolation is not traced" >&2
-    env -i PATH=/usr/bin:/bin HOME="$tmp/run" "${sanitizer_env[@]}" "$@"
+    env -i PATH=/usr/bin:/bin HOME="$tmp/run" "$@"
   fi
 }
 
@@ -49,9 +37,7 @@ run_isolated "$tmp/build/sway_controller"
 run_isolated "$prefix/bin/naowalk" walk --scenario forward --seconds 2 --quiet --json walk.json
 grep -q '"fell": false' walk.json
 python_dir=$(find "$prefix/lib" -path '*/dist-packages/naowalk' -type d | head -1)
-if [ -n "$python_dir" ] && $sanitized; then
-  echo "install test: sanitizer build, the installed Python module is not imported"
-elif [ -n "$python_dir" ]; then
+if [ -n "$python_dir" ]; then
   run_isolated /usr/bin/python3 -c "
 import sys; sys.path.insert(0, '$(dirname "$python_dir")')
 import naowalk
