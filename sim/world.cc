@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/scene_from_pose.h"
+#include "sim/splitmix64.h"
 
 namespace naowalk::sim {
 namespace {
@@ -80,10 +81,7 @@ Eigen::Vector3d Vec(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); 
 class NoiseSource {
  public:
   explicit NoiseSource(uint64_t seed) {
-    uint64_t z = seed + 0x9E3779B97F4A7C15ull;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    state_ = (z ^ (z >> 31)) | 1ull;
+    state_ = SplitMix64(seed) | 1ull;
   }
   double Normal(double sigma) {
     if (sigma <= 0) return 0.0;

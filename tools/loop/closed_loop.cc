@@ -2,18 +2,13 @@
 
 #include <cmath>
 
+#include "sim/splitmix64.h"
+
 namespace naowalk::loop {
 namespace {
 
-uint64_t SplitMix(uint64_t& state) {
-  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 double Uniform(uint64_t& state, double half_width) {
-  const double u = static_cast<double>(SplitMix(state) >> 11) * 0x1.0p-53;  // [0, 1)
+  const double u = static_cast<double>(sim::NextSplitMix64(state) >> 11) * 0x1.0p-53;  // [0, 1)
   return (2.0 * u - 1.0) * half_width;
 }
 

@@ -6,13 +6,6 @@
 
 namespace naowalk::optimize {
 
-uint64_t SplitMix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 uint64_t EvaluationSeed(uint64_t run_seed, int generation, int candidate, int repetition) {
   uint64_t h = SplitMix64(run_seed);
   h = SplitMix64(h ^ static_cast<uint64_t>(static_cast<uint32_t>(generation)));

@@ -9,10 +9,12 @@
 #include <random>
 #include <string>
 
+#include "sim/splitmix64.h"
+
 namespace naowalk::optimize {
 
-// The splitmix64 finaliser (Steele, Lea, Flood 2014): a bijective 64-bit mixer.
-uint64_t SplitMix64(uint64_t x);
+// The splitmix64 finaliser (sim/splitmix64.h).
+using sim::SplitMix64;
 
 // Seed of one evaluation, a pure function of (run seed, generation, candidate index,
 // repetition) chained through SplitMix64, so it never depends on the worker or the thread

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/splitmix64.h"
+
 namespace naowalk::envs {
 namespace {
 
@@ -27,12 +29,7 @@ void CheckRange(const char* name, double value, double low, double high) {
 
 }  // namespace
 
-uint64_t NextSeed(uint64_t& state) {
-  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+uint64_t NextSeed(uint64_t& state) { return sim::NextSplitMix64(state); }
 
 Task ParseTask(const std::string& name) {
   if (name == "walk-residual") return Task::kWalkResidual;
