@@ -293,8 +293,6 @@ AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>
   summary.distance_x_m = end.x() - start.x();
   summary.deviation_y_m = end.y() - start.y();
   summary.heading_change_rad = heading;
-  const double walked = summary.fell ? summary.fall_time_s : summary.sim_time_s;
-  summary.mean_speed_x_mps = walked > 0 ? summary.distance_x_m / walked : 0.0;
   loop::ScoreObjective(scenario, summary);
   summary.final_status = summary.fell ? sim::StepStatus::kFell : sim::StepStatus::kOk;
   summary.trajectory_hash = hash;

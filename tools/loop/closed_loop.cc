@@ -31,6 +31,7 @@ void ScoreObjective(const Scenario& scenario, RunSummary& summary) {
     summary.off_course_m = -s * summary.distance_x_m + c * summary.deviation_y_m;
   }
   const double walked = summary.fell ? summary.fall_time_s : summary.sim_time_s;
+  summary.mean_speed_x_mps = walked > 0 ? summary.distance_x_m / walked : 0.0;
   summary.progress_rate = walked > 0 ? summary.progress / walked : 0.0;
   summary.fitness = objective.kind == Objective::Kind::kPaper
                         ? PaperFitness(summary)
@@ -116,8 +117,6 @@ RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, con
   summary.distance_x_m = end.x() - start.T_WT.translation().x();
   summary.deviation_y_m = end.y() - start.T_WT.translation().y();
   summary.heading_change_rad = summary.fell ? fall_heading : heading;
-  const double walked = summary.fell ? summary.fall_time_s : summary.sim_time_s;
-  summary.mean_speed_x_mps = walked > 0 ? summary.distance_x_m / walked : 0.0;
   ScoreObjective(scenario, summary);
   summary.trajectory_hash = world.trajectory_hash();
   return summary;

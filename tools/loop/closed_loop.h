@@ -97,8 +97,8 @@ class ClosedLoop {
 
 // The paper's fitness (minimised): f = -|dX| + |dY| + 100 if the robot fell.
 double PaperFitness(const RunSummary& summary);
-// Fills progress, off_course_m, progress_rate and fitness from the scenario's objective and the
-// summary's displacement, heading and fall. The fitness (minimised) is -progress +
+// Fills mean_speed_x_mps, progress, off_course_m, progress_rate and fitness from the scenario's
+// objective and the summary's displacement, heading, duration and fall. The fitness (minimised) is -progress +
 // |off_course| + 100 if fallen; for kPaper exactly PaperFitness.
 void ScoreObjective(const Scenario& scenario, RunSummary& summary);
 

@@ -1,45 +1,57 @@
 #include "tools/loop/paper_controller.h"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
 namespace naowalk::loop {
 
 walk::LegGeometry LegGeometryOfModel(const sim::RobotModel& model, int preferred_type) {
-  const char* foot_links[2] = {"lfoot", "rfoot"};
-  // Zero pose and a bent one (HipPitch, KneePitch, AnklePitch; HipRoll, AnkleRoll).
-  const walk::LegAngles poses[2] = {{0, 0, 0, 0, 0, 0}, {-0.3, 0.1, -0.5, 1.0, -0.4, -0.1}};
   constexpr double kToleranceM = 1e-6;
+  const walk::Foot feet[2] = {walk::Foot::kLeft, walk::Foot::kRight};
+  const char* foot_links[2] = {"lfoot", "rfoot"};
+  // The model's side, once: its leg joints and foot links, and the foot link poses at the zero
+  // pose and a bent one (HipRoll and AnkleRoll mirror on the right leg, so both stay in range).
+  const walk::LegAngles poses[2] = {{0, 0, 0, 0, 0, 0}, {-0.3, 0.1, -0.5, 1.0, -0.4, -0.1}};
+  std::array<std::array<int, 6>, 2> joint{};
+  std::array<int, 2> link{};
+  for (int f = 0; f < 2; ++f) {
+    for (int j = 0; j < 6; ++j) {
+      const char* name = walk::kJointNames[walk::FirstLegJoint(feet[f]) + j];
+      joint[f][j] = model.FindActuated(name);
+      if (joint[f][j] < 0)
+        throw std::invalid_argument(model.source + ": expected joint '" + name + "' of a Nao leg, got no such joint");
+    }
+    link[f] = model.FindLink(foot_links[f]);
+    if (link[f] < 0)
+      throw std::invalid_argument(model.source + ": expected link '" + foot_links[f] +
+                                  "' of a Nao foot, got no such link");
+  }
+  std::array<std::array<walk::LegAngles, 2>, 2> leg_angles{};  // [pose][foot]
+  std::array<std::array<Eigen::Isometry3d, 2>, 2> foot_pose{};  // [pose][foot], in the torso
+  for (int p = 0; p < 2; ++p) {
+    std::vector<double> q(model.actuated_joints.size(), 0.0);
+    for (int f = 0; f < 2; ++f) {
+      for (int j = 0; j < 6; ++j) {
+        const bool roll = j == 1 || j == 5;
+        leg_angles[p][f][j] = f == 1 && roll ? -poses[p][j] : poses[p][j];
+        q[joint[f][j]] = leg_angles[p][f][j];
+      }
+    }
+    const std::vector<Eigen::Isometry3d> links = model.LinkPosesInRoot(q);
+    for (int f = 0; f < 2; ++f) foot_pose[p][f] = links[link[f]];
+  }
+  // The first robot type whose sole (roll_to_sole in the foot link) lands where the model's does.
   const int candidates[6] = {preferred_type, 0, 1, 2, 3, 4};
   for (int type : candidates) {
     if (type < 0 || type > 4) continue;
     const walk::LegGeometry g = walk::LegGeometry::ForRobotType(type);
+    const Eigen::Vector3d sole_in_foot(g.roll_to_sole.x(), 0.0, g.roll_to_sole.z());
     bool match = true;
-    for (const walk::LegAngles& leg : poses) {
-      std::vector<double> q(model.actuated_joints.size(), 0.0);
-      for (walk::Foot foot : {walk::Foot::kLeft, walk::Foot::kRight}) {
-        for (int j = 0; j < 6; ++j) {
-          const int i = model.FindActuated(walk::kJointNames[walk::FirstLegJoint(foot) + j]);
-          if (i < 0)
-            throw std::invalid_argument(model.source + ": expected joint '" +
-                                        walk::kJointNames[walk::FirstLegJoint(foot) + j] +
-                                        "' of a Nao leg, got no such joint");
-          // The bent pose's roll angles mirror on the right leg, so both stay in range.
-          const bool roll = j == 1 || j == 5;
-          q[i] = foot == walk::Foot::kRight && roll ? -leg[j] : leg[j];
-        }
-      }
-      const std::vector<Eigen::Isometry3d> links = model.LinkPosesInRoot(q);
-      for (walk::Foot foot : {walk::Foot::kLeft, walk::Foot::kRight}) {
-        const int link = model.FindLink(foot_links[foot == walk::Foot::kLeft ? 0 : 1]);
-        if (link < 0)
-          throw std::invalid_argument(model.source + ": expected link '" +
-                                      foot_links[foot == walk::Foot::kLeft ? 0 : 1] + "' of a Nao foot, got no such link");
-        walk::LegAngles q_leg;
-        for (int j = 0; j < 6; ++j) q_leg[j] = q[model.FindActuated(walk::kJointNames[walk::FirstLegJoint(foot) + j])];
-        const walk::Pose3 sole = walk::LegForwardKinematics(g, foot, q_leg);
-        const Eigen::Vector3d sole_in_foot(g.roll_to_sole.x(), 0.0, g.roll_to_sole.z());
-        if ((sole.p - links[link] * sole_in_foot).norm() > kToleranceM) match = false;
+    for (int p = 0; p < 2 && match; ++p) {
+      for (int f = 0; f < 2 && match; ++f) {
+        const walk::Pose3 sole = walk::LegForwardKinematics(g, feet[f], leg_angles[p][f]);
+        match = (sole.p - foot_pose[p][f] * sole_in_foot).norm() <= kToleranceM;
       }
     }
     if (match) return g;
