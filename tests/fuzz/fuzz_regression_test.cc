@@ -121,7 +121,8 @@ TEST(FuzzRegression, SeedCheckpointsAreValid) {
       continue;
     std::ifstream in(file, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (bytes.rfind("NWOPTCK1", 0) != 0 && bytes.rfind("NWOPTCK2", 0) != 0) continue;  // deliberately corrupt seeds
+    if (bytes.rfind("NWOPTCK1", 0) != 0 && bytes.rfind("NWOPTCK2", 0) != 0 && bytes.rfind("NWOPTCK3", 0) != 0)
+      continue;  // deliberately corrupt seeds
     EXPECT_NO_THROW(optimize::DecodeCheckpoint(bytes, file.string())) << file;
   }
 }

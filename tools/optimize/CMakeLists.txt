@@ -5,9 +5,12 @@ find_package(yaml-cpp REQUIRED)
 add_library(naowalk_optimize
   batch_evaluator.cc
   checkpoint.cc
+  cma_es_search.cc
+  ga_search.cc
   optimizer.cc
   optimizer_config.cc
   rng.cc
+  search.cc
 )
 target_include_directories(naowalk_optimize PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naowalk_optimize

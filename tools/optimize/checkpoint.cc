@@ -10,7 +10,9 @@
 namespace naowalk::optimize {
 namespace {
 
-constexpr char kMagic[8] = {'N', 'W', 'O', 'P', 'T', 'C', 'K', '2'};
+constexpr char kMagic[8] = {'N', 'W', 'O', 'P', 'T', 'C', 'K', '3'};
+// Version 2: CmaState without the noise-handling fields.
+constexpr char kMagicV2[8] = {'N', 'W', 'O', 'P', 'T', 'C', 'K', '2'};
 // Version 1: history rows without metrics.
 constexpr char kMagicV1[8] = {'N', 'W', 'O', 'P', 'T', 'C', 'K', '1'};
 constexpr size_t kHeaderSize = 8 + 8 + 8;
@@ -137,6 +139,8 @@ std::string EncodeCheckpoint(const OptimizerState& s) {
   w.Vec(s.cma.C);
   w.Vec(s.cma.p_c);
   w.Vec(s.cma.p_sigma);
+  w.F64(s.cma.noise_s_bar);
+  w.F64(s.cma.evaluations_per_candidate);
   const std::string& payload = w.bytes();
   Writer header;
   header.bytes().append(kMagic, sizeof(kMagic));
@@ -147,8 +151,9 @@ std::string EncodeCheckpoint(const OptimizerState& s) {
 
 OptimizerState DecodeCheckpoint(const std::string& bytes, const std::string& where) {
   const bool v1 = bytes.size() >= kHeaderSize && std::memcmp(bytes.data(), kMagicV1, sizeof(kMagicV1)) == 0;
-  if (bytes.size() < kHeaderSize || (!v1 && std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0))
-    throw std::runtime_error(where + ": expected a naowalk checkpoint (magic NWOPTCK2 or NWOPTCK1, " +
+  const bool v2 = bytes.size() >= kHeaderSize && std::memcmp(bytes.data(), kMagicV2, sizeof(kMagicV2)) == 0;
+  if (bytes.size() < kHeaderSize || (!v1 && !v2 && std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0))
+    throw std::runtime_error(where + ": expected a naowalk checkpoint (magic NWOPTCK3, NWOPTCK2 or NWOPTCK1, " +
                              std::to_string(kHeaderSize) + "-byte header), got " +
                              std::to_string(bytes.size()) + " bytes without it (corrupt)");
   Reader header(bytes, 8, where);
@@ -192,6 +197,10 @@ OptimizerState DecodeCheckpoint(const std::string& bytes, const std::string& whe
   s.cma.C = r.Vec();
   s.cma.p_c = r.Vec();
   s.cma.p_sigma = r.Vec();
+  if (!v1 && !v2) {
+    s.cma.noise_s_bar = r.F64();
+    s.cma.evaluations_per_candidate = r.F64();
+  }
   if (!r.AtEnd()) r.Malformed("end of payload", "trailing bytes");
   return s;
 }

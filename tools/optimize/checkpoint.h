@@ -3,12 +3,13 @@
 // Full optimiser state after a generation, and its binary checkpoint format.
 //
 // checkpoint.bin layout (integers little-endian, doubles as IEEE-754 bit patterns):
-//   8 bytes  magic "NWOPTCK2"
+//   8 bytes  magic "NWOPTCK3"
 //   u64      payload length in bytes
 //   u64      FNV-1a 64 checksum of the payload
 //   payload  the fields of OptimizerState in declaration order
-// Version 1 ("NWOPTCK1", before HistoryRow had metrics) is still read; its history rows then
-// have no metrics.
+// Versions 1 ("NWOPTCK1", before HistoryRow had metrics) and 2 ("NWOPTCK2", before CMA-ES's
+// noise handling) are still read: their history rows have no metrics (1), their CmaState no
+// noise-handling fields (1, 2).
 
 #include <cstdint>
 #include <string>
@@ -42,6 +43,10 @@ struct CmaState {
   std::vector<double> C;        // covariance, row-major n x n
   std::vector<double> p_c;      // evolution path of C
   std::vector<double> p_sigma;  // conjugate evolution path of sigma
+  // Uncertainty handling (OptimizerConfig::cma_noise): the smoothed rank-change measure
+  // s_bar, and the evaluations per candidate it has set (a real; candidates get it rounded).
+  double noise_s_bar = 0.0;
+  double evaluations_per_candidate = 0.0;
 };
 
 struct OptimizerState {

@@ -2,6 +2,7 @@
 // (SIGKILL) and MPI tests.
 //   optimize_test_driver <out_dir> [--resume] [--threads N] [--mpi] [--algorithm ga|cma_es]
 //                        [--generations N] [--population N] [--sleep-ms N] [--seed N]
+//                        [--noise-handling] [--noise SD]
 // Prints "best <fitness>" and exits 0; on error prints the message and exits 1; bad
 // arguments exit 2.
 
@@ -25,7 +26,7 @@ int Usage(const std::string& why) {
   std::fprintf(stderr,
                "optimize_test_driver: %s\nusage: optimize_test_driver <out_dir> [--resume] [--threads N] "
                "[--mpi] [--algorithm ga|cma_es] [--generations N] [--population N] [--sleep-ms N] "
-               "[--seed N]\n",
+               "[--seed N] [--noise-handling] [--noise SD]\n",
                why.c_str());
   return 2;
 }
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   std::string out_dir;
   bool resume = false, mpi = false;
   int threads = 1, sleep_ms = 0;
+  double noise_sd = 0.05;
   opt::OptimizerConfig config;
   config.population = 16;
   config.generations = 12;
@@ -56,6 +58,8 @@ int main(int argc, char** argv) {
       else if (a == "--generations") config.generations = std::stoi(next());
       else if (a == "--population") config.population = std::stoi(next());
       else if (a == "--seed") config.seed = std::stoull(next());
+      else if (a == "--noise-handling") config.cma_noise.enabled = true;
+      else if (a == "--noise") noise_sd = std::stod(next());
       else if (a == "--algorithm") {
         const std::string v = next();
         if (v == "ga") config.algorithm = opt::Algorithm::kGa;
@@ -70,7 +74,7 @@ int main(int argc, char** argv) {
   }
   if (out_dir.empty()) return Usage("expected an output directory");
   config.threads = threads;
-  const opt::EvaluatorFactory factory = [sleep_ms] { return opt::testing::NoisySphere(0.05, sleep_ms); };
+  const opt::EvaluatorFactory factory = [sleep_ms, noise_sd] { return opt::testing::NoisySphere(noise_sd, sleep_ms); };
   try {
 #ifdef NAOWALK_HAVE_MPI
     // Declared first so MPI is finalised after the evaluator has sent its stop message.

@@ -68,6 +68,11 @@ struct RunResult {
 // CMA-ES: (mu/mu_w, lambda) with lambda = population, mu = lambda/2, in [0, 1]^n normalised
 //   coordinates; samples outside [0,1]^n are redrawn up to 10 times, then clipped, and the
 //   repaired sample enters the update (Hansen 2016, eqs. of "A.1 (mu/mu_w, lambda)-CMA-ES").
+//   With cma_es.noise_handling, UH-CMA-ES (CmaNoiseHandling): the evaluations per candidate
+//   adapt, and candidate k's repetitions run 0 .. evaluations-1 as above.
+// The algorithms are ask/tell objects (search.h); this class is their run loop: batches,
+// checkpoints, history. It stops after config.generations, or earlier once
+// config.evaluation_budget evaluator calls are done.
 class Optimizer {
  public:
   // Throws std::runtime_error if the config is invalid (see ValidateOptimizerConfig).

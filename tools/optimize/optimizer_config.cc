@@ -167,6 +167,23 @@ void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::st
   CheckRange(c.initial_sigma_fraction > 0 && c.initial_sigma_fraction <= 1, where,
              "cma_es.initial_sigma_fraction", "a number in (0, 1]",
              FormatDouble(c.initial_sigma_fraction));
+  const CmaNoiseHandling& h = c.cma_noise;
+  CheckRange(h.reevaluation_rate > 0 && h.reevaluation_rate <= 1, where, "cma_es.noise_handling.reevaluation_rate",
+             "a number in (0, 1]", FormatDouble(h.reevaluation_rate));
+  CheckRange(h.theta > 0 && h.theta <= 2, where, "cma_es.noise_handling.theta", "a number in (0, 2]",
+             FormatDouble(h.theta));
+  CheckRange(h.cumulation > 0 && h.cumulation <= 1, where, "cma_es.noise_handling.cumulation",
+             "a number in (0, 1]", FormatDouble(h.cumulation));
+  CheckRange(h.sigma_factor == 0 || in(h.sigma_factor, 1, 2), where, "cma_es.noise_handling.sigma_factor",
+             "0 (automatic) or a number in [1, 2]", FormatDouble(h.sigma_factor));
+  CheckRange(in(h.evaluation_factor, 1, 4), where, "cma_es.noise_handling.evaluation_factor",
+             "a number in [1, 4]", FormatDouble(h.evaluation_factor));
+  CheckRange(h.max_evaluations_per_candidate >= c.evaluations_per_candidate && h.max_evaluations_per_candidate <= 1000,
+             where, "cma_es.noise_handling.max_evaluations_per_candidate",
+             "an integer in [evaluations_per_candidate = " + std::to_string(c.evaluations_per_candidate) + ", 1000]",
+             std::to_string(h.max_evaluations_per_candidate));
+  CheckRange(c.evaluation_budget >= 0, where, "evaluation_budget", "an integer >= 0",
+             std::to_string(c.evaluation_budget));
   CheckRange(!c.bounds.empty(), where, "bounds", "a non-empty sequence of bounds", "none");
   const std::set<std::string> allowed_set(allowed.begin(), allowed.end());
   std::set<std::string> seen;
@@ -215,7 +232,7 @@ OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::st
   OptimizerConfig c;
   const MapReader top(root, where, "",
                       {"algorithm", "population", "generations", "seed", "threads",
-                       "evaluations_per_candidate", "ga", "cma_es", "bounds"});
+                       "evaluations_per_candidate", "evaluation_budget", "ga", "cma_es", "bounds"});
   if (top.Has("algorithm")) {
     const YAML::Node n = top.Get("algorithm");
     const std::string s = n.IsScalar() ? n.Scalar() : "";
@@ -228,6 +245,11 @@ OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::st
   top.U64("seed", &c.seed);
   top.Int("threads", 0, 1024, &c.threads);
   top.Int("evaluations_per_candidate", 1, 1000, &c.evaluations_per_candidate);
+  if (top.Has("evaluation_budget")) {
+    int budget = 0;
+    top.Int("evaluation_budget", 0, 2000000000, &budget);
+    c.evaluation_budget = budget;
+  }
   if (top.Has("ga")) {
     const MapReader ga(top.Get("ga"), where, "ga",
                        {"elite_count", "reevaluate_elites", "tournament_size", "crossover_rate",
@@ -241,8 +263,21 @@ OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::st
     ga.Double("mutation_sigma_fraction", 0, 1, true, &c.mutation_sigma_fraction);
   }
   if (top.Has("cma_es")) {
-    const MapReader cma(top.Get("cma_es"), where, "cma_es", {"initial_sigma_fraction"});
+    const MapReader cma(top.Get("cma_es"), where, "cma_es", {"initial_sigma_fraction", "noise_handling"});
     cma.Double("initial_sigma_fraction", 0, 1, true, &c.initial_sigma_fraction);
+    if (cma.Has("noise_handling")) {
+      CmaNoiseHandling& h = c.cma_noise;
+      const MapReader nh(cma.Get("noise_handling"), where, "cma_es.noise_handling",
+                         {"reevaluation_rate", "theta", "cumulation", "sigma_factor", "evaluation_factor",
+                          "max_evaluations_per_candidate"});
+      h.enabled = true;
+      nh.Double("reevaluation_rate", 0, 1, true, &h.reevaluation_rate);
+      nh.Double("theta", 0, 2, true, &h.theta);
+      nh.Double("cumulation", 0, 1, true, &h.cumulation);
+      nh.Double("sigma_factor", 0, 2, false, &h.sigma_factor);
+      nh.Double("evaluation_factor", 1, 4, false, &h.evaluation_factor);
+      nh.Int("max_evaluations_per_candidate", 1, 1000, &h.max_evaluations_per_candidate);
+    }
   }
   if (!top.Has("bounds")) Fail(where, "bounds", "a non-empty sequence of bounds", "nothing");
   const YAML::Node bounds = top.Get("bounds");
@@ -299,6 +334,7 @@ std::string ToYamlImpl(const OptimizerConfig& c, bool for_fingerprint) {
   o << "seed: " << c.seed << "\n";
   if (!for_fingerprint) o << "threads: " << c.threads << "\n";
   o << "evaluations_per_candidate: " << c.evaluations_per_candidate << "\n";
+  if (!for_fingerprint && c.evaluation_budget > 0) o << "evaluation_budget: " << c.evaluation_budget << "\n";
   o << "ga:\n";
   o << "  elite_count: " << c.elite_count << "\n";
   // Written only when set, so that the runs and checkpoints from before the key keep their
@@ -311,6 +347,17 @@ std::string ToYamlImpl(const OptimizerConfig& c, bool for_fingerprint) {
   o << "  mutation_sigma_fraction: " << FormatDouble(c.mutation_sigma_fraction) << "\n";
   o << "cma_es:\n";
   o << "  initial_sigma_fraction: " << FormatDouble(c.initial_sigma_fraction) << "\n";
+  // Written only when enabled, so earlier runs keep their fingerprint.
+  if (c.cma_noise.enabled) {
+    const CmaNoiseHandling& h = c.cma_noise;
+    o << "  noise_handling:\n";
+    o << "    reevaluation_rate: " << FormatDouble(h.reevaluation_rate) << "\n";
+    o << "    theta: " << FormatDouble(h.theta) << "\n";
+    o << "    cumulation: " << FormatDouble(h.cumulation) << "\n";
+    o << "    sigma_factor: " << FormatDouble(h.sigma_factor) << "\n";
+    o << "    evaluation_factor: " << FormatDouble(h.evaluation_factor) << "\n";
+    o << "    max_evaluations_per_candidate: " << h.max_evaluations_per_candidate << "\n";
+  }
   o << "bounds:\n";
   for (size_t i = 0; i < c.bounds.size(); ++i) {
     const ParameterBound& b = c.bounds[i];

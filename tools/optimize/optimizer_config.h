@@ -18,6 +18,24 @@ struct ParameterBound {
   double max = 0.0;
 };
 
+// CMA-ES's uncertainty handling (UH-CMA-ES: Hansen, Niederberger, Guzzella, Koumoutsakos,
+// "A Method for Handling Uncertainty in Evolutionary Optimization...", IEEE TEC 2009). Each
+// generation about reevaluation_rate * lambda candidates are measured a second time with fresh
+// seeds; the rank changes this causes, beyond what chance among equals gives, measure whether
+// the noise dominates the ranking (s > 0). If the smoothed measure is > 0 the evaluations per
+// candidate grow by evaluation_factor (up to max_evaluations_per_candidate) and sigma by
+// sigma_factor; otherwise the evaluations shrink by evaluation_factor^(1/4) down to
+// evaluations_per_candidate. A candidate's fitness is the mean of all its evaluations.
+struct CmaNoiseHandling {
+  bool enabled = false;
+  double reevaluation_rate = 0.3;  // r_lambda; safe 0.1..0.5
+  double theta = 0.2;              // percentile of the limit rank change, theta * 50
+  double cumulation = 0.3;         // c_s, smoothing of s; 1 = none
+  double sigma_factor = 0.0;       // alpha_sigma; 0 = 1 + 2 / (n + 10)
+  double evaluation_factor = 1.5;  // alpha_t
+  int max_evaluations_per_candidate = 30;
+};
+
 // Everything that determines a run. Defaults match the YAML defaults documented in
 // LoadOptimizerConfig. All fractions are fractions of a parameter's range (max - min).
 struct OptimizerConfig {
@@ -58,10 +76,15 @@ struct OptimizerConfig {
   // CMA-ES: initial step size sigma_0 in normalised coordinates (fraction of the range).
   // Safe range 0.1..0.5; about a quarter of the distance to the optimum is ideal.
   double initial_sigma_fraction = 0.3;
+  CmaNoiseHandling cma_noise;
 
   // Evaluations of each candidate with different evaluation seeds; its fitness is the
   // mean. The paper uses 3. More: less noise, proportionally slower.
   int evaluations_per_candidate = 3;
+  // Evaluator calls after which the run stops (at the end of the generation that reaches
+  // them); 0 = none, generations alone decide. For comparing algorithms on one budget. Like
+  // `generations` it may change on resume.
+  int64_t evaluation_budget = 0;
 
   // One bound per genome entry, in genome order. Required, non-empty, unique names.
   std::vector<ParameterBound> bounds;
@@ -82,11 +105,16 @@ void ValidateOptimizerConfig(const OptimizerConfig& config,
 //   population: int >= 2         generations: int >= 1
 //   seed: unsigned 64-bit int    threads: int in [0, 1024]
 //   evaluations_per_candidate: int in [1, 1000]
+//   evaluation_budget: int >= 0
 //   ga:     {elite_count: int in [0, population-1], reevaluate_elites: bool,
 //            tournament_size: int in [1, population],
 //            crossover_rate: [0,1], blend_alpha: [0,2], mutation_rate: [0,1],
 //            mutation_sigma_fraction: (0,1]}
-//   cma_es: {initial_sigma_fraction: (0,1]}
+//   cma_es: {initial_sigma_fraction: (0,1],
+//            noise_handling: {reevaluation_rate: (0,1], theta: (0,2], cumulation: (0,1],
+//                             sigma_factor: 0 or [1,2], evaluation_factor: [1,4],
+//                             max_evaluations_per_candidate: int in [1, 1000]}}
+//           (noise_handling present = enabled; its keys default as in CmaNoiseHandling)
 //   bounds: sequence of {name: string, min: number, max: number, initial: number (optional;
 //           all or none)}
 // Names must be unique and, if allowed_parameter_names is non-empty, belong to it.
@@ -103,7 +131,8 @@ OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::st
 // config (doubles written with 17 significant digits).
 std::string ToYaml(const OptimizerConfig& config);
 
-// 64-bit FNV-1a hash of ToYaml(config) with `threads` and `generations` left out: neither
+// 64-bit FNV-1a hash of ToYaml(config) with `threads`, `generations` and
+// `evaluation_budget` left out: none of them
 // changes the trajectory, so a run may be resumed with another thread count or extended.
 uint64_t ConfigFingerprint(const OptimizerConfig& config);
 

@@ -109,7 +109,7 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
   };
   const std::vector<Case> cases = {
       {b + "populaton: 3\n",
-       "ga.yaml: populaton: expected one of the keys {algorithm, bounds, cma_es, "
+       "ga.yaml: populaton: expected one of the keys {algorithm, bounds, cma_es, evaluation_budget, "
        "evaluations_per_candidate, ga, generations, population, seed, threads}, got unknown key "
        "\"populaton\""},
       {b + "population: 1\n", "ga.yaml: population: expected an integer in [2, 1000000], got 1"},
@@ -152,6 +152,19 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
        "ga.yaml: population: expected each key once, got a duplicate key"},
       {b + "ga: {elite_count: 40}\n",
        "ga.yaml: ga.elite_count: expected an integer in [0, 39], got 40"},
+      {b + "evaluation_budget: -5\n",
+       "ga.yaml: evaluation_budget: expected an integer in [0, 2000000000], got -5"},
+      {b + "cma_es: {noise_handling: {theta: 0}}\n",
+       "ga.yaml: cma_es.noise_handling.theta: expected a number in (0, 2], got 0"},
+      {b + "cma_es: {noise_handling: {rate: 0.3}}\n",
+       "ga.yaml: cma_es.noise_handling.rate: expected one of the keys {cumulation, evaluation_factor, "
+       "max_evaluations_per_candidate, reevaluation_rate, sigma_factor, theta}, got unknown key \"rate\""},
+      {b + "cma_es: {noise_handling: {sigma_factor: 0.5}}\n",
+       "ga.yaml: cma_es.noise_handling.sigma_factor: expected 0 (automatic) or a number in [1, 2], got 0.5"},
+      {b + "evaluations_per_candidate: 4\ncma_es: {noise_handling: {max_evaluations_per_candidate: 3}}\n",
+       "ga.yaml: cma_es.noise_handling.max_evaluations_per_candidate: expected an integer in "
+       "[evaluations_per_candidate = 4, 1000], got 3"},
+      {b + "cma_es: {noise_handling: on}\n", "ga.yaml: cma_es.noise_handling: expected a map, got \"on\""},
   };
   for (const Case& c : cases) EXPECT_EQ(ErrorOf(c.yaml), c.message) << c.yaml;
 }
@@ -189,6 +202,36 @@ TEST(OptimizerConfig, ReevaluateElitesIsReadAndRoundTrips) {
 
 TEST(OptimizerConfig, EmptyAllowedListAcceptsAnyName) {
   EXPECT_NO_THROW(ParseOptimizerConfig("bounds: [{name: anything, min: 0, max: 1}]", "ga.yaml", {}));
+}
+
+}  // namespace
+}  // namespace naowalk::optimize
+
+namespace naowalk::optimize {
+namespace {
+
+TEST(OptimizerConfig, NoiseHandlingAndBudgetAreReadAndRoundTrip) {
+  const std::string b = "bounds: [{name: step_x, min: 0, max: 1}]\n";
+  const OptimizerConfig plain = ParseOptimizerConfig(b + "algorithm: cma_es\n", "ga.yaml", kNames);
+  EXPECT_FALSE(plain.cma_noise.enabled);
+  EXPECT_EQ(plain.evaluation_budget, 0);
+  const OptimizerConfig c = ParseOptimizerConfig(
+      b + "algorithm: cma_es\nevaluation_budget: 11520\n"
+          "cma_es: {noise_handling: {reevaluation_rate: 0.25, max_evaluations_per_candidate: 20}}\n",
+      "ga.yaml", kNames);
+  EXPECT_TRUE(c.cma_noise.enabled);
+  EXPECT_EQ(c.cma_noise.reevaluation_rate, 0.25);
+  EXPECT_EQ(c.cma_noise.max_evaluations_per_candidate, 20);
+  EXPECT_EQ(c.cma_noise.theta, CmaNoiseHandling{}.theta);  // unset keys take the defaults
+  EXPECT_EQ(c.evaluation_budget, 11520);
+  const OptimizerConfig back = ParseOptimizerConfig(ToYaml(c), "config.yaml", kNames);
+  EXPECT_EQ(ToYaml(back), ToYaml(c));
+  EXPECT_TRUE(back.cma_noise.enabled);
+  // Noise handling changes the search, so the fingerprint; the budget, like generations, does not.
+  EXPECT_NE(ConfigFingerprint(c), ConfigFingerprint(plain));
+  OptimizerConfig other = c;
+  other.evaluation_budget = 1;
+  EXPECT_EQ(ConfigFingerprint(other), ConfigFingerprint(c));
 }
 
 }  // namespace

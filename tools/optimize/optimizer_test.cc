@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "tools/common/atomic_file.h"
+#include "tools/optimize/search.h"
 #include "tools/optimize/test_problems.h"
 
 namespace naowalk::optimize {
@@ -294,7 +295,7 @@ TEST(Optimizer, MetricNamesMustMatchTheEvaluatorsMetrics) {
 }
 
 // A checkpoint of version 1 (NWOPTCK1, history rows without metrics) still reads; written
-// again it is version 2, and its rows have empty metric fields in history.csv.
+// again it is version 3, and its rows have empty metric fields in history.csv.
 TEST(Optimizer, Version1CheckpointReadsWithoutRowMetrics) {
   const std::string v1 =
       common::ReadFile(std::string(NAOWALK_SOURCE_DIR) + "/tests/fuzz/corpus/fuzz_checkpoint/ga_2gen.bin");
@@ -304,9 +305,9 @@ TEST(Optimizer, Version1CheckpointReadsWithoutRowMetrics) {
   for (const HistoryRow& row : state.history) {
     EXPECT_TRUE(row.best_metrics.empty() && row.median_metrics.empty() && row.mean_metrics.empty());
   }
-  const std::string v2 = EncodeCheckpoint(state);
-  EXPECT_EQ(v2.substr(0, 8), "NWOPTCK2");
-  EXPECT_EQ(EncodeCheckpoint(DecodeCheckpoint(v2, "v2")), v2);
+  const std::string v3 = EncodeCheckpoint(state);
+  EXPECT_EQ(v3.substr(0, 8), "NWOPTCK3");
+  EXPECT_EQ(EncodeCheckpoint(DecodeCheckpoint(v3, "v3")), v3);
   OptimizerConfig c = Config(Algorithm::kGa, static_cast<int>(state.history[0].best_genome.size()), 2, 2);
   const std::string csv = HistoryCsv(c, state.history, {"a", "b"});
   const std::string first_row = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
@@ -482,6 +483,135 @@ TEST_F(OptimizerBadInput, EvaluatorFailureLeavesTheLastCheckpointResumable) {
   }
   EXPECT_EQ(before_.at("checkpoint.bin"), common::ReadFile(dir_ + "/checkpoint.bin"));
   EXPECT_EQ(Resume(c), "");
+}
+
+}  // namespace
+}  // namespace naowalk::optimize
+
+// ---- UH-CMA-ES (cma_es.noise_handling) and the evaluation budget.
+
+namespace naowalk::optimize {
+namespace {
+
+// Remeasuring without noise reorders nothing, so s < 0; independent remeasurements (noise
+// only) reorder as much as chance allows, so s > 0 on average.
+TEST(RankChangeNoise, NegativeWithoutNoisePositiveForPureNoise) {
+  std::vector<double> f(12);
+  for (size_t k = 0; k < f.size(); ++k) f[k] = static_cast<double>(k * 7 % 12);
+  const std::vector<double> same(f.begin(), f.begin() + 4);
+  EXPECT_LT(RankChangeNoise(f, same, 0.2), 0.0);
+  Rng rng(5);
+  double sum = 0.0;
+  const int trials = 400;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> a(12), b(4);
+    for (double& v : a) v = rng.Normal();
+    for (double& v : b) v = rng.Normal();
+    sum += RankChangeNoise(a, b, 0.2);
+  }
+  EXPECT_GT(sum / trials, 1.0);
+  EXPECT_EQ(RankChangeNoise(f, {}, 0.2), 0.0);
+}
+
+OptimizerConfig UhConfig(int generations) {
+  OptimizerConfig c = Config(Algorithm::kCmaEs, 4, 12, generations);
+  c.cma_noise.enabled = true;
+  c.cma_noise.max_evaluations_per_candidate = 8;
+  return c;
+}
+
+// Evaluator calls of each generation, from the history's running total.
+std::vector<int64_t> EvaluationsPerGeneration(const std::string& history_csv) {
+  std::vector<int64_t> per_generation;
+  int64_t previous = 0;
+  size_t line_start = history_csv.find('\n') + 1;
+  while (line_start < history_csv.size()) {
+    size_t field = line_start;
+    for (int comma = 0; comma < 4; ++comma) field = history_csv.find(',', field) + 1;
+    const int64_t total = std::stoll(history_csv.substr(field, history_csv.find(',', field) - field));
+    per_generation.push_back(total - previous);
+    previous = total;
+    line_start = history_csv.find('\n', line_start) + 1;
+  }
+  return per_generation;
+}
+
+// Noise that swamps the sphere's differences raises the evaluations per candidate to the cap;
+// without noise they stay at evaluations_per_candidate, and only lambda_reev candidates (0.3
+// lambda, rounded at random) are measured twice.
+TEST(Optimizer, UhCmaEsRaisesEvaluationsOnlyWhenNoiseDominates) {
+  const OptimizerConfig c = UhConfig(25);
+  const std::string base = ScratchDir("uh_cma");
+  for (double noise : {0.0, 1000.0}) {
+    ThreadPoolBatchEvaluator pool([noise] { return testing::NoisySphere(noise); }, 2);
+    Optimizer optimizer(c, pool);
+    RunOptions options;
+    options.out_dir = base + (noise > 0 ? "/noisy" : "/clean");
+    optimizer.Run(options);
+    const std::vector<int64_t> per_generation = EvaluationsPerGeneration(common::ReadFile(options.out_dir + "/history.csv"));
+    ASSERT_EQ(per_generation.size(), 25u);
+    if (noise == 0.0) {
+      for (int64_t e : per_generation) {
+        EXPECT_GE(e, 12 + 3);
+        EXPECT_LE(e, 12 + 4);
+      }
+    } else {
+      // 12 candidates at the cap of 8, 3 or 4 of them twice.
+      EXPECT_GE(per_generation.back(), 8 * (12 + 3));
+    }
+  }
+}
+
+// On a noisy sphere (noise sd 2, about the initial spread of f/10) UH-CMA-ES still converges:
+// the clean value of the last mean's best candidate is near the minimum.
+TEST(Optimizer, UhCmaEsFindsTheNoisySphereMinimum) {
+  const OptimizerConfig c = UhConfig(60);
+  ThreadPoolBatchEvaluator pool([] { return testing::NoisySphere(2.0); }, 2);
+  Optimizer optimizer(c, pool);
+  const std::string dir = ScratchDir("uh_cma_converges");
+  RunOptions options;
+  options.out_dir = dir;
+  optimizer.Run(options);
+  const OptimizerState state = DecodeCheckpoint(common::ReadFile(dir + "/checkpoint.bin"), "checkpoint.bin");
+  std::vector<double> mean(4);
+  for (size_t i = 0; i < 4; ++i) mean[i] = -5.0 + 10.0 * state.cma.mean[i];
+  EXPECT_LT(testing::ShiftedSphere(mean), 0.5) << "sigma " << state.cma.sigma;
+  // Near the optimum the noise dominates, so the evaluations per candidate reached the cap.
+  EXPECT_EQ(state.cma.evaluations_per_candidate, 8.0);
+}
+
+TEST(Optimizer, UhCmaEsHistoryIsBitIdenticalForAnyThreadCountAndResumesExactly) {
+  const std::string base = ScratchDir("uh_cma_threads");
+  std::map<int, std::string> histories;
+  for (int threads : {1, 3}) {
+    ThreadPoolBatchEvaluator pool([] { return testing::NoisySphere(5.0); }, threads);
+    OptimizerConfig c = UhConfig(12);
+    c.threads = threads;
+    Optimizer optimizer(c, pool);
+    RunOptions options;
+    options.out_dir = base + "/t" + std::to_string(threads);
+    optimizer.Run(options);
+    histories[threads] = common::ReadFile(options.out_dir + "/history.csv");
+  }
+  EXPECT_EQ(histories[3], histories[1]);
+  // 5 generations, then resumed to 12.
+  ThreadPoolBatchEvaluator pool([] { return testing::NoisySphere(5.0); }, 2);
+  RunOptions options;
+  options.out_dir = base + "/resumed";
+  Optimizer(UhConfig(5), pool).Run(options);
+  options.resume = true;
+  Optimizer(UhConfig(12), pool).Run(options);
+  EXPECT_EQ(common::ReadFile(options.out_dir + "/history.csv"), histories[1]);
+}
+
+// The run stops at the end of the generation that reaches the budget: GA with 10 candidates
+// and 2 kept elites costs 10, then 8 a generation, so 100 are reached after 13 generations.
+TEST(Optimizer, EvaluationBudgetStopsTheRunAtTheEndOfAGeneration) {
+  OptimizerConfig c = Config(Algorithm::kGa, 2, 10, 1000);
+  c.evaluation_budget = 100;
+  const RunResult r = Minimise(c, testing::ShiftedSphere);
+  EXPECT_EQ(r.evaluations, 10 + 12 * 8);
+  EXPECT_EQ(r.generations_done, 13);
 }
 
 }  // namespace

@@ -111,6 +111,30 @@ TEST(OptimizerResume, SigkilledAndResumedRunMatchesUninterruptedRunByteForByte) 
   }
 }
 
+// The same for UH-CMA-ES, whose noise measure and adapted evaluation count live in the
+// checkpoint too: killed inside generation 5, resumed, byte-identical.
+TEST(OptimizerResume, SigkilledUhCmaEsRunResumesByteForByte) {
+  const std::string base = ScratchDir("resume_uh");
+  fs::create_directories(base);
+  const std::vector<std::string> uh = {"--algorithm", "cma_es", "--noise-handling", "--noise", "5"};
+  auto with = [&](std::vector<std::string> extra) {
+    extra.insert(extra.end(), uh.begin(), uh.end());
+    return extra;
+  };
+  const std::string reference = base + "/reference";
+  ASSERT_EQ(RunToEnd(reference, with({"--threads", "2"})), 0) << Slurp(reference + ".log");
+  const std::string dir = base + "/killed";
+  const pid_t pid = Spawn(dir, with({"--threads", "2"}));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (HistoryRows(dir) < 5 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ::kill(pid, SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(Wait(pid))) << "driver finished before the kill";
+  EXPECT_LT(HistoryRows(dir), 12);
+  ASSERT_EQ(RunToEnd(dir, with({"--resume", "--threads", "1"})), 0) << Slurp(dir + ".log");
+  EXPECT_EQ(Slurp(dir + "/history.csv"), Slurp(reference + "/history.csv"));
+}
+
 TEST(OptimizerResume, RunWithoutResumeRefusesAnExistingRunDirectory) {
   const std::string base = ScratchDir("refuse");
   fs::create_directories(base);
