@@ -4,18 +4,23 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# naowalk_config: the strict YAML reader and writer every configuration file goes through; the
+# only target that links yaml-cpp. No ODE, no urdfdom.
+add_library(naowalk_config strict_yaml.cc)
+target_include_directories(naowalk_config PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
+target_link_libraries(naowalk_config PUBLIC yaml-cpp PRIVATE naowalk_warnings)
+
 add_library(naowalk_sim
   agent_servo.cc
   robot_model.cc
   scene_from_pose.cc
-  strict_yaml.cc
   world.cc
   world_config.cc
 )
 target_include_directories(naowalk_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(naowalk_sim
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::ODE ${urdfdom_LIBRARIES} yaml-cpp naowalk_warnings)
+  PRIVATE PkgConfig::ODE ${urdfdom_LIBRARIES} naowalk_config naowalk_warnings)
 target_include_directories(naowalk_sim PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(naowalk_sim PRIVATE dIDEDOUBLE)
 
@@ -26,7 +31,7 @@ endif()
 naowalk_add_test(sim_robot_model_test SOURCES robot_model_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_world_test SOURCES world_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_world_config_test SOURCES world_config_test.cc LIBS naowalk_sim)
-naowalk_add_test(sim_strict_yaml_test SOURCES strict_yaml_test.cc LIBS naowalk_sim yaml-cpp)
+naowalk_add_test(sim_strict_yaml_test SOURCES strict_yaml_test.cc LIBS naowalk_config)
 naowalk_add_test(sim_scene_from_pose_test SOURCES scene_from_pose_test.cc LIBS naowalk_sim)
 if(NAOWALK_BUILD_TESTS)
   find_program(CHECK_URDF check_urdf)

@@ -1,11 +1,14 @@
 #include "sim/strict_yaml.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
-#include "sim/world_config.h"
+#include "sim/format_double.h"
 
 namespace naowalk::sim {
 
@@ -38,6 +41,13 @@ YamlReader::YamlReader(const YAML::Node& node, std::string file, std::string pat
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
     throw ConfigError(file_ + ": " + (path_.empty() ? std::string("top level") : path_) +
                       ": expected a mapping of keys, got " + DescribeYaml(node_));
+  // yaml-cpp keeps both entries of a repeated key; a reader would see only the first.
+  if (node_.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& item : node_)
+      if (item.first.IsScalar() && !seen.insert(item.first.Scalar()).second)
+        throw ConfigError(Where(item.first.Scalar()) + ": expected each key once, got a duplicate key");
+  }
 }
 
 std::string YamlReader::Where(const std::string& key) const {
@@ -83,9 +93,7 @@ bool ParseDouble(const YAML::Node& n, double& out) {
 }
 
 std::string Range(double min, double max, const char* unit) {
-  std::ostringstream o;
-  o << "a number in [" << min << ", " << max << "]" << (unit && *unit ? " " : "") << unit;
-  return o.str();
+  return "a number in [" + FormatDouble(min) + ", " + FormatDouble(max) + "]" + (unit && *unit ? " " : "") + unit;
 }
 }  // namespace
 
@@ -104,6 +112,38 @@ void YamlReader::Read(const std::string& key, int& value, int min, int max) {
   const std::string expected = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
   if (!ParseDouble(n, v) || v != std::floor(v) || v < min || v > max) Fail(key, expected, n);
   value = static_cast<int>(v);
+}
+
+void YamlReader::ReadAbove(const std::string& key, double& value, double above, double max) {
+  const YAML::Node n = Get(key);
+  if (!n.IsDefined()) return;
+  double v = 0;
+  if (!ParseDouble(n, v) || !(v > above) || v > max)
+    Fail(key, "a number in (" + FormatDouble(above) + ", " + FormatDouble(max) + "]", n);
+  value = v;
+}
+
+void YamlReader::Read(const std::string& key, int64_t& value, int64_t min, int64_t max) {
+  const YAML::Node n = Get(key);
+  if (!n.IsDefined()) return;
+  const std::string expected = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  const std::string s = n.IsScalar() ? n.Scalar() : "";
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || errno == ERANGE || v < min || v > max) Fail(key, expected, n);
+  value = v;
+}
+
+void YamlReader::Read(const std::string& key, uint64_t& value) {
+  const YAML::Node n = Get(key);
+  if (!n.IsDefined()) return;
+  const std::string s = n.IsScalar() ? n.Scalar() : "";
+  errno = 0;
+  const unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE)
+    Fail(key, "an unsigned 64-bit integer", n);
+  value = v;
 }
 
 void YamlReader::Read(const std::string& key, bool& value) {
@@ -146,8 +186,8 @@ void YamlReader::Read(const std::string& key, std::vector<std::string>& value) {
 void YamlReader::Read(const std::string& key, std::vector<double>& value, size_t size, double min, double max) {
   const YAML::Node n = Get(key);
   if (!n.IsDefined()) return;
-  const std::string expected = "a sequence of " + std::to_string(size) + " numbers in [" +
-                               std::to_string(min) + ", " + std::to_string(max) + "]";
+  const std::string expected = "a sequence of " + std::to_string(size) + " numbers in [" + FormatDouble(min) +
+                               ", " + FormatDouble(max) + "]";
   if (!n.IsSequence() || n.size() != size) Fail(key, expected, n);
   std::vector<double> out;
   for (const auto& item : n) {
@@ -178,6 +218,66 @@ void YamlReader::RejectUnknownKeys() const {
       throw ConfigError(Where(key) + ": expected one of the keys {" + list + "}, got unknown key " + QuoteInput(key));
     }
   }
+}
+
+namespace {
+std::string YamlNumber(double v) {
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  return FormatDouble(v);
+}
+}  // namespace
+
+YamlWriter::YamlWriter() { out_ << YAML::BeginMap; }
+
+YamlWriter& YamlWriter::Key(const std::string& key, double value) {
+  out_ << YAML::Key << key << YAML::Value << YamlNumber(value);
+  return *this;
+}
+YamlWriter& YamlWriter::Key(const std::string& key, long long value) {
+  out_ << YAML::Key << key << YAML::Value << value;
+  return *this;
+}
+YamlWriter& YamlWriter::Key(const std::string& key, unsigned long long value) {
+  out_ << YAML::Key << key << YAML::Value << value;
+  return *this;
+}
+YamlWriter& YamlWriter::Key(const std::string& key, bool value) {
+  out_ << YAML::Key << key << YAML::Value << (value ? "true" : "false");
+  return *this;
+}
+YamlWriter& YamlWriter::Key(const std::string& key, const std::string& value) {
+  out_ << YAML::Key << key << YAML::Value << value;
+  return *this;
+}
+YamlWriter& YamlWriter::Key(const std::string& key, const std::vector<std::string>& values) {
+  out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const std::string& v : values) out_ << v;
+  out_ << YAML::EndSeq;
+  return *this;
+}
+YamlWriter& YamlWriter::BeginMap(const std::string& key) {
+  out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  return *this;
+}
+YamlWriter& YamlWriter::EndMap() {
+  out_ << YAML::EndMap;
+  return *this;
+}
+YamlWriter& YamlWriter::BeginSequence(const std::string& key) {
+  out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+  return *this;
+}
+YamlWriter& YamlWriter::BeginFlowMap() {
+  out_ << YAML::Flow << YAML::BeginMap;
+  return *this;
+}
+YamlWriter& YamlWriter::EndSequence() {
+  out_ << YAML::EndSeq;
+  return *this;
+}
+std::string YamlWriter::Finish() {
+  out_ << YAML::EndMap;
+  return std::string(out_.c_str()) + "\n";
 }
 
 }  // namespace naowalk::sim

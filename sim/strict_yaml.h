@@ -1,31 +1,40 @@
-// Strict reading of YAML mappings for every naowalk configuration file: unknown keys are
-// errors, values must have the expected type and range, and every message names the file and
-// the key path. Include only from .cc files.
+// Strict reading of YAML mappings for every naowalk configuration file (the world, scenarios,
+// walk parameters, noise, the optimiser): unknown or repeated keys are errors, values must have
+// the expected type and range, and every message names the file and the key path. Part of the
+// naowalk_config target, the one owner of yaml-cpp. Include only from .cc files.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <functional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "sim/config_error.h"
 #include "sim/quote_input.h"
 
 namespace naowalk::sim {
 
 class YamlReader {
  public:
-  // `node` must be a mapping (or null, meaning "all defaults").
+  // `node` must be a mapping (or null, meaning "all defaults") without a key given twice.
   YamlReader(const YAML::Node& node, std::string file, std::string path);
 
   // Each reader marks its key as known; a missing key leaves `value` unchanged.
   void Read(const std::string& key, double& value, double min, double max, const char* unit = "");
+  // A number in (above, max]: the lower end excluded.
+  void ReadAbove(const std::string& key, double& value, double above, double max);
   void Read(const std::string& key, int& value, int min, int max);
+  void Read(const std::string& key, int64_t& value, int64_t min, int64_t max);
+  void Read(const std::string& key, uint64_t& value);  // any unsigned 64-bit integer, digits only
   void Read(const std::string& key, bool& value);
   void Read(const std::string& key, std::string& value, const std::vector<std::string>& allowed = {});
   void Read(const std::string& key, std::vector<std::string>& value);
   void Read(const std::string& key, std::vector<double>& value, size_t size, double min, double max);
+  // The raw node of a key (marked known; undefined if missing), for sequences of mappings.
+  YAML::Node Node(const std::string& key) { return Get(key); }
   // A nested mapping: `body` is called with a reader for it (also when the key is missing).
   void Section(const std::string& key, const std::function<void(YamlReader&)>& body);
   // Throws on any key of the mapping that no Read or Section asked for.
@@ -42,6 +51,35 @@ class YamlReader {
   YAML::Node node_;
   std::string file_, path_;
   std::set<std::string> known_;
+};
+
+// Writes a configuration file as YAML (YAML::Emitter: block mappings, quoting where YAML needs
+// it) with numbers as FormatDouble spells them, infinities as .inf. Readers above read it back
+// to equal values.
+class YamlWriter {
+ public:
+  YamlWriter();
+  YamlWriter& Key(const std::string& key, double value);
+  YamlWriter& Key(const std::string& key, int value) { return Key(key, static_cast<long long>(value)); }
+  YamlWriter& Key(const std::string& key, long long value);
+  YamlWriter& Key(const std::string& key, unsigned long long value);
+  YamlWriter& Key(const std::string& key, bool value);
+  YamlWriter& Key(const std::string& key, const std::string& value);
+  YamlWriter& Key(const std::string& key, const char* value) { return Key(key, std::string(value)); }
+  YamlWriter& Key(const std::string& key, const std::vector<std::string>& values);  // [a, b]
+  // A nested block mapping under `key`, closed by EndMap.
+  YamlWriter& BeginMap(const std::string& key);
+  YamlWriter& EndMap();
+  // A block sequence of one-line mappings: BeginSequence(key), then per entry BeginFlowMap,
+  // Key..., EndMap; then EndSequence.
+  YamlWriter& BeginSequence(const std::string& key);
+  YamlWriter& BeginFlowMap();
+  YamlWriter& EndSequence();
+  // The document, ending in a newline. Call once, after every map and sequence is closed.
+  std::string Finish();
+
+ private:
+  YAML::Emitter out_;
 };
 
 // Parses YAML text, turning yaml-cpp parse errors into ConfigError naming the file and line.

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "sim/format_double.h"
 #include "sim/strict_yaml.h"
 
 namespace naowalk::sim {
@@ -109,45 +110,53 @@ WorldConfig LoadWorldConfig(const std::string& yaml_path) {
 }
 
 std::string WorldConfigToYaml(const WorldConfig& c) {
-  std::ostringstream o;
-  o << std::setprecision(17);
-  auto num = [&](double v) -> std::string {
-    if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-    std::ostringstream s;
-    s << std::setprecision(17) << v;
-    return s.str();
-  };
-  auto b = [](bool v) { return v ? "true" : "false"; };
+  YamlWriter w;
   const auto& p = c.physics;
-  o << "timing: " << ToString(c.timing) << "\n";
-  o << "physics:\n"
-    << "  step_s: " << num(p.step_s) << "\n  substeps: " << p.substeps << "\n  stepper: "
-    << (p.stepper == Stepper::kWorldStep ? "world_step" : "quick_step")
-    << "\n  quickstep_iterations: " << p.quickstep_iterations
-    << "\n  gravity_mps2: " << num(p.gravity_mps2) << "\n  world_cfm: " << num(p.world_cfm)
-    << "\n  world_erp: " << num(p.world_erp) << "\n  auto_disable: " << b(p.auto_disable)
-    << "\n  contact_surface_layer_m: " << num(p.contact_surface_layer_m)
-    << "\n  max_contacts_per_pair: " << p.max_contacts_per_pair
-    << "\n  contact_mu: " << num(p.contact_mu) << "\n  contact_soft_erp: " << num(p.contact_soft_erp)
-    << "\n  contact_soft_cfm: " << num(p.contact_soft_cfm) << "\n  contact_slip: " << num(p.contact_slip)
-    << "\n  linear_drag: " << num(p.linear_drag) << "\n  angular_drag: " << num(p.angular_drag)
-    << "\n  self_collision: " << b(p.self_collision) << "\n  joint_stop_erp: " << num(p.joint_stop_erp)
-    << "\n  joint_stop_cfm: " << num(p.joint_stop_cfm) << "\n  joint_cfm: " << num(p.joint_cfm)
-    << "\n  joint_fudge_factor: " << num(p.joint_fudge_factor)
-    << "\n  joint_bounce: " << num(p.joint_bounce) << "\n";
+  w.Key("timing", ToString(c.timing));
+  w.BeginMap("physics")
+      .Key("step_s", p.step_s)
+      .Key("substeps", p.substeps)
+      .Key("stepper", p.stepper == Stepper::kWorldStep ? "world_step" : "quick_step")
+      .Key("quickstep_iterations", p.quickstep_iterations)
+      .Key("gravity_mps2", p.gravity_mps2)
+      .Key("world_cfm", p.world_cfm)
+      .Key("world_erp", p.world_erp)
+      .Key("auto_disable", p.auto_disable)
+      .Key("contact_surface_layer_m", p.contact_surface_layer_m)
+      .Key("max_contacts_per_pair", p.max_contacts_per_pair)
+      .Key("contact_mu", p.contact_mu)
+      .Key("contact_soft_erp", p.contact_soft_erp)
+      .Key("contact_soft_cfm", p.contact_soft_cfm)
+      .Key("contact_slip", p.contact_slip)
+      .Key("linear_drag", p.linear_drag)
+      .Key("angular_drag", p.angular_drag)
+      .Key("self_collision", p.self_collision)
+      .Key("joint_stop_erp", p.joint_stop_erp)
+      .Key("joint_stop_cfm", p.joint_stop_cfm)
+      .Key("joint_cfm", p.joint_cfm)
+      .Key("joint_fudge_factor", p.joint_fudge_factor)
+      .Key("joint_bounce", p.joint_bounce)
+      .EndMap();
   const auto& s = c.servo;
-  o << "servo:\n  kp_per_s: " << num(s.kp_per_s) << "\n  kd: " << num(s.kd)
-    << "\n  gate_at_limits: " << b(s.gate_at_limits) << "\n";
+  w.BeginMap("servo").Key("kp_per_s", s.kp_per_s).Key("kd", s.kd).Key("gate_at_limits", s.gate_at_limits).EndMap();
   const auto& n = c.sensors.noise;
-  o << "sensors:\n  quantize_like_simspark: " << b(c.sensors.quantize_like_simspark)
-    << "\n  foot_links: [" << c.sensors.foot_links[0] << ", " << c.sensors.foot_links[1] << "]"
-    << "\n  torso_link: " << c.sensors.torso_link << "\n  noise:\n    joint_angle_rad: "
-    << num(n.joint_angle_rad) << "\n    joint_rate_radps: " << num(n.joint_rate_radps)
-    << "\n    gyro_radps: " << num(n.gyro_radps) << "\n    accel_mps2: " << num(n.accel_mps2)
-    << "\n    foot_force_n: " << num(n.foot_force_n) << "\n";
-  o << "fall:\n  min_torso_height_m: " << num(c.fall.min_torso_height_m)
-    << "\n  min_torso_up_z: " << num(c.fall.min_torso_up_z) << "\n";
-  return o.str();
+  w.BeginMap("sensors")
+      .Key("quantize_like_simspark", c.sensors.quantize_like_simspark)
+      .Key("foot_links", std::vector<std::string>{c.sensors.foot_links[0], c.sensors.foot_links[1]})
+      .Key("torso_link", c.sensors.torso_link)
+      .BeginMap("noise")
+      .Key("joint_angle_rad", n.joint_angle_rad)
+      .Key("joint_rate_radps", n.joint_rate_radps)
+      .Key("gyro_radps", n.gyro_radps)
+      .Key("accel_mps2", n.accel_mps2)
+      .Key("foot_force_n", n.foot_force_n)
+      .EndMap()
+      .EndMap();
+  w.BeginMap("fall")
+      .Key("min_torso_height_m", c.fall.min_torso_height_m)
+      .Key("min_torso_up_z", c.fall.min_torso_up_z)
+      .EndMap();
+  return w.Finish();
 }
 
 }  // namespace naowalk::sim

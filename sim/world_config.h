@@ -8,13 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace naowalk::sim {
+#include "sim/config_error.h"
 
-// Thrown for a bad configuration file or value: names the file, the key, expected and got.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace naowalk::sim {
 
 enum class Stepper {
   kWorldStep,  // dWorldStep, the big-matrix Dantzig solver SimSpark uses (default)

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/format_double.h"
 #include "sim/quote_input.h"
 
 namespace naowalk::common {
@@ -32,7 +33,7 @@ class Summary {
 };
 
 std::string JsonEscape(const std::string& s);
-std::string FormatDouble(double v);  // shortest text that reads back to the same double
+using naowalk::FormatDouble;  // sim/format_double.h: the shortest text that reads back exactly
 using naowalk::QuoteInput;  // sim/quote_input.h, header-only: common does not link sim
 
 }  // namespace naowalk::common

@@ -1,5 +1,4 @@
 # naowalk_loop: the one layer that couples walk/ and sim/; scenarios and scoring.
-find_package(yaml-cpp REQUIRED)
 add_library(naowalk_loop
   closed_loop.cc
   golden_run.cc
@@ -8,7 +7,7 @@ add_library(naowalk_loop
   simspark_recording.cc
 )
 target_include_directories(naowalk_loop PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(naowalk_loop PUBLIC naowalk_sim naowalk_walk PRIVATE naowalk_common yaml-cpp naowalk_warnings)
+target_link_libraries(naowalk_loop PUBLIC naowalk_sim naowalk_walk PRIVATE naowalk_common naowalk_config naowalk_warnings)
 
 if(NAOWALK_BUILD_BENCHMARKS)
   add_executable(loop_benchmark loop_benchmark.cc)

@@ -212,15 +212,13 @@ walk::WalkParams LoadWalkParams(const std::string& path) {
 }
 
 std::string WalkParamsToYaml(const walk::WalkParams& params) {
-  std::ostringstream o;
+  sim::YamlWriter w;
   for (const walk::ParamField& field : walk::WalkParamFields()) {
-    o << field.name << ": ";
-    if (field.bool_member) o << (field.Get(params) != 0.0 ? "true" : "false");
-    else if (field.int_member) o << static_cast<int>(field.Get(params));
-    else o << common::FormatDouble(field.Get(params));
-    o << "\n";
+    if (field.bool_member) w.Key(field.name, field.Get(params) != 0.0);
+    else if (field.int_member) w.Key(field.name, static_cast<int>(field.Get(params)));
+    else w.Key(field.name, field.Get(params));
   }
-  return o.str();
+  return w.Finish();
 }
 
 NoiseConfig LoadNoiseConfig(const std::string& path) {
@@ -254,11 +252,16 @@ void ApplyNoise(const NoiseConfig& n, sim::WorldConfig& world, Scenario& scenari
 }
 
 std::string NoiseConfigToYaml(const NoiseConfig& n) {
-  using common::FormatDouble;
-  return "sensors:\n  joint_angle_rad: " + FormatDouble(n.joint_angle_rad) + "\n  joint_rate_radps: " +
-         FormatDouble(n.joint_rate_radps) + "\n  gyro_radps: " + FormatDouble(n.gyro_radps) +
-         "\n  accel_mps2: " + FormatDouble(n.accel_mps2) + "\n  foot_force_n: " + FormatDouble(n.foot_force_n) +
-         "\nbeam:\n  xy_m: " + FormatDouble(n.beam_xy_m) + "\n  yaw_rad: " + FormatDouble(n.beam_yaw_rad) + "\n";
+  sim::YamlWriter w;
+  w.BeginMap("sensors")
+      .Key("joint_angle_rad", n.joint_angle_rad)
+      .Key("joint_rate_radps", n.joint_rate_radps)
+      .Key("gyro_radps", n.gyro_radps)
+      .Key("accel_mps2", n.accel_mps2)
+      .Key("foot_force_n", n.foot_force_n)
+      .EndMap();
+  w.BeginMap("beam").Key("xy_m", n.beam_xy_m).Key("yaw_rad", n.beam_yaw_rad).EndMap();
+  return w.Finish();
 }
 
 }  // namespace naowalk::loop

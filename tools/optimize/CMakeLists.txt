@@ -1,6 +1,5 @@
 # naowalk_optimize: GA / CMA-ES batch optimiser. Knows nothing of walk/ or sim/: the fitness
 # is a callback. Threads always; MPI only with NAOWALK_WITH_MPI.
-find_package(yaml-cpp REQUIRED)
 
 add_library(naowalk_optimize
   batch_evaluator.cc
@@ -15,7 +14,7 @@ add_library(naowalk_optimize
 target_include_directories(naowalk_optimize PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naowalk_optimize
   PUBLIC Threads::Threads naowalk_common
-  PRIVATE yaml-cpp Eigen3::Eigen naowalk_warnings)
+  PRIVATE naowalk_config Eigen3::Eigen naowalk_warnings)
 
 set(NAOWALK_OPTIMIZE_HAVE_MPI OFF)
 if(NAOWALK_WITH_MPI)

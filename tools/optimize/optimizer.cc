@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "sim/format_double.h"
 #include "tools/common/atomic_file.h"
 #include "tools/optimize/rng.h"
 #include "tools/optimize/search.h"
@@ -23,12 +24,6 @@ namespace fs = std::filesystem;
 std::string Hex(uint64_t v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
-std::string FormatDouble(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
   return buf;
 }
 

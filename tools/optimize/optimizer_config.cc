@@ -2,7 +2,6 @@
 
 #include <cctype>
 
-#include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <cmath>
@@ -13,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/format_double.h"
+#include "sim/strict_yaml.h"
 #include "tools/common/fnv1a.h"
 #include "tools/common/summary.h"
 
@@ -21,111 +22,8 @@ namespace {
 
 [[noreturn]] void Fail(const std::string& where, const std::string& key, const std::string& expected,
                        const std::string& got) {
-  throw std::runtime_error(where + ": " + key + ": expected " + expected + ", got " + got);
+  throw sim::ConfigError(where + ": " + key + ": expected " + expected + ", got " + got);
 }
-
-std::string Describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null: return "null";
-    case YAML::NodeType::Sequence: return "a sequence";
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Scalar: return common::QuoteInput(node.Scalar());
-    default: return "nothing";
-  }
-}
-
-std::string FormatDouble(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
-
-// Reads the keys of one YAML map, rejecting unknown keys and wrong types.
-class MapReader {
- public:
-  MapReader(const YAML::Node& node, std::string where, std::string path,
-            std::set<std::string> known)
-      : node_(node), where_(std::move(where)), path_(std::move(path)) {
-    if (!node_.IsMap()) Fail(where_, path_.empty() ? "<root>" : path_, "a map", Describe(node_));
-    std::set<std::string> seen;
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.Scalar();
-      if (!seen.insert(key).second) Fail(where_, Key(key), "each key once", "a duplicate key");
-      if (!known.count(key)) {
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        Fail(where_, Key(key), "one of the keys {" + list + "}", "unknown key " + common::QuoteInput(key));
-      }
-    }
-  }
-
-  std::string Key(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  bool Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
-  YAML::Node Get(const std::string& key) const { return node_[key]; }
-
-  void Int(const std::string& key, int lo, int hi, int* value) const {
-    const YAML::Node n = node_[key];
-    if (!n) return;
-    const std::string what = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    long long v = 0;
-    if (!n.IsScalar() || !ParseInt(n.Scalar(), &v)) Fail(where_, Key(key), what, Describe(n));
-    if (v < lo || v > hi) Fail(where_, Key(key), what, std::to_string(v));
-    *value = static_cast<int>(v);
-  }
-
-  void Bool(const std::string& key, bool* value) const {
-    const YAML::Node n = node_[key];
-    if (!n) return;
-    const std::string v = n.IsScalar() ? n.Scalar() : "";
-    if (v != "true" && v != "false") Fail(where_, Key(key), "true or false", Describe(n));
-    *value = v == "true";
-  }
-
-  void U64(const std::string& key, uint64_t* value) const {
-    const YAML::Node n = node_[key];
-    if (!n) return;
-    const std::string what = "an unsigned 64-bit integer";
-    const std::string s = n.IsScalar() ? n.Scalar() : "";
-    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
-      Fail(where_, Key(key), what, Describe(n));
-    errno = 0;
-    const unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
-    if (errno == ERANGE) Fail(where_, Key(key), what, Describe(n));
-    *value = v;
-  }
-
-  // lo_open: the lower end is excluded.
-  void Double(const std::string& key, double lo, double hi, bool lo_open, double* value) const {
-    const YAML::Node n = node_[key];
-    if (!n) return;
-    const std::string what = "a number in " + std::string(lo_open ? "(" : "[") + FormatDouble(lo) +
-                             ", " + FormatDouble(hi) + "]";
-    double v = 0.0;
-    if (!n.IsScalar() || !ParseDouble(n.Scalar(), &v)) Fail(where_, Key(key), what, Describe(n));
-    if (!(lo_open ? v > lo : v >= lo) || !(v <= hi)) Fail(where_, Key(key), what, FormatDouble(v));
-    *value = v;
-  }
-
-  static bool ParseInt(const std::string& s, long long* v) {
-    if (s.empty()) return false;
-    char* end = nullptr;
-    errno = 0;
-    *v = std::strtoll(s.c_str(), &end, 10);
-    return errno == 0 && *end == '\0';
-  }
-
-  static bool ParseDouble(const std::string& s, double* v) {
-    if (s.empty()) return false;
-    char* end = nullptr;
-    *v = std::strtod(s.c_str(), &end);
-    return *end == '\0' && std::isfinite(*v);
-  }
-
- private:
-  YAML::Node node_;
-  std::string where_;
-  std::string path_;
-};
 
 void CheckRange(bool ok, const std::string& where, const std::string& key, const std::string& what,
                 const std::string& got) {
@@ -223,89 +121,67 @@ void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::st
 
 OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::string& where,
                                      const std::vector<std::string>& allowed) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    Fail(where, "line " + std::to_string(e.mark.line + 1), "valid YAML", e.msg);
-  }
+  using sim::YamlReader;
+  const YAML::Node root = sim::ParseYamlText(yaml_text, where);
   OptimizerConfig c;
-  const MapReader top(root, where, "",
-                      {"algorithm", "population", "generations", "seed", "threads",
-                       "evaluations_per_candidate", "evaluation_budget", "ga", "cma_es", "bounds"});
-  if (top.Has("algorithm")) {
-    const YAML::Node n = top.Get("algorithm");
-    const std::string s = n.IsScalar() ? n.Scalar() : "";
-    if (s == "ga") c.algorithm = Algorithm::kGa;
-    else if (s == "cma_es") c.algorithm = Algorithm::kCmaEs;
-    else Fail(where, "algorithm", "\"ga\" or \"cma_es\"", Describe(n));
-  }
-  top.Int("population", 2, 1000000, &c.population);
-  top.Int("generations", 1, 100000000, &c.generations);
-  top.U64("seed", &c.seed);
-  top.Int("threads", 0, 1024, &c.threads);
-  top.Int("evaluations_per_candidate", 1, 1000, &c.evaluations_per_candidate);
-  if (top.Has("evaluation_budget")) {
-    int budget = 0;
-    top.Int("evaluation_budget", 0, 2000000000, &budget);
-    c.evaluation_budget = budget;
-  }
-  if (top.Has("ga")) {
-    const MapReader ga(top.Get("ga"), where, "ga",
-                       {"elite_count", "reevaluate_elites", "tournament_size", "crossover_rate",
-                        "blend_alpha", "mutation_rate", "mutation_sigma_fraction"});
-    ga.Int("elite_count", 0, c.population - 1, &c.elite_count);
-    ga.Bool("reevaluate_elites", &c.reevaluate_elites);
-    ga.Int("tournament_size", 1, c.population, &c.tournament_size);
-    ga.Double("crossover_rate", 0, 1, false, &c.crossover_rate);
-    ga.Double("blend_alpha", 0, 2, false, &c.blend_alpha);
-    ga.Double("mutation_rate", 0, 1, false, &c.mutation_rate);
-    ga.Double("mutation_sigma_fraction", 0, 1, true, &c.mutation_sigma_fraction);
-  }
-  if (top.Has("cma_es")) {
-    const MapReader cma(top.Get("cma_es"), where, "cma_es", {"initial_sigma_fraction", "noise_handling"});
-    cma.Double("initial_sigma_fraction", 0, 1, true, &c.initial_sigma_fraction);
-    if (cma.Has("noise_handling")) {
-      CmaNoiseHandling& h = c.cma_noise;
-      const MapReader nh(cma.Get("noise_handling"), where, "cma_es.noise_handling",
-                         {"reevaluation_rate", "theta", "cumulation", "sigma_factor", "evaluation_factor",
-                          "max_evaluations_per_candidate"});
-      h.enabled = true;
-      nh.Double("reevaluation_rate", 0, 1, true, &h.reevaluation_rate);
-      nh.Double("theta", 0, 2, true, &h.theta);
-      nh.Double("cumulation", 0, 1, true, &h.cumulation);
-      nh.Double("sigma_factor", 0, 2, false, &h.sigma_factor);
-      nh.Double("evaluation_factor", 1, 4, false, &h.evaluation_factor);
-      nh.Int("max_evaluations_per_candidate", 1, 1000, &h.max_evaluations_per_candidate);
-    }
-  }
-  if (!top.Has("bounds")) Fail(where, "bounds", "a non-empty sequence of bounds", "nothing");
-  const YAML::Node bounds = top.Get("bounds");
+  YamlReader top(root, where, "");
+  std::string algorithm = AlgorithmName(c.algorithm);
+  top.Read("algorithm", algorithm, {"ga", "cma_es"});
+  c.algorithm = algorithm == "ga" ? Algorithm::kGa : Algorithm::kCmaEs;
+  top.Read("population", c.population, 2, 1000000);
+  top.Read("generations", c.generations, 1, 100000000);
+  top.Read("seed", c.seed);
+  top.Read("threads", c.threads, 0, 1024);
+  top.Read("evaluations_per_candidate", c.evaluations_per_candidate, 1, 1000);
+  top.Read("evaluation_budget", c.evaluation_budget, 0, int64_t{1} << 53);
+  top.Section("ga", [&](YamlReader& ga) {
+    ga.Read("elite_count", c.elite_count, 0, c.population - 1);
+    ga.Read("reevaluate_elites", c.reevaluate_elites);
+    ga.Read("tournament_size", c.tournament_size, 1, c.population);
+    ga.Read("crossover_rate", c.crossover_rate, 0, 1);
+    ga.Read("blend_alpha", c.blend_alpha, 0, 2);
+    ga.Read("mutation_rate", c.mutation_rate, 0, 1);
+    ga.ReadAbove("mutation_sigma_fraction", c.mutation_sigma_fraction, 0, 1);
+  });
+  top.Section("cma_es", [&](YamlReader& cma) {
+    cma.ReadAbove("initial_sigma_fraction", c.initial_sigma_fraction, 0, 1);
+    CmaNoiseHandling& h = c.cma_noise;
+    h.enabled = cma.Has("noise_handling");
+    cma.Section("noise_handling", [&](YamlReader& nh) {
+      nh.ReadAbove("reevaluation_rate", h.reevaluation_rate, 0, 1);
+      nh.ReadAbove("theta", h.theta, 0, 2);
+      nh.ReadAbove("cumulation", h.cumulation, 0, 1);
+      nh.Read("sigma_factor", h.sigma_factor, 0, 2);
+      nh.Read("evaluation_factor", h.evaluation_factor, 1, 4);
+      nh.Read("max_evaluations_per_candidate", h.max_evaluations_per_candidate, 1, 1000);
+    });
+  });
+  const YAML::Node bounds = top.Node("bounds");
+  top.RejectUnknownKeys();
   if (!bounds.IsSequence() || bounds.size() == 0)
-    Fail(where, "bounds", "a non-empty sequence of bounds", Describe(bounds));
+    Fail(where, "bounds", "a non-empty sequence of bounds", sim::DescribeYaml(bounds));
   size_t with_initial = 0;
   for (size_t i = 0; i < bounds.size(); ++i) {
     const std::string key = "bounds[" + std::to_string(i) + "]";
-    const MapReader b(bounds[i], where, key, {"name", "min", "max", "initial"});
+    YamlReader b(bounds[i], where, key);
     ParameterBound bound;
-    const YAML::Node name = b.Get("name");
-    if (!name || !name.IsScalar() || name.Scalar().empty())
-      Fail(where, key + ".name", "a parameter name", name ? Describe(name) : "nothing");
-    bound.name = name.Scalar();
+    b.Read("name", bound.name);
+    if (bound.name.empty()) Fail(where, key + ".name", "a parameter name", "nothing");
     const double inf = HUGE_VAL;
     for (const char* k : {"min", "max"})
-      if (!b.Has(k)) Fail(where, b.Key(k), "a number", "nothing");
-    b.Double("min", -inf, inf, false, &bound.min);
-    b.Double("max", -inf, inf, false, &bound.max);
+      if (!b.Has(k)) Fail(where, key + "." + k, "a number", "nothing");
+    b.Read("min", bound.min, -inf, inf);
+    b.Read("max", bound.max, -inf, inf);
     c.bounds.push_back(bound);
     if (b.Has("initial")) {
       double v = 0.0;
-      b.Double("initial", -inf, inf, false, &v);
+      b.Read("initial", v, -inf, inf);
       c.initial_guess.push_back(v);
       ++with_initial;
     } else if (with_initial > 0) {
-      Fail(where, b.Key("initial"), "an initial value (all bounds or none have one)", "nothing");
+      Fail(where, key + ".initial", "an initial value (all bounds or none have one)", "nothing");
     }
+    b.RejectUnknownKeys();
   }
   if (with_initial > 0 && with_initial != c.bounds.size())
     Fail(where, "bounds[0].initial", "no initial value (all bounds or none have one)",
@@ -316,63 +192,52 @@ OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::st
 
 OptimizerConfig LoadOptimizerConfig(const std::string& yaml_path,
                                     const std::vector<std::string>& allowed) {
-  std::ifstream in(yaml_path, std::ios::binary);
-  if (!in) Fail(yaml_path, "<file>", "a readable YAML file", "a file that cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseOptimizerConfig(text.str(), yaml_path, allowed);
+  return ParseOptimizerConfig(YAML::Dump(sim::LoadYamlFile(yaml_path)), yaml_path, allowed);
 }
 
 namespace {
 
 std::string ToYamlImpl(const OptimizerConfig& c, bool for_fingerprint) {
-  std::ostringstream o;
-  o << "# naowalk optimizer: effective configuration\n";
-  o << "algorithm: " << AlgorithmName(c.algorithm) << "\n";
-  o << "population: " << c.population << "\n";
-  if (!for_fingerprint) o << "generations: " << c.generations << "\n";
-  o << "seed: " << c.seed << "\n";
-  if (!for_fingerprint) o << "threads: " << c.threads << "\n";
-  o << "evaluations_per_candidate: " << c.evaluations_per_candidate << "\n";
-  if (!for_fingerprint && c.evaluation_budget > 0) o << "evaluation_budget: " << c.evaluation_budget << "\n";
-  o << "ga:\n";
-  o << "  elite_count: " << c.elite_count << "\n";
-  // Written only when set, so that the runs and checkpoints from before the key keep their
-  // fingerprint.
-  if (c.reevaluate_elites) o << "  reevaluate_elites: true\n";
-  o << "  tournament_size: " << c.tournament_size << "\n";
-  o << "  crossover_rate: " << FormatDouble(c.crossover_rate) << "\n";
-  o << "  blend_alpha: " << FormatDouble(c.blend_alpha) << "\n";
-  o << "  mutation_rate: " << FormatDouble(c.mutation_rate) << "\n";
-  o << "  mutation_sigma_fraction: " << FormatDouble(c.mutation_sigma_fraction) << "\n";
-  o << "cma_es:\n";
-  o << "  initial_sigma_fraction: " << FormatDouble(c.initial_sigma_fraction) << "\n";
-  // Written only when enabled, so earlier runs keep their fingerprint.
+  sim::YamlWriter w;
+  w.Key("algorithm", AlgorithmName(c.algorithm));
+  w.Key("population", c.population);
+  if (!for_fingerprint) w.Key("generations", c.generations);
+  w.Key("seed", static_cast<unsigned long long>(c.seed));
+  if (!for_fingerprint) w.Key("threads", c.threads);
+  w.Key("evaluations_per_candidate", c.evaluations_per_candidate);
+  if (!for_fingerprint && c.evaluation_budget > 0)
+    w.Key("evaluation_budget", static_cast<long long>(c.evaluation_budget));
+  w.BeginMap("ga")
+      .Key("elite_count", c.elite_count)
+      .Key("reevaluate_elites", c.reevaluate_elites)
+      .Key("tournament_size", c.tournament_size)
+      .Key("crossover_rate", c.crossover_rate)
+      .Key("blend_alpha", c.blend_alpha)
+      .Key("mutation_rate", c.mutation_rate)
+      .Key("mutation_sigma_fraction", c.mutation_sigma_fraction)
+      .EndMap();
+  w.BeginMap("cma_es").Key("initial_sigma_fraction", c.initial_sigma_fraction);
   if (c.cma_noise.enabled) {
     const CmaNoiseHandling& h = c.cma_noise;
-    o << "  noise_handling:\n";
-    o << "    reevaluation_rate: " << FormatDouble(h.reevaluation_rate) << "\n";
-    o << "    theta: " << FormatDouble(h.theta) << "\n";
-    o << "    cumulation: " << FormatDouble(h.cumulation) << "\n";
-    o << "    sigma_factor: " << FormatDouble(h.sigma_factor) << "\n";
-    o << "    evaluation_factor: " << FormatDouble(h.evaluation_factor) << "\n";
-    o << "    max_evaluations_per_candidate: " << h.max_evaluations_per_candidate << "\n";
+    w.BeginMap("noise_handling")
+        .Key("reevaluation_rate", h.reevaluation_rate)
+        .Key("theta", h.theta)
+        .Key("cumulation", h.cumulation)
+        .Key("sigma_factor", h.sigma_factor)
+        .Key("evaluation_factor", h.evaluation_factor)
+        .Key("max_evaluations_per_candidate", h.max_evaluations_per_candidate)
+        .EndMap();
   }
-  o << "bounds:\n";
+  w.EndMap();
+  w.BeginSequence("bounds");
   for (size_t i = 0; i < c.bounds.size(); ++i) {
     const ParameterBound& b = c.bounds[i];
-    // Names are emitted as double-quoted YAML strings.
-    std::string quoted;
-    for (char ch : b.name) {
-      if (ch == '"' || ch == '\\') quoted += '\\';
-      quoted += ch;
-    }
-    o << "  - {name: \"" << quoted << "\", min: " << FormatDouble(b.min)
-      << ", max: " << FormatDouble(b.max);
-    if (!c.initial_guess.empty()) o << ", initial: " << FormatDouble(c.initial_guess[i]);
-    o << "}\n";
+    w.BeginFlowMap().Key("name", b.name).Key("min", b.min).Key("max", b.max);
+    if (!c.initial_guess.empty()) w.Key("initial", c.initial_guess[i]);
+    w.EndMap();
   }
-  return o.str();
+  w.EndSequence();
+  return "# naowalk optimizer: effective configuration\n" + w.Finish();
 }
 
 }  // namespace

@@ -112,29 +112,28 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
        "ga.yaml: populaton: expected one of the keys {algorithm, bounds, cma_es, evaluation_budget, "
        "evaluations_per_candidate, ga, generations, population, seed, threads}, got unknown key "
        "\"populaton\""},
-      {b + "population: 1\n", "ga.yaml: population: expected an integer in [2, 1000000], got 1"},
+      {b + "population: 1\n", "ga.yaml: population: expected an integer in [2, 1000000], got \"1\""},
       {b + "ga: {reevaluate_elites: sometimes}\n", "ga.yaml: ga.reevaluate_elites: expected true or false, got \"sometimes\""},
       {b + "population: many\n",
        "ga.yaml: population: expected an integer in [2, 1000000], got \"many\""},
       {b + "population: 2.5\n",
        "ga.yaml: population: expected an integer in [2, 1000000], got \"2.5\""},
-      {b + "generations: 0\n", "ga.yaml: generations: expected an integer in [1, 100000000], got 0"},
-      {b + "threads: -1\n", "ga.yaml: threads: expected an integer in [0, 1024], got -1"},
-      {b + "threads: 1025\n", "ga.yaml: threads: expected an integer in [0, 1024], got 1025"},
+      {b + "generations: 0\n", "ga.yaml: generations: expected an integer in [1, 100000000], got \"0\""},
+      {b + "threads: -1\n", "ga.yaml: threads: expected an integer in [0, 1024], got \"-1\""},
+      {b + "threads: 1025\n", "ga.yaml: threads: expected an integer in [0, 1024], got \"1025\""},
       {b + "seed: -3\n", "ga.yaml: seed: expected an unsigned 64-bit integer, got \"-3\""},
-      {b + "algorithm: pso\n", "ga.yaml: algorithm: expected \"ga\" or \"cma_es\", got \"pso\""},
+      {b + "algorithm: pso\n", "ga.yaml: algorithm: expected one of ga|cma_es, got \"pso\""},
       {b + "ga: {crossover_rate: 1.5}\n",
-       "ga.yaml: ga.crossover_rate: expected a number in [0, 1], got 1.5"},
+       "ga.yaml: ga.crossover_rate: expected a number in [0, 1], got \"1.5\""},
       {b + "ga: {mutation_rate: -0.1}\n",
-       "ga.yaml: ga.mutation_rate: expected a number in [0, 1], got -0.10000000000000001"},
+       "ga.yaml: ga.mutation_rate: expected a number in [0, 1], got \"-0.1\""},
       {b + "ga: {elite: 2}\n",
        "ga.yaml: ga.elite: expected one of the keys {blend_alpha, crossover_rate, elite_count, "
        "mutation_rate, mutation_sigma_fraction, reevaluate_elites, tournament_size}, got unknown key \"elite\""},
-      {b + "ga: [1, 2]\n", "ga.yaml: ga: expected a map, got a sequence"},
+      {b + "ga: [1, 2]\n", "ga.yaml: ga: expected a mapping of keys, got a sequence"},
       {"population: 4\n", "ga.yaml: bounds: expected a non-empty sequence of bounds, got nothing"},
       {"bounds: [{name: step_x, min: 0.2, max: 0.1}]\n",
-       "ga.yaml: bounds[0].max: expected a number >= min = 0.20000000000000001, got "
-       "0.10000000000000001"},
+       "ga.yaml: bounds[0].max: expected a number >= min = 0.2, got 0.1"},
       {"bounds: [{name: step_x, min: 0, max: 1}, {name: knee, min: 0, max: 1}]\n",
        "ga.yaml: bounds[1].name: expected one of {step_x, step_y, step_theta, z_swing}, got "
        "\"knee\""},
@@ -151,11 +150,11 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
       {b + "population: 4\npopulation: 5\n",
        "ga.yaml: population: expected each key once, got a duplicate key"},
       {b + "ga: {elite_count: 40}\n",
-       "ga.yaml: ga.elite_count: expected an integer in [0, 39], got 40"},
+       "ga.yaml: ga.elite_count: expected an integer in [0, 39], got \"40\""},
       {b + "evaluation_budget: -5\n",
-       "ga.yaml: evaluation_budget: expected an integer in [0, 2000000000], got -5"},
+       "ga.yaml: evaluation_budget: expected an integer in [0, 9007199254740992], got \"-5\""},
       {b + "cma_es: {noise_handling: {theta: 0}}\n",
-       "ga.yaml: cma_es.noise_handling.theta: expected a number in (0, 2], got 0"},
+       "ga.yaml: cma_es.noise_handling.theta: expected a number in (0, 2], got \"0\""},
       {b + "cma_es: {noise_handling: {rate: 0.3}}\n",
        "ga.yaml: cma_es.noise_handling.rate: expected one of the keys {cumulation, evaluation_factor, "
        "max_evaluations_per_candidate, reevaluation_rate, sigma_factor, theta}, got unknown key \"rate\""},
@@ -164,19 +163,19 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
       {b + "evaluations_per_candidate: 4\ncma_es: {noise_handling: {max_evaluations_per_candidate: 3}}\n",
        "ga.yaml: cma_es.noise_handling.max_evaluations_per_candidate: expected an integer in "
        "[evaluations_per_candidate = 4, 1000], got 3"},
-      {b + "cma_es: {noise_handling: on}\n", "ga.yaml: cma_es.noise_handling: expected a map, got \"on\""},
+      {b + "cma_es: {noise_handling: on}\n", "ga.yaml: cma_es.noise_handling: expected a mapping of keys, got \"on\""},
   };
   for (const Case& c : cases) EXPECT_EQ(ErrorOf(c.yaml), c.message) << c.yaml;
 }
 
 TEST(OptimizerConfig, BadYamlAndMissingFileNameTheFile) {
-  EXPECT_EQ(ErrorOf("population: [1,\n"), "ga.yaml: line 2: expected valid YAML, got end of sequence flow not found");
+  EXPECT_EQ(ErrorOf("population: [1,\n"), "ga.yaml:2: expected valid YAML, got a syntax error: end of sequence flow not found");
   try {
     LoadOptimizerConfig("/nonexistent/ga.yaml", kNames);
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "/nonexistent/ga.yaml: <file>: expected a readable YAML file, got a file that cannot be opened");
+              "/nonexistent/ga.yaml: expected a readable YAML file, got no such file");
   }
 }
 
