@@ -71,7 +71,7 @@ endforeach()
 # Installable package: libraries, headers, models and configs; find_package(naowalk).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS naowalk_sim naowalk_walk naowalk_loop naowalk_common naowalk_warnings
+install(TARGETS naowalk_sensor_model naowalk_sim naowalk_walk naowalk_loop naowalk_common naowalk_warnings
         EXPORT naowalkTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 if(TARGET naowalk)

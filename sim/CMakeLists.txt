@@ -4,8 +4,14 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# The sensor model alone: plain values in, SensorReadings out; no ODE (sensor_model.h).
+add_library(naowalk_sensor_model sensor_model.cc)
+target_include_directories(naowalk_sensor_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
+target_link_libraries(naowalk_sensor_model PUBLIC Eigen3::Eigen PRIVATE naowalk_warnings)
+
 add_library(naowalk_sim
   agent_servo.cc
+  beam.cc
   robot_model.cc
   scene_from_pose.cc
   strict_yaml.cc
@@ -14,7 +20,7 @@ add_library(naowalk_sim
 )
 target_include_directories(naowalk_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(naowalk_sim
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen naowalk_sensor_model
   PRIVATE PkgConfig::ODE ${urdfdom_LIBRARIES} yaml-cpp naowalk_warnings)
 target_include_directories(naowalk_sim PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(naowalk_sim PRIVATE dIDEDOUBLE)
@@ -25,6 +31,9 @@ endif()
 
 naowalk_add_test(sim_robot_model_test SOURCES robot_model_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_world_test SOURCES world_test.cc LIBS naowalk_sim)
+naowalk_add_test(sim_world_state_test SOURCES world_state_test.cc LIBS naowalk_sim)
+naowalk_add_test(sim_sensor_model_test SOURCES sensor_model_test.cc LIBS naowalk_sensor_model)
+naowalk_add_test(sim_beam_test SOURCES beam_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_world_config_test SOURCES world_config_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_strict_yaml_test SOURCES strict_yaml_test.cc LIBS naowalk_sim yaml-cpp)
 naowalk_add_test(sim_scene_from_pose_test SOURCES scene_from_pose_test.cc LIBS naowalk_sim)

@@ -1,4 +1,5 @@
-// Cost of one 0.02 s step of the standing Nao: ODE alone against naowalk's full step.
+// Cost of one 0.02 s step of the standing Nao: ODE alone against naowalk's full step; the cost
+// of saving and restoring the world's state.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -68,6 +69,50 @@ void BM_FullStepAwake(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(world->Step());
 }
 BENCHMARK(BM_FullStepAwake)->Unit(benchmark::kMicrosecond);
+
+// SaveState and RestoreState, to compare with one full step (BM_FullStepAwake). The states
+// come from a robot swinging its arms, so that the orientations restored vary; restoring
+// cycles through them.
+std::vector<WorldState> SwingingStates(World& world, int count) {
+  std::vector<WorldState> states;
+  AgentServo servo(world.model(), AgentServoSettings{});
+  std::vector<double> q(world.model().actuated_joints.size(), 0.0), v;
+  for (int k = 0; k < count; ++k) {
+    q[world.model().FindActuated("LShoulderPitch")] = 1.5 * std::sin(0.2 * k);
+    q[world.model().FindActuated("RShoulderPitch")] = 1.5 * std::cos(0.2 * k);
+    servo.Compute(world.sensors().joint_angle_rad, q, v);
+    world.SetJointVelocityCommands(v);
+    world.Step();
+    states.push_back(world.SaveState());
+  }
+  return states;
+}
+
+void BM_SaveState(benchmark::State& state) {
+  auto world = StandingWorld(AwakeConfig());
+  for (auto _ : state) benchmark::DoNotOptimize(world->SaveState());
+}
+BENCHMARK(BM_SaveState)->Unit(benchmark::kMicrosecond);
+
+void BM_RestoreState(benchmark::State& state) {
+  auto world = StandingWorld(AwakeConfig());
+  const std::vector<WorldState> states = SwingingStates(*world, 64);
+  size_t i = 0;
+  for (auto _ : state) world->RestoreState(states[i++ % states.size()]);
+}
+BENCHMARK(BM_RestoreState)->Unit(benchmark::kMicrosecond);
+
+// A rollout fork's cost: restore, then one step.
+void BM_RestoreStateAndStep(benchmark::State& state) {
+  auto world = StandingWorld(AwakeConfig());
+  const std::vector<WorldState> states = SwingingStates(*world, 64);
+  size_t i = 0;
+  for (auto _ : state) {
+    world->RestoreState(states[i++ % states.size()]);
+    benchmark::DoNotOptimize(world->Step());
+  }
+}
+BENCHMARK(BM_RestoreStateAndStep)->Unit(benchmark::kMicrosecond);
 
 // QuickStep (20 iterations) diverges on this model at 0.02 s; the world is re-beamed whenever
 // it dies so that only live steps are timed. "deaths" counts the divergences.

@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "sim/scene_from_pose.h"
-#include "sim/splitmix64.h"
 
 namespace naowalk::sim {
 namespace {
@@ -76,39 +76,128 @@ Eigen::Matrix3d FromOde(const dReal* R) {
 
 Eigen::Vector3d Vec(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
-// splitmix64 for seeding, then a 64-bit xorshift* stream with Box-Muller normals: the same
-// numbers on every platform and standard library.
-class NoiseSource {
- public:
-  explicit NoiseSource(uint64_t seed) {
-    state_ = SplitMix64(seed) | 1ull;
-  }
-  double Normal(double sigma) {
-    if (sigma <= 0) return 0.0;
-    const double u1 = (static_cast<double>(Next() >> 11) + 1.0) * 0x1.0p-53;
-    const double u2 = static_cast<double>(Next() >> 11) * 0x1.0p-53;
-    return sigma * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-  }
-
- private:
-  uint64_t Next() {
-    state_ ^= state_ >> 12;
-    state_ ^= state_ << 25;
-    state_ ^= state_ >> 27;
-    return state_ * 0x2545F4914F6CDD1Dull;
-  }
-  uint64_t state_;
-};
-
-double Quantize(double value, double scale, bool enabled) {
-  if (!enabled) return value;
-  // SimSpark prints 2 decimals of the value in its own unit (value * scale).
-  return std::round(value * scale * 100.0) / 100.0 / scale;
-}
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr uint64_t kHashSeed = 0xcbf29ce484222325ull;
 constexpr double kDivergedSpeed = 1e4;  // m/s or rad/s: anything faster is a blown-up world
+// ODE's auto-disable thresholds (dWorldCreate's defaults, stored squared as ODE stores them).
+constexpr double kAutoDisableSpeedSq = 0.01 * 0.01;
+
+uint64_t HashBits(uint64_t h, double value) {
+  uint64_t bits;
+  std::memcpy(&bits, &value, sizeof(bits));
+  h = (h ^ bits) * 0x100000001b3ull;
+  return h ^ (h >> 29);
+}
+
+// Every number and name of the model that shapes its world, for WorldState::origin.
+uint64_t HashModel(const RobotModel& model) {
+  uint64_t h = kHashSeed;
+  auto text = [&](const std::string& s) {
+    for (char c : s) h = HashBits(h, static_cast<double>(c));
+    h = HashBits(h, -1.0);
+  };
+  auto iso = [&](const Eigen::Isometry3d& T) {
+    for (int k = 0; k < 16; ++k) h = HashBits(h, T.matrix().data()[k]);
+  };
+  for (const LinkSpec& link : model.links) {
+    text(link.name);
+    h = HashBits(h, link.mass_kg);
+    for (int k = 0; k < 3; ++k) h = HashBits(h, link.p_LC[k]);
+    for (int k = 0; k < 9; ++k) h = HashBits(h, link.I_C.data()[k]);
+    for (const CollisionShape& shape : link.collisions) {
+      h = HashBits(h, static_cast<double>(shape.kind));
+      for (int k = 0; k < 3; ++k) h = HashBits(h, shape.size[k]);
+      iso(shape.T_LS);
+    }
+  }
+  for (const JointSpec& joint : model.joints) {
+    text(joint.name);
+    for (double v : {static_cast<double>(joint.type), static_cast<double>(joint.parent_link),
+                     static_cast<double>(joint.child_link), joint.lower_rad, joint.upper_rad,
+                     joint.velocity_limit_radps, joint.effort_limit_nm})
+      h = HashBits(h, v);
+    iso(joint.T_PJ);
+    for (int k = 0; k < 3; ++k) h = HashBits(h, joint.axis_J[k]);
+  }
+  return h;
+}
+
+// The first line where two configurations' YAML differ, with its section: "physics.step_s: 0.01".
+std::pair<std::string, std::string> FirstYamlDifference(const std::string& a, const std::string& b) {
+  size_t ia = 0, ib = 0;
+  std::string section;
+  auto next_line = [](const std::string& s, size_t& i) {
+    if (i >= s.size()) return std::string();
+    const size_t end = std::min(s.find('\n', i), s.size());
+    std::string line = s.substr(i, end - i);
+    i = end + 1;
+    return line;
+  };
+  while (ia < a.size() || ib < b.size()) {
+    const std::string la = next_line(a, ia), lb = next_line(b, ib);
+    const bool nested = !la.empty() && la[0] == ' ';
+    if (la != lb) {
+      auto name = [&](const std::string& line) {
+        const size_t first = line.find_first_not_of(' ');
+        const std::string trimmed = first == std::string::npos ? "(nothing)" : line.substr(first);
+        return nested && !section.empty() ? section + "." + trimmed : trimmed;
+      };
+      return {name(la), name(lb)};
+    }
+    if (!nested && !la.empty() && la.back() == ':') section = la.substr(0, la.size() - 1);
+  }
+  return {"", ""};
+}
+
+// ODE keeps a body's orientation as a normalised quaternion, and dBodySetQuaternion
+// normalises its input again, which moves about a third of such quaternions by an ulp. A
+// preimage: q scaled by c slightly off 1 (then by factors in (0.55, 1.9)), each component then
+// nudged by a few ulps until it maps back to q under the normalisation factor; dNormalize4 (the
+// routine dBodySetQuaternion uses) checks each candidate. False if none is found.
+bool NormalisesTo(const dReal* x, const std::array<double, 4>& q) {
+  dQuaternion y = {x[0], x[1], x[2], x[3]};
+  dNormalize4(y);
+  return std::memcmp(y, q.data(), sizeof(y)) == 0;
+}
+
+bool TryScaledPreimage(const std::array<double, 4>& q, double c, dQuaternion x) {
+  for (int i = 0; i < 4; ++i) x[i] = q[i] * c;
+  for (int round = 0; round < 6; ++round) {
+    const double s = 1.0 / std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3]);
+    bool changed = false;
+    for (int i = 0; i < 4; ++i) {
+      if (x[i] * s == q[i]) continue;
+      double lo = x[i], hi = x[i];
+      bool found = false;
+      for (int d = 0; d < 4 && !found; ++d) {
+        lo = std::nextafter(lo, -HUGE_VAL);
+        hi = std::nextafter(hi, HUGE_VAL);
+        if (lo * s == q[i] || hi * s == q[i]) {
+          x[i] = lo * s == q[i] ? lo : hi;
+          found = true;
+        }
+      }
+      if (!found) return false;
+      changed = true;
+    }
+    if (!changed) break;
+  }
+  return NormalisesTo(x, q);
+}
+
+bool QuaternionPreimage(const std::array<double, 4>& q, dQuaternion x) {
+  for (int i = 0; i < 4; ++i) x[i] = q[i];
+  if (NormalisesTo(x, q)) return true;
+  constexpr int kTrials = 64;
+  for (int t = 1; t <= kTrials; ++t) {
+    const double c = 1.0 + ((t & 1) ? 1 : -1) * ((t + 1) / 2) * 0x1p-24 * (1 + t % 7);
+    if (TryScaledPreimage(q, c, x)) return true;
+  }
+  for (int t = 1; t <= kTrials; ++t) {
+    const double c = 1.0 + std::fmod(t * 0.6180339887498949, 1.0) * ((t & 1) ? 0.9 : -0.45);
+    if (TryScaledPreimage(q, c, x)) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -137,12 +226,20 @@ struct World::Impl {
   // Ideal timing: the in-world servo's targets. SimSpark timing: the velocities received this
   // cycle (velocity_command) and those received one cycle earlier, which act in this step.
   std::vector<double> target_angle, target_velocity, velocity_command, velocity_in_flight;
-  std::vector<double> previous_perceived_angle;  // SimSpark timing: for the joint rates
-  Eigen::Vector3d accel_before_step_T = Eigen::Vector3d::Zero();  // SimSpark's stale ACC
   Eigen::Vector3d extra_torso_force = Eigen::Vector3d::Zero();
   int torso_link = 0;
   std::array<int, 2> foot_link{-1, -1};
   std::vector<int> foot_of_link;               // per link: 0 left, 1 right, -1 none
+  std::vector<dGeomID> geoms;                  // the robot's geoms; each one's data is its index
+
+  // SimSpark's auto-disable, done here rather than by ODE so that its countdowns can be saved:
+  // ODE's own (dInternalHandleAutoDisabling, one velocity sample) step for step, run just before
+  // each ODE step. A body enabled again by ODE's islands keeps its countdown, as in ODE.
+  bool auto_disable = false;
+  int idle_steps = 0;
+  double idle_time_s = 0.0;
+  std::vector<int> steps_left;
+  std::vector<double> time_left_s;
 
   struct ContactRecord {
     int foot;
@@ -154,11 +251,34 @@ struct World::Impl {
   size_t feedback_used = 0;
   bool record_contacts = false;
 
-  Eigen::Vector3d previous_torso_velocity = Eigen::Vector3d::Zero();
-  NoiseSource noise{0};
+  SensedState sensed;  // what the sensors sense, filled from the bodies after each step
 
   const PhysicsConfig* physics = nullptr;
   dSurfaceParameters surface{};
+
+  void AutoDisable(double dt) {
+    if (!auto_disable) return;
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      dBodyID body = bodies[i];
+      if (dBodyGetNumJoints(body) == 0 || !dBodyIsEnabled(body)) continue;  // ODE: not in mid-air
+      const dReal* v = dBodyGetLinearVel(body);
+      const dReal* w = dBodyGetAngularVel(body);
+      const bool idle = !(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > kAutoDisableSpeedSq) &&
+                        !(w[0] * w[0] + w[1] * w[1] + w[2] * w[2] > kAutoDisableSpeedSq);
+      if (idle) {
+        --steps_left[i];
+        time_left_s[i] -= dt;
+      } else {
+        steps_left[i] = idle_steps;
+        time_left_s[i] = idle_time_s;
+      }
+      if (steps_left[i] <= 0 && time_left_s[i] <= 0) {
+        dBodyDisable(body);
+        dBodySetLinearVel(body, 0, 0, 0);
+        dBodySetAngularVel(body, 0, 0, 0);
+      }
+    }
+  }
 
   static void NearCallback(void* data, dGeomID a, dGeomID b) {
     static_cast<Impl*>(data)->Collide(a, b);
@@ -196,7 +316,7 @@ World::World(std::shared_ptr<const RobotModel> model, const WorldConfig& config,
   InitOdeOnce();
   Impl& m = *impl_;
   m.physics = &config_.physics;
-  m.noise = NoiseSource(seed);
+  sensor_settings_ = SensorModelSettingsOf(config_);
   const RobotModel& robot = *model_;
   const PhysicsConfig& p = config_.physics;
   try {
@@ -204,7 +324,10 @@ World::World(std::shared_ptr<const RobotModel> model, const WorldConfig& config,
     dWorldSetGravity(m.world, 0, 0, p.gravity_mps2);
     dWorldSetCFM(m.world, p.world_cfm);
     dWorldSetERP(m.world, p.world_erp);
-    dWorldSetAutoDisableFlag(m.world, p.auto_disable ? 1 : 0);
+    dWorldSetAutoDisableFlag(m.world, 0);  // Impl::AutoDisable does it (p.auto_disable)
+    m.auto_disable = p.auto_disable;
+    m.idle_steps = dWorldGetAutoDisableSteps(m.world);
+    m.idle_time_s = dWorldGetAutoDisableTime(m.world);
     dWorldSetContactSurfaceLayer(m.world, p.contact_surface_layer_m);
     dWorldSetQuickStepNumIterations(m.world, p.quickstep_iterations);
     m.threading = dThreadingAllocateSelfThreadedImplementation();
@@ -248,6 +371,8 @@ World::World(std::shared_ptr<const RobotModel> model, const WorldConfig& config,
           case ShapeKind::kCylinder: g = dCreateCylinder(m.robot_space, shape.size.x(), shape.size.y()); break;
         }
         dGeomSetBody(g, body);
+        dGeomSetData(g, reinterpret_cast<void*>(static_cast<intptr_t>(m.geoms.size())));
+        m.geoms.push_back(g);
         const Eigen::Vector3d offset = shape.T_LS.translation() - link.p_LC;
         dGeomSetOffsetPosition(g, offset.x(), offset.y(), offset.z());
         dMatrix3 Rs;
@@ -313,9 +438,23 @@ World::World(std::shared_ptr<const RobotModel> model, const WorldConfig& config,
   m.target_velocity.assign(n, 0.0);
   m.velocity_command.assign(n, 0.0);
   m.velocity_in_flight.assign(n, 0.0);
-  m.previous_perceived_angle.assign(n, 0.0);
-  sensors_.joint_angle_rad.assign(n, 0.0);
-  sensors_.joint_rate_radps.assign(n, 0.0);
+  m.steps_left.assign(robot.links.size(), m.idle_steps);
+  m.time_left_s.assign(robot.links.size(), m.idle_time_s);
+  m.sensed.joint_angle_rad.assign(n, 0.0);
+  m.sensed.joint_rate_radps.assign(n, 0.0);
+  m.sensed.contacts.reserve(max_contacts);
+  for (int side = 0; side < 2; ++side) m.sensed.has_foot[side] = m.foot_link[side] >= 0;
+  sensor_state_ = InitialSensorState(n, seed);
+
+  auto origin = std::make_shared<WorldStateOrigin>();
+  origin->model_name = robot.name;
+  origin->model_source = robot.source;
+  origin->link_count = robot.links.size();
+  origin->joint_count = robot.joints.size();
+  origin->actuated_count = n;
+  origin->model_hash = HashModel(robot);
+  origin->config_yaml = WorldConfigToYaml(config_);
+  origin_ = std::move(origin);
   Beam(BeamPose{});
 }
 
@@ -352,6 +491,7 @@ void World::StepPhysicsOnly(bool with_contacts) {
     m.record_contacts = false;
     if (with_contacts)
       dSpaceCollide2(reinterpret_cast<dGeomID>(m.robot_space), m.ground, &m, &Impl::NearCallback);
+    m.AutoDisable(config_.physics.step_s);
     dWorldStep(m.world, config_.physics.step_s);
     dJointGroupEmpty(m.contacts);
   } catch (const OdeFailure&) {
@@ -398,7 +538,7 @@ StepStatus World::Step() {
     const bool inside = joint.type == JointType::kContinuous || (q > joint.lower_rad && q < joint.upper_rad);
     if (config_.servo.gate_at_limits && !inside) continue;
     dJointSetHingeParam(j, dParamVel, v);
-    if (v != 0.0) dBodyEnable(m.bodies[joint.child_link]);
+    if (v != 0.0) EnableBody(static_cast<size_t>(joint.child_link));
   }
 
   const double dt = p.step_s / p.substeps;
@@ -417,16 +557,17 @@ StepStatus World::Step() {
         dBodyAddTorque(body, -p.angular_drag * w[0], -p.angular_drag * w[1], -p.angular_drag * w[2]);
       }
       if (m.extra_torso_force.squaredNorm() > 0) {
-        dBodyEnable(m.bodies[m.torso_link]);
+        EnableBody(static_cast<size_t>(m.torso_link));
         dBodyAddForce(m.bodies[m.torso_link], m.extra_torso_force.x(), m.extra_torso_force.y(),
                       m.extra_torso_force.z());
       }
+      m.AutoDisable(dt);
       if (p.stepper == Stepper::kWorldStep) {
         dWorldStep(m.world, dt);
       } else {
         dWorldQuickStep(m.world, dt);
       }
-      if (last) ReadSensors();
+      if (last) ReadSensors(static_cast<double>(step_count_ + 1) * p.step_s, false);
       dJointGroupEmpty(m.contacts);
     }
   } catch (const OdeFailure&) {
@@ -466,157 +607,77 @@ StepStatus World::Step() {
   return status;
 }
 
-void World::ReadSensors() {
+void World::EnableBody(size_t link) {
+  Impl& m = *impl_;
+  dBodyEnable(m.bodies[link]);
+  m.steps_left[link] = m.idle_steps;
+  m.time_left_s[link] = m.idle_time_s;
+}
+
+// What the sensors sense, from the bodies, joints and this step's contact feedback; then the
+// sensor model (sim/sensor_model.h).
+void World::ReadSensors(double time_s, bool after_beam) {
   Impl& m = *impl_;
   const RobotModel& robot = *model_;
-  const bool q = config_.sensors.quantize_like_simspark;
-  const SensorNoise& noise = config_.sensors.noise;
-  sensors_.time_s = static_cast<double>(step_count_ + 1) * config_.physics.step_s;
-  const bool simspark = config_.timing == Timing::kSimSpark;
+  SensedState& sensed = m.sensed;
+  sensed.time_s = time_s;
   for (size_t i = 0; i < robot.actuated_joints.size(); ++i) {
     dJointID j = m.joints[robot.actuated_joints[i]];
-    const double angle = Quantize(dJointGetHingeAngle(j) + m.noise.Normal(noise.joint_angle_rad), kRadToDeg, q);
-    sensors_.joint_angle_rad[i] = angle;
-    if (simspark) {
-      sensors_.joint_rate_radps[i] = (angle - m.previous_perceived_angle[i]) / config_.physics.step_s;
-      m.previous_perceived_angle[i] = angle;
-    } else {
-      sensors_.joint_rate_radps[i] =
-          Quantize(dJointGetHingeAngleRate(j) + m.noise.Normal(noise.joint_rate_radps), kRadToDeg, q);
-    }
+    sensed.joint_angle_rad[i] = dJointGetHingeAngle(j);
+    sensed.joint_rate_radps[i] = dJointGetHingeAngleRate(j);
   }
   dBodyID torso = m.bodies[m.torso_link];
-  const Eigen::Matrix3d R_WT = FromOde(dBodyGetRotation(torso));
-  const Eigen::Vector3d w_T = R_WT.transpose() * Vec(dBodyGetAngularVel(torso));
-  const Eigen::Vector3d v_W = Vec(dBodyGetLinearVel(torso));
-  const Eigen::Vector3d a_W = (v_W - m.previous_torso_velocity) / config_.physics.step_s;
-  m.previous_torso_velocity = v_W;
-  const Eigen::Vector3d specific_force_T =
-      R_WT.transpose() * (a_W - Eigen::Vector3d(0, 0, config_.physics.gravity_mps2));
-  // SimSpark's accelerometer takes this difference before the physics step, so what it reports
-  // after the step is the one taken a cycle earlier.
-  Eigen::Vector3d accel_T = specific_force_T;
-  if (simspark) std::swap(accel_T, m.accel_before_step_T);
-  for (int k = 0; k < 3; ++k) {
-    sensors_.gyro_T[k] = Quantize(w_T[k] + m.noise.Normal(noise.gyro_radps), kRadToDeg, q);
-    sensors_.accel_T[k] = Quantize(accel_T[k] + m.noise.Normal(noise.accel_mps2), 1.0, q);
-  }
-
-  // Foot force and centre of pressure from the contact joints' feedback (force on body1). As
-  // SimSpark's force resistance perceptor: the centre is the contact points' mean weighted by
-  // each contact force's magnitude, and a foot whose contacts carry no force (a disabled body)
-  // reports its last values.
-  std::array<Eigen::Vector3d, 2> force_W{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  std::array<Eigen::Vector3d, 2> moment{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  std::array<double, 2> weight{0.0, 0.0};
-  std::array<bool, 2> contact{false, false};
-  for (const auto& record : m.contact_records) {
-    const Eigen::Vector3d f = Vec(record.feedback->f1);
-    force_W[record.foot] += f;
-    const double magnitude = f.norm();
-    moment[record.foot] += magnitude * record.p_W;
-    weight[record.foot] += magnitude;
-    contact[record.foot] = true;
-  }
+  sensed.R_WT = FromOde(dBodyGetRotation(torso));
+  sensed.w_WT = Vec(dBodyGetAngularVel(torso));
+  sensed.v_WT = Vec(dBodyGetLinearVel(torso));
   for (int side = 0; side < 2; ++side) {
-    FootSensor& s = sensors_.feet[side];
-    s.in_contact = contact[side];
-    if (m.foot_link[side] < 0 || !contact[side]) {
-      s.force_F.setZero();
-      s.force_W.setZero();
-      s.cop_F.setZero();
-      s.cop_W.setZero();
-      continue;
-    }
-    if (!(weight[side] > 0)) continue;  // contacts without force: keep the last reading
     const int link = m.foot_link[side];
+    if (link < 0) continue;
     dBodyID foot = m.bodies[link];
-    const Eigen::Matrix3d R_WF = FromOde(dBodyGetRotation(foot));
-    const Eigen::Vector3d p_WF = Vec(dBodyGetPosition(foot)) - R_WF * robot.links[link].p_LC;
-    const Eigen::Vector3d cop_W = moment[side] / weight[side];
-    Eigen::Vector3d f_noisy = force_W[side];
-    for (int k = 0; k < 3; ++k) f_noisy[k] += m.noise.Normal(noise.foot_force_n);
-    const Eigen::Vector3d f_F = R_WF.transpose() * f_noisy;
-    const Eigen::Vector3d c_F = R_WF.transpose() * (cop_W - p_WF);
-    for (int k = 0; k < 3; ++k) {
-      s.force_F[k] = Quantize(f_F[k], 1.0, q);
-      s.cop_F[k] = Quantize(c_F[k], 1.0, q);
-    }
-    s.force_W = f_noisy;
-    s.cop_W = cop_W;
+    sensed.R_WF[side] = FromOde(dBodyGetRotation(foot));
+    sensed.p_WF[side] = Vec(dBodyGetPosition(foot)) - sensed.R_WF[side] * robot.links[link].p_LC;
+  }
+  sensed.contacts.clear();
+  for (const auto& record : m.contact_records)
+    sensed.contacts.push_back({record.foot, record.p_W, Vec(record.feedback->f1)});
+  if (after_beam) {
+    PerceiveAfterBeam(sensor_settings_, sensed, sensor_state_);
+  } else {
+    Perceive(sensor_settings_, sensed, sensor_state_);
   }
 }
 
 void World::Beam(const BeamPose& pose) {
   Impl& m = *impl_;
   const RobotModel& robot = *model_;
-  std::vector<double> q = pose.joint_angle_rad;
-  q.resize(robot.actuated_joints.size(), 0.0);
-  const auto T_root_L = robot.LinkPosesInRoot(q);
-  Eigen::Isometry3d T_W_root = Eigen::Isometry3d::Identity();
-  T_W_root.rotate(Eigen::AngleAxisd(pose.yaw_rad, Eigen::Vector3d::UnitZ()));
-  double z = pose.torso_z_m;
-  if (z < 0) {
-    double lowest = 0.0;
-    bool any = false;
-    for (size_t i = 0; i < robot.links.size(); ++i) {
-      for (const CollisionShape& shape : robot.links[i].collisions) {
-        const Eigen::Isometry3d T = T_W_root * T_root_L[i] * shape.T_LS;
-        double extent = 0.0;  // lowest point below the shape centre along world z
-        const Eigen::Vector3d up = T.linear().transpose().col(2);  // world z in shape axes
-        switch (shape.kind) {
-          case ShapeKind::kBox:
-            extent = 0.5 * (std::abs(up.x()) * shape.size.x() + std::abs(up.y()) * shape.size.y() +
-                            std::abs(up.z()) * shape.size.z());
-            break;
-          case ShapeKind::kSphere: extent = shape.size.x(); break;
-          case ShapeKind::kCapsule: extent = shape.size.x() + 0.5 * shape.size.y() * std::abs(up.z()); break;
-          case ShapeKind::kCylinder:
-            extent = 0.5 * shape.size.y() * std::abs(up.z()) +
-                     shape.size.x() * std::sqrt(std::max(0.0, 1.0 - up.z() * up.z()));
-            break;
-        }
-        const double bottom = T.translation().z() - extent;
-        lowest = any ? std::min(lowest, bottom) : bottom;
-        any = true;
-      }
-    }
-    z = pose.clearance_m - lowest;
-  }
-  T_W_root.pretranslate(Eigen::Vector3d(pose.x_m, pose.y_m, z));
+  const std::vector<Eigen::Isometry3d> T_WL = BeamLinkPoses(robot, pose);
   for (size_t i = 0; i < robot.links.size(); ++i) {
-    const Eigen::Isometry3d T_WL = T_W_root * T_root_L[i];
-    const Eigen::Vector3d p = T_WL * robot.links[i].p_LC;
+    const Eigen::Vector3d p = T_WL[i] * robot.links[i].p_LC;
     dBodyID body = m.bodies[i];
     dBodySetPosition(body, p.x(), p.y(), p.z());
     dMatrix3 R;
-    ToOde(T_WL.linear(), R);
+    ToOde(T_WL[i].linear(), R);
     dBodySetRotation(body, R);
     dBodySetLinearVel(body, 0, 0, 0);
     dBodySetAngularVel(body, 0, 0, 0);
     dBodySetForce(body, 0, 0, 0);
     dBodySetTorque(body, 0, 0, 0);
-    dBodyEnable(body);
+    EnableBody(i);
   }
   for (size_t i = 0; i < robot.actuated_joints.size(); ++i) {
     dJointSetHingeParam(m.joints[robot.actuated_joints[i]], dParamVel, 0.0);
-    m.target_angle[i] = q[i];
+    m.target_angle[i] = i < pose.joint_angle_rad.size() ? pose.joint_angle_rad[i] : 0.0;
     m.target_velocity[i] = 0.0;
     m.velocity_command[i] = 0.0;
     m.velocity_in_flight[i] = 0.0;
   }
   m.extra_torso_force.setZero();
-  m.previous_torso_velocity.setZero();
-  m.accel_before_step_T = Eigen::Vector3d(0, 0, -config_.physics.gravity_mps2);
   m.contact_records.clear();
   time_s_ = 0.0;
   step_count_ = 0;
   fallen_ = false;
   hash_ = kHashSeed;
-  ReadSensors();  // also remembers these angles for the next perceived rates
-  sensors_.time_s = 0.0;
-  if (config_.timing == Timing::kSimSpark)  // at rest after the beam
-    std::fill(sensors_.joint_rate_radps.begin(), sensors_.joint_rate_radps.end(), 0.0);
+  ReadSensors(config_.physics.step_s, true);  // also remembers these angles for the next rates
 }
 
 GroundTruth World::ground_truth() const {
@@ -656,6 +717,172 @@ SceneSnapshot World::Snapshot() const {
   }
   SetSceneTorso(ground_truth().T_WT, &scene);
   return scene;
+}
+
+namespace {
+
+template <size_t N>
+void CopyOut(const dReal* from, std::array<double, N>& to) {
+  std::memcpy(to.data(), from, sizeof(double) * N);
+}
+
+template <size_t N>
+bool SameBits(const dReal* a, const std::array<double, N>& b) {
+  return std::memcmp(a, b.data(), sizeof(double) * N) == 0;
+}
+
+// Sets the body's orientation to exactly the saved quaternion and matrix. ODE's getters return
+// the body's own q and R (its documented internal data); where no preimage is found, or the
+// saved R is not q's matrix (before a beamed body's first step), they are written there, and
+// read back.
+bool SetOrientationExactly(dBodyID body, const BodyState& saved) {
+  const bool finite = std::all_of(saved.q_WB.begin(), saved.q_WB.end(), [](double v) { return std::isfinite(v); });
+  dQuaternion x;
+  if (finite && QuaternionPreimage(saved.q_WB, x)) dBodySetQuaternion(body, x);
+  if (!SameBits(dBodyGetQuaternion(body), saved.q_WB) || !SameBits(dBodyGetRotation(body), saved.R_WB)) {
+    std::memcpy(const_cast<dReal*>(dBodyGetQuaternion(body)), saved.q_WB.data(), sizeof(dQuaternion));
+    std::memcpy(const_cast<dReal*>(dBodyGetRotation(body)), saved.R_WB.data(), sizeof(dMatrix3));
+  }
+  return SameBits(dBodyGetQuaternion(body), saved.q_WB) && SameBits(dBodyGetRotation(body), saved.R_WB);
+}
+
+void CheckOrigin(const WorldStateOrigin& mine, const std::shared_ptr<const WorldStateOrigin>& theirs) {
+  const std::string where = "World::RestoreState: ";
+  if (!theirs) throw std::invalid_argument(where + "expected a state from World::SaveState, got one without an origin");
+  if (theirs.get() == &mine) return;
+  const WorldStateOrigin& s = *theirs;
+  auto describe = [](const WorldStateOrigin& o) {
+    return "\"" + o.model_name + "\" (" + o.model_source + ": " + std::to_string(o.link_count) + " links, " +
+           std::to_string(o.joint_count) + " joints, " + std::to_string(o.actuated_count) + " actuated)";
+  };
+  if (s.model_name != mine.model_name || s.link_count != mine.link_count || s.joint_count != mine.joint_count ||
+      s.actuated_count != mine.actuated_count)
+    throw ModelError(where + "expected a state of this world's robot model " + describe(mine) + ", got one of " +
+                     describe(s));
+  if (s.model_hash != mine.model_hash)
+    throw ModelError(where + "expected a state of this world's robot model " + describe(mine) +
+                     ", got one of a model of the same name and size whose links, shapes, joints or limits differ (" +
+                     describe(s) + ")");
+  if (s.config_yaml != mine.config_yaml) {
+    const auto [theirs_line, mine_line] = FirstYamlDifference(s.config_yaml, mine.config_yaml);
+    throw ConfigError(where + "expected a state of this world's configuration, got one of another: " + theirs_line +
+                      " in the state, " + mine_line + " in this world");
+  }
+}
+
+}  // namespace
+
+WorldState World::SaveState() const {
+  const Impl& m = *impl_;
+  WorldState s;
+  s.origin = origin_;
+  s.bodies.resize(m.bodies.size());
+  for (size_t i = 0; i < m.bodies.size(); ++i) {
+    dBodyID body = m.bodies[i];
+    BodyState& b = s.bodies[i];
+    CopyOut(dBodyGetPosition(body), b.p_W);
+    CopyOut(dBodyGetQuaternion(body), b.q_WB);
+    CopyOut(dBodyGetRotation(body), b.R_WB);
+    CopyOut(dBodyGetLinearVel(body), b.v_W);
+    CopyOut(dBodyGetAngularVel(body), b.w_W);
+    CopyOut(dBodyGetForce(body), b.force_W);
+    CopyOut(dBodyGetTorque(body), b.torque_W);
+    b.enabled = dBodyIsEnabled(body) != 0;
+    b.auto_disable_steps_left = m.steps_left[i];
+    b.auto_disable_time_left_s = m.time_left_s[i];
+  }
+  // Collision order: a geom moved since the last collision goes to the front of its space, and
+  // the contacts, so the solver's rows, follow this order.
+  const int geom_count = dSpaceGetNumGeoms(m.robot_space);
+  s.geom_order.resize(static_cast<size_t>(geom_count));
+  for (int k = 0; k < geom_count; ++k)
+    s.geom_order[k] = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(dSpaceGetGeom(m.robot_space, k))));
+  s.motor_velocity_radps.resize(m.joints.size());
+  for (size_t i = 0; i < m.joints.size(); ++i)
+    s.motor_velocity_radps[i] =
+        dJointGetType(m.joints[i]) == dJointTypeHinge ? dJointGetHingeParam(m.joints[i], dParamVel) : 0.0;
+  s.target_angle_rad = m.target_angle;
+  s.target_velocity_radps = m.target_velocity;
+  s.velocity_command_radps = m.velocity_command;
+  s.velocity_in_flight_radps = m.velocity_in_flight;
+  s.torso_force_W = m.extra_torso_force;
+  s.sensors = sensor_state_;
+  s.step_count = step_count_;
+  s.fallen = fallen_;
+  s.dead = dead_;
+  s.trajectory_hash = hash_;
+  s.ode_random_seed = dRandGetSeed();
+  return s;
+}
+
+void World::RestoreState(const WorldState& s) {
+  Impl& m = *impl_;
+  CheckOrigin(*origin_, s.origin);
+  const std::string where = "World::RestoreState: ";
+  if (m.ode_failed)
+    throw std::runtime_error(where + "this world died of an ODE error and cannot step again; restore into a new World");
+  const size_t n = m.target_angle.size();
+  auto check_size = [&](const char* field, size_t got, size_t expected) {
+    if (got != expected)
+      throw std::invalid_argument(where + field + ": expected " + std::to_string(expected) + " entries, got " +
+                                  std::to_string(got));
+  };
+  check_size("bodies", s.bodies.size(), m.bodies.size());
+  check_size("geom_order", s.geom_order.size(), m.geoms.size());
+  check_size("motor_velocity_radps", s.motor_velocity_radps.size(), m.joints.size());
+  check_size("target_angle_rad", s.target_angle_rad.size(), n);
+  check_size("target_velocity_radps", s.target_velocity_radps.size(), n);
+  check_size("velocity_command_radps", s.velocity_command_radps.size(), n);
+  check_size("velocity_in_flight_radps", s.velocity_in_flight_radps.size(), n);
+  check_size("sensors.previous_perceived_angle_rad", s.sensors.previous_perceived_angle_rad.size(), n);
+  check_size("sensors.readings.joint_angle_rad", s.sensors.readings.joint_angle_rad.size(), n);
+  check_size("sensors.readings.joint_rate_radps", s.sensors.readings.joint_rate_radps.size(), n);
+  std::vector<bool> seen(m.geoms.size(), false);
+  for (int g : s.geom_order) {
+    if (g < 0 || static_cast<size_t>(g) >= m.geoms.size() || seen[g])
+      throw std::invalid_argument(where + "geom_order: expected each geom index below " +
+                                  std::to_string(m.geoms.size()) + " once, got " + std::to_string(g));
+    seen[g] = true;
+  }
+
+  try {
+    dRandSetSeed(s.ode_random_seed);
+    for (size_t i = 0; i < m.bodies.size(); ++i) {
+      dBodyID body = m.bodies[i];
+      const BodyState& b = s.bodies[i];
+      if (!SetOrientationExactly(body, b))
+        throw std::runtime_error(where + "body " + std::to_string(i) + ": ODE did not keep its orientation");
+      dBodySetPosition(body, b.p_W[0], b.p_W[1], b.p_W[2]);  // after R: the geoms follow
+      dBodySetLinearVel(body, b.v_W[0], b.v_W[1], b.v_W[2]);
+      dBodySetAngularVel(body, b.w_W[0], b.w_W[1], b.w_W[2]);
+      dBodySetForce(body, b.force_W[0], b.force_W[1], b.force_W[2]);
+      dBodySetTorque(body, b.torque_W[0], b.torque_W[1], b.torque_W[2]);
+      if (b.enabled) dBodyEnable(body);
+      else dBodyDisable(body);
+      m.steps_left[i] = b.auto_disable_steps_left;
+      m.time_left_s[i] = b.auto_disable_time_left_s;
+    }
+    // The saved collision order: each geom added goes to the front, so the last one first.
+    for (dGeomID g : m.geoms) dSpaceRemove(m.robot_space, g);
+    for (auto it = s.geom_order.rbegin(); it != s.geom_order.rend(); ++it) dSpaceAdd(m.robot_space, m.geoms[*it]);
+    for (size_t i = 0; i < m.joints.size(); ++i)
+      if (dJointGetType(m.joints[i]) == dJointTypeHinge)
+        dJointSetHingeParam(m.joints[i], dParamVel, s.motor_velocity_radps[i]);
+  } catch (const OdeFailure& failure) {
+    throw std::runtime_error(where + failure.message);
+  }
+  m.target_angle = s.target_angle_rad;
+  m.target_velocity = s.target_velocity_radps;
+  m.velocity_command = s.velocity_command_radps;
+  m.velocity_in_flight = s.velocity_in_flight_radps;
+  m.extra_torso_force = s.torso_force_W;
+  m.contact_records.clear();
+  sensor_state_ = s.sensors;
+  step_count_ = s.step_count;
+  time_s_ = static_cast<double>(step_count_) * config_.physics.step_s;
+  fallen_ = s.fallen;
+  dead_ = s.dead;
+  hash_ = s.trajectory_hash;
 }
 
 }  // namespace naowalk::sim

@@ -3,8 +3,9 @@
 // threads at once; each owns its ODE world, space and threading implementation, so their
 // trajectories do not depend on what else runs.
 //
-// ODE types stay inside world.cc. Step() never throws or allocates: divergence, ODE's internal
-// errors, non-finite state and falls come back as a StepStatus.
+// ODE types stay inside world.cc; the sensor model is sim/sensor_model.h, the beam's geometry
+// sim/beam.h. Step() never throws or allocates: divergence, ODE's internal errors, non-finite
+// state and falls come back as a StepStatus.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -13,9 +14,12 @@
 #include <memory>
 #include <vector>
 
+#include "sim/beam.h"
 #include "sim/robot_model.h"
 #include "sim/scene.h"
+#include "sim/sensor_model.h"
 #include "sim/world_config.h"
+#include "sim/world_state.h"
 
 namespace naowalk::sim {
 
@@ -28,27 +32,6 @@ enum class StepStatus {
 };
 const char* ToString(StepStatus status);
 
-// What the robot's own sensors report, SI units (SimSpark reports degrees; naowalk converts).
-struct FootSensor {
-  bool in_contact = false;
-  Eigen::Vector3d force_F = Eigen::Vector3d::Zero();  // force on the foot, foot link frame, N
-  Eigen::Vector3d cop_F = Eigen::Vector3d::Zero();    // centre of pressure, foot link frame, m
-  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  // the same in the world frame
-  Eigen::Vector3d cop_W = Eigen::Vector3d::Zero();
-};
-
-struct SensorReadings {
-  double time_s = 0.0;
-  std::vector<double> joint_angle_rad;    // per actuated joint, model order
-  // Timing::kSimSpark: (this angle - the previous perceived angle) / step, as an agent computes
-  // it (SimSpark sends no rates). Timing::kIdeal: the true rate.
-  std::vector<double> joint_rate_radps;
-  Eigen::Vector3d gyro_T = Eigen::Vector3d::Zero();   // torso angular velocity, torso frame
-  // Specific force incl. gravity, torso frame; one cycle older than the rest in kSimSpark.
-  Eigen::Vector3d accel_T = Eigen::Vector3d::Zero();
-  std::array<FootSensor, 2> feet;                     // [left, right]
-};
-
 // Exact state for scoring and logs; never for the controller.
 struct GroundTruth {
   double time_s = 0.0;
@@ -57,16 +40,6 @@ struct GroundTruth {
   Eigen::Vector3d w_WT = Eigen::Vector3d::Zero();           // torso angular velocity
   Eigen::Vector3d p_WCom = Eigen::Vector3d::Zero();         // whole-body COM
   std::array<Eigen::Isometry3d, 2> T_WF{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
-};
-
-// Where Beam() puts the robot: torso at (x, y) with heading yaw, the given joint angles, zero
-// velocity. With torso_z < 0 the robot is lowered until its lowest collision shape sits
-// `clearance_m` above the ground.
-struct BeamPose {
-  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
-  std::vector<double> joint_angle_rad;  // per actuated joint; empty = all zero
-  double torso_z_m = -1.0;
-  double clearance_m = 0.0005;
 };
 
 class World {
@@ -97,7 +70,16 @@ class World {
 
   void Beam(const BeamPose& pose);
 
-  const SensorReadings& sensors() const { return sensors_; }
+  // The whole state, bit for bit (sim/world_state.h). Restoring it, into this world or another
+  // built from an equal model and configuration, continues exactly as this world would. Throws
+  // ModelError when the state is of another model and ConfigError when of another
+  // configuration (each naming what differs), std::runtime_error when this world died of an
+  // ODE error (its ODE objects cannot step again). ODE's dRand seed is global: QuickStep
+  // worlds on several threads share it, so only the default stepper is exact across threads.
+  WorldState SaveState() const;
+  void RestoreState(const WorldState& state);
+
+  const SensorReadings& sensors() const { return sensor_state_.readings; }
   GroundTruth ground_truth() const;
   SceneSnapshot Snapshot() const;
   const RobotModel& model() const { return *model_; }
@@ -111,11 +93,14 @@ class World {
 
  private:
   struct Impl;
-  void ReadSensors();
+  void ReadSensors(double time_s, bool after_beam);
+  void EnableBody(size_t link);
   std::shared_ptr<const RobotModel> model_;
   WorldConfig config_;
   std::unique_ptr<Impl> impl_;
-  SensorReadings sensors_;
+  SensorModelSettings sensor_settings_;
+  SensorState sensor_state_;
+  std::shared_ptr<const WorldStateOrigin> origin_;
   double time_s_ = 0.0;
   long step_count_ = 0;  // time_s_ = step_count_ * step_s, without accumulated rounding
   bool fallen_ = false;
