@@ -26,3 +26,4 @@ target_compile_definitions(push_recovery PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_S
 
 naowalk_add_test(loop_golden_run_test SOURCES golden_run_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_robot_description_test SOURCES robot_description_test.cc LIBS naowalk_loop)
+naowalk_add_test(loop_fork_test SOURCES fork_test.cc LIBS naowalk_loop)

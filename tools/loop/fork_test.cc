@@ -1,0 +1,77 @@
+// Forking a closed-loop walk mid-walk: the world's state (sim::World::SaveState) and a copy of
+// the controller (PaperWalkController is a value type) continue in a fresh world exactly as
+// the original run does, tick for tick, noise and all.
+#include <gtest/gtest.h>
+
+#include <type_traits>
+
+#include "tools/loop/paper_controller.h"
+#include "tools/loop/scenario.h"
+
+namespace naowalk::loop {
+namespace {
+
+const std::string kConfigs = std::string(NAOWALK_SOURCE_DIR) + "/configs";
+
+std::shared_ptr<const sim::RobotModel> Nao() {
+  static auto model = std::make_shared<const sim::RobotModel>(
+      sim::LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type0.urdf"));
+  return model;
+}
+
+static_assert(std::is_copy_constructible_v<PaperWalkController>, "a fork copies the controller");
+
+// One closed-loop tick as ClosedLoop::Run does it (without pushes); the world's hash after it.
+uint64_t Tick(const Scenario& scenario, const walk::WalkParams& params, long k, sim::World& world,
+              PaperWalkController& controller, ControllerOutput& out) {
+  const walk::WalkCommand command = scenario.CommandAt(static_cast<double>(k) * world.config().physics.step_s, params);
+  controller.Tick(world.sensors(), command, out);
+  world.SetJointTargets(out.q_target);
+  world.SetJointVelocityCommands(out.joint_velocity_radps);
+  world.Step();
+  return world.trajectory_hash();
+}
+
+TEST(ForkTest, AForkedWalkRepeatsTheRestOfTheRunBitForBit) {
+  Scenario scenario = LoadScenario(ScenarioPath(kConfigs, "forward"));
+  const walk::WalkParams params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");
+  sim::WorldConfig config;
+  ApplyNoise(LoadNoiseConfig(kConfigs + "/noise_ga.yaml"), config, scenario);
+  constexpr uint64_t kSeed = 11;
+  constexpr long kForkTick = 150, kRestTicks = 200;  // fork 3 s into the walk, run 4 s more
+
+  sim::World world(Nao(), config, kSeed);
+  PaperWalkController controller(*Nao(), params);
+  sim::BeamPose beam;
+  beam.x_m = scenario.start_x_m;
+  beam.y_m = scenario.start_y_m;
+  beam.yaw_rad = scenario.start_yaw_rad;
+  beam.joint_angle_rad = controller.InitialPose();
+  world.Beam(beam);
+  world.SetJointTargets(beam.joint_angle_rad);
+  ControllerOutput out;
+  out.q_target = beam.joint_angle_rad;
+  out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
+  const double start_x = world.ground_truth().T_WT.translation().x();
+  for (long k = 0; k < kForkTick; ++k) Tick(scenario, params, k, world, controller, out);
+  ASSERT_GT(world.ground_truth().T_WT.translation().x() - start_x, 0.3) << "not walking at the fork";
+
+  // The fork: the world's state, the controller and its last output, copied.
+  const sim::WorldState state = world.SaveState();
+  PaperWalkController fork_controller = controller;
+  ControllerOutput fork_out = out;
+
+  std::vector<uint64_t> original;
+  for (long k = kForkTick; k < kForkTick + kRestTicks; ++k)
+    original.push_back(Tick(scenario, params, k, world, controller, out));
+  ASSERT_FALSE(world.fallen());
+
+  sim::World fork_world(Nao(), config, kSeed + 1);
+  fork_world.RestoreState(state);
+  for (long k = kForkTick; k < kForkTick + kRestTicks; ++k)
+    ASSERT_EQ(Tick(scenario, params, k, fork_world, fork_controller, fork_out), original[k - kForkTick]) << "tick " << k;
+  EXPECT_EQ(fork_world.ground_truth().T_WT.matrix(), world.ground_truth().T_WT.matrix());
+}
+
+}  // namespace
+}  // namespace naowalk::loop
