@@ -7,9 +7,9 @@
 // subclasses) with naowalk's message, before anything changes. Calls that run the simulator
 // release the GIL.
 //
-// Not yet offered: saving and restoring a world's state (sim::World has no such API). When it
-// exists it belongs here as World.get_state() -> bytes / World.set_state(bytes), and Env's
-// reset(options={"state": ...}) can take it.
+// A world's state (World.save_state / restore_state) is an opaque, copyable WorldState held in
+// memory, not bytes: it is not serialised. Env's reset(options={"state": ...}) does not take
+// it yet.
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -300,6 +300,12 @@ PYBIND11_MODULE(_core, m) {
     return py::make_tuple(world, scenario);
   });
 
+  py::class_<sim::WorldState>(m, "WorldState", "A world's whole state from World.save_state (sim/world_state.h).")
+      .def_property_readonly("step_count", [](const sim::WorldState& s) { return s.step_count; })
+      .def_property_readonly("trajectory_hash", [](const sim::WorldState& s) { return s.trajectory_hash; })
+      .def("__copy__", [](const sim::WorldState& s) { return sim::WorldState(s); })
+      .def("__deepcopy__", [](const sim::WorldState& s, py::dict) { return sim::WorldState(s); }, py::arg("memo"));
+
   py::class_<sim::World>(m, "World", "One simulated robot in its own ODE world (sim/world.h).")
       .def(py::init<ModelPtr, const sim::WorldConfig&, uint64_t>(), py::arg("model"), py::arg("config"),
            py::arg("seed") = 0)
@@ -375,6 +381,18 @@ PYBIND11_MODULE(_core, m) {
              return GroundTruthDict(truth);
            },
            "Exact torso, COM and feet state (copies).")
+      .def("save_state", &sim::World::SaveState,
+           "The whole simulation state, bit for bit (a WorldState, a copy): bodies, servo timing, sensor\n"
+           "history and noise, time, fall flag.")
+      .def(
+          "restore_state",
+          [](sim::World& w, const sim::WorldState& state) {
+            py::gil_scoped_release release;
+            w.RestoreState(state);
+          },
+          py::arg("state"),
+          "Continues from a saved state exactly as the saving world would. The state must come from a world\n"
+          "of an equal model and configuration: otherwise ModelError or ConfigError naming the difference.")
       .def_property_readonly("time_s", &sim::World::time_s)
       .def_property_readonly("fallen", &sim::World::fallen)
       .def_property_readonly("dead", &sim::World::dead)

@@ -11,16 +11,18 @@ installed, build/share/naowalk (links to the source tree) in the build tree. Nam
 "forward" or "walk_forward.yaml" are looked up there; paths are used as given.
 
 Errors raise ValueError (ConfigError and ModelError are subclasses) or TypeError with
-naowalk's message. World state save/restore is not offered yet (see _core's module comment).
+naowalk's message. world.save_state() returns a WorldState from which world.restore_state(state), or
+another World of the same robot and config, continues bit for bit.
 """
 import os as _os
 
 from . import _core
 from ._core import (AgentServo, ConfigError, ModelError, RobotModel, WalkParams, WorldConfig,  # noqa: F401
-                    has_renderer)
+                    WorldState, has_renderer)
 
 __all__ = ["World", "Env", "VectorEnv", "run_scenario", "load_robot", "load_world_config", "load_walk_params",
-           "load_scenario", "data_dir", "ConfigError", "ModelError", "AgentServo", "has_renderer"]
+           "load_scenario", "data_dir", "ConfigError", "ModelError", "AgentServo", "WorldState",
+           "has_renderer"]
 
 
 def _find_data_dir():
