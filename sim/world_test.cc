@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <thread>
@@ -286,6 +287,89 @@ TEST(WorldDeterminismTest, ThreadsGiveTheSequentialResults) {
   for (int i = 0; i < kWorlds; ++i) threads.emplace_back([&, i] { threaded[i] = run(i); });
   for (auto& t : threads) t.join();
   EXPECT_EQ(sequential, threaded);
+}
+
+uint64_t MixBits(uint64_t h, double v) {
+  uint64_t b;
+  std::memcpy(&b, &v, 8);
+  h = (h ^ b) * 0x100000001b3ull;
+  return h ^ (h >> 29);
+}
+
+uint64_t SensorHash(uint64_t h, const SensorReadings& s) {
+  h = MixBits(h, s.time_s);
+  for (double v : s.joint_angle_rad) h = MixBits(h, v);
+  for (double v : s.joint_rate_radps) h = MixBits(h, v);
+  for (int k = 0; k < 3; ++k) h = MixBits(MixBits(h, s.gyro_T[k]), s.accel_T[k]);
+  for (const auto& f : s.feet) {
+    h = MixBits(h, f.in_contact ? 1.0 : 0.0);
+    for (int k = 0; k < 3; ++k)
+      h = MixBits(MixBits(MixBits(MixBits(h, f.force_F[k]), f.cop_F[k]), f.force_W[k]), f.cop_W[k]);
+  }
+  return h;
+}
+
+// Four 400-tick runs recorded before the sensor model moved to sim/sensor_model.cc and
+// SimSpark's auto-disable from ODE into world.cc: the robot swings its head, gets no commands
+// (ODE's auto-disable puts it to sleep: the torso exactly still for the given ticks), is pushed
+// awake and held again; noise in both timings, two substeps, the type 4 model. Each hash covers
+// every sensor reading and the trajectory, tick by tick.
+TEST(WorldDeterminismTest, SensorsAndSleepRepeatTheRunsRecordedBeforeTheSensorModelMoved) {
+  const struct {
+    uint64_t hash;
+    int still_ticks;
+  } recorded[4] = {{0xc5ec224ae6f15f5eull, 184}, {0x4f6755440741ff71ull, 0}, {0x3b9356ebd1fa1507ull, 189},
+                   {0x702b3c21cdcb3bf5ull, 194}};
+  for (int c = 0; c < 4; ++c) {
+    SCOPED_TRACE(c);
+    WorldConfig config;
+    uint64_t seed = 0;
+    int type = 0;
+    if (c == 0) {
+      seed = 11;
+      config.sensors.noise = {0.002, 0.01, 0.01, 0.05, 0.5};
+    }
+    if (c == 1) {
+      seed = 5;
+      config.timing = Timing::kIdeal;
+      config.sensors.quantize_like_simspark = false;
+      config.sensors.noise = {0.002, 0.01, 0.01, 0.05, 0.5};
+    }
+    if (c == 2) type = 4;
+    if (c == 3) {
+      config.physics.substeps = 2;
+      seed = 3;
+      config.sensors.noise.gyro_radps = 0.01;
+    }
+    World world(Nao(type), config, seed);
+    const RobotModel& model = world.model();
+    BeamPose beam;
+    beam.joint_angle_rad = ArmsDown(model);
+    beam.torso_z_m = c == 2 ? -1.0 : 0.385 + 0.02;
+    world.Beam(beam);
+    AgentServo servo(model, AgentServoSettings{});
+    std::vector<double> v, zero(model.actuated_joints.size(), 0.0);
+    uint64_t h = SensorHash(0xcbf29ce484222325ull, world.sensors());
+    int still = 0;
+    for (int k = 0; k < 400; ++k) {
+      std::vector<double> q = beam.joint_angle_rad;
+      if (k < 100) q[model.FindActuated("HeadYaw")] = 0.3 * std::sin(0.1 * k);
+      if (k >= 100 && k < 300) {
+        world.SetJointVelocityCommands(zero);
+        world.SetJointTargets(world.sensors().joint_angle_rad);
+      } else {
+        servo.Compute(world.sensors().joint_angle_rad, q, v);
+        world.SetJointVelocityCommands(v);
+        world.SetJointTargets(q);
+      }
+      if (k == 300) world.ApplyTorsoForce(Eigen::Vector3d(20, 0, 0));
+      world.Step();
+      h = SensorHash(MixBits(h, static_cast<double>(world.trajectory_hash())), world.sensors());
+      still += world.ground_truth().v_WT.squaredNorm() == 0.0;
+    }
+    EXPECT_EQ(h, recorded[c].hash);
+    EXPECT_EQ(still, recorded[c].still_ticks);
+  }
 }
 
 TEST(WorldTest, EveryRobotTypeStands) {
