@@ -3,6 +3,7 @@ project(naowalk VERSION 0.1.0 LANGUAGES CXX)
 
 # naowalk: a simulated SimSpark Nao in a native ODE world, driven in-process by the
 # Kasaei-Lau-Pereira walk engine. Layers, each its own target:
+#   geometry/        naowalk_geometry  header-only value types below walk and the seam (std only)
 #   walk/            naowalk_walk      pure walk engine (std + Eigen)
 #   sim/             naowalk_sim       URDF -> ODE world, servos, sensors
 #   sim/render/      naowalk_render    OSMesa renderer of sim scene snapshots (optional)
@@ -59,6 +60,7 @@ function(naowalk_add_test name)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
+add_subdirectory(geometry)
 add_subdirectory(walk)
 add_subdirectory(sim)
 set(NAOWALK_SKIP_DIRS "" CACHE STRING "Developer aid: subdirectories to leave out of the build")
@@ -71,13 +73,13 @@ endforeach()
 # Installable package: libraries, headers, models and configs; find_package(naowalk).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS naowalk_sim naowalk_walk naowalk_loop naowalk_common naowalk_warnings
+install(TARGETS naowalk_geometry naowalk_sim naowalk_walk naowalk_loop naowalk_common naowalk_warnings
         EXPORT naowalkTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 if(TARGET naowalk)
   install(TARGETS naowalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-foreach(dir sim walk tools/loop tools/common)
+foreach(dir geometry sim walk tools/loop tools/common)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} FILES_MATCHING PATTERN "*.h"
           PATTERN "render" EXCLUDE)
 endforeach()

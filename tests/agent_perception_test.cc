@@ -241,7 +241,7 @@ TEST(AgentPerception, WorldWalkWrittenAsMessagesReadsBackToTheWorldsReadings) {
   loop::RunOptions options;
   options.seconds = 4.0;
   options.on_tick = [&](const loop::TickView& v) { ticks.push_back({v.sensors, v.truth}); };
-  closed_loop.Run(scenario, controller, params, options);
+  closed_loop.Run(loop::ResolveParamsSteps(scenario, params), controller, options);
   ASSERT_GT(ticks.size(), 100u);
 
   PerceptionParser parser(robot.joints, robot.has_toes);

@@ -51,6 +51,7 @@ Session Play(const std::string& transcript, Fault fault = Fault::kNone, size_t f
   loop::PaperWalkController controller(*robot.model, params);
   ReplayServer server(ServerMessages(LoadTranscript(transcript)), robot.joints, 0, fault, fault_at);
   AgentOptions options;
+  options.settle_servo = {params.servo_kp_per_s, params.servo_latency_compensation, 0.02};
   options.port = server.port();
   options.seconds = seconds;
   options.timeout_s = timeout_s;
@@ -60,7 +61,7 @@ Session Play(const std::string& transcript, Fault fault = Fault::kNone, size_t f
     s.last_pelvis_est_x = v.output.telemetry.pelvis_est.x();
     ++s.rows;
   };
-  s.result = RunAgent(*robot.model, robot.joints, scenario, params, controller, options);
+  s.result = RunAgent(*robot.model, robot.joints, loop::ResolveParamsSteps(scenario, params), controller, options);
   s.report = server.Finish();
   return s;
 }
@@ -125,7 +126,8 @@ TEST(AgentSession, NoServerListening) {
   loop::PaperWalkController controller(*robot.model, params);
   AgentOptions options;
   options.port = testing::UnusedPort();
-  const AgentResult r = RunAgent(*robot.model, robot.joints, scenario, params, controller, options);
+  const AgentResult r =
+      RunAgent(*robot.model, robot.joints, loop::ResolveParamsSteps(scenario, params), controller, options);
   EXPECT_EQ(r.status, AgentStatus::kNotConnected);
   EXPECT_NE(r.error.find("Connection refused"), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("127.0.0.1:" + std::to_string(options.port)), std::string::npos) << r.error;
@@ -185,7 +187,20 @@ TEST(AgentSession, RejectsAnUnparsableTeamName) {
   loop::PaperWalkController controller(*robot.model, params);
   AgentOptions options;
   options.team = "two words";
-  EXPECT_THROW(RunAgent(*robot.model, robot.joints, scenario, params, controller, options), std::invalid_argument);
+  EXPECT_THROW(RunAgent(*robot.model, robot.joints, loop::ResolveParamsSteps(scenario, params), controller, options),
+               std::invalid_argument);
+}
+
+// As ClosedLoop::Run, before connecting: a "params" step left in the scenario stands for nothing.
+TEST(AgentSession, RejectsAScenarioWithUnresolvedParamsSteps) {
+  const auto robot = LoadRobot(0);
+  const loop::Scenario scenario = loop::LoadScenario(kRoot + "/configs/scenarios/forward.yaml");
+  ASSERT_TRUE(scenario.HasParamsSteps());
+  const walk::WalkParams params = loop::LoadWalkParams(kRoot + "/configs/walk_forward.yaml");
+  loop::PaperWalkController controller(*robot.model, params);
+  AgentOptions options;
+  options.port = testing::UnusedPort();
+  EXPECT_THROW(RunAgent(*robot.model, robot.joints, scenario, controller, options), std::invalid_argument);
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "tools/loop/closed_loop.h"
@@ -53,7 +55,7 @@ RunSummary Simulate(const std::string& name, uint64_t seed = 1, bool noisy = fal
   PaperWalkController controller(*Nao(), r.params);
   RunOptions options;
   options.seed = seed;
-  return loop.Run(r.scenario, controller, r.params, options);
+  return loop.Run(ResolveParamsSteps(r.scenario, r.params), controller, options);
 }
 
 TEST(ScenarioTest, ForwardIsFastAndStraight) {
@@ -72,7 +74,7 @@ TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
   r.params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");
   PaperWalkController controller(*Nao(), r.params);
   ClosedLoop quiet(Nao(), sim::WorldConfig{});
-  const RunSummary s = quiet.Run(r.scenario, controller, r.params, RunOptions{});
+  const RunSummary s = quiet.Run(ResolveParamsSteps(r.scenario, r.params), controller, RunOptions{});
   EXPECT_FALSE(s.fell);
   EXPECT_GT(s.mean_speed_x_mps, 0.78);  // measured 0.820
   ClosedLoop noisy(Nao(), NoisyWorld(r.scenario));
@@ -80,7 +82,7 @@ TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
     SCOPED_TRACE(seed);
     RunOptions options;
     options.seed = seed;
-    const RunSummary n = noisy.Run(r.scenario, controller, r.params, options);
+    const RunSummary n = noisy.Run(ResolveParamsSteps(r.scenario, r.params), controller, options);
     EXPECT_FALSE(n.fell);
     EXPECT_GT(n.mean_speed_x_mps, 0.75);  // measured 0.80-0.84
   }
@@ -175,8 +177,8 @@ TEST(ScenarioTest, ReusedLoopRepeatsItself) {
   PaperWalkController controller(*Nao(), r.params);
   RunOptions options;
   options.seconds = 2.0;
-  const uint64_t first = loop.Run(r.scenario, controller, r.params, options).trajectory_hash;
-  EXPECT_EQ(first, loop.Run(r.scenario, controller, r.params, options).trajectory_hash);
+  const uint64_t first = loop.Run(ResolveParamsSteps(r.scenario, r.params), controller, options).trajectory_hash;
+  EXPECT_EQ(first, loop.Run(ResolveParamsSteps(r.scenario, r.params), controller, options).trajectory_hash);
 }
 
 // ---- Bad input ----
@@ -221,6 +223,41 @@ TEST(ScenarioBadInputTest, ObjectiveNeedsOneDirectionOrTurn) {
                     "s.yaml: objective.direction_deg: expected a number in [-180, 180] deg, got \"270\"");
   ExpectConfigError([&] { ParseScenario("objective: {direction_deg: 90, speed: 1}\n" + commands, "s.yaml"); },
                     "s.yaml: objective.speed: expected one of the keys {direction_deg, turn}");
+}
+
+// "params" steps take the given step, component by component, before a run; a run refuses a
+// scenario that still has them, so a controller never gets a step that stands for nothing.
+TEST(ScenarioCommandTest, ParamsStepsAreResolvedBeforeTheRun) {
+  const Scenario s = ParseScenario(
+      "commands:\n  - {at_s: 0, walk: false}\n  - {at_s: 1, walk: true, step_x_m: params, step_y_m: 0.02, "
+      "step_theta_rad: params}\n  - {at_s: 2, walk: true, step_x_m: 0.03, step_y_m: params}\n",
+      "s.yaml");
+  EXPECT_TRUE(s.HasParamsSteps());
+  const Scenario r = ResolveParamsSteps(s, 0.07, -0.01, 0.2);
+  EXPECT_FALSE(r.HasParamsSteps());
+  const StepCommand stand = r.CommandAt(0.5), first = r.CommandAt(1.0), second = r.CommandAt(5.0);
+  EXPECT_FALSE(stand.walk);
+  EXPECT_EQ(stand.step_x_m, 0.0);
+  EXPECT_TRUE(first.walk);
+  EXPECT_EQ(first.step_x_m, 0.07);
+  EXPECT_EQ(first.step_y_m, 0.02);
+  EXPECT_EQ(first.step_theta_rad, 0.2);
+  EXPECT_EQ(second.step_x_m, 0.03);
+  EXPECT_EQ(second.step_y_m, -0.01);
+  EXPECT_EQ(second.step_theta_rad, 0.0);
+  // The walk parameters' step, as the paper's controller resolves it.
+  walk::WalkParams params;
+  params.step_x_m = 0.05;
+  EXPECT_EQ(ResolveParamsSteps(s, params).CommandAt(1.0).step_x_m, 0.05);
+
+  ClosedLoop loop(Nao(), sim::WorldConfig{});
+  PaperWalkController controller(*Nao(), params);
+  try {
+    loop.Run(s, controller, RunOptions{});
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ResolveParamsSteps"), std::string::npos) << e.what();
+  }
 }
 
 // Progress along the objective and the penalty across it, from the same displacement.
@@ -327,7 +364,7 @@ TEST(ScenarioTest, PushRecoveryWalkSurvivesOneNewtonSecondFromEverySide) {
         SCOPED_TRACE(testing::Message() << "push " << direction.transpose() << " " << impulse_ns << " N s, seed " << seed);
         RunOptions options;
         options.seed = seed;
-        const RunSummary s = loop.Run(pushed, controller, r.params, options);
+        const RunSummary s = loop.Run(ResolveParamsSteps(pushed, r.params), controller, options);
         EXPECT_EQ(s.fell, impulse_ns > 5.0);
         if (impulse_ns > 5.0) break;  // one seed shows that the push is felt
       }
@@ -366,7 +403,7 @@ TEST(ScenarioTest, NonFiniteSensorReadingsAreReportedAndHeldSafely) {
       ControllerOutput out;
       out.q_target = beam.joint_angle_rad;
       out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
-      const walk::WalkCommand command{walking, walking ? params.step_x_m : 0.0, 0.0, 0.0};
+      const StepCommand command{walking, walking ? params.step_x_m : 0.0, 0.0, 0.0};
       // 2 s good, then bad readings (1 s standing, 3 ticks walking), then 3 s good.
       const int bad_from = 100, bad_ticks = walking ? 3 : 50, total = 350;
       int faults = 0, faults_after_recovery = 0;

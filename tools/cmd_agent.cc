@@ -81,6 +81,7 @@ int RunAgent(const Words& words) {
   options.seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
   options.timeout_s = a.Number("timeout-s", options.timeout_s, 0.01, 3600.0);
   options.settle_s = a.Number("settle-s", options.settle_s, 0.0, 60.0);
+  options.settle_servo = {params.servo_kp_per_s, params.servo_latency_compensation, 0.02};
   common::Progress progress(a.Flag("quiet"));
 
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
@@ -103,7 +104,8 @@ int RunAgent(const Words& words) {
     }
   };
   const auto start = std::chrono::steady_clock::now();
-  const agent::AgentResult result = agent::RunAgent(*model, joints, scenario, params, controller, options);
+  const agent::AgentResult result =
+      agent::RunAgent(*model, joints, loop::ResolveParamsSteps(scenario, params), controller, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();
 

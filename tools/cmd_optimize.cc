@@ -189,7 +189,8 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
       options.seed = evaluation_seed;
       options.seconds = seconds;
       options.stop_on_fall = true;
-      const loop::RunSummary r = closed_loop->Run(run_scenario, *controller, params, options);
+      // The candidate's own step for the scenario's "params" entries (a gene may be the step).
+      const loop::RunSummary r = closed_loop->Run(loop::ResolveParamsSteps(run_scenario, params), *controller, options);
       return optimize::EvaluationResult{
           r.fitness, {r.distance_x_m, r.deviation_y_m, r.fell ? 1.0 : 0.0, r.mean_speed_x_mps}};
     };

@@ -86,7 +86,7 @@ int RunWalk(const Words& words) {
     }
   };
   const auto start = std::chrono::steady_clock::now();
-  const loop::RunSummary r = closed_loop.Run(run_scenario, controller, params, options);
+  const loop::RunSummary r = closed_loop.Run(loop::ResolveParamsSteps(run_scenario, params), controller, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();
 

@@ -133,8 +133,8 @@ void WalkOutputs::OnTick(const loop::TickView& v) {
     const Eigen::Vector3d com_start = T_start_.inverse() * truth.p_WCom;
     log_ += FormatDouble(v.time_s) + "," + t.phase + ",";
     std::vector<double> row{t.pelvis_ref.x(), t.pelvis_ref.y(), t.pelvis_est.x(), t.pelvis_est.y(), com_start.x(), com_start.y(),
-                            t.zmp_ref.x(), t.zmp_ref.y(), t.zmp_meas.x(), t.zmp_meas.y(), t.left_foot.x(),
-                            t.left_foot.y(), t.left_foot.z(), t.right_foot.x(), t.right_foot.y(), t.right_foot.z(),
+                            t.zmp_ref.x(), t.zmp_ref.y(), t.zmp_meas.x(), t.zmp_meas.y(), t.left_foot.x_m,
+                            t.left_foot.y_m, t.left_foot.yaw_rad, t.right_foot.x_m, t.right_foot.y_m, t.right_foot.yaw_rad,
                             static_cast<double>(t.support_foot)};
     for (double x : v.output.q_target) row.push_back(x);
     for (double x : v.sensors.joint_angle_rad) row.push_back(x);
@@ -158,9 +158,9 @@ void WalkOutputs::OnTick(const loop::TickView& v) {
   sim::SceneSnapshot scene =
       v.world ? v.world->Snapshot() : sim::SceneFromPose(*model_, truth.T_WT, v.sensors.joint_angle_rad, v.time_s);
   auto& o = scene.overlay;
-  for (const Eigen::Vector3d* f : {&t.left_foot, &t.right_foot, &t.next_foothold}) {
-    const auto w = to_field(f->x(), f->y(), 0);
-    o.planned_footholds.push_back({w[0], w[1], f->z() + start_yaw});
+  for (const geometry::Pose2d* f : {&t.left_foot, &t.right_foot, &t.next_foothold}) {
+    const auto w = to_field(f->x_m, f->y_m, 0);
+    o.planned_footholds.push_back({w[0], w[1], f->yaw_rad + start_yaw});
   }
   const size_t keep = 250;
   o.com_trace.assign(video.com_trace.size() > keep ? video.com_trace.end() - keep : video.com_trace.begin(),
@@ -169,8 +169,8 @@ void WalkOutputs::OnTick(const loop::TickView& v) {
                      video.zmp_trace.end());
   o.support_foot = t.support_foot;
   if (t.support_foot >= 0) {
-    const Eigen::Vector3d& f = t.support_foot == 0 ? t.left_foot : t.right_foot;
-    o.support_foot_p_W = to_field(f.x(), f.y(), 0.001);
+    const geometry::Pose2d& f = t.support_foot == 0 ? t.left_foot : t.right_foot;
+    o.support_foot_p_W = to_field(f.x_m, f.y_m, 0.001);
   }
   o.phase = t.phase;
   o.speed_x_mps = truth.v_WT.x();

@@ -1,4 +1,4 @@
-# naowalk_walk: the pure walk engine (C++ standard library + Eigen only).
+# naowalk_walk: the pure walk engine (C++ standard library + Eigen only; geometry/ is std only).
 add_library(naowalk_walk
   leg_kinematics.cc
   lipm.cc
@@ -11,7 +11,7 @@ add_library(naowalk_walk
   lqg_experiment.cc
 )
 target_include_directories(naowalk_walk PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(naowalk_walk PUBLIC Eigen3::Eigen PRIVATE naowalk_warnings)
+target_link_libraries(naowalk_walk PUBLIC Eigen3::Eigen naowalk_geometry PRIVATE naowalk_warnings)
 
 naowalk_add_test(walk_leg_kinematics_test SOURCES leg_kinematics_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_lipm_test SOURCES lipm_test.cc LIBS naowalk_walk)

@@ -17,9 +17,12 @@ constexpr double kContactForceN = 1.0;
 // Arm posture: hanging arms slightly abducted.
 constexpr double kShoulderRollRad = 0.1;
 
-double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+using geometry::Pose2d;
+using geometry::WrapAngle;
+
 double MeanAngle(double a, double b) { return WrapAngle(a + 0.5 * WrapAngle(b - a)); }
 int FootIndex(Foot f) { return f == Foot::kLeft ? 0 : 1; }
+Eigen::Vector2d Position(const Pose2d& p) { return {p.x_m, p.y_m}; }
 
 Eigen::Matrix3d Rz(double a) { return AxisRotation(Eigen::Vector3d::UnitZ(), a); }
 
@@ -105,8 +108,8 @@ WalkEngine::WalkEngine(const WalkParams& params, const LegGeometry& geometry)
 void WalkEngine::Reset() {
   machine_.Reset();
   const double half = 0.5 * params_.foot_separation_m;
-  feet_W_[0] = Eigen::Vector3d(0.0, half, 0.0);
-  feet_W_[1] = Eigen::Vector3d(0.0, -half, 0.0);
+  feet_W_[0] = Pose2d{0.0, half, 0.0};
+  feet_W_[1] = Pose2d{0.0, -half, 0.0};
   support_ = Foot::kRight;
   first_support_ = Foot::kRight;
   next_foothold_ = Footstep{Foot::kLeft, feet_W_[0]};
@@ -164,7 +167,7 @@ WalkEngine::Reference WalkEngine::ComputeReference() const {
 
   // Feet and torso yaw.
   for (int i = 0; i < 2; ++i) {
-    ref.feet[i] = Eigen::Vector4d(feet_W_[i].x(), feet_W_[i].y(), 0.0, feet_W_[i].z());
+    ref.feet[i] = Eigen::Vector4d(feet_W_[i].x_m, feet_W_[i].y_m, 0.0, feet_W_[i].yaw_rad);
   }
   if (stepping) {
     ref.feet[FootIndex(Other(support_))] = swing_.Eval(t);
@@ -172,7 +175,7 @@ WalkEngine::Reference WalkEngine::ComputeReference() const {
   ref.torso_yaw_rad = MeanAngle(ref.feet[0][3], ref.feet[1][3]);
 
   // Planned effective COM chi (position, velocity, acceleration) and ZMP, per plane.
-  const Eigen::Vector2d mid = 0.5 * (feet_W_[0].head<2>() + feet_W_[1].head<2>());
+  const Eigen::Vector2d mid = 0.5 * (Position(feet_W_[0]) + Position(feet_W_[1]));
   Sample1d chi[2];
   switch (phase) {
     case WalkPhase::kIdle:
@@ -182,7 +185,7 @@ WalkEngine::Reference WalkEngine::ComputeReference() const {
     case WalkPhase::kInitialize: {
       // Smooth cosine shift toward the first support foot, ZMP from the LIPM (p = x - a/w^2).
       const Eigen::Vector2d target =
-          mid + params_.init_com_shift * (feet_W_[FootIndex(first_support_)].head<2>() - mid);
+          mid + params_.init_com_shift * (Position(feet_W_[FootIndex(first_support_)]) - mid);
       const double s = std::clamp(t / params_.t_init_s, 0.0, 1.0);
       const double w = M_PI / params_.t_init_s;
       for (int i = 0; i < 2; ++i) {
@@ -259,8 +262,8 @@ void WalkEngine::StartStep(bool first_step, const WalkCommand& command) {
   next_foothold_ = planner_.Plan(support_, feet_W_[FootIndex(support_)], step);
   swing_ = SwingTrajectory{feet_W_[FootIndex(swing)], next_foothold_.pose_W, params_.z_swing_m,
                            params_.t_ss_s};
-  zmp_f_i_ = feet_W_[FootIndex(support_)].head<2>();
-  zmp_f_next_ = next_foothold_.pose_W.head<2>();
+  zmp_f_i_ = Position(feet_W_[FootIndex(support_)]);
+  zmp_f_next_ = Position(next_foothold_.pose_W);
   // eq:com_traj_x0xf from the current chi to x_f = (f_i + f_{i+1}) / 2 over single support.
   for (int i = 0; i < 2; ++i) {
     com_plan_[i] = ComPlan1d{zmp_f_i_[i], chi_[i],        0.5 * (zmp_f_i_[i] + zmp_f_next_[i]),
@@ -286,7 +289,7 @@ Eigen::Vector2d WalkEngine::MeasuredPelvis(const EngineInput& in) const {
     for (int j = 0; j < 6; ++j) q[j] = in.q_measured[j0 + j];
     const Pose3 sole = LegForwardKinematics(geometry_, f, q);
     const Eigen::Vector3d d = R_WT * (hip_mid_T_ - sole.p);
-    sum += feet_W_[FootIndex(f)].head<2>() + d.head<2>();
+    sum += Position(feet_W_[FootIndex(f)]) + d.head<2>();
     ++n;
   }
   return sum / n;
@@ -332,8 +335,8 @@ void WalkEngine::FillOutput(const Reference& ref, EngineOutput* out) const {
   out->pelvis_est_W = Eigen::Vector3d(kf_[0].x()[0], kf_[1].x()[0], ref.z_c_m);
   out->zmp_ref_W = ref.zmp_W;
   out->zmp_meas_W = zmp_meas_;
-  out->left_foot_W = Eigen::Vector3d(ref.feet[0][0], ref.feet[0][1], ref.feet[0][3]);
-  out->right_foot_W = Eigen::Vector3d(ref.feet[1][0], ref.feet[1][1], ref.feet[1][3]);
+  out->left_foot_W = Pose2d{ref.feet[0][0], ref.feet[0][1], ref.feet[0][3]};
+  out->right_foot_W = Pose2d{ref.feet[1][0], ref.feet[1][1], ref.feet[1][3]};
   out->next_foothold_W = next_foothold_.pose_W;
 }
 
@@ -375,10 +378,9 @@ EngineOutput WalkEngine::Tick(const EngineInput& in) {
     for (int i = 0; i < 2; ++i) {
       const FootContact& c = in.feet[i];
       if (!c.in_contact || c.force_z_n < kContactForceN) continue;
-      const Eigen::Vector3d& foot_W = i == 0 ? last_out_.left_foot_W : last_out_.right_foot_W;
-      const Eigen::Vector3d cop =
-          ComposePose(foot_W, Eigen::Vector3d(c.cop_F.x(), c.cop_F.y(), 0.0));
-      p_sum += c.force_z_n * cop.head<2>();
+      const Pose2d& foot_W = i == 0 ? last_out_.left_foot_W : last_out_.right_foot_W;
+      const Pose2d cop = Compose(foot_W, Pose2d{c.cop_F.x(), c.cop_F.y(), 0.0});
+      p_sum += c.force_z_n * Position(cop);
       f_sum += c.force_z_n;
     }
     if (f_sum > 0.0) zmp_meas_ = p_sum / f_sum;

@@ -59,9 +59,11 @@ struct EngineOutput {
   // Force-weighted centre of pressure of the feet in contact (planned foot poses); the last
   // value is held while no foot reports contact.
   Eigen::Vector2d zmp_meas_W = Eigen::Vector2d::Zero();
-  Eigen::Vector3d left_foot_W = Eigen::Vector3d::Zero();      // (x, y, yaw) of the sole
-  Eigen::Vector3d right_foot_W = Eigen::Vector3d::Zero();     // (x, y, yaw)
-  Eigen::Vector3d next_foothold_W = Eigen::Vector3d::Zero();  // (x, y, yaw)
+  // Planned sole poses in W: each foot now (the swing foot on its trajectory) and the swing
+  // foot's target.
+  geometry::Pose2d left_foot_W;
+  geometry::Pose2d right_foot_W;
+  geometry::Pose2d next_foothold_W;
   bool ik_clamped = false;  // a leg hit a joint limit or its target was unreachable
   bool fault = false;       // the input was invalid; q_target holds the last good targets
 };
@@ -120,7 +122,7 @@ class WalkEngine {
   std::array<Eigen::Vector4d, 2> prev_x_des_;
   std::array<Eigen::Vector2d, 2> prev_u_ref_;
   LipmDiscrete prev_model_;
-  std::array<Eigen::Vector3d, 2> feet_W_;  // planned (x, y, yaw) of each foot on the ground
+  std::array<geometry::Pose2d, 2> feet_W_;  // planned sole pose of each foot on the ground
   Foot support_ = Foot::kRight;
   Foot first_support_ = Foot::kRight;
   Footstep next_foothold_;

@@ -100,7 +100,7 @@ TEST(WalkEngine, StandingInputGivesFiniteIdleTargets) {
   // Bent knees at the walking height, arms hanging.
   EXPECT_GT(out.q_target[Index(Joint::kLKneePitch)], 0.3);
   EXPECT_NEAR(out.q_target[Index(Joint::kLShoulderPitch)], M_PI / 2, 1e-12);
-  EXPECT_NEAR(out.left_foot_W.y(), 0.5 * p.foot_separation_m, 1e-12);
+  EXPECT_NEAR(out.left_foot_W.y_m, 0.5 * p.foot_separation_m, 1e-12);
 }
 
 TEST(WalkEngine, NanInputFaultsAndHoldsFiniteTargets) {
@@ -169,19 +169,19 @@ TEST(WalkEngine, WalksForwardThenStopsWithFeetSideBySide) {
   EngineOutput walked, stopped;
   WalkThenStop(p, cmd, 5.0, &walked, &stopped);
   EXPECT_GT(walked.step_count, 15);
-  EXPECT_GT(walked.left_foot_W.x(), 0.4);
-  EXPECT_GT(walked.right_foot_W.x(), 0.4);
+  EXPECT_GT(walked.left_foot_W.x_m, 0.4);
+  EXPECT_GT(walked.right_foot_W.x_m, 0.4);
   EXPECT_GT(walked.pelvis_ref_W.x(), 0.4);
   EXPECT_EQ(stopped.phase, WalkPhase::kIdle);
-  EXPECT_NEAR(stopped.left_foot_W.x(), stopped.right_foot_W.x(), kSideBySideTolerance);
-  EXPECT_NEAR(stopped.left_foot_W.z(), stopped.right_foot_W.z(), kSideBySideTolerance);
-  EXPECT_NEAR(stopped.left_foot_W.y() - stopped.right_foot_W.y(), p.foot_separation_m,
+  EXPECT_NEAR(stopped.left_foot_W.x_m, stopped.right_foot_W.x_m, kSideBySideTolerance);
+  EXPECT_NEAR(stopped.left_foot_W.yaw_rad, stopped.right_foot_W.yaw_rad, kSideBySideTolerance);
+  EXPECT_NEAR(stopped.left_foot_W.y_m - stopped.right_foot_W.y_m, p.foot_separation_m,
               kSideBySideTolerance);
   // The COM reference ends centred between the feet.
-  EXPECT_NEAR(stopped.pelvis_ref_W.y(), 0.5 * (stopped.left_foot_W.y() + stopped.right_foot_W.y()),
+  EXPECT_NEAR(stopped.pelvis_ref_W.y(), 0.5 * (stopped.left_foot_W.y_m + stopped.right_foot_W.y_m),
               0.01);
   std::printf("5 s forward: %d steps, feet at x = %.3f / %.3f m\n", walked.step_count,
-              walked.left_foot_W.x(), walked.right_foot_W.x());
+              walked.left_foot_W.x_m, walked.right_foot_W.x_m);
 }
 
 TEST(WalkEngine, DoubleSupportWalkAndTurn) {
@@ -194,10 +194,10 @@ TEST(WalkEngine, DoubleSupportWalkAndTurn) {
   cmd.step_theta_rad = -0.1;
   EngineOutput walked, stopped;
   WalkThenStop(p, cmd, 4.0, &walked, &stopped);
-  EXPECT_LT(walked.left_foot_W.z(), -0.5);  // turned right (clockwise)
+  EXPECT_LT(walked.left_foot_W.yaw_rad, -0.5);  // turned right (clockwise)
   EXPECT_LT(walked.pelvis_ref_W.y(), -0.05);   // drifted right
   EXPECT_EQ(stopped.phase, WalkPhase::kIdle);
-  EXPECT_NEAR(stopped.left_foot_W.z(), stopped.right_foot_W.z(), kSideBySideTolerance);
+  EXPECT_NEAR(stopped.left_foot_W.yaw_rad, stopped.right_foot_W.yaw_rad, kSideBySideTolerance);
 }
 
 TEST(WalkEngine, TickIsAllocationFreeAndIkStaysInRange) {
@@ -281,7 +281,7 @@ TEST(WalkEngine, HeadingHoldTurnsBackAMeasuredYawDrift) {
       t += kTickS;
       // What the gyro reads next: the turn the planned feet made plus the slip.
       const double previous = yaw_planned;
-      yaw_planned = 0.5 * (out.left_foot_W.z() + out.right_foot_W.z());
+      yaw_planned = 0.5 * (out.left_foot_W.yaw_rad + out.right_foot_W.yaw_rad);
       gyro_yaw_radps = (yaw_planned - previous) / kTickS + drift_radps;
     }
     EXPECT_GT(out.step_count, 8);

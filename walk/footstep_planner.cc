@@ -4,22 +4,8 @@
 #include <cmath>
 
 namespace naowalk::walk {
-namespace {
 
-double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
-}  // namespace
-
-Eigen::Vector3d ComposePose(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const double c = std::cos(a.z()), s = std::sin(a.z());
-  return {a.x() + c * b.x() - s * b.y(), a.y() + s * b.x() + c * b.y(), WrapAngle(a.z() + b.z())};
-}
-
-Eigen::Vector3d RelativePose(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const double c = std::cos(a.z()), s = std::sin(a.z());
-  const double dx = b.x() - a.x(), dy = b.y() - a.y();
-  return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(b.z() - a.z())};
-}
+using geometry::Pose2d;
 
 WalkCommand CommandFromVelocity(double vx_mps, double vy_mps, double omega_radps, double t_step_s) {
   WalkCommand c;
@@ -57,24 +43,22 @@ Foot FootstepPlanner::FirstSwingFoot(const Eigen::Vector3d& step) const {
   return Foot::kLeft;
 }
 
-Footstep FootstepPlanner::Plan(Foot support, const Eigen::Vector3d& support_W,
-                               const Eigen::Vector3d& step) const {
+Footstep FootstepPlanner::Plan(Foot support, const Pose2d& support_W, const Eigen::Vector3d& step) const {
   const Foot swing = Other(support);
   const double side = swing == Foot::kLeft ? 1.0 : -1.0;  // +1: the swing foot is on the left
   const double half = 0.5 * limits_.foot_separation_m;
   // Robot frame B beside the support foot, then B' = B (+) (x, dy, dtheta).
-  const Eigen::Vector3d B = ComposePose(support_W, Eigen::Vector3d(0.0, side * half, 0.0));
+  const Pose2d B = Compose(support_W, Pose2d{0.0, side * half, 0.0});
   const bool lead_y = step.y() * side > 0.0;
   const bool lead_theta = step.z() * side > 0.0;
   const double dy = lead_y ? 2.0 * step.y() : 0.0;
   const double dtheta = lead_theta ? 2.0 * step.z() : 0.0;
-  const Eigen::Vector3d B_next = ComposePose(B, Eigen::Vector3d(step.x(), dy, dtheta));
-  Eigen::Vector3d target = ComposePose(B_next, Eigen::Vector3d(0.0, side * half, 0.0));
+  const Pose2d B_next = Compose(B, Pose2d{step.x(), dy, dtheta});
+  Pose2d target = Compose(B_next, Pose2d{0.0, side * half, 0.0});
   // Keep the lateral distance, measured in the support foot's frame, inside the limits.
-  Eigen::Vector3d rel = RelativePose(support_W, target);
-  rel.y() = side * std::clamp(side * rel.y(), limits_.min_foot_separation_m,
-                              limits_.max_foot_separation_m);
-  target = ComposePose(support_W, rel);
+  Pose2d rel = Relative(support_W, target);
+  rel.y_m = side * std::clamp(side * rel.y_m, limits_.min_foot_separation_m, limits_.max_foot_separation_m);
+  target = Compose(support_W, rel);
   return Footstep{swing, target};
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // Footstep planner (first level of the paper's planner hierarchy): footholds from the step
 // command (x, y, theta) and the constraints (step length/width/turn limits, foot separation,
-// per-step change limit). Poses are (x, y, yaw) in the odometry frame W (m, rad).
+// per-step change limit). Poses are in the odometry frame W.
 
 #include <Eigen/Core>
 
+#include "geometry/pose2d.h"
 #include "walk/nao_joints.h"
 
 namespace naowalk::walk {
@@ -31,11 +32,13 @@ struct FootstepLimits {
 
 // One planned foothold.
 struct Footstep {
-  Foot foot = Foot::kLeft;                           // the foot placed here
-  Eigen::Vector3d pose_W = Eigen::Vector3d::Zero();  // (x, y, yaw)
+  Foot foot = Foot::kLeft;  // the foot placed here
+  geometry::Pose2d pose_W;  // of its sole
 };
 
-// Pure planner; the engine keeps the state (applied step, feet poses).
+// Pure planner; the engine keeps the state (applied step, feet poses). A step (x, y, theta) is
+// the body displacement per step (m, m, rad), clamped and ramped per component, so it stays a
+// vector; the feet are poses.
 class FootstepPlanner {
  public:
   explicit FootstepPlanner(const FootstepLimits& limits);
@@ -53,17 +56,12 @@ class FootstepPlanner {
   // swing foot is on the side of that motion (it leads) and 0 when it follows, so the body moves
   // (x, y, theta) per step on average. Lateral distance is clamped to the separation limits
   // (feet never cross). A zero step is the closing step: feet side by side, same yaw.
-  Footstep Plan(Foot support, const Eigen::Vector3d& support_W, const Eigen::Vector3d& step) const;
+  Footstep Plan(Foot support, const geometry::Pose2d& support_W, const Eigen::Vector3d& step) const;
 
   const FootstepLimits& limits() const { return limits_; }
 
  private:
   FootstepLimits limits_;
 };
-
-// Composes planar poses: a (+) b, both (x, y, yaw).
-Eigen::Vector3d ComposePose(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
-// b expressed in the frame of a: a^-1 (+) b.
-Eigen::Vector3d RelativePose(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 }  // namespace naowalk::walk

@@ -6,7 +6,7 @@
 namespace naowalk::walk {
 namespace {
 
-double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+using geometry::WrapAngle;
 
 // Cubic Hermite segment on [0, h] from (p0, m0) to (p1, m1), evaluated at s.
 Sample1d Hermite(double p0, double m0, double p1, double m1, double h, double s) {
@@ -69,23 +69,25 @@ Sample1d SwingSpline1d::Eval(double t_s) const {
 
 Eigen::Vector4d SwingTrajectory::Eval(double t_s) const {
   Eigen::Vector4d out;
-  const double dyaw = WrapAngle(target_W.z() - start_W.z());
+  const double dyaw = WrapAngle(target_W.yaw_rad - start_W.yaw_rad);
+  const double start[2] = {start_W.x_m, start_W.y_m}, target[2] = {target_W.x_m, target_W.y_m};
   for (int i = 0; i < 2; ++i) {
-    const SwingSpline1d s{start_W[i], 0.5 * (start_W[i] + target_W[i]), target_W[i], duration_s};
+    const SwingSpline1d s{start[i], 0.5 * (start[i] + target[i]), target[i], duration_s};
     out[i] = s.Eval(t_s).x;
   }
   const SwingSpline1d z{0.0, z_swing_m, 0.0, duration_s};
   out[2] = z.Eval(t_s).x;
   const SwingSpline1d yaw{0.0, 0.5 * dyaw, dyaw, duration_s};
-  out[3] = start_W.z() + yaw.Eval(t_s).x;
+  out[3] = start_W.yaw_rad + yaw.Eval(t_s).x;
   return out;
 }
 
 Eigen::Vector4d SwingTrajectory::Velocity(double t_s) const {
   Eigen::Vector4d out;
-  const double dyaw = WrapAngle(target_W.z() - start_W.z());
+  const double dyaw = WrapAngle(target_W.yaw_rad - start_W.yaw_rad);
+  const double start[2] = {start_W.x_m, start_W.y_m}, target[2] = {target_W.x_m, target_W.y_m};
   for (int i = 0; i < 2; ++i) {
-    const SwingSpline1d s{start_W[i], 0.5 * (start_W[i] + target_W[i]), target_W[i], duration_s};
+    const SwingSpline1d s{start[i], 0.5 * (start[i] + target[i]), target[i], duration_s};
     out[i] = s.Eval(t_s).v;
   }
   out[2] = SwingSpline1d{0.0, z_swing_m, 0.0, duration_s}.Eval(t_s).v;

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "geometry/pose2d.h"
+
 namespace naowalk::walk {
 
 // eq:zmpEquation: r = f_i for 0 <= t < T_ss, then f_i + L_s (t - T_ss) / T_ds for
@@ -48,11 +50,11 @@ struct SwingSpline1d {
 };
 
 // Swing-foot trajectory: x, y, yaw go from start to target through their midpoint; z goes
-// 0 -> z_swing -> 0 with zero vertical velocity at lift-off and touch-down. Poses (x, y, yaw)
-// in the odometry frame W; z is the sole height above the ground.
+// 0 -> z_swing -> 0 with zero vertical velocity at lift-off and touch-down. Sole poses in the
+// odometry frame W; z is the sole height above the ground.
 struct SwingTrajectory {
-  Eigen::Vector3d start_W = Eigen::Vector3d::Zero();   // (x, y, yaw)
-  Eigen::Vector3d target_W = Eigen::Vector3d::Zero();  // (x, y, yaw)
+  geometry::Pose2d start_W;
+  geometry::Pose2d target_W;
   double z_swing_m = 0.02;
   double duration_s = 0.25;
   // (x, y, z, yaw) of the sole at time t since lift-off.

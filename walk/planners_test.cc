@@ -72,8 +72,8 @@ TEST(WalkZmpPlanner, LinearDuringDoubleSupport) {
 
 TEST(WalkSwingPlanner, PassesControlPointsWithZeroVerticalVelocityAtEnds) {
   SwingTrajectory s;
-  s.start_W = Eigen::Vector3d(-0.04, 0.055, 0.1);
-  s.target_W = Eigen::Vector3d(0.08, 0.06, 0.3);
+  s.start_W = geometry::Pose2d{-0.04, 0.055, 0.1};
+  s.target_W = geometry::Pose2d{0.08, 0.06, 0.3};
   s.z_swing_m = 0.025;
   s.duration_s = 0.3;
   const Eigen::Vector4d p0 = s.Eval(0.0), pm = s.Eval(0.15), p1 = s.Eval(0.3);

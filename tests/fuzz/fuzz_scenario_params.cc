@@ -16,7 +16,9 @@ void CheckScenario(const loop::Scenario& s) {
       OracleFailure("scenario: command times not increasing at index " + std::to_string(i));
   // CommandAt over the whole run, "params" entries resolved from the defaults.
   const walk::WalkParams params;
-  for (double t = 0.0; t <= s.seconds; t += s.seconds / 8) s.CommandAt(t, params);
+  const loop::Scenario resolved = loop::ResolveParamsSteps(s, params);
+  if (resolved.HasParamsSteps()) OracleFailure("scenario: \"params\" steps left after ResolveParamsSteps");
+  for (double t = 0.0; t <= s.seconds; t += s.seconds / 8) resolved.CommandAt(t);
 }
 
 }  // namespace

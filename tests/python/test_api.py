@@ -124,6 +124,25 @@ def test_run_scenario_with_a_python_controller():
     assert summary["sim_time_s"] == pytest.approx(1.0)
 
 
+def test_a_python_controller_gets_the_scenarios_params_steps_resolved():
+    commands = []
+
+    class Record:
+        def tick(self, sensors, command):
+            commands.append(dict(command))
+            return np.zeros(22)
+
+    # forward.yaml's step is "params": the walk parameters' step (walk_forward.yaml).
+    params = naowalk.load_walk_params("walk_forward.yaml")
+    values = dict(line.split(": ", 1) for line in params.to_yaml().splitlines())
+    naowalk.run_scenario("forward", controller=Record(), params=params, seconds=0.1)
+    assert len(commands) == 5
+    assert commands[0]["walk"] is True
+    for key in ("step_x_m", "step_y_m", "step_theta_rad"):
+        assert commands[-1][key] == pytest.approx(float(values[key]), abs=1e-15)
+    assert commands[0]["step_x_m"] > 0.05
+
+
 def test_python_controller_errors_reach_the_caller():
     class Broken:
         def tick(self, sensors, command):

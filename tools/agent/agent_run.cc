@@ -72,8 +72,8 @@ class TruthEstimate {
       truth.T_WT.translation() = pose_on_torso_ ? mypos_m_ : mypos_m_ - truth.T_WT.linear() * p_T_head_;
       truth.p_WCom = truth.T_WT.translation();  // the agent knows no whole-body COM: the torso's
     } else {
-      const double yaw = std::atan2(std::sin(t.left_foot.z()) + std::sin(t.right_foot.z()),
-                                    std::cos(t.left_foot.z()) + std::cos(t.right_foot.z()));
+      const double yaw = std::atan2(std::sin(t.left_foot.yaw_rad) + std::sin(t.right_foot.yaw_rad),
+                                    std::cos(t.left_foot.yaw_rad) + std::cos(t.right_foot.yaw_rad));
       const Eigen::Matrix3d R_W_odometry = T_W_start_.linear();
       yaw_rad_ = Yaw(R_W_odometry) + yaw;
       truth.T_WT.linear() = R_W_odometry * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_tilt;
@@ -82,9 +82,9 @@ class TruthEstimate {
       truth.p_WCom = T_W_start_ * t.pelvis_est;
     }
     for (int side = 0; side < 2; ++side) {
-      const Eigen::Vector3d& f = side == 0 ? t.left_foot : t.right_foot;
+      const geometry::Pose2d& f = side == 0 ? t.left_foot : t.right_foot;
       truth.T_WF[static_cast<size_t>(side)] =
-          T_W_start_ * Eigen::Translation3d(f.x(), f.y(), 0.0) * Eigen::AngleAxisd(f.z(), Eigen::Vector3d::UnitZ());
+          T_W_start_ * Eigen::Translation3d(f.x_m, f.y_m, 0.0) * Eigen::AngleAxisd(f.yaw_rad, Eigen::Vector3d::UnitZ());
     }
     truth.time_s = s.time_s;
     truth.v_WT = started_ ? Eigen::Vector3d((truth.T_WT.translation() - previous) / kStepS) : Eigen::Vector3d::Zero();
@@ -150,11 +150,15 @@ const char* ToString(AgentStatus status) {
 bool IsFault(AgentStatus status) { return status != AgentStatus::kOk && status != AgentStatus::kFell; }
 
 AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>& joints, const loop::Scenario& scenario,
-                     const walk::WalkParams& params, loop::Controller& controller, const AgentOptions& options) {
+                     loop::Controller& controller, const AgentOptions& options) {
   if (!IsValidTeamName(options.team))
     throw std::invalid_argument("agent: --team: expected 1..64 letters, digits, '_' or '-', got \"" + options.team + "\"");
   if (!(options.timeout_s > 0))
     throw std::invalid_argument("agent: --timeout-s: expected a positive number of seconds");
+  if (scenario.HasParamsSteps())
+    throw std::invalid_argument("agent: scenario " + scenario.name +
+                                ": commands: expected concrete steps, got \"params\" entries; resolve them with "
+                                "loop::ResolveParamsSteps first");
   AgentResult result;
   loop::RunSummary& summary = result.summary;
   summary.scenario = scenario.name;
@@ -222,7 +226,8 @@ AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>
   Eigen::Isometry3d T_W_start = Eigen::Translation3d(beam_x, beam_y, 0.0) *
                                 Eigen::AngleAxisd(scenario.start_yaw_rad, Eigen::Vector3d::UnitZ());
   TruthEstimate estimate(model, stand_pose, T_W_start);
-  sim::AgentServo servo(model, sim::AgentServoSettings{params.servo_kp_per_s, params.servo_latency_compensation, kStepS});
+  sim::AgentServo servo(
+      model, sim::AgentServoSettings{options.settle_servo.kp_per_s, options.settle_servo.latency_compensation, kStepS});
   conversion.Convert(perception, 0.0, sensors);
   estimate.Observe(perception, sensors);
   const std::vector<double> from = sensors.joint_angle_rad;
@@ -258,7 +263,7 @@ AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>
   double previous_yaw = estimate.yaw_rad(), heading = 0.0;
   bool have_start = estimate.from_server();
   for (long k = 0; k < ticks; ++k) {
-    const walk::WalkCommand command = scenario.CommandAt(sensors.time_s, params);
+    const loop::StepCommand command = scenario.CommandAt(sensors.time_s);
     controller.Tick(sensors, command, out);
     summary.controller_fault = summary.controller_fault || out.telemetry.fault;
     summary.steps = out.telemetry.step_count;

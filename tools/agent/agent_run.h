@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/agent_servo.h"
 #include "sim/robot_model.h"
 #include "sim/world_config.h"
 #include "tools/agent/perception.h"
@@ -40,6 +41,10 @@ struct AgentOptions {
   std::string scene = "rsg/agent/nao/nao_hetero.rsg";  // sent with the model's robot type
   int robot_type = 0;
   double settle_s = 2.0;   // after the beam: half moving to the initial pose, half holding it
+  // The agent-side servo of the settle (its step_s is SimSpark's cycle, 0.02 s, whatever is set
+  // here); the paper's controller passes its walk parameters' servo_kp_per_s and
+  // servo_latency_compensation, so that the settle holds the pose as its walk will.
+  sim::AgentServoSettings settle_servo;
   double seconds = -1.0;   // walk duration; < 0: the scenario's
   double timeout_s = 5.0;  // for connecting and for every message
   size_t max_message_bytes = 1u << 20;
@@ -74,9 +79,9 @@ struct AgentResult {
 
 // Plays the session above. Never throws for what the server does: faults come back as a
 // status and a one-line error, with the summary of the walk so far. Throws std::invalid_argument
-// for bad options (a team name the server cannot parse, a non-positive timeout).
+// for bad options (a team name the server cannot parse, a non-positive timeout) and for a
+// scenario that still has "params" step entries (loop::ResolveParamsSteps resolves them).
 AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>& joints,
-                     const loop::Scenario& scenario, const walk::WalkParams& params, loop::Controller& controller,
-                     const AgentOptions& options);
+                     const loop::Scenario& scenario, loop::Controller& controller, const AgentOptions& options);
 
 }  // namespace naowalk::agent

@@ -1,5 +1,7 @@
 // A user's controller plugged into naowalk: it shifts the hips from side to side on the spot.
-// Everything but Tick() is naowalk's: the simulated Nao, the scenario, the scoring.
+// Everything but Tick() is naowalk's: the simulated Nao, the scenario, the scoring. It needs
+// nothing of naowalk's walk engine: the seam (tools/loop/controller.h) passes the scenario's
+// command as a loop::StepCommand, which this controller ignores.
 #include <cmath>
 #include <cstdio>
 
@@ -16,7 +18,7 @@ class SwayController : public loop::Controller {
     time_s_ = 0.0;
     servo_.Reset();
   }
-  void Tick(const sim::SensorReadings& sensors, const walk::WalkCommand&, loop::ControllerOutput& out) override {
+  void Tick(const sim::SensorReadings& sensors, const loop::StepCommand&, loop::ControllerOutput& out) override {
     time_s_ = sensors.time_s;
     const std::vector<double> q = Pose(0.06 * std::sin(2.0 * M_PI * 0.5 * time_s_));
     for (size_t i = 0; i < q.size(); ++i) out.q_target[i] = q[i];
@@ -52,7 +54,7 @@ int main() {
   const loop::Scenario scenario = loop::LoadScenario(data + "/configs/scenarios/stand.yaml");
   SwayController controller(*model);
   loop::ClosedLoop closed_loop(model, sim::WorldConfig{});
-  const loop::RunSummary s = closed_loop.Run(scenario, controller, walk::WalkParams{}, loop::RunOptions{});
+  const loop::RunSummary s = closed_loop.Run(scenario, controller, loop::RunOptions{});
   std::printf("fell: %s\nsim_time_s: %.2f\ndeviation_y_m: %.4f\n", s.fell ? "true" : "false", s.sim_time_s,
               s.deviation_y_m);
   return s.fell ? 1 : 0;

@@ -8,7 +8,8 @@ add_library(naowalk_loop
   simspark_recording.cc
 )
 target_include_directories(naowalk_loop PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(naowalk_loop PUBLIC naowalk_sim naowalk_walk PRIVATE naowalk_common yaml-cpp naowalk_warnings)
+target_link_libraries(naowalk_loop PUBLIC naowalk_geometry naowalk_sim naowalk_walk
+                                   PRIVATE naowalk_common yaml-cpp naowalk_warnings)
 
 if(NAOWALK_BUILD_BENCHMARKS)
   add_executable(loop_benchmark loop_benchmark.cc)

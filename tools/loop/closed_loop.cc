@@ -1,6 +1,7 @@
 #include "tools/loop/closed_loop.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "sim/splitmix64.h"
 
@@ -41,8 +42,11 @@ void ScoreObjective(const Scenario& scenario, RunSummary& summary) {
 ClosedLoop::ClosedLoop(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& config)
     : model_(std::move(model)), config_(config) {}
 
-RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, const walk::WalkParams& params,
-                           const RunOptions& options) {
+RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, const RunOptions& options) {
+  if (scenario.HasParamsSteps())
+    throw std::invalid_argument("scenario " + scenario.name +
+                                ": commands: expected concrete steps, got \"params\" entries; resolve them "
+                                "with loop::ResolveParamsSteps first");
   // The world's sensor noise stream is seeded per run, so a rebuilt world is needed when the
   // seed changes; a reused world with the same seed is simply re-beamed. A world that died
   // (non-finite state or an ODE error) is never reused.
@@ -78,7 +82,7 @@ RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, con
   double fall_heading = 0.0;
   for (long k = 0; k < ticks; ++k) {
     const double t = static_cast<double>(k) * config_.physics.step_s;
-    const walk::WalkCommand command = scenario.CommandAt(t, params);
+    const StepCommand command = scenario.CommandAt(t);
     controller.Tick(world.sensors(), command, out);
     summary.controller_fault = summary.controller_fault || out.telemetry.fault;
     summary.steps = out.telemetry.step_count;

@@ -63,7 +63,7 @@ struct TickView {
   double time_s = 0.0;  // of the perception below: the step's end
   const sim::SensorReadings& sensors;
   const sim::GroundTruth& truth;
-  const walk::WalkCommand& command;
+  const StepCommand& command;
   const ControllerOutput& output;
   const sim::World* world = nullptr;
 };
@@ -82,9 +82,9 @@ class ClosedLoop {
   ClosedLoop(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& config);
 
   // Beams the robot to the scenario's start (plus seeded beam noise), resets the controller,
-  // and runs. `params` resolves the scenario's "params" step entries.
-  RunSummary Run(const Scenario& scenario, Controller& controller, const walk::WalkParams& params,
-                 const RunOptions& options);
+  // and runs. Throws std::invalid_argument naming the scenario if it still has "params" step
+  // entries: ResolveParamsSteps gives them their values first.
+  RunSummary Run(const Scenario& scenario, Controller& controller, const RunOptions& options);
 
   sim::World& world() { return *world_; }
 

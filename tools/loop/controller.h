@@ -1,16 +1,18 @@
 // The controller interface: the one seam between a walk engine and the simulated robot.
 // A controller sees only what the robot's sensors report (sim::SensorReadings) and the
-// command; it returns the joint velocities to send (SimSpark's effectors) and its joint
-// targets. Ground truth never reaches it. The paper's engine
-// (paper_controller.h) is one implementation; a user's engine is another.
+// scenario's command (StepCommand); it returns the joint velocities to send (SimSpark's
+// effectors) and its joint targets. Ground truth never reaches it. The seam names nothing of
+// walk/: the paper's engine (paper_controller.h) is one implementation, converting the command
+// to its own; a user's engine is another (tools/example_controller/).
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "geometry/pose2d.h"
 #include "sim/world.h"
-#include "walk/footstep_planner.h"
+#include "tools/loop/step_command.h"
 
 namespace naowalk::loop {
 
@@ -26,9 +28,10 @@ struct ControllerTelemetry {
   Eigen::Vector3d pelvis_est = Eigen::Vector3d::Zero();
   Eigen::Vector2d zmp_ref = Eigen::Vector2d::Zero();
   Eigen::Vector2d zmp_meas = Eigen::Vector2d::Zero();
-  Eigen::Vector3d left_foot = Eigen::Vector3d::Zero();   // (x, y, yaw)
-  Eigen::Vector3d right_foot = Eigen::Vector3d::Zero();  // (x, y, yaw)
-  Eigen::Vector3d next_foothold = Eigen::Vector3d::Zero();
+  // Sole poses on the ground: each foot's (planned) pose and the next foothold.
+  geometry::Pose2d left_foot;
+  geometry::Pose2d right_foot;
+  geometry::Pose2d next_foothold;
   bool fault = false;
 };
 
@@ -49,8 +52,7 @@ class Controller {
   // Back to the state of a fresh controller.
   virtual void Reset() = 0;
   // One 0.02 s tick. `out`'s vectors arrive sized for the model; the call must not allocate.
-  virtual void Tick(const sim::SensorReadings& sensors, const walk::WalkCommand& command,
-                    ControllerOutput& out) = 0;
+  virtual void Tick(const sim::SensorReadings& sensors, const StepCommand& command, ControllerOutput& out) = 0;
 };
 
 }  // namespace naowalk::loop

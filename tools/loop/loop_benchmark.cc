@@ -17,14 +17,14 @@ std::shared_ptr<const sim::RobotModel> Nao() {
 
 // Whole 10 s forward runs; items = ticks, so items_per_second is closed-loop ticks per second.
 void BM_ClosedLoopForward10s(benchmark::State& state) {
-  const Scenario scenario = LoadScenario(kRoot + "/configs/scenarios/forward.yaml");
   const walk::WalkParams params = LoadWalkParams(kRoot + "/configs/walk_forward.yaml");
+  const Scenario scenario = ResolveParamsSteps(LoadScenario(kRoot + "/configs/scenarios/forward.yaml"), params);
   ClosedLoop loop(Nao(), sim::WorldConfig{});
   PaperWalkController controller(*Nao(), params);
   RunOptions options;
   long ticks = 0;
   for (auto _ : state) {
-    const RunSummary s = loop.Run(scenario, controller, params, options);
+    const RunSummary s = loop.Run(scenario, controller, options);
     ticks += std::lround(s.sim_time_s / 0.02);
     benchmark::DoNotOptimize(s.trajectory_hash);
   }
@@ -48,7 +48,7 @@ void BM_PhysicsOnlyWhileWalking(benchmark::State& state) {
   ControllerOutput out;
   out.q_target = beam.joint_angle_rad;
   out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
-  walk::WalkCommand command{true, params.step_x_m, 0, 0};
+  const StepCommand command{true, params.step_x_m, 0, 0};
   long ticks = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -78,7 +78,7 @@ void BM_ControllerTick(benchmark::State& state) {
   ControllerOutput out;
   out.q_target = controller.InitialPose();
   out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
-  walk::WalkCommand command{true, params.step_x_m, 0, 0};
+  const StepCommand command{true, params.step_x_m, 0, 0};
   for (auto _ : state) controller.Tick(world.sensors(), command, out);
 }
 BENCHMARK(BM_ControllerTick)->Unit(benchmark::kMicrosecond);

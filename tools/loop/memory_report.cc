@@ -43,8 +43,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(kRoot + "/models/nao_type0.urdf"));
-  const loop::Scenario scenario = loop::LoadScenario(kRoot + "/configs/scenarios/forward.yaml");
   const walk::WalkParams params = loop::LoadWalkParams(kRoot + "/configs/walk_forward_ga.yaml");
+  const loop::Scenario scenario =
+      loop::ResolveParamsSteps(loop::LoadScenario(kRoot + "/configs/scenarios/forward.yaml"), params);
   loop::RunOptions options;
 
   struct Worker {
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
   auto add_worker = [&](std::vector<Worker>& workers) {
     Worker w{std::make_unique<loop::ClosedLoop>(model, sim::WorldConfig{}),
              std::make_unique<loop::PaperWalkController>(*model, params)};
-    const loop::RunSummary s = w.loop->Run(scenario, *w.controller, params, options);
+    const loop::RunSummary s = w.loop->Run(scenario, *w.controller, options);
     if (s.fell) std::fprintf(stderr, "loop_memory: note: a run fell\n");
     workers.push_back(std::move(w));
   };

@@ -61,6 +61,15 @@ walk::LegGeometry LegGeometryOfModel(const sim::RobotModel& model, int preferred
                               "geometry that matches none");
 }
 
+walk::WalkCommand ToWalkCommand(const StepCommand& command) {
+  walk::WalkCommand c;
+  c.walk = command.walk;
+  c.step_x_m = command.step_x_m;
+  c.step_y_m = command.step_y_m;
+  c.step_theta_rad = command.step_theta_rad;
+  return c;
+}
+
 namespace {
 walk::WalkParams WithRobotType(walk::WalkParams params, int robot_type) {
   params.robot_type = robot_type;
@@ -104,8 +113,7 @@ void PaperWalkController::Reset() {
   servo_.Reset();
 }
 
-void PaperWalkController::Tick(const sim::SensorReadings& sensors, const walk::WalkCommand& command,
-                               ControllerOutput& out) {
+void PaperWalkController::Tick(const sim::SensorReadings& sensors, const StepCommand& command, ControllerOutput& out) {
   walk::EngineInput in;
   for (int j = 0; j < walk::kJointCount; ++j) in.q_measured[j] = sensors.joint_angle_rad[model_index_[j]];
   in.gyro_T = sensors.gyro_T;
@@ -117,7 +125,7 @@ void PaperWalkController::Tick(const sim::SensorReadings& sensors, const walk::W
     // The sensor's foot frame is the ankle-roll link frame; the engine wants the sole frame.
     in.feet[side].cop_F = f.cop_F - geometry_.roll_to_sole;
   }
-  in.command = command;
+  in.command = ToWalkCommand(command);
   // A reading the engine does not use (joint rates, the other joints, world-frame foot values)
   // that is not finite still means the whole frame is suspect: the engine then holds its pose.
   in.sensors_valid = AllFinite(sensors);

@@ -1,6 +1,7 @@
 // The paper's walk engine (walk::WalkEngine) as a loop::Controller for a SimSpark Nao model:
 // maps joints by name, converts the foot sensors to the sole frame, runs the agent-side joint
-// servo (servo_kp_per_s, servo_latency_compensation) and fills telemetry.
+// servo (servo_kp_per_s, servo_latency_compensation) and fills telemetry. The loop's
+// StepCommand becomes the engine's walk::WalkCommand (ToWalkCommand).
 #pragma once
 
 #include <array>
@@ -17,6 +18,9 @@ namespace naowalk::loop {
 // does or a Nao leg joint or foot link is missing.
 walk::LegGeometry LegGeometryOfModel(const sim::RobotModel& model, int preferred_type);
 
+// The same walk flag and step (m, m, rad), in the engine's type.
+walk::WalkCommand ToWalkCommand(const StepCommand& command);
+
 class PaperWalkController : public Controller {
  public:
   // The engine's geometry, and so params.robot_type, comes from the model (LegGeometryOfModel).
@@ -26,8 +30,7 @@ class PaperWalkController : public Controller {
 
   std::vector<double> InitialPose() const override;
   void Reset() override;
-  void Tick(const sim::SensorReadings& sensors, const walk::WalkCommand& command,
-            ControllerOutput& out) override;
+  void Tick(const sim::SensorReadings& sensors, const StepCommand& command, ControllerOutput& out) override;
 
   const walk::EngineOutput& last_output() const { return last_; }
 

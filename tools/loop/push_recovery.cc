@@ -24,8 +24,7 @@ constexpr double kLargestTried_Ns = 6.0, kResolution_Ns = 0.01;
 struct Trial {
   loop::ClosedLoop& closed_loop;
   loop::Controller& controller;
-  const loop::Scenario& base;
-  const walk::WalkParams& params;
+  const loop::Scenario& base;  // its "params" steps resolved
   uint64_t first_seed;
   int seeds;
 
@@ -36,7 +35,7 @@ struct Trial {
     for (int s = 0; s < seeds; ++s) {
       loop::RunOptions options;
       options.seed = first_seed + static_cast<uint64_t>(s);
-      if (closed_loop.Run(scenario, controller, params, options).fell) return false;
+      if (closed_loop.Run(scenario, controller, options).fell) return false;
     }
     return true;
   }
@@ -57,7 +56,8 @@ int main(int argc, char** argv) {
         kRoot + "/models/nao_type" + std::to_string(params.robot_type) + ".urdf"));
     loop::ClosedLoop closed_loop(model, world);
     loop::PaperWalkController controller(*model, params);
-    const Trial trial{closed_loop, controller, scenario, params, first_seed, seeds};
+    const loop::Scenario resolved = loop::ResolveParamsSteps(scenario, params);
+    const Trial trial{closed_loop, controller, resolved, first_seed, seeds};
     std::printf("params: %s, %d seeds from %llu, timing %s\n", params_path.c_str(), seeds,
                 static_cast<unsigned long long>(first_seed), sim::ToString(world.timing));
     if (!trial.Survives(Eigen::Vector3d::Zero(), 0.0)) {

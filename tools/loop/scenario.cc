@@ -14,17 +14,38 @@ namespace naowalk::loop {
 using sim::ConfigError;
 using sim::YamlReader;
 
-walk::WalkCommand Scenario::CommandAt(double t_s, const walk::WalkParams& params) const {
+bool Scenario::HasParamsSteps() const {
+  for (const CommandSegment& c : commands)
+    if (c.x_from_params || c.y_from_params || c.theta_from_params) return true;
+  return false;
+}
+
+StepCommand Scenario::CommandAt(double t_s) const {
   const CommandSegment* active = nullptr;
   for (const CommandSegment& c : commands)
     if (c.at_s <= t_s + 1e-9) active = &c;
-  walk::WalkCommand command;
+  StepCommand command;
   if (!active) return command;
   command.walk = active->walk;
-  command.step_x_m = active->x_from_params ? params.step_x_m : active->step_x_m;
-  command.step_y_m = active->y_from_params ? params.step_y_m : active->step_y_m;
-  command.step_theta_rad = active->theta_from_params ? params.step_theta_rad : active->step_theta_rad;
+  command.step_x_m = active->step_x_m;
+  command.step_y_m = active->step_y_m;
+  command.step_theta_rad = active->step_theta_rad;
   return command;
+}
+
+Scenario ResolveParamsSteps(const Scenario& scenario, double step_x_m, double step_y_m, double step_theta_rad) {
+  Scenario resolved = scenario;
+  for (CommandSegment& c : resolved.commands) {
+    if (c.x_from_params) c.step_x_m = step_x_m;
+    if (c.y_from_params) c.step_y_m = step_y_m;
+    if (c.theta_from_params) c.step_theta_rad = step_theta_rad;
+    c.x_from_params = c.y_from_params = c.theta_from_params = false;
+  }
+  return resolved;
+}
+
+Scenario ResolveParamsSteps(const Scenario& scenario, const walk::WalkParams& params) {
+  return ResolveParamsSteps(scenario, params.step_x_m, params.step_y_m, params.step_theta_rad);
 }
 
 namespace {

@@ -7,14 +7,15 @@
 #include <vector>
 
 #include "sim/world_config.h"
-#include "walk/footstep_planner.h"
+#include "tools/loop/step_command.h"
 #include "walk/walk_params.h"
 
 namespace naowalk::loop {
 
 // From `at_s` until the next entry the controller gets this command. A step component read
-// as "params" in the file takes the value of the walk parameters (step_x_m, ...), so an
-// optimiser can tune the step itself.
+// as "params" in the file is marked *_from_params: it stands for the walk parameters' step
+// (step_x_m, ...), so an optimiser can tune the step itself, and ResolveParamsSteps puts that
+// value in before a run.
 struct CommandSegment {
   double at_s = 0.0;
   bool walk = false;
@@ -54,9 +55,20 @@ struct Scenario {
   // The file LoadScenario read; empty for ParseScenario.
   std::string source_path;
 
-  // The command in force at time t (s), with "params" entries resolved.
-  walk::WalkCommand CommandAt(double t_s, const walk::WalkParams& params) const;
+  // Whether a command segment still has a "params" step component (ResolveParamsSteps).
+  bool HasParamsSteps() const;
+  // The command in force at time t (s): the last segment with at_s <= t (a stand command before
+  // the first). Reads each segment's step values as they are, so "params" entries must have
+  // been resolved (ClosedLoop::Run throws otherwise).
+  StepCommand CommandAt(double t_s) const;
 };
+
+// The scenario with every "params" step component replaced by the given step (m, m, rad) and
+// no longer marked: what ClosedLoop::Run and agent::RunAgent take. Other segments and keys are
+// unchanged.
+Scenario ResolveParamsSteps(const Scenario& scenario, double step_x_m, double step_y_m, double step_theta_rad);
+// The same with the walk parameters' step_x_m, step_y_m and step_theta_rad.
+Scenario ResolveParamsSteps(const Scenario& scenario, const walk::WalkParams& params);
 
 // Loads and validates a scenario file; ConfigError names the file and key.
 Scenario LoadScenario(const std::string& path);

@@ -217,6 +217,7 @@ WalkReplay ReplayWalk(const Recording& r, std::shared_ptr<const sim::RobotModel>
   sim::World world(model, config);
   world.Beam(BeamPoseAt(r, start, joints));
   PaperWalkController controller(*model, params);
+  const Scenario commands = ResolveParamsSteps(scenario, params);
   ControllerOutput out;
   out.q_target = world.sensors().joint_angle_rad;
   out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
@@ -235,7 +236,7 @@ WalkReplay ReplayWalk(const Recording& r, std::shared_ptr<const sim::RobotModel>
       x0_recorded = Cell(r, k, torso_x);
     }
     if (walk_row) {
-      controller.Tick(world.sensors(), scenario.CommandAt(Cell(r, k, t_walk), params), out);
+      controller.Tick(world.sensors(), commands.CommandAt(Cell(r, k, t_walk)), out);
     } else {
       RecordedVelocities(r, k, joints, out.joint_velocity_radps);
     }

@@ -162,7 +162,9 @@ py::dict SummaryDict(const loop::RunSummary& s, const sim::WorldConfig& config) 
 
 // A Python object as a loop::Controller: tick(sensors, command) returns the joint targets (rad),
 // which naowalk's agent-side servo turns into the joint velocities sent; optional
-// initial_pose() and reset(). Runs with the GIL taken for each call; a Python exception (or a
+// initial_pose() and reset(). `command` is the loop::StepCommand as a dict (walk, step_x_m,
+// step_y_m, step_theta_rad); `params` gives the servo and the stand pose when the object has no
+// initial_pose(). Runs with the GIL taken for each call; a Python exception (or a
 // bad return) ends the run and reaches the caller of run_scenario.
 class PythonController : public loop::Controller {
  public:
@@ -185,8 +187,7 @@ class PythonController : public loop::Controller {
     py::gil_scoped_acquire gil;
     if (py::hasattr(object_, "reset")) object_.attr("reset")();
   }
-  void Tick(const sim::SensorReadings& sensors, const walk::WalkCommand& command,
-            loop::ControllerOutput& out) override {
+  void Tick(const sim::SensorReadings& sensors, const loop::StepCommand& command, loop::ControllerOutput& out) override {
     {
       py::gil_scoped_acquire gil;
       // Copies: the controller may keep what it is given.
@@ -402,15 +403,17 @@ PYBIND11_MODULE(_core, m) {
         options.seed = seed;
         options.seconds = seconds;
         loop::ClosedLoop closed_loop(model, config);
+        // The scenario's "params" steps take the walk parameters' step, whoever controls.
+        const loop::Scenario resolved = loop::ResolveParamsSteps(scenario, params);
         loop::RunSummary summary;
         if (controller.is_none()) {
           loop::PaperWalkController paper(*model, params);
           py::gil_scoped_release release;
-          summary = closed_loop.Run(scenario, paper, params, options);
+          summary = closed_loop.Run(resolved, paper, options);
         } else {
           PythonController python(controller, *model, params);
           py::gil_scoped_release release;
-          summary = closed_loop.Run(scenario, python, params, options);
+          summary = closed_loop.Run(resolved, python, options);
         }
         return SummaryDict(summary, config);
       },

@@ -9,6 +9,12 @@
 namespace naowalk::envs {
 namespace {
 
+// The spec with the scenario's "params" steps resolved from its walk parameters.
+EnvSpec Resolved(EnvSpec spec) {
+  spec.scenario = loop::ResolveParamsSteps(spec.scenario, spec.params);
+  return spec;
+}
+
 // Uniform in [-half_width, half_width) from a SplitMix64 stream, as the closed loop draws its
 // beam noise (so a zero residual reproduces `naowalk walk` bit for bit).
 double Uniform(uint64_t& state, double half_width) {
@@ -56,7 +62,7 @@ const char* ToString(Residual residual) {
 }
 
 WalkEnv::WalkEnv(const EnvSpec& spec)
-    : spec_(spec),
+    : spec_(Resolved(spec)),
       controller_(*spec.model, spec.params),
       servo_(*spec.model, sim::AgentServoSettings{spec.params.servo_kp_per_s, spec.params.servo_latency_compensation,
                                                   spec.world.physics.step_s}) {
@@ -200,7 +206,7 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
   double effort = 0.0;
   if (spec_.settings.task == Task::kWalkResidual) {
     const TaskSettings& s = spec_.settings;
-    walk::WalkCommand command = spec_.scenario.CommandAt(t, spec_.params);
+    loop::StepCommand command = spec_.scenario.CommandAt(t);
     if (step_actions_ > 0) {
       double a[3];
       for (int k = 0; k < 3; ++k) {
@@ -289,10 +295,10 @@ void WalkEnv::WriteObservation(float* obs) const {
     if (step_actions_ > 0) {
       // The engine's own odometry (its planned feet, from the episode's start): what the turn
       // and sideways offsets have done so far, which the sensors above do not show.
-      put(started ? std::atan2(std::sin(e.left_foot_W.z()) + std::sin(e.right_foot_W.z()),
-                               std::cos(e.left_foot_W.z()) + std::cos(e.right_foot_W.z()))
+      put(started ? std::atan2(std::sin(e.left_foot_W.yaw_rad) + std::sin(e.right_foot_W.yaw_rad),
+                               std::cos(e.left_foot_W.yaw_rad) + std::cos(e.right_foot_W.yaw_rad))
                   : 0.0);
-      put(started ? 0.5 * (e.left_foot_W.y() + e.right_foot_W.y()) : 0.0);
+      put(started ? 0.5 * (e.left_foot_W.y_m + e.right_foot_W.y_m) : 0.0);
     }
   }
 }

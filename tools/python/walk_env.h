@@ -77,7 +77,8 @@ struct TaskSettings {
 struct EnvSpec {
   std::shared_ptr<const sim::RobotModel> model;
   sim::WorldConfig world;
-  loop::Scenario scenario;  // start pose, beam noise and the engine's command
+  loop::Scenario scenario;  // start pose, beam noise and the engine's command ("params" steps
+                            // from `params`: WalkEnv keeps it resolved)
   walk::WalkParams params;  // the paper's engine and the agent-side servo
   TaskSettings settings;
 };

@@ -44,7 +44,8 @@ TEST(WalkEnv, ZeroResidualIsThePaperClosedLoopBitForBit) {
   loop::RunOptions options;
   options.seed = 7;
   options.seconds = 2.0;
-  const loop::RunSummary summary = closed_loop.Run(spec.scenario, paper, spec.params, options);
+  const loop::RunSummary summary =
+      closed_loop.Run(loop::ResolveParamsSteps(spec.scenario, spec.params), paper, options);
   EXPECT_EQ(env.world().trajectory_hash(), summary.trajectory_hash);
   EXPECT_DOUBLE_EQ(env.distance_x_m(), summary.distance_x_m);
   EXPECT_GT(env.distance_x_m(), 0.1);
@@ -70,7 +71,8 @@ TEST(WalkEnv, ZeroStepResidualIsThePaperClosedLoopAndLongerStepsWalkFarther) {
   loop::RunOptions options;
   options.seed = 7;
   options.seconds = 3.0;
-  const loop::RunSummary summary = closed_loop.Run(spec.scenario, paper, spec.params, options);
+  const loop::RunSummary summary =
+      closed_loop.Run(loop::ResolveParamsSteps(spec.scenario, spec.params), paper, options);
   EXPECT_EQ(env.world().trajectory_hash(), summary.trajectory_hash);
   EXPECT_DOUBLE_EQ(zero, summary.distance_x_m);
   action[0] = 1.0f;

@@ -125,8 +125,10 @@ def run_scenario(scenario="forward", controller=None, params=None, robot=None, c
 
     controller: None for the paper's engine, or an object with tick(sensors, command) -> joint
     targets (rad, model order) and optional initial_pose() and reset(); its targets go through the
-    agent-side servo. params: walk parameters (default: the scenario's `params:`). robot: defaults
-    to the params' robot_type. noise: e.g. "noise_ga.yaml". Releases the GIL while it runs.
+    agent-side servo. command is the loop's StepCommand as a dict: walk (bool), step_x_m, step_y_m,
+    step_theta_rad (the body displacement per step, m, m, rad), a scenario's `params` steps taken
+    from params. params: walk parameters (default: the scenario's `params:`). robot: defaults to
+    the params' robot_type. noise: e.g. "noise_ga.yaml". Releases the GIL while it runs.
     """
     scenario = load_scenario(scenario)
     if params is None:
