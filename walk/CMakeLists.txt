@@ -1,3 +1,10 @@
+# naowalk_geometry: header-only planar poses (pose2d.h, C++ standard library only), shared by
+# the walk engine and the controller seam without the seam needing the engine.
+add_library(naowalk_geometry INTERFACE)
+target_include_directories(naowalk_geometry INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                      $<INSTALL_INTERFACE:include>)
+naowalk_add_test(walk_pose2d_test SOURCES pose2d_test.cc LIBS naowalk_geometry)
+
 # naowalk_walk: the pure walk engine (C++ standard library + Eigen only).
 add_library(naowalk_walk
   leg_kinematics.cc
@@ -11,7 +18,7 @@ add_library(naowalk_walk
   lqg_experiment.cc
 )
 target_include_directories(naowalk_walk PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(naowalk_walk PUBLIC Eigen3::Eigen PRIVATE naowalk_warnings)
+target_link_libraries(naowalk_walk PUBLIC Eigen3::Eigen naowalk_geometry PRIVATE naowalk_warnings)
 
 naowalk_add_test(walk_leg_kinematics_test SOURCES leg_kinematics_test.cc LIBS naowalk_walk)
 naowalk_add_test(walk_lipm_test SOURCES lipm_test.cc LIBS naowalk_walk)
