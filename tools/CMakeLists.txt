@@ -1,17 +1,25 @@
 # Thin executables and their shared helpers.
+# CLI11 (header-only, Debian libcli11-dev) parses the command line, inside common/command_line.cc.
+find_package(CLI11 2.1 CONFIG QUIET)
+if(NOT CLI11_FOUND)
+  message(FATAL_ERROR "naowalk needs CLI11 2.1 or later for its command line (CLI/CLI.hpp): on Debian 12 "
+                      "run tools/install_deps.sh or apt-get install libcli11-dev")
+endif()
 add_library(naowalk_common
   common/atomic_file.cc
-  common/cli_args.cc
+  common/command_line.cc
   common/data_dir.cc
   common/progress.cc
   common/summary.cc
 )
 target_include_directories(naowalk_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(naowalk_common PRIVATE naowalk_warnings)
+# Build-only: header-only, so the installed naowalk_common asks nothing of its users.
+target_link_libraries(naowalk_common PRIVATE $<BUILD_INTERFACE:CLI11::CLI11> naowalk_warnings)
 naowalk_add_test(common_atomic_file_test SOURCES common/atomic_file_test.cc LIBS naowalk_common)
 naowalk_add_test(common_progress_test SOURCES common/progress_test.cc LIBS naowalk_common)
 naowalk_add_test(common_summary_test SOURCES common/summary_test.cc LIBS naowalk_common)
 naowalk_add_test(common_data_dir_test SOURCES common/data_dir_test.cc LIBS naowalk_common)
+naowalk_add_test(common_command_line_test SOURCES common/command_line_test.cc LIBS naowalk_common)
 
 add_executable(naowalk
   naowalk.cc
@@ -33,7 +41,7 @@ target_link_libraries(naowalk PRIVATE naowalk_agent naowalk_loop naowalk_sim nao
 # naowalk_optimize is defined later (tools/optimize); with NAOWALK_WITH_MPI and MPI found it
 # carries NAOWALK_HAVE_MPI=1 and MPI::MPI_CXX as PUBLIC usage requirements, so naowalk gets
 # both from this link.
-target_link_libraries(naowalk PRIVATE naowalk_optimize)
+target_link_libraries(naowalk PRIVATE naowalk_optimize naowalk_walk_tuning)
 if(TARGET naowalk_render)
   target_link_libraries(naowalk PRIVATE naowalk_render)
   target_compile_definitions(naowalk PRIVATE NAOWALK_HAVE_RENDER)

@@ -10,7 +10,6 @@
 #include "tools/agent/messages.h"
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
-#include "tools/common/cli_args.h"
 #include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #include "tools/loop/paper_controller.h"
@@ -41,46 +40,44 @@ void WriteAgentConfig(const std::string& log_path, const agent::AgentOptions& o,
 
 }  // namespace
 
-const CommandHelp kAgentHelp = {
-    "agent", "--scenario NAME [options]",
-    "Plays one robot on an rcssserver3d 0.7.x with the paper's controller (sync mode; see docs/agent.md).",
-    "  --scenario NAME    the scenario to walk (its start is the beam, its commands the walk)\n"
-    "  --params F         walk parameters YAML (default: the scenario's params:)\n"
-    "  --host H           server address (default 127.0.0.1)\n"
-    "  --port P           agent port (default 3100)\n"
-    "  --team NAME        team name (default naowalk)\n"
-    "  --unum N           player number 1..11 (default 1)\n"
-    "  --robot-type N     SimSpark robot type 0..4 (default: the parameters' robot_type)\n"
-    "  --seconds S        walking time in s (default: the scenario's)\n"
-    "  --settle-s S       time to reach and hold the initial pose after the beam (default 2)\n"
-    "  --timeout-s S      longest wait for a server message (default 5)\n"
-    "  --log OUT.csv      per-tick log, as naowalk walk writes it\n"
-    "  --json OUT         the summary as JSON (- for standard output)\n"
-    "  --quiet            no progress on standard error\n"};
+CommandLine AgentCommandLine() {
+  CommandLine c("agent", "--scenario NAME [options]",
+                "Plays one robot on an rcssserver3d 0.7.x with the paper's controller (sync mode; see docs/agent.md).");
+  c.AddText("scenario", "NAME", "the scenario to walk (its start is the beam, its commands the walk)")
+      .Required("a scenario name (forward, omni, ...)")
+      .AddText("params", "F", "walk parameters YAML (default: the scenario's params:)")
+      .AddText("host", "H", "server address (default 127.0.0.1)")
+      .AddInteger("port", "P", "agent port (default 3100)", 1, 65535)
+      .AddText("team", "NAME", "team name (default naowalk)")
+      .AddInteger("unum", "N", "player number 1..11 (default 1)", 1, 11)
+      .AddInteger("robot-type", "N", "SimSpark robot type 0..4 (default: the parameters' robot_type)", 0, 4)
+      .AddNumber("seconds", "S", "walking time in s (default: the scenario's)", 0.02, 3600.0)
+      .AddNumber("settle-s", "S", "time to reach and hold the initial pose after the beam (default 2)", 0.0, 60.0)
+      .AddNumber("timeout-s", "S", "longest wait for a server message (default 5)", 0.01, 3600.0);
+  AddWalkOutputOptions(c, /*agent=*/true);
+  c.AddText("json", "OUT", "the summary as JSON (- for standard output)")
+      .AddFlag("quiet", "no progress on standard error");
+  return c;
+}
 
-int RunAgent(const Words& words) {
-  const common::CliArgs a("agent", words,
-                          {"host", "port", "team", "unum", "robot-type", "scenario", "params", "seconds", "log", "json",
-                           "timeout-s", "settle-s"},
-                          {"quiet"});
-  if (!a.Has("scenario")) a.Fail("scenario", "a scenario name (forward, omni, ...)", "nothing");
+int RunAgent(const CommandLine& a) {
   const std::string configs = DataPath("configs");
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
   const std::string params_path = a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
   walk::WalkParams params = loop::LoadWalkParams(params_path);
-  params.robot_type = static_cast<int>(a.Integer("robot-type", params.robot_type, 0, 4));
+  params.robot_type = static_cast<int>(a.Integer("robot-type", params.robot_type));
 
   agent::AgentOptions options;
   options.host = a.String("host", options.host);
-  options.port = static_cast<int>(a.Integer("port", options.port, 1, 65535));
+  options.port = static_cast<int>(a.Integer("port", options.port));
   options.team = a.String("team", options.team);
   if (!agent::IsValidTeamName(options.team))
     a.Fail("team", "1..64 letters, digits, '_' or '-'", common::QuoteInput(options.team));
-  options.unum = static_cast<int>(a.Integer("unum", options.unum, 1, 11));
+  options.unum = static_cast<int>(a.Integer("unum", options.unum));
   options.robot_type = params.robot_type;
-  options.seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
-  options.timeout_s = a.Number("timeout-s", options.timeout_s, 0.01, 3600.0);
-  options.settle_s = a.Number("settle-s", options.settle_s, 0.0, 60.0);
+  options.seconds = a.Number("seconds", scenario.seconds);
+  options.timeout_s = a.Number("timeout-s", options.timeout_s);
+  options.settle_s = a.Number("settle-s", options.settle_s);
   common::Progress progress(a.Flag("quiet"));
 
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));

@@ -5,7 +5,6 @@
 #include <string>
 
 #include "tools/commands.h"
-#include "tools/common/cli_args.h"
 #include "tools/common/summary.h"
 #include "walk/lqg_experiment.h"
 
@@ -45,28 +44,23 @@ std::string ToCsv(const walk::LqgExperimentResult& r) {
 
 }  // namespace
 
-const CommandHelp kLqgHelp = {
-    "lqg", "--experiment kalman|tracking [options]",
-    "Runs one of the paper's low-level controller experiments and prints its RMS errors.",
-    "  --experiment E     kalman (state estimator) or tracking (controller in noise)\n"
-    "  --seed N           seed of the noise (default 1)\n"
-    "  --seconds S        simulated time in s (default 10)\n"
-    "  --csv OUT          the time series for tools/plot.py lqg (- for standard output)\n"
-    "  --json OUT         the summary as JSON (- for standard output)\n"};
+CommandLine LqgCommandLine() {
+  CommandLine c("lqg", "--experiment kalman|tracking [options]",
+                "Runs one of the paper's low-level controller experiments and prints its RMS errors.");
+  c.AddChoice("experiment", "E", "kalman (state estimator) or tracking (controller in noise)", {"kalman", "tracking"})
+      .Required("one of kalman, tracking")
+      .AddInteger("seed", "N", "seed of the noise (default 1)", 0, 1LL << 62)
+      .AddNumber("seconds", "S", "simulated time in s (default 10)", 0.02, 3600.0)
+      .AddText("csv", "OUT", "the time series for tools/plot.py lqg (- for standard output)")
+      .AddText("json", "OUT", "the summary as JSON (- for standard output)");
+  return c;
+}
 
-int RunLqg(const Words& words) {
-  const common::CliArgs a("lqg", words, {"experiment", "seed", "csv", "json", "seconds"}, {});
-  if (!a.positional().empty()) a.Fail("experiment", "no positional arguments", common::QuoteInput(a.positional()[0]));
+int RunLqg(const CommandLine& a) {
   const std::string name = a.String("experiment", "");
-  walk::LqgExperiment kind = walk::LqgExperiment::kKalman;
-  if (name == "kalman")
-    kind = walk::LqgExperiment::kKalman;
-  else if (name == "tracking")
-    kind = walk::LqgExperiment::kTracking;
-  else
-    a.Fail("experiment", "one of kalman, tracking", name.empty() ? "nothing" : common::QuoteInput(name));
-  const auto seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));
-  const double seconds = a.Number("seconds", 10.0, 0.02, 3600.0);
+  const walk::LqgExperiment kind = name == "kalman" ? walk::LqgExperiment::kKalman : walk::LqgExperiment::kTracking;
+  const auto seed = static_cast<uint64_t>(a.Integer("seed", 1));
+  const double seconds = a.Number("seconds", 10.0);
 
   const walk::LqgExperimentResult r = walk::RunLqgExperiment(kind, seed, seconds);
 

@@ -7,7 +7,6 @@
 #include "sim/world.h"
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
-#include "tools/common/cli_args.h"
 #include "tools/common/data_dir.h"
 #include "tools/common/summary.h"
 
@@ -15,11 +14,16 @@ namespace naowalk::cli {
 
 std::string DataPath(const std::string& relative) { return common::DataDir() + "/" + relative; }
 
-void ApplyTimingOption(const common::CliArgs& a, sim::WorldConfig& config) {
+void AddTimingOption(CommandLine& c) {
+  c.AddChoice("timing", "T",
+              "simspark (default: SimSpark's agent loop, commands act one cycle\n"
+              "after they are sent) or ideal (not SimSpark: in-world servo, no delay)",
+              {"simspark", "ideal"});
+}
+
+void ApplyTimingOption(const CommandLine& a, sim::WorldConfig& config) {
   if (!a.Has("timing")) return;
-  const std::string timing = a.String("timing", "");
-  if (timing != "simspark" && timing != "ideal") a.Fail("timing", "simspark or ideal", "\"" + timing + "\"");
-  config.timing = timing == "simspark" ? sim::Timing::kSimSpark : sim::Timing::kIdeal;
+  config.timing = a.String("timing", "") == "simspark" ? sim::Timing::kSimSpark : sim::Timing::kIdeal;
 }
 
 std::string DefaultModelPath(int robot_type) {
@@ -36,11 +40,16 @@ void WriteOutput(const std::string& path, const std::string& text) {
 
 namespace {
 
-std::string ModelPathFrom(const common::CliArgs& a) {
-  if (a.Has("urdf") && a.Has("robot-type"))
-    a.Fail("urdf", "either --urdf or --robot-type", "both");
+// --urdf F or --robot-type N (not both).
+void AddModelOptions(CommandLine& c) {
+  c.AddText("urdf", "F", "URDF file (default models/nao_type0.urdf)")
+      .AddInteger("robot-type", "N", "models/nao_type<N>.urdf, N in 0..4", 0, 4)
+      .Exclusive("urdf", "robot-type");
+}
+
+std::string ModelPathFrom(const CommandLine& a) {
   if (auto urdf = a.OptionalString("urdf")) return *urdf;
-  return DefaultModelPath(static_cast<int>(a.Integer("robot-type", 0, 0, 4)));
+  return DefaultModelPath(static_cast<int>(a.Integer("robot-type", 0)));
 }
 
 // Arms hanging at the sides, legs straight: the pose "naowalk stand" holds.
@@ -56,33 +65,26 @@ std::vector<double> StandingPose(const sim::RobotModel& model) {
 
 }  // namespace
 
-const CommandHelp kModelHelp = {
-    "model", "[--urdf F | --robot-type N] [--json OUT]",
-    "Loads a robot model and prints its links, joints, mass and centre of mass.",
-    "  --urdf F           URDF file (default models/nao_type0.urdf)\n"
-    "  --robot-type N     models/nao_type<N>.urdf, N in 0..4\n"
-    "  --json OUT         the summary as JSON (- for standard output)\n"};
-
-const CommandHelp kStandHelp = {
-    "stand", "[options]",
-    "Holds the robot standing in the simulated world and prints where it ends up.",
-    "  --seconds S        simulated time in s (default 10)\n"
-    "  --config F         world YAML (physics, servos, sensors)\n"
-    "  --timing T         simspark (default: SimSpark's agent loop, commands act one cycle\n"
-    "                     after they are sent) or ideal (not SimSpark: in-world servo, no delay)\n"
-    "  --seed N           seed of every random draw (default 1)\n"
-    "  --json OUT         the summary as JSON (- for standard output)\n"
-    "  --urdf F           URDF file (default models/nao_type0.urdf)\n"
-    "  --robot-type N     models/nao_type<N>.urdf, N in 0..4\n"};
-
-std::string HelpText(const CommandHelp& help) {
-  return std::string("usage: naowalk ") + help.name + " " + help.synopsis + "\n" + help.summary + "\n\noptions:\n" +
-         help.options + "  --help, -h         this help\n";
+CommandLine ModelCommandLine() {
+  CommandLine c("model", "[--urdf F | --robot-type N] [--json OUT]",
+                "Loads a robot model and prints its links, joints, mass and centre of mass.");
+  AddModelOptions(c);
+  c.AddText("json", "OUT", "the summary as JSON (- for standard output)");
+  return c;
 }
 
-int RunModel(const Words& words) {
-  const common::CliArgs a("model", words, {"urdf", "robot-type", "json"}, {});
-  if (!a.positional().empty()) a.Fail("urdf", "no positional arguments", common::QuoteInput(a.positional()[0]));
+CommandLine StandCommandLine() {
+  CommandLine c("stand", "[options]", "Holds the robot standing in the simulated world and prints where it ends up.");
+  c.AddNumber("seconds", "S", "simulated time in s (default 10)", 0.0, 36000.0)
+      .AddText("config", "F", "world YAML (physics, servos, sensors)");
+  AddTimingOption(c);
+  c.AddInteger("seed", "N", "seed of every random draw (default 1)", 0, 1LL << 62)
+      .AddText("json", "OUT", "the summary as JSON (- for standard output)");
+  AddModelOptions(c);
+  return c;
+}
+
+int RunModel(const CommandLine& a) {
   const sim::RobotModel model = sim::LoadRobotModel(ModelPathFrom(a));
   const std::vector<double> zero(model.actuated_joints.size(), 0.0);
   const auto poses = model.LinkPosesInRoot(zero);
@@ -114,11 +116,9 @@ int RunModel(const Words& words) {
   return 0;
 }
 
-int RunStand(const Words& words) {
-  const common::CliArgs a("stand", words, {"seconds", "config", "timing", "seed", "json", "urdf", "robot-type"}, {});
-  if (!a.positional().empty()) a.Fail("seconds", "no positional arguments", common::QuoteInput(a.positional()[0]));
-  const double seconds = a.Number("seconds", 10.0, 0.0, 36000.0);
-  const uint64_t seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));
+int RunStand(const CommandLine& a) {
+  const double seconds = a.Number("seconds", 10.0);
+  const uint64_t seed = static_cast<uint64_t>(a.Integer("seed", 1));
   sim::WorldConfig config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
   ApplyTimingOption(a, config);
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(ModelPathFrom(a)));

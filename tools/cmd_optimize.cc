@@ -1,6 +1,7 @@
 // naowalk optimize: tunes walk parameters of a scenario with the optimiser library
-// (tools/optimize): the genome is the parameters named in the ga.yaml bounds, each candidate
-// runs the closed loop and scores the paper's fitness f = -|dX| + |dY| + 100 fell.
+// (tools/optimize) on the walk-tuning problem (tools/optimize/walk_tuning.h): the genome is
+// the parameters named in the ga.yaml bounds, each candidate runs the closed loop and scores
+// the paper's fitness f = -|dX| + |dY| + 100 fell.
 //
 // MPI: in a build with NAOWALK_HAVE_MPI, `--mpi` (or running under mpirun with more than one
 // rank, detected from OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_SIZE) splits every batch over the
@@ -19,60 +20,17 @@
 
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
-#include "tools/common/cli_args.h"
 #include "tools/common/summary.h"
-#include "tools/loop/closed_loop.h"
-#include "tools/loop/paper_controller.h"
 #include "tools/optimize/batch_evaluator.h"
 #include "tools/optimize/optimizer.h"
 #include "tools/optimize/optimizer_config.h"
+#include "tools/optimize/walk_tuning.h"
 #ifdef NAOWALK_HAVE_MPI
 #include "tools/optimize/mpi_batch_evaluator.h"
 #endif
 
 namespace naowalk::cli {
 namespace {
-
-// Fitness of a candidate whose parameters fail WalkParams::Validate(): worse than any fall
-// (a fall scores at most 100 plus a few metres), so the optimiser drops it. Its metrics are
-// zero: the robot never ran.
-constexpr double kInvalidFitness = 1000.0;
-
-// The order of EvaluationResult::metrics: torso displacement along x and y (m), 1 if the robot
-// fell, mean forward speed until the end or the fall (m/s). history.csv has best.<name>,
-// median.<name> and mean.<name> of each per generation (mean.fell: the fraction of the
-// generation's walks that fell), which tools/plot.py ga draws.
-const std::vector<std::string> kMetricNames = {"distance_x_m", "deviation_y_m", "fell", "speed_x_mps"};
-
-// Continuous WalkParams fields, the names a ga.yaml bound may use (the integer robot_type
-// cannot be a gene).
-std::vector<std::string> GenomeNames() {
-  std::vector<std::string> names;
-  for (const walk::ParamField& f : walk::WalkParamFields())
-    if (f.member) names.push_back(f.name);
-  return names;
-}
-
-// A bound must stay inside the field's own range, or every candidate near it would be invalid.
-void CheckBoundsInsideFields(const optimize::OptimizerConfig& c, const std::string& where) {
-  for (size_t i = 0; i < c.bounds.size(); ++i) {
-    const auto& b = c.bounds[i];
-    for (const walk::ParamField& f : walk::WalkParamFields()) {
-      if (b.name != f.name) continue;
-      if (b.min < f.min || b.max > f.max)
-        throw std::runtime_error(where + ": bounds[" + std::to_string(i) + "] (" + b.name + "): expected min/max in [" +
-                                 common::FormatDouble(f.min) + ", " + common::FormatDouble(f.max) + "] " + f.unit +
-                                 " (the walk parameter's range), got [" + common::FormatDouble(b.min) + ", " +
-                                 common::FormatDouble(b.max) + "]");
-    }
-  }
-}
-
-walk::WalkParams WithGenome(walk::WalkParams params, const optimize::OptimizerConfig& c,
-                            const std::vector<double>& genome) {
-  for (size_t i = 0; i < c.bounds.size(); ++i) walk::SetParamByName(params, c.bounds[i].name, genome[i]);
-  return params;
-}
 
 bool UnderMpiRun() {
   for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
@@ -102,33 +60,29 @@ std::string Indent(const std::string& yaml) {
 
 }  // namespace
 
-const CommandHelp kOptimizeHelp = {
-    "optimize", "--scenario NAME --out DIR [options]",
-    "Tunes a scenario's walk parameters with a GA or CMA-ES, writing the results to DIR.",
-    "  --scenario NAME    a scenario name or file, as for naowalk walk\n"
-    "  --out DIR          output directory (refused if it holds results, unless --resume)\n"
-    "  --config F         optimiser YAML (default configs/ga_forward.yaml)\n"
-    "  --generations G    override the config's generations\n"
-    "  --population P     override the config's population\n"
-    "  --threads T        evaluation threads, 0 = all cores (results do not depend on it)\n"
-    "  --seed S           override the config's seed\n"
-    "  --params F         base walk parameters YAML (default: the scenario's)\n"
-    "  --noise F          noise of every evaluation (default configs/noise_ga.yaml)\n"
-    "  --seconds S        simulated time per evaluation in s (default: the scenario's)\n"
-    "  --timing T         simspark (default: SimSpark's agent loop, commands act one cycle\n"
-    "                     after they are sent) or ideal (not SimSpark: in-world servo, no delay)\n"
-    "  --resume           continue the run in DIR from its checkpoint\n"
-    "  --mpi              split every generation over MPI ranks (builds with MPI)\n"
-    "  --quiet            no per-generation progress on standard error\n"};
+CommandLine OptimizeCommandLine() {
+  CommandLine c("optimize", "--scenario NAME --out DIR [options]",
+                "Tunes a scenario's walk parameters with a GA or CMA-ES, writing the results to DIR.");
+  c.AddText("scenario", "NAME", "a scenario name or file, as for naowalk walk")
+      .Required("a scenario name (forward, omni, ...)")
+      .AddText("out", "DIR", "output directory (refused if it holds results, unless --resume)")
+      .Required("an output directory")
+      .AddText("config", "F", "optimiser YAML (default configs/ga_forward.yaml)")
+      .AddInteger("generations", "G", "override the config's generations", 1, 1000000)
+      .AddInteger("population", "P", "override the config's population", 2, 100000)
+      .AddInteger("threads", "T", "evaluation threads, 0 = all cores (results do not depend on it)", 0, 1024)
+      .AddInteger("seed", "S", "override the config's seed", 0, 1LL << 62)
+      .AddText("params", "F", "base walk parameters YAML (default: the scenario's)")
+      .AddText("noise", "F", "noise of every evaluation (default configs/noise_ga.yaml)")
+      .AddNumber("seconds", "S", "simulated time per evaluation in s (default: the scenario's)", 0.02, 3600.0);
+  AddTimingOption(c);
+  c.AddFlag("resume", "continue the run in DIR from its checkpoint")
+      .AddFlag("mpi", "split every generation over MPI ranks (builds with MPI)")
+      .AddFlag("quiet", "no per-generation progress on standard error");
+  return c;
+}
 
-int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] char** argv) {
-  const common::CliArgs a("optimize", words,
-                          {"scenario", "config", "generations", "population", "threads", "seed", "out", "params",
-                           "noise", "seconds", "timing"},
-                          {"resume", "mpi", "quiet"});
-  if (!a.positional().empty()) a.Fail("out", "no positional arguments", common::QuoteInput(a.positional()[0]));
-  if (!a.Has("scenario")) a.Fail("scenario", "a scenario name (forward, omni, ...)", "nothing");
-  if (!a.Has("out")) a.Fail("out", "an output directory", "nothing");
+int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]] char** argv) {
   const std::string out_dir = a.String("out", "");
   const bool resume = a.Flag("resume");
   const bool quiet = a.Flag("quiet");
@@ -136,13 +90,13 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   // Optimiser configuration: the file, then the command-line overrides.
   const std::string configs = DataPath("configs");
   const std::string config_path = a.String("config", configs + "/ga_forward.yaml");
-  const std::vector<std::string> genome_names = GenomeNames();
+  const std::vector<std::string> genome_names = tuning::GenomeNames();
   optimize::OptimizerConfig config = optimize::LoadOptimizerConfig(config_path, genome_names);
-  CheckBoundsInsideFields(config, config_path);
-  if (a.Has("population")) config.population = static_cast<int>(a.Integer("population", 0, 2, 100000));
-  if (a.Has("generations")) config.generations = static_cast<int>(a.Integer("generations", 0, 1, 1000000));
-  if (a.Has("threads")) config.threads = static_cast<int>(a.Integer("threads", 0, 0, 1024));
-  if (a.Has("seed")) config.seed = static_cast<uint64_t>(a.Integer("seed", 0, 0, (1LL << 62)));
+  tuning::CheckBoundsInsideFields(config, config_path);
+  if (a.Has("population")) config.population = static_cast<int>(a.Integer("population", 0));
+  if (a.Has("generations")) config.generations = static_cast<int>(a.Integer("generations", 0));
+  if (a.Has("threads")) config.threads = static_cast<int>(a.Integer("threads", 0));
+  if (a.Has("seed")) config.seed = static_cast<uint64_t>(a.Integer("seed", 0));
   try {
     optimize::ValidateOptimizerConfig(config, genome_names, config_path + " with command-line overrides");
   } catch (const std::runtime_error& e) {
@@ -162,7 +116,7 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   ApplyTimingOption(a, world_config);
   loop::Scenario run_scenario = scenario;
   loop::ApplyNoise(noise, world_config, run_scenario);
-  const double seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
+  const double seconds = a.Number("seconds", scenario.seconds);
 
   const bool use_mpi = a.Flag("mpi") || UnderMpiRun();
 #ifndef NAOWALK_HAVE_MPI
@@ -170,30 +124,16 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   if (use_mpi) a.Fail("mpi", "a naowalk built with -DNAOWALK_WITH_MPI=ON for --mpi or mpirun", "a build without MPI");
 #endif
 
-  // One const model shared by all workers; each worker owns its world (ClosedLoop) and builds
-  // a controller per candidate, whose constructor validates the parameters.
-  const auto model =
-      std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(base_params.robot_type)));
-  const optimize::EvaluatorFactory factory = [&]() -> optimize::Evaluator {
-    auto closed_loop = std::make_shared<loop::ClosedLoop>(model, world_config);
-    return [&, closed_loop](const std::vector<double>& genome, uint64_t evaluation_seed) {
-      const walk::WalkParams params = WithGenome(base_params, config, genome);
-      std::unique_ptr<loop::PaperWalkController> controller;
-      try {
-        params.Validate();
-        controller = std::make_unique<loop::PaperWalkController>(*model, params);
-      } catch (const std::exception&) {
-        return optimize::EvaluationResult{kInvalidFitness, {0.0, 0.0, 0.0, 0.0}};
-      }
-      loop::RunOptions options;
-      options.seed = evaluation_seed;
-      options.seconds = seconds;
-      options.stop_on_fall = true;
-      const loop::RunSummary r = closed_loop->Run(run_scenario, *controller, params, options);
-      return optimize::EvaluationResult{
-          r.fitness, {r.distance_x_m, r.deviation_y_m, r.fell ? 1.0 : 0.0, r.mean_speed_x_mps}};
-    };
-  };
+  // The walk-tuning problem (tools/optimize/walk_tuning.h): one const model shared by all
+  // workers; each worker owns its world and builds a controller per candidate.
+  tuning::WalkProblem problem;
+  problem.model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(base_params.robot_type)));
+  problem.world = world_config;
+  problem.scenario = run_scenario;
+  problem.base_params = base_params;
+  problem.gene_names = tuning::GeneNames(config);
+  problem.seconds = seconds;
+  const optimize::EvaluatorFactory factory = tuning::MakeWalkEvaluatorFactory(problem);
 
   // The MPI session is declared first so that it finalises after the evaluator is gone.
 #ifdef NAOWALK_HAVE_MPI
@@ -234,7 +174,7 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   optimize::RunOptions run_options;
   run_options.out_dir = out_dir;
   run_options.resume = resume;
-  run_options.metric_names = kMetricNames;
+  run_options.metric_names = tuning::MetricNames();
   double last_evals_per_second = 0.0;
   run_options.on_generation = [&](const optimize::GenerationReport& g) {
     write_effective();
@@ -249,9 +189,9 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
 
   // The library returns the best candidate's metrics already averaged over its repetitions
   // (its evaluations_per_candidate seeds), so no re-evaluation is needed here.
-  const walk::WalkParams best_params = WithGenome(base_params, config, result.best_genome);
+  const walk::WalkParams best_params = tuning::WithGenome(base_params, tuning::GeneNames(config), result.best_genome);
   common::WriteFileAtomically(out_dir + "/best.yaml", loop::WalkParamsToYaml(best_params));
-  if (result.best_fitness >= kInvalidFitness)
+  if (result.best_fitness >= tuning::kInvalidFitness)
     std::fprintf(stderr, "naowalk optimize: warning: no candidate had valid walk parameters; %s/best.yaml is "
                  "not a usable parameter file\n", out_dir.c_str());
 
@@ -269,8 +209,8 @@ int RunOptimize(const Words& words, [[maybe_unused]] int argc, [[maybe_unused]] 
   s.AddRaw("best_genome", genome_json);
   // best_mean_distance_x_m, best_mean_deviation_y_m, best_mean_fell (fraction of the
   // repetitions), best_mean_speed_x_mps.
-  for (size_t m = 0; m < result.best_metrics.size() && m < kMetricNames.size(); ++m)
-    s.Add("best_mean_" + kMetricNames[m], result.best_metrics[m]);
+  for (size_t m = 0; m < result.best_metrics.size() && m < tuning::MetricNames().size(); ++m)
+    s.Add("best_mean_" + tuning::MetricNames()[m], result.best_metrics[m]);
   s.Add("evaluations", static_cast<long long>(result.evaluations));
   s.Add("generations", result.generations_done);
   s.Add("population", config.population);

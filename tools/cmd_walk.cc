@@ -6,7 +6,6 @@
 
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
-#include "tools/common/cli_args.h"
 #include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #include "tools/loop/closed_loop.h"
@@ -15,39 +14,28 @@
 
 namespace naowalk::cli {
 
-const CommandHelp kWalkHelp = {
-    "walk", "--scenario NAME [options]",
-    "Runs one scenario closed loop on the simulated Nao and prints its summary.",
-    "  --scenario NAME    forward, omni, lateral, backward, turn, stop-and-go, stand, push,\n"
-    "                     push-recovery,\n"
-    "                     or a scenario YAML file\n"
-    "  --params F         walk parameters YAML (default: the scenario's params:, relative to\n"
-    "                     its file, then to configs/; else configs/walk_default.yaml)\n"
-    "  --seconds S        simulated time in s (default: the scenario's)\n"
-    "  --seed N           seed of every random draw (default 1)\n"
-    "  --noise F          sensor and start-pose noise YAML (e.g. configs/noise_ga.yaml)\n"
-    "  --config F         world YAML: physics, servos, sensors (default: configs/world.yaml's values)\n"
-    "  --timing T         simspark (default: SimSpark's agent loop, commands act one cycle\n"
-    "                     after they are sent) or ideal (not SimSpark: in-world servo, no delay)\n"
-    "  --log OUT.csv      per-tick log for tools/plot.py walk and naowalk render\n"
-    "  --json OUT         the summary as JSON (- for standard output)\n"
-    "  --golden F         record the trajectory as a golden run\n"
-    "  --check F          compare with a golden run; exit 3 if it differs\n"
-    "  --tolerance T      allowed difference for --check (default 0: bit for bit)\n"
-    "  --video OUT.mp4    render a video (needs a build with OSMesa)\n"
-    "  --fps F            video frames per second, 1 to 50 (default 25)\n"
-    "  --size WxH         video or frame size in pixels (default 640x480)\n"
-    "  --camera MODE      follow, side or fixed (default follow)\n"
-    "  --frame T OUT.png  a still frame at simulated time T s\n"
-    "  --quiet            no progress on standard error\n"};
+CommandLine WalkCommandLine() {
+  CommandLine c("walk", "--scenario NAME [options]",
+                "Runs one scenario closed loop on the simulated Nao and prints its summary.");
+  c.AddText("scenario", "NAME",
+            "forward, omni, lateral, backward, turn, stop-and-go, stand, push,\n"
+            "push-recovery,\n"
+            "or a scenario YAML file")
+      .Required("a scenario name (forward, omni, ...)")
+      .AddText("params", "F",
+               "walk parameters YAML (default: the scenario's params:, relative to\n"
+               "its file, then to configs/; else configs/walk_default.yaml)")
+      .AddNumber("seconds", "S", "simulated time in s (default: the scenario's)", 0.02, 3600.0)
+      .AddInteger("seed", "N", "seed of every random draw (default 1)", 0, 1LL << 62)
+      .AddText("noise", "F", "sensor and start-pose noise YAML (e.g. configs/noise_ga.yaml)")
+      .AddText("config", "F", "world YAML: physics, servos, sensors (default: configs/world.yaml's values)");
+  AddTimingOption(c);
+  AddWalkOutputOptions(c, /*agent=*/false);
+  c.AddFlag("quiet", "no progress on standard error");
+  return c;
+}
 
-int RunWalk(const Words& words) {
-  const common::CliArgs a("walk", words,
-                          {"scenario", "params", "seconds", "seed", "noise", "log", "json", "config", "timing", "golden",
-                           "check", "tolerance", "video", "fps", "size", "camera", "frame"},
-                          {"quiet"});
-  if (!a.Has("scenario")) a.Fail("scenario", "a scenario name (forward, omni, ...)", "nothing");
-  if (a.Has("golden") && a.Has("check")) a.Fail("golden", "either --golden or --check", "both");
+int RunWalk(const CommandLine& a) {
   const std::string configs = DataPath("configs");
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
   const std::string params_path =
@@ -62,8 +50,8 @@ int RunWalk(const Words& words) {
     loop::ApplyNoise(noise, world_config, run_scenario);
   }
   loop::RunOptions options;
-  options.seed = static_cast<uint64_t>(a.Integer("seed", 1, 0, (1LL << 62)));
-  options.seconds = a.Number("seconds", scenario.seconds, 0.02, 3600.0);
+  options.seed = static_cast<uint64_t>(a.Integer("seed", 1));
+  options.seconds = a.Number("seconds", scenario.seconds);
   common::Progress progress(a.Flag("quiet"));
 
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));

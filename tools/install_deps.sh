@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config python3 python3-matplotlib
           libode-dev libeigen3-dev liburdfdom-dev liburdfdom-tools libyaml-cpp-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libpng-dev ffmpeg
+          libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libpng-dev ffmpeg
           openmpi-bin libopenmpi-dev
           pybind11-dev python3-numpy python3-pytest python3-torch strace)
 missing=()

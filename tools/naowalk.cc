@@ -1,36 +1,41 @@
-// naowalk: the command-line front end. It parses arguments and dispatches to a subcommand;
-// the work happens in the libraries.
+// naowalk: the command-line front end. It picks the subcommand by its first word, parses the
+// rest with the subcommand's CommandLine (CLI11) and runs it; the work happens in the libraries.
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <string>
 
 #include "tools/commands.h"
-#include "tools/common/cli_args.h"
 #include "tools/common/summary.h"
 
 namespace {
 
-using naowalk::cli::CommandHelp;
+using naowalk::cli::CommandLine;
 
-const CommandHelp* const kCommands[] = {&naowalk::cli::kModelHelp, &naowalk::cli::kStandHelp,
-                                        &naowalk::cli::kWalkHelp,  &naowalk::cli::kLqgHelp,
-                                        &naowalk::cli::kOptimizeHelp, &naowalk::cli::kRenderHelp,
-                                        &naowalk::cli::kAgentHelp};
+struct Command {
+  CommandLine (*declare)();
+  int (*run)(const CommandLine&, int argc, char** argv);
+};
 
-const CommandHelp* FindCommand(const std::string& name) {
-  for (const CommandHelp* c : kCommands)
-    if (name == c->name) return c;
-  return nullptr;
-}
+// In the order "naowalk --help" lists them.
+const Command kCommands[] = {
+    {naowalk::cli::ModelCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunModel(a); }},
+    {naowalk::cli::StandCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunStand(a); }},
+    {naowalk::cli::WalkCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunWalk(a); }},
+    {naowalk::cli::LqgCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunLqg(a); }},
+    {naowalk::cli::OptimizeCommandLine, naowalk::cli::RunOptimize},
+    {naowalk::cli::RenderCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunRender(a); }},
+    {naowalk::cli::AgentCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunAgent(a); }},
+};
 
-// The overall usage: every command with its summary.
+// The overall usage: every command with its summary, from the commands' own declarations.
 std::string Usage() {
   std::string out = "usage: naowalk <command> [options]\ncommands:\n";
-  for (const CommandHelp* c : kCommands) {
+  for (const Command& c : kCommands) {
+    const CommandLine line = c.declare();
     char name[16];
-    std::snprintf(name, sizeof name, "  %-10s", c->name);
-    out += name + std::string(c->summary) + "\n";
+    std::snprintf(name, sizeof name, "  %-10s", line.command().c_str());
+    out += name + line.summary() + "\n";
   }
   return out + "\"naowalk <command> --help\" (or -h) prints the options of one command.\n";
 }
@@ -50,36 +55,34 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "naowalk %s: expected one command name, got %d words\n", argv[1], argc - 2);
     return 2;
   }
-  const std::string command = help ? argv[2] : argv[1];
-  const CommandHelp* const known = FindCommand(command);
-  if (!known) {
-    std::string names;
-    for (const CommandHelp* c : kCommands) names += std::string(names.empty() ? "" : ", ") + c->name;
-    std::fprintf(stderr, "naowalk: expected a command (%s), got %s\n", names.c_str(),
-                 common::QuoteInput(command).c_str());
+  const std::string name = help ? argv[2] : argv[1];
+  const Command* command = nullptr;
+  std::string names;
+  for (const Command& c : kCommands) {
+    CommandLine line = c.declare();
+    names += (names.empty() ? "" : ", ") + line.command();
+    if (line.command() == name) command = &c;
+  }
+  if (!command) {
+    std::fprintf(stderr, "naowalk: expected a command (%s), got %s\n", names.c_str(), common::QuoteInput(name).c_str());
     return 2;
   }
+  CommandLine args = command->declare();
   if (help) {
-    std::fputs(cli::HelpText(*known).c_str(), stdout);
+    std::fputs(args.Help().c_str(), stdout);
     return 0;
   }
-  const cli::Words args(argv + 2, argv + argc);
   try {
-    if (command == "model") return cli::RunModel(args);
-    if (command == "stand") return cli::RunStand(args);
-    if (command == "walk") return cli::RunWalk(args);
-    if (command == "lqg") return cli::RunLqg(args);
-    if (command == "optimize") return cli::RunOptimize(args, argc, argv);
-    if (command == "render") return cli::RunRender(args);
-    return cli::RunAgent(args);
+    args.Parse(std::vector<std::string>(argv + 2, argv + argc));
+    return command->run(args, argc, argv);
   } catch (const common::HelpRequested&) {
-    std::fputs(cli::HelpText(*known).c_str(), stdout);
+    std::fputs(args.Help().c_str(), stdout);
     return 0;
   } catch (const common::UsageError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "naowalk %s: %s\n", command.c_str(), e.what());
+    std::fprintf(stderr, "naowalk %s: %s\n", name.c_str(), e.what());
     return 1;
   }
 }

@@ -9,7 +9,6 @@
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/summary.h"
-#include "walk/nao_joints.h"
 #ifdef NAOWALK_HAVE_RENDER
 #include "sim/render/image.h"
 #include "sim/render/renderer.h"
@@ -26,34 +25,40 @@ struct WalkOutputs::Video {
   std::unique_ptr<render::Renderer> renderer;
   std::unique_ptr<render::VideoWriter> writer;
   int ticks_per_frame = 2;
-  std::vector<std::array<double, 3>> com_trace, zmp_trace;
 #endif
 };
 
-namespace {
-
-void AppendRow(std::string& out, const std::vector<double>& values) {
-  for (size_t i = 0; i < values.size(); ++i) {
-    out += FormatDouble(values[i]);
-    out += i + 1 < values.size() ? "," : "\n";
-  }
+void AddWalkOutputOptions(common::CommandLine& c, bool agent) {
+  c.AddText("log", "OUT.csv",
+            agent ? "per-tick log, as naowalk walk writes it" : "per-tick log for tools/plot.py walk and naowalk render");
+  if (agent) return;  // the agent adds --json after its own options
+  c.AddText("json", "OUT", "the summary as JSON (- for standard output)")
+      .AddText("golden", "F", "record the trajectory as a golden run")
+      .AddText("check", "F", "compare with a golden run; exit 3 if it differs")
+      .Exclusive("golden", "check")
+      .AddNumber("tolerance", "T", "allowed difference for --check (default 0: bit for bit)", 0.0, 1e3)
+      .AddText("video", "OUT.mp4", "render a video (needs a build with OSMesa)")
+      .AddNumber("fps", "F", "video frames per second, 1 to 50 (default 25)", 1.0, 50.0)
+      .AddText("size", "WxH", "video or frame size in pixels (default 640x480)")
+      .AddText("camera", "MODE", "follow, side or fixed (default follow)")
+      .AddNumberAndPath("frame", "T OUT.png", "a still frame at simulated time T s", 0.0, 3600.0);
 }
 
-}  // namespace
-
-WalkOutputs::WalkOutputs(const common::CliArgs& a, const sim::RobotModel& model, double seconds)
+WalkOutputs::WalkOutputs(const common::CommandLine& a, const sim::RobotModel& model, double seconds)
     : model_(&model), video_(std::make_unique<Video>()) {
-  log_path_ = a.String("log", "");
-  golden_path_ = a.String("golden", "");
-  check_path_ = a.String("check", "");
-  video_path_ = a.String("video", "");
-  tolerance_ = a.Number("tolerance", 0.0, 0.0, 1e3);
-  if (a.Has("frame")) {
-    frame_time_s_ = a.Number("frame", 0.0, 0.0, seconds);
-    if (a.positional().size() != 1) a.Fail("frame", "a time and a PNG path (--frame T OUT.png)", "no path");
-    frame_path_ = a.positional()[0];
-  } else if (!a.positional().empty()) {
-    a.Fail("scenario", "no positional arguments", common::QuoteInput(a.positional()[0]));
+  // The agent declares --log only.
+  auto text = [&](const char* name) { return a.Declares(name) ? a.String(name, "") : std::string(); };
+  log_path_ = text("log");
+  golden_path_ = text("golden");
+  check_path_ = text("check");
+  video_path_ = text("video");
+  tolerance_ = a.Declares("tolerance") ? a.Number("tolerance", 0.0) : 0.0;
+  if (a.Declares("frame") && a.Has("frame")) {
+    frame_time_s_ = a.Number("frame", 0.0);
+    if (frame_time_s_ > seconds)
+      a.Fail("frame", "a number in [0, " + FormatDouble(seconds) + "] s (the run's length)",
+             common::QuoteInput(a.String("frame", "")));
+    frame_path_ = a.Path("frame");
   }
   for (const std::string* p : {&log_path_, &golden_path_, &video_path_, &frame_path_})
     if (!p->empty()) common::CheckDirectoryWritable(common::DirectoryOf(*p));
@@ -61,14 +66,7 @@ WalkOutputs::WalkOutputs(const common::CliArgs& a, const sim::RobotModel& model,
     if (!std::ifstream(check_path_)) a.Fail("check", "a readable golden file", "no such file \"" + check_path_ + "\"");
     golden_ = loop::ParseGoldenRun(common::ReadFile(check_path_), check_path_);
   }
-  for (int idx : model.actuated_joints) joint_names_.push_back(model.joints[idx].name);
-  if (!log_path_.empty()) {
-    log_ = "t,phase,pelvis_ref_x,pelvis_ref_y,pelvis_est_x,pelvis_est_y,com_true_x,com_true_y,zmp_ref_x,zmp_ref_y,"
-           "zmp_meas_x,zmp_meas_y,lfoot_x,lfoot_y,lfoot_yaw,rfoot_x,rfoot_y,rfoot_yaw,support";
-    for (const auto& n : joint_names_) log_ += ",q_target_" + n;
-    for (const auto& n : joint_names_) log_ += ",q_" + n;
-    log_ += ",torso_x,torso_y,torso_z,torso_qw,torso_qx,torso_qy,torso_qz\n";
-  }
+  if (!log_path_.empty()) log_ = loop::RunLogHeader(model);
   const bool want_video = !video_path_.empty() || !frame_path_.empty();
 #ifdef NAOWALK_HAVE_RENDER
   if (want_video) {
@@ -76,7 +74,7 @@ WalkOutputs::WalkOutputs(const common::CliArgs& a, const sim::RobotModel& model,
     video_->options.width = size.first;
     video_->options.height = size.second;
     video_->options.camera = render::ParseCameraMode(a.String("camera", "follow"));
-    const double fps = a.Number("fps", 25.0, 1.0, 50.0);
+    const double fps = a.Number("fps", 25.0);
     video_->ticks_per_frame = std::max(1, static_cast<int>(std::lround(1.0 / (fps * 0.02))));
     video_->renderer = std::make_unique<render::Renderer>(video_->options);
     if (!video_path_.empty())
@@ -115,65 +113,30 @@ void WalkOutputs::WriteEffectiveConfig(const loop::Scenario& scenario, const wal
 
 void WalkOutputs::OnTick(const loop::TickView& v) {
   const sim::GroundTruth& truth = v.truth;
-  if (!have_start_) {
-    // Start frame: the torso at the first tick, yaw only. Truth is logged in it, so it lines
-    // up with the controller's odometry frame.
-    const double yaw = std::atan2(truth.T_WT.linear()(1, 0), truth.T_WT.linear()(0, 0));
-    T_start_ = Eigen::Translation3d(truth.T_WT.translation().x(), truth.T_WT.translation().y(), 0) *
-               Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
-    have_start_ = true;
-  }
   const Eigen::Quaterniond q(truth.T_WT.linear());
   const Eigen::Vector3d& p = truth.T_WT.translation();
   if (!golden_path_.empty() || !check_path_.empty())
     trajectory_.push_back({v.time_s, p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), truth.p_WCom.x(),
                            truth.p_WCom.y(), truth.p_WCom.z()});
-  const loop::ControllerTelemetry& t = v.output.telemetry;
-  if (!log_path_.empty()) {
-    const Eigen::Vector3d com_start = T_start_.inverse() * truth.p_WCom;
-    log_ += FormatDouble(v.time_s) + "," + t.phase + ",";
-    std::vector<double> row{t.pelvis_ref.x(), t.pelvis_ref.y(), t.pelvis_est.x(), t.pelvis_est.y(), com_start.x(), com_start.y(),
-                            t.zmp_ref.x(), t.zmp_ref.y(), t.zmp_meas.x(), t.zmp_meas.y(), t.left_foot.x(),
-                            t.left_foot.y(), t.left_foot.z(), t.right_foot.x(), t.right_foot.y(), t.right_foot.z(),
-                            static_cast<double>(t.support_foot)};
-    for (double x : v.output.q_target) row.push_back(x);
-    for (double x : v.sensors.joint_angle_rad) row.push_back(x);
-    for (double x : {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) row.push_back(x);
-    AppendRow(log_, row);
-  }
+#ifdef NAOWALK_HAVE_RENDER
+  const bool want_video = video_->renderer != nullptr;
+#else
+  const bool want_video = false;
+#endif
+  if (log_path_.empty() && !want_video) return;
+  loop::RunLogRow row = recorder_.Record(v);
+  if (!log_path_.empty()) loop::AppendRunLogLine(row, log_);
+  if (!want_video) return;
 #ifdef NAOWALK_HAVE_RENDER
   Video& video = *video_;
-  if (!video.renderer) return;
-  auto to_field = [&](double x, double y, double z) {
-    const Eigen::Vector3d w = T_start_ * Eigen::Vector3d(x, y, z);
-    return std::array<double, 3>{w.x(), w.y(), w.z()};
-  };
-  const double start_yaw = std::atan2(T_start_.linear()(1, 0), T_start_.linear()(0, 0));
-  video.com_trace.push_back({truth.p_WCom.x(), truth.p_WCom.y(), 0.002});
-  const auto zmp = to_field(t.zmp_meas.x(), t.zmp_meas.y(), 0.002);
-  video.zmp_trace.push_back(zmp);
+  window_.Add(std::move(row));
   const bool frame_tick = !frame_path_.empty() && std::abs(v.time_s - frame_time_s_) < 0.01 + 1e-9;
   if (v.tick % video.ticks_per_frame != 0 && !frame_tick) return;
-  // A server's robot is drawn from its logged pose, as naowalk render draws a log.
+  // A server's robot is drawn from its logged pose, as naowalk render draws a log; the
+  // overlays are the log's, as naowalk render draws them.
   sim::SceneSnapshot scene =
       v.world ? v.world->Snapshot() : sim::SceneFromPose(*model_, truth.T_WT, v.sensors.joint_angle_rad, v.time_s);
-  auto& o = scene.overlay;
-  for (const Eigen::Vector3d* f : {&t.left_foot, &t.right_foot, &t.next_foothold}) {
-    const auto w = to_field(f->x(), f->y(), 0);
-    o.planned_footholds.push_back({w[0], w[1], f->z() + start_yaw});
-  }
-  const size_t keep = 250;
-  o.com_trace.assign(video.com_trace.size() > keep ? video.com_trace.end() - keep : video.com_trace.begin(),
-                     video.com_trace.end());
-  o.zmp_trace.assign(video.zmp_trace.size() > keep ? video.zmp_trace.end() - keep : video.zmp_trace.begin(),
-                     video.zmp_trace.end());
-  o.support_foot = t.support_foot;
-  if (t.support_foot >= 0) {
-    const Eigen::Vector3d& f = t.support_foot == 0 ? t.left_foot : t.right_foot;
-    o.support_foot_p_W = to_field(f.x(), f.y(), 0.001);
-  }
-  o.phase = t.phase;
-  o.speed_x_mps = truth.v_WT.x();
+  scene.overlay = window_.Overlay();
   const render::Image image = video.renderer->Render(scene);
   if (video.writer && v.tick % video.ticks_per_frame == 0) video.writer->AddFrame(image);
   if (frame_tick) {

@@ -1,6 +1,6 @@
-// The optional outputs of "naowalk walk" (and of "naowalk agent", which takes --log only): per-tick
-// CSV log, golden run record/check, video and still frame, and the effective configuration
-// beside them. All files are written atomically.
+// The optional outputs of "naowalk walk" (and of "naowalk agent", which takes --log and --json
+// only): per-tick run log (tools/loop/run_log.h), golden run record/check, video and still
+// frame, and the effective configuration beside them. All files are written atomically.
 #pragma once
 
 #include <memory>
@@ -8,10 +8,11 @@
 #include <vector>
 
 #include "sim/world.h"
-#include "tools/common/cli_args.h"
+#include "tools/common/command_line.h"
 #include "tools/common/summary.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/golden_run.h"
+#include "tools/loop/run_log.h"
 
 namespace naowalk::cli {
 
@@ -20,11 +21,15 @@ namespace naowalk::cli {
 void AddRunSummary(const loop::RunSummary& run, long long seed, const std::string& timing, const std::string& status,
                    double wall_time_s, common::Summary& summary);
 
+// Declares --log and --json and, unless for the agent, --golden, --check, --tolerance,
+// --video, --fps, --size, --camera and --frame.
+void AddWalkOutputOptions(common::CommandLine& c, bool agent);
+
 class WalkOutputs {
  public:
-  // Reads --log, --golden, --check, --tolerance, --video, --fps, --size, --camera, --frame,
-  // checks every output directory and reads the --check file before the run starts.
-  WalkOutputs(const common::CliArgs& args, const sim::RobotModel& model, double seconds);
+  // Reads the options of AddWalkOutputOptions but --json, checks every output directory and
+  // reads the --check file before the run starts.
+  WalkOutputs(const common::CommandLine& args, const sim::RobotModel& model, double seconds);
   ~WalkOutputs();
 
   // Writes <first output>.config.yaml: scenario, walk params, world, noise and seed.
@@ -42,9 +47,8 @@ class WalkOutputs {
   std::string log_;
   std::vector<loop::GoldenRun::Row> trajectory_;
   loop::GoldenRun golden_;  // the --check file, read before the run
-  std::vector<std::string> joint_names_;
-  bool have_start_ = false;
-  Eigen::Isometry3d T_start_ = Eigen::Isometry3d::Identity();
+  loop::RunLogRecorder recorder_;
+  loop::RunLogWindow window_;  // the rows the video's overlay needs
   const sim::RobotModel* model_;
   std::unique_ptr<Video> video_;
 };

@@ -4,6 +4,7 @@ add_library(naowalk_loop
   closed_loop.cc
   golden_run.cc
   paper_controller.cc
+  run_log.cc
   scenario.cc
   simspark_recording.cc
 )
@@ -26,3 +27,9 @@ target_compile_definitions(push_recovery PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_S
 
 naowalk_add_test(loop_golden_run_test SOURCES golden_run_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_robot_description_test SOURCES robot_description_test.cc LIBS naowalk_loop)
+# The run log written, read back and drawn the same both ways (with the renderer: the HUD text too).
+naowalk_add_test(loop_run_log_test SOURCES run_log_test.cc LIBS naowalk_loop naowalk_common)
+if(TARGET loop_run_log_test AND TARGET naowalk_render)
+  target_link_libraries(loop_run_log_test PRIVATE naowalk_render)
+  target_compile_definitions(loop_run_log_test PRIVATE NAOWALK_HAVE_RENDER)
+endif()

@@ -59,6 +59,15 @@ if(NAOWALK_BUILD_TESTS)
   endif()
 endif()
 
+# naowalk_walk_tuning: the walk-tuning problem (genome -> walk parameters, the invalid-set
+# penalty, the evaluator factory) that joins the optimiser to the closed loop. A target of its
+# own, so naowalk_optimize stays free of walk/ and sim/.
+add_library(naowalk_walk_tuning walk_tuning.cc)
+target_link_libraries(naowalk_walk_tuning
+  PUBLIC naowalk_optimize naowalk_loop
+  PRIVATE naowalk_common naowalk_warnings)
+naowalk_add_test(optimize_walk_tuning_test SOURCES walk_tuning_test.cc LIBS naowalk_walk_tuning)
+
 if(NAOWALK_BUILD_BENCHMARKS)
   add_executable(optimize_benchmark optimize_benchmark.cc)
   target_link_libraries(optimize_benchmark PRIVATE naowalk_optimize benchmark::benchmark naowalk_warnings)
