@@ -47,12 +47,15 @@ RunSummary ClosedLoop::Run(const Scenario& scenario, Controller& controller, con
     throw std::invalid_argument("scenario " + scenario.name +
                                 ": commands: expected concrete steps, got \"params\" entries; resolve them "
                                 "with loop::ResolveParamsSteps first");
-  // The world's sensor noise stream is seeded per run, so a rebuilt world is needed when the
-  // seed changes; a reused world with the same seed is simply re-beamed. A world that died
-  // (non-finite state or an ODE error) is never reused.
+  // The world's sensor noise stream is seeded per run, so a new seed builds a new world; the
+  // same seed again restores the world as it was built, so the run repeats exactly. A world
+  // that died (non-finite state or an ODE error) is never reused.
   if (!world_ || world_seed_ != options.seed || world_->dead()) {
     world_ = std::make_unique<sim::World>(model_, config_, options.seed);
     world_seed_ = options.seed;
+    built_state_ = world_->SaveState();
+  } else {
+    world_->RestoreState(built_state_);
   }
   sim::World& world = *world_;
   uint64_t beam_rng = options.seed ^ 0xBEA4BEA4BEA4BEA4ull;

@@ -93,6 +93,7 @@ class ClosedLoop {
   sim::WorldConfig config_;
   std::unique_ptr<sim::World> world_;
   uint64_t world_seed_ = 0;
+  sim::WorldState built_state_;  // world_ as constructed, for a rerun with the same seed
 };
 
 // The paper's fitness (minimised): f = -|dX| + |dY| + 100 if the robot fell.

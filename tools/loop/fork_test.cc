@@ -5,6 +5,7 @@
 
 #include <type_traits>
 
+#include "tools/loop/closed_loop.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/scenario.h"
 
@@ -22,9 +23,10 @@ std::shared_ptr<const sim::RobotModel> Nao() {
 static_assert(std::is_copy_constructible_v<PaperWalkController>, "a fork copies the controller");
 
 // One closed-loop tick as ClosedLoop::Run does it (without pushes); the world's hash after it.
-uint64_t Tick(const Scenario& scenario, const walk::WalkParams& params, long k, sim::World& world,
-              PaperWalkController& controller, ControllerOutput& out) {
-  const walk::WalkCommand command = scenario.CommandAt(static_cast<double>(k) * world.config().physics.step_s, params);
+// `scenario`'s params steps are resolved.
+uint64_t Tick(const Scenario& scenario, long k, sim::World& world, PaperWalkController& controller,
+              ControllerOutput& out) {
+  const StepCommand command = scenario.CommandAt(static_cast<double>(k) * world.config().physics.step_s);
   controller.Tick(world.sensors(), command, out);
   world.SetJointTargets(out.q_target);
   world.SetJointVelocityCommands(out.joint_velocity_radps);
@@ -33,8 +35,8 @@ uint64_t Tick(const Scenario& scenario, const walk::WalkParams& params, long k, 
 }
 
 TEST(ForkTest, AForkedWalkRepeatsTheRestOfTheRunBitForBit) {
-  Scenario scenario = LoadScenario(ScenarioPath(kConfigs, "forward"));
   const walk::WalkParams params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");
+  Scenario scenario = ResolveParamsSteps(LoadScenario(ScenarioPath(kConfigs, "forward")), params);
   sim::WorldConfig config;
   ApplyNoise(LoadNoiseConfig(kConfigs + "/noise_ga.yaml"), config, scenario);
   constexpr uint64_t kSeed = 11;
@@ -53,7 +55,7 @@ TEST(ForkTest, AForkedWalkRepeatsTheRestOfTheRunBitForBit) {
   out.q_target = beam.joint_angle_rad;
   out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
   const double start_x = world.ground_truth().T_WT.translation().x();
-  for (long k = 0; k < kForkTick; ++k) Tick(scenario, params, k, world, controller, out);
+  for (long k = 0; k < kForkTick; ++k) Tick(scenario, k, world, controller, out);
   ASSERT_GT(world.ground_truth().T_WT.translation().x() - start_x, 0.3) << "not walking at the fork";
 
   // The fork: the world's state, the controller and its last output, copied.
@@ -63,14 +65,45 @@ TEST(ForkTest, AForkedWalkRepeatsTheRestOfTheRunBitForBit) {
 
   std::vector<uint64_t> original;
   for (long k = kForkTick; k < kForkTick + kRestTicks; ++k)
-    original.push_back(Tick(scenario, params, k, world, controller, out));
+    original.push_back(Tick(scenario, k, world, controller, out));
   ASSERT_FALSE(world.fallen());
 
   sim::World fork_world(Nao(), config, kSeed + 1);
   fork_world.RestoreState(state);
   for (long k = kForkTick; k < kForkTick + kRestTicks; ++k)
-    ASSERT_EQ(Tick(scenario, params, k, fork_world, fork_controller, fork_out), original[k - kForkTick]) << "tick " << k;
+    ASSERT_EQ(Tick(scenario, k, fork_world, fork_controller, fork_out), original[k - kForkTick]) << "tick " << k;
   EXPECT_EQ(fork_world.ground_truth().T_WT.matrix(), world.ground_truth().T_WT.matrix());
+}
+
+}  // namespace
+}  // namespace naowalk::loop
+
+namespace naowalk::loop {
+namespace {
+
+// A ClosedLoop reused for the same seed must walk exactly what a fresh one walks with it: the
+// world's sensor noise starts over, not where the previous run left it.
+TEST(ClosedLoopReuse, TheSameSeedTwiceWalksWhatAFreshLoopWalks) {
+  const walk::WalkParams params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");
+  Scenario scenario = ResolveParamsSteps(LoadScenario(ScenarioPath(kConfigs, "forward")), params);
+  sim::WorldConfig config;
+  ApplyNoise(LoadNoiseConfig(kConfigs + "/noise_ga.yaml"), config, scenario);
+  RunOptions options;
+  options.seed = 21;
+  options.seconds = 2.0;
+  PaperWalkController controller(*Nao(), params);
+  const RunSummary fresh = ClosedLoop(Nao(), config).Run(scenario, controller, options);
+  ClosedLoop reused(Nao(), config);
+  const RunSummary first = reused.Run(scenario, controller, options);
+  const RunSummary again = reused.Run(scenario, controller, options);
+  EXPECT_EQ(first.trajectory_hash, fresh.trajectory_hash);
+  EXPECT_EQ(again.trajectory_hash, fresh.trajectory_hash);
+  EXPECT_EQ(again.distance_x_m, fresh.distance_x_m);
+  // And after another seed in between.
+  options.seed = 22;
+  reused.Run(scenario, controller, options);
+  options.seed = 21;
+  EXPECT_EQ(reused.Run(scenario, controller, options).trajectory_hash, fresh.trajectory_hash);
 }
 
 }  // namespace

@@ -121,6 +121,7 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   // A world from the start, so that world(), render and info work before the first Reset().
   world_ = std::make_unique<sim::World>(spec_.model, spec_.world, 0);
   world_seed_ = 0;
+  built_state_ = world_->SaveState();
   out_.q_target.assign(n, 0.0);
   out_.joint_velocity_radps.assign(n, 0.0);
   q_target_rad_.assign(n, 0.0);
@@ -150,11 +151,15 @@ std::vector<std::string> WalkEnv::ObservationNames() const {
 void WalkEnv::Reset(std::optional<uint64_t> seed, float* obs) {
   if (seed) seed_stream_ = *seed;
   const uint64_t episode_seed = seed ? *seed : NextSeed(seed_stream_);
-  // The world's sensor noise is seeded at construction: a new seed needs a new world, and a
-  // world that died is never reused.
+  // The world's sensor noise is seeded at construction: a new seed needs a new world, the same
+  // seed restores the world as built (so the episode repeats exactly), and a world that died
+  // is never reused.
   if (!world_ || world_seed_ != episode_seed || world_->dead()) {
     world_ = std::make_unique<sim::World>(spec_.model, spec_.world, episode_seed);
     world_seed_ = episode_seed;
+    built_state_ = world_->SaveState();
+  } else {
+    world_->RestoreState(built_state_);
   }
   episode_seed_ = episode_seed;
   const loop::Scenario& scenario = spec_.scenario;

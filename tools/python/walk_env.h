@@ -148,6 +148,7 @@ class WalkEnv {
   std::vector<double> joint_lower_rad_, joint_upper_rad_, velocity_limit_radps_;
   std::unique_ptr<sim::World> world_;
   std::optional<uint64_t> world_seed_;
+  sim::WorldState built_state_;  // world_ as constructed, for a reset with the same seed
   loop::PaperWalkController controller_;
   sim::AgentServo servo_;
   loop::ControllerOutput out_;           // the engine's targets (residual) before the offsets

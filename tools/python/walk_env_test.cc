@@ -122,6 +122,28 @@ TEST(WalkEnv, SameSeedSameEpisodeOtherSeedOtherStart) {
   EXPECT_NE(start(), start_a);
 }
 
+// A reset with the seed of the episode just played replays it exactly: the world's sensor
+// noise starts over with the seed instead of running on.
+TEST(WalkEnv, ResetWithTheSameSeedReplaysAPlayedEpisode) {
+  EnvSpec spec = ForwardSpec(Task::kWalkResidual, 1.0);
+  loop::ApplyNoise(loop::LoadNoiseConfig(kConfigs + "/noise_ga.yaml"), spec.world, spec.scenario);
+  WalkEnv env(spec);
+  std::vector<float> obs(env.observation_size()), action(env.action_size(), 0.0f);
+  auto play = [&](uint64_t seed) {
+    env.Reset(seed, obs.data());
+    std::vector<float> trace;
+    for (int k = 0; k < 40; ++k) {
+      env.Step(action.data(), obs.data());
+      trace.insert(trace.end(), obs.begin(), obs.end());
+    }
+    return std::make_pair(trace, env.world().trajectory_hash());
+  };
+  const auto first = play(7);
+  EXPECT_EQ(play(7), first);
+  play(8);
+  EXPECT_EQ(play(7), first);
+}
+
 TEST(WalkEnv, UnknownTaskNamesTheKnownOnes) {
   try {
     ParseTask("run");
