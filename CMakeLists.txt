@@ -41,6 +41,10 @@ if(NAOWALK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # House style: every C++ file as the root .clang-format lays it out (skipped, not failed, with
+  # a clang-format other than Debian 12's 14).
+  add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
+  set_tests_properties(format_check PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 if(NAOWALK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
