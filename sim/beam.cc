@@ -12,7 +12,7 @@ double LowestCollisionPointZ(const RobotModel& model, const Eigen::Isometry3d& T
   for (size_t i = 0; i < model.links.size(); ++i) {
     for (const CollisionShape& shape : model.links[i].collisions) {
       const Eigen::Isometry3d T = T_W_root * T_root_L[i] * shape.T_LS;
-      double extent = 0.0;  // lowest point below the shape centre along world z
+      double extent = 0.0;                                       // lowest point below the shape centre along world z
       const Eigen::Vector3d up = T.linear().transpose().col(2);  // world z in shape axes
       switch (shape.kind) {
         case ShapeKind::kBox:

@@ -42,15 +42,14 @@ BodyPart GuessBodyPart(const std::string& link) {
   if (has("head") || has("neck")) return BodyPart::kHead;
   if (has("foot") || has("toe") || has("sole")) return BodyPart::kFoot;
   if (has("arm") || has("shoulder") || has("elbow") || has("hand")) return BodyPart::kArm;
-  if (has("hip") || has("thigh") || has("shank") || has("ankle") || has("leg"))
-    return BodyPart::kLeg;
+  if (has("hip") || has("thigh") || has("shank") || has("ankle") || has("leg")) return BodyPart::kLeg;
   return BodyPart::kOther;
 }
 
 bool Finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
-CollisionShape ConvertGeometry(const urdf::Geometry& geometry, const urdf::Pose& origin,
-                               bool named_capsule, const std::string& where) {
+CollisionShape ConvertGeometry(const urdf::Geometry& geometry, const urdf::Pose& origin, bool named_capsule,
+                               const std::string& where) {
   CollisionShape shape;
   shape.T_LS = ToIsometry(origin);
   switch (geometry.type) {
@@ -81,8 +80,8 @@ CollisionShape ConvertGeometry(const urdf::Geometry& geometry, const urdf::Pose&
   return shape;
 }
 
-void AddJointRecursively(const urdf::ModelInterface& urdf, const urdf::Link& link, int link_index,
-                         RobotModel& model, const std::string& file);
+void AddJointRecursively(const urdf::ModelInterface& urdf, const urdf::Link& link, int link_index, RobotModel& model,
+                         const std::string& file);
 
 int AddLink(const urdf::Link& link, int parent_joint, RobotModel& model, const std::string& file) {
   const std::string where = file + ": link '" + link.name + "'";
@@ -90,42 +89,43 @@ int AddLink(const urdf::Link& link, int parent_joint, RobotModel& model, const s
   spec.name = link.name;
   spec.parent_joint = parent_joint;
   spec.part = GuessBodyPart(link.name);
-  if (!link.inertial)
-    throw ModelError(where + ": expected an <inertial> element (ODE bodies need mass), got none");
+  if (!link.inertial) throw ModelError(where + ": expected an <inertial> element (ODE bodies need mass), got none");
   const urdf::Inertial& inertial = *link.inertial;
   if (!(inertial.mass > 0.0) || !std::isfinite(inertial.mass))
     throw ModelError(where + ": <mass value>: expected a positive finite mass in kg, got " +
                      std::to_string(inertial.mass));
   const Eigen::Isometry3d T_LI = ToIsometry(inertial.origin);
   Eigen::Matrix3d I_I;
-  I_I << inertial.ixx, inertial.ixy, inertial.ixz, inertial.ixy, inertial.iyy, inertial.iyz,
-      inertial.ixz, inertial.iyz, inertial.izz;
+  I_I << inertial.ixx, inertial.ixy, inertial.ixz, inertial.ixy, inertial.iyy, inertial.iyz, inertial.ixz, inertial.iyz,
+      inertial.izz;
   if (!I_I.allFinite()) throw ModelError(where + ": <inertia>: expected finite values");
   spec.mass_kg = inertial.mass;
   spec.p_LC = T_LI.translation();
   spec.I_C = T_LI.linear() * I_I * T_LI.linear().transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(spec.I_C);
   if (eig.eigenvalues().minCoeff() <= 0.0)
-    throw ModelError(where + ": <inertia>: expected a positive definite inertia matrix, got "
-                     "smallest principal moment " + std::to_string(eig.eigenvalues().minCoeff()));
+    throw ModelError(where +
+                     ": <inertia>: expected a positive definite inertia matrix, got "
+                     "smallest principal moment " +
+                     std::to_string(eig.eigenvalues().minCoeff()));
   for (size_t i = 0; i < link.collision_array.size(); ++i) {
     const auto& c = link.collision_array[i];
     if (!c || !c->geometry) continue;
-    spec.collisions.push_back(ConvertGeometry(*c->geometry, c->origin, c->name == "capsule",
-                                              where + " collision " + std::to_string(i)));
+    spec.collisions.push_back(
+        ConvertGeometry(*c->geometry, c->origin, c->name == "capsule", where + " collision " + std::to_string(i)));
   }
   for (size_t i = 0; i < link.visual_array.size(); ++i) {
     const auto& v = link.visual_array[i];
     if (!v || !v->geometry) continue;
-    spec.visuals.push_back(ConvertGeometry(*v->geometry, v->origin, v->name == "capsule",
-                                           where + " visual " + std::to_string(i)));
+    spec.visuals.push_back(
+        ConvertGeometry(*v->geometry, v->origin, v->name == "capsule", where + " visual " + std::to_string(i)));
   }
   model.links.push_back(std::move(spec));
   return static_cast<int>(model.links.size()) - 1;
 }
 
-void AddJointRecursively(const urdf::ModelInterface& urdf, const urdf::Link& link, int link_index,
-                         RobotModel& model, const std::string& file) {
+void AddJointRecursively(const urdf::ModelInterface& urdf, const urdf::Link& link, int link_index, RobotModel& model,
+                         const std::string& file) {
   for (const auto& joint : link.child_joints) {
     const std::string where = file + ": joint '" + joint->name + "'";
     JointSpec spec;
@@ -138,8 +138,7 @@ void AddJointRecursively(const urdf::ModelInterface& urdf, const urdf::Link& lin
       case urdf::Joint::CONTINUOUS: spec.type = JointType::kContinuous; break;
       case urdf::Joint::FIXED: spec.type = JointType::kFixed; break;
       default: {
-        static const char* names[] = {"unknown", "revolute", "continuous", "prismatic",
-                                      "floating", "planar", "fixed"};
+        static const char* names[] = {"unknown", "revolute", "continuous", "prismatic", "floating", "planar", "fixed"};
         const int t = static_cast<int>(joint->type);
         throw ModelError(where + ": type: expected revolute, continuous or fixed, got " +
                          std::string(t >= 0 && t < 7 ? names[t] : "unknown"));
@@ -147,17 +146,15 @@ void AddJointRecursively(const urdf::ModelInterface& urdf, const urdf::Link& lin
     }
     if (spec.type != JointType::kFixed) {
       Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
-      if (!Finite(axis) || axis.norm() < 1e-9)
-        throw ModelError(where + ": axis: expected a non-zero finite vector");
+      if (!Finite(axis) || axis.norm() < 1e-9) throw ModelError(where + ": axis: expected a non-zero finite vector");
       spec.axis_J = axis.normalized();
       if (spec.type == JointType::kRevolute) {
-        if (!joint->limits)
-          throw ModelError(where + ": expected a <limit> element for a revolute joint, got none");
+        if (!joint->limits) throw ModelError(where + ": expected a <limit> element for a revolute joint, got none");
         spec.lower_rad = joint->limits->lower;
         spec.upper_rad = joint->limits->upper;
         if (!(spec.lower_rad <= spec.upper_rad))
-          throw ModelError(where + ": limit: expected lower <= upper, got " +
-                           std::to_string(spec.lower_rad) + " > " + std::to_string(spec.upper_rad));
+          throw ModelError(where + ": limit: expected lower <= upper, got " + std::to_string(spec.lower_rad) + " > " +
+                           std::to_string(spec.upper_rad));
       }
       if (joint->limits) {
         spec.velocity_limit_radps = joint->limits->velocity;
@@ -208,8 +205,7 @@ int RobotModel::FindActuated(const std::string& n) const {
 std::vector<Eigen::Isometry3d> RobotModel::LinkPosesInRoot(const std::vector<double>& q) const {
   std::vector<Eigen::Isometry3d> T(links.size(), Eigen::Isometry3d::Identity());
   std::vector<double> joint_q(joints.size(), 0.0);
-  for (size_t i = 0; i < actuated_joints.size() && i < q.size(); ++i)
-    joint_q[actuated_joints[i]] = q[i];
+  for (size_t i = 0; i < actuated_joints.size() && i < q.size(); ++i) joint_q[actuated_joints[i]] = q[i];
   for (size_t j = 0; j < joints.size(); ++j)
     T[joints[j].child_link] = T[joints[j].parent_link] * JointMotion(joints[j], joint_q[j]);
   return T;

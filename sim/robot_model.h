@@ -21,7 +21,7 @@ class ModelError : public std::runtime_error {
 
 struct CollisionShape {
   ShapeKind kind = ShapeKind::kBox;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // same layout as SceneShape::size
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();          // same layout as SceneShape::size
   Eigen::Isometry3d T_LS = Eigen::Isometry3d::Identity();  // shape frame in link frame
 };
 
@@ -31,9 +31,9 @@ struct LinkSpec {
   Eigen::Vector3d p_LC = Eigen::Vector3d::Zero();  // centre of mass in the link frame
   Eigen::Matrix3d I_C = Eigen::Matrix3d::Zero();   // inertia about the COM, link-frame axes
   std::vector<CollisionShape> collisions;
-  std::vector<CollisionShape> visuals;             // drawn only; empty falls back to collisions
+  std::vector<CollisionShape> visuals;  // drawn only; empty falls back to collisions
   BodyPart part = BodyPart::kOther;
-  int parent_joint = -1;                           // -1 for the root link
+  int parent_joint = -1;  // -1 for the root link
 };
 
 enum class JointType { kRevolute, kContinuous, kFixed };
@@ -52,10 +52,10 @@ struct JointSpec {
 
 struct RobotModel {
   std::string name;
-  std::string source;                  // file it came from, for messages
-  std::vector<LinkSpec> links;         // links[0] is the root
-  std::vector<JointSpec> joints;       // in tree order: a parent link precedes its children
-  std::vector<int> actuated_joints;    // indices into joints of the revolute/continuous ones
+  std::string source;                // file it came from, for messages
+  std::vector<LinkSpec> links;       // links[0] is the root
+  std::vector<JointSpec> joints;     // in tree order: a parent link precedes its children
+  std::vector<int> actuated_joints;  // indices into joints of the revolute/continuous ones
   double total_mass_kg = 0.0;
 
   // Index of the named link or joint, or -1.

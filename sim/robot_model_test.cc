@@ -68,17 +68,14 @@ struct LimitRow {
   int sign;
 };
 const LimitRow kLimits[] = {
-    {"HeadYaw", -120, 120, 1},        {"HeadPitch", -45, 45, -1},
-    {"LShoulderPitch", -120, 120, -1}, {"RShoulderPitch", -120, 120, -1},
-    {"LShoulderRoll", -1, 95, 1},     {"RShoulderRoll", -95, 1, 1},
-    {"LElbowYaw", -120, 120, 1},      {"RElbowYaw", -120, 120, 1},
-    {"LElbowRoll", -90, 1, 1},        {"RElbowRoll", -1, 90, 1},
-    {"LHipYawPitch", -90, 1, 1},      {"RHipYawPitch", -90, 1, 1},
-    {"LHipRoll", -25, 45, 1},         {"RHipRoll", -45, 25, 1},
-    {"LHipPitch", -25, 100, -1},      {"RHipPitch", -25, 100, -1},
-    {"LKneePitch", -130, 1, -1},      {"RKneePitch", -130, 1, -1},
-    {"LAnklePitch", -45, 75, -1},     {"RAnklePitch", -45, 75, -1},
-    {"LAnkleRoll", -45, 25, 1},       {"RAnkleRoll", -25, 45, 1},
+    {"HeadYaw", -120, 120, 1},         {"HeadPitch", -45, 45, -1},   {"LShoulderPitch", -120, 120, -1},
+    {"RShoulderPitch", -120, 120, -1}, {"LShoulderRoll", -1, 95, 1}, {"RShoulderRoll", -95, 1, 1},
+    {"LElbowYaw", -120, 120, 1},       {"RElbowYaw", -120, 120, 1},  {"LElbowRoll", -90, 1, 1},
+    {"RElbowRoll", -1, 90, 1},         {"LHipYawPitch", -90, 1, 1},  {"RHipYawPitch", -90, 1, 1},
+    {"LHipRoll", -25, 45, 1},          {"RHipRoll", -45, 25, 1},     {"LHipPitch", -25, 100, -1},
+    {"RHipPitch", -25, 100, -1},       {"LKneePitch", -130, 1, -1},  {"RKneePitch", -130, 1, -1},
+    {"LAnklePitch", -45, 75, -1},      {"RAnklePitch", -45, 75, -1}, {"LAnkleRoll", -45, 25, 1},
+    {"RAnkleRoll", -25, 45, 1},
 };
 
 TEST(RobotModelTest, LimitsSpeedsAndEffortMatchReference) {
@@ -202,7 +199,8 @@ TEST(RobotModelBadInputTest, UnsupportedJointTypes) {
     const std::string joint = std::string("<joint name=\"j\" type=\"") + type +
                               "\"><parent link=\"a\"/><child link=\"b\"/>"
                               "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
-    ExpectModelError(Robot(Link("a") + Link("b") + joint), std::string("joint 'j': type: expected revolute, continuous or fixed, got ") + type);
+    ExpectModelError(Robot(Link("a") + Link("b") + joint),
+                     std::string("joint 'j': type: expected revolute, continuous or fixed, got ") + type);
   }
 }
 
@@ -213,8 +211,10 @@ TEST(RobotModelBadInputTest, MeshGeometry) {
 
 TEST(RobotModelBadInputTest, CapsuleConventionIsHonoured) {
   const RobotModel m = ParseRobotModel(
-      Robot(Link("a", "<collision name=\"capsule\"><geometry><cylinder radius=\"0.1\" length=\"0.3\"/></geometry></collision>"
-                      "<collision><geometry><cylinder radius=\"0.2\" length=\"0.5\"/></geometry></collision>")),
+      Robot(
+          Link("a",
+               "<collision name=\"capsule\"><geometry><cylinder radius=\"0.1\" length=\"0.3\"/></geometry></collision>"
+               "<collision><geometry><cylinder radius=\"0.2\" length=\"0.5\"/></geometry></collision>")),
       "test.urdf");
   ASSERT_EQ(m.links[0].collisions.size(), 2u);
   EXPECT_EQ(m.links[0].collisions[0].kind, ShapeKind::kCapsule);

@@ -20,10 +20,10 @@ struct SceneShape {
   // Sphere: size[0] = radius. Capsule and cylinder: size[0] = radius, size[1] = length of
   // the cylindrical part along the local z axis (a capsule adds a hemisphere at each end).
   std::array<double, 3> size{0.0, 0.0, 0.0};
-  std::array<double, 3> p_WS{0.0, 0.0, 0.0};        // shape centre
-  std::array<double, 4> q_WS{1.0, 0.0, 0.0, 0.0};   // orientation quaternion (w, x, y, z)
+  std::array<double, 3> p_WS{0.0, 0.0, 0.0};       // shape centre
+  std::array<double, 4> q_WS{1.0, 0.0, 0.0, 0.0};  // orientation quaternion (w, x, y, z)
   BodyPart part = BodyPart::kOther;
-  std::string link_name;                            // URDF link the shape belongs to
+  std::string link_name;  // URDF link the shape belongs to
 };
 
 // Optional walk overlays, all in the world frame.
@@ -33,7 +33,8 @@ struct SceneOverlay {
   std::vector<std::array<double, 3>> zmp_trace;          // recent ZMP positions (z = 0)
   int support_foot = -1;                                 // -1 none, 0 left, 1 right
   std::array<double, 3> support_foot_p_W{0.0, 0.0, 0.0};
-  std::string phase;  // the walk phase as walk::ToString names it: "Idle", "Initialize", "SingleSupport", "DoubleSupport"
+  std::string
+      phase;  // the walk phase as walk::ToString names it: "Idle", "Initialize", "SingleSupport", "DoubleSupport"
   double speed_x_mps = 0.0;
 };
 

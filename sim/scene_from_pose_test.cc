@@ -30,8 +30,8 @@ constexpr double kSimSparkPositionTolerance_m = 5e-4;
 constexpr double kSimSparkOrientationTolerance = 1e-5;
 
 std::shared_ptr<const RobotModel> Nao(int type) {
-  return std::make_shared<const RobotModel>(LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" +
-                                                           std::to_string(type) + ".urdf"));
+  return std::make_shared<const RobotModel>(
+      LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" + std::to_string(type) + ".urdf"));
 }
 
 // A pose away from zero on every limb, so a joint mapped to the wrong link or turning the

@@ -85,8 +85,7 @@ void Perceive(const SensorModelSettings& settings, const SensedState& sensed, Se
   const Eigen::Vector3d w_T = R_WT.transpose() * sensed.w_WT;
   const Eigen::Vector3d a_W = (sensed.v_WT - state.previous_v_WT) / settings.step_s;
   state.previous_v_WT = sensed.v_WT;
-  const Eigen::Vector3d specific_force_T =
-      R_WT.transpose() * (a_W - Eigen::Vector3d(0, 0, settings.gravity_mps2));
+  const Eigen::Vector3d specific_force_T = R_WT.transpose() * (a_W - Eigen::Vector3d(0, 0, settings.gravity_mps2));
   Eigen::Vector3d accel_T = specific_force_T;
   if (simspark) std::swap(accel_T, state.accel_before_step_T);
   for (int k = 0; k < 3; ++k) {

@@ -28,14 +28,14 @@ struct FootSensor {
 
 struct SensorReadings {
   double time_s = 0.0;
-  std::vector<double> joint_angle_rad;    // per actuated joint, model order
+  std::vector<double> joint_angle_rad;  // per actuated joint, model order
   // Timing::kSimSpark: (this angle - the previous perceived angle) / step, as an agent computes
   // it (SimSpark sends no rates). Timing::kIdeal: the true rate.
   std::vector<double> joint_rate_radps;
-  Eigen::Vector3d gyro_T = Eigen::Vector3d::Zero();   // torso angular velocity, torso frame
+  Eigen::Vector3d gyro_T = Eigen::Vector3d::Zero();  // torso angular velocity, torso frame
   // Specific force incl. gravity, torso frame; one cycle older than the rest in kSimSpark.
   Eigen::Vector3d accel_T = Eigen::Vector3d::Zero();
-  std::array<FootSensor, 2> feet;                     // [left, right]
+  std::array<FootSensor, 2> feet;  // [left, right]
 };
 
 // The sensors' Gaussian noise: splitmix64 seeding, then a 64-bit xorshift* stream with
@@ -62,7 +62,7 @@ struct SensorModelSettings {
   bool quantize_like_simspark = true;  // SensorConfig::quantize_like_simspark
   SensorNoise noise;
   double step_s = 0.02;
-  double gravity_mps2 = -9.81;         // along world z
+  double gravity_mps2 = -9.81;  // along world z
 };
 SensorModelSettings SensorModelSettingsOf(const WorldConfig& config);
 
@@ -76,8 +76,8 @@ struct FootContactForce {
 // The true state the sensors sense, after a step (or a beam).
 struct SensedState {
   double time_s = 0.0;
-  std::vector<double> joint_angle_rad;   // per actuated joint, model order
-  std::vector<double> joint_rate_radps;  // true rates; read in Timing::kIdeal only
+  std::vector<double> joint_angle_rad;                 // per actuated joint, model order
+  std::vector<double> joint_rate_radps;                // true rates; read in Timing::kIdeal only
   Eigen::Matrix3d R_WT = Eigen::Matrix3d::Identity();  // torso orientation
   Eigen::Vector3d w_WT = Eigen::Vector3d::Zero();      // torso angular velocity, world frame
   Eigen::Vector3d v_WT = Eigen::Vector3d::Zero();      // torso COM velocity, world frame
@@ -90,8 +90,8 @@ struct SensedState {
 // Everything the sensors carry from one perception to the next.
 struct SensorState {
   SensorReadings readings;  // the latest perception; a foot whose contacts carry no force keeps it
-  std::vector<double> previous_perceived_angle_rad;  // SimSpark timing: for the joint rates
-  Eigen::Vector3d previous_v_WT = Eigen::Vector3d::Zero();  // for the acceleration
+  std::vector<double> previous_perceived_angle_rad;               // SimSpark timing: for the joint rates
+  Eigen::Vector3d previous_v_WT = Eigen::Vector3d::Zero();        // for the acceleration
   Eigen::Vector3d accel_before_step_T = Eigen::Vector3d::Zero();  // SimSpark's stale ACC
   NoiseSource noise{0};
 };

@@ -157,7 +157,8 @@ std::vector<double> Flatten(const SensorReadings& r) {
 TEST(SensorModelTest, NoiseIsDeterminedByTheSeedAndTheSavedState) {
   SensedState sensed = AtRest();
   sensed.contacts = {{0, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 20)}};
-  SensorState a = InitialSensorState(kJoints, 7), b = InitialSensorState(kJoints, 7), c = InitialSensorState(kJoints, 8);
+  SensorState a = InitialSensorState(kJoints, 7), b = InitialSensorState(kJoints, 7),
+              c = InitialSensorState(kJoints, 8);
   for (int k = 0; k < 10; ++k) {
     Perceive(Noisy(), sensed, a);
     Perceive(Noisy(), sensed, b);

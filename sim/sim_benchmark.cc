@@ -11,8 +11,8 @@ namespace naowalk::sim {
 namespace {
 
 std::shared_ptr<const RobotModel> Nao() {
-  static auto model = std::make_shared<const RobotModel>(
-      LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type0.urdf"));
+  static auto model =
+      std::make_shared<const RobotModel>(LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type0.urdf"));
   return model;
 }
 

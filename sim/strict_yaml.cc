@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -54,9 +54,7 @@ std::string YamlReader::Where(const std::string& key) const {
   return file_ + ": " + (path_.empty() ? key : path_ + "." + key);
 }
 
-bool YamlReader::Has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined();
-}
+bool YamlReader::Has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
 
 YAML::Node YamlReader::Get(const std::string& key) {
   known_.insert(key);
@@ -150,9 +148,12 @@ void YamlReader::Read(const std::string& key, bool& value) {
   const YAML::Node n = Get(key);
   if (!n.IsDefined()) return;
   const std::string s = n.IsScalar() ? n.Scalar() : "";
-  if (s == "true") value = true;
-  else if (s == "false") value = false;
-  else Fail(key, "true or false", n);
+  if (s == "true")
+    value = true;
+  else if (s == "false")
+    value = false;
+  else
+    Fail(key, "true or false", n);
 }
 
 void YamlReader::Read(const std::string& key, std::string& value, const std::vector<std::string>& allowed) {
@@ -186,8 +187,8 @@ void YamlReader::Read(const std::string& key, std::vector<std::string>& value) {
 void YamlReader::Read(const std::string& key, std::vector<double>& value, size_t size, double min, double max) {
   const YAML::Node n = Get(key);
   if (!n.IsDefined()) return;
-  const std::string expected = "a sequence of " + std::to_string(size) + " numbers in [" + FormatDouble(min) +
-                               ", " + FormatDouble(max) + "]";
+  const std::string expected =
+      "a sequence of " + std::to_string(size) + " numbers in [" + FormatDouble(min) + ", " + FormatDouble(max) + "]";
   if (!n.IsSequence() || n.size() != size) Fail(key, expected, n);
   std::vector<double> out;
   for (const auto& item : n) {

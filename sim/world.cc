@@ -221,16 +221,16 @@ struct World::Impl {
   dThreadingImplementationID threading = nullptr;
   bool ode_failed = false;  // ODE raised an error inside a step (see ~World)
 
-  std::vector<dBodyID> bodies;                 // per link
-  std::vector<dJointID> joints;                // per model joint
+  std::vector<dBodyID> bodies;   // per link
+  std::vector<dJointID> joints;  // per model joint
   // Ideal timing: the in-world servo's targets. SimSpark timing: the velocities received this
   // cycle (velocity_command) and those received one cycle earlier, which act in this step.
   std::vector<double> target_angle, target_velocity, velocity_command, velocity_in_flight;
   Eigen::Vector3d extra_torso_force = Eigen::Vector3d::Zero();
   int torso_link = 0;
   std::array<int, 2> foot_link{-1, -1};
-  std::vector<int> foot_of_link;               // per link: 0 left, 1 right, -1 none
-  std::vector<dGeomID> geoms;                  // the robot's geoms; each one's data is its index
+  std::vector<int> foot_of_link;  // per link: 0 left, 1 right, -1 none
+  std::vector<dGeomID> geoms;     // the robot's geoms; each one's data is its index
 
   // SimSpark's auto-disable, done here rather than by ODE so that its countdowns can be saved:
   // ODE's own (dInternalHandleAutoDisabling, one velocity sample) step for step, run just before
@@ -280,9 +280,7 @@ struct World::Impl {
     }
   }
 
-  static void NearCallback(void* data, dGeomID a, dGeomID b) {
-    static_cast<Impl*>(data)->Collide(a, b);
-  }
+  static void NearCallback(void* data, dGeomID a, dGeomID b) { static_cast<Impl*>(data)->Collide(a, b); }
 
   void Collide(dGeomID a, dGeomID b) {
     dBodyID body_a = dGeomGetBody(a), body_b = dGeomGetBody(b);
@@ -331,8 +329,7 @@ World::World(std::shared_ptr<const RobotModel> model, const WorldConfig& config,
     dWorldSetContactSurfaceLayer(m.world, p.contact_surface_layer_m);
     dWorldSetQuickStepNumIterations(m.world, p.quickstep_iterations);
     m.threading = dThreadingAllocateSelfThreadedImplementation();
-    dWorldSetStepThreadingImplementation(m.world, dThreadingImplementationGetFunctions(m.threading),
-                                         m.threading);
+    dWorldSetStepThreadingImplementation(m.world, dThreadingImplementationGetFunctions(m.threading), m.threading);
     m.space = dHashSpaceCreate(nullptr);
     m.robot_space = dHashSpaceCreate(nullptr);
     dSpaceSetCleanup(m.robot_space, 1);
@@ -354,8 +351,8 @@ World::World(std::shared_ptr<const RobotModel> model, const WorldConfig& config,
       dBodyID body = dBodyCreate(m.world);
       dBodySetData(body, reinterpret_cast<void*>(static_cast<intptr_t>(i)));
       dMass mass;
-      dMassSetParameters(&mass, link.mass_kg, 0, 0, 0, link.I_C(0, 0), link.I_C(1, 1), link.I_C(2, 2),
-                         link.I_C(0, 1), link.I_C(0, 2), link.I_C(1, 2));
+      dMassSetParameters(&mass, link.mass_kg, 0, 0, 0, link.I_C(0, 0), link.I_C(1, 1), link.I_C(2, 2), link.I_C(0, 1),
+                         link.I_C(0, 2), link.I_C(1, 2));
       dBodySetMass(body, &mass);
       const Eigen::Vector3d p_com = T_root_L[i] * link.p_LC;
       dBodySetPosition(body, p_com.x(), p_com.y(), p_com.z());
@@ -464,8 +461,10 @@ World::~World() {
   if (m.robot_space) dSpaceDestroy(m.robot_space);
   if (m.space) dSpaceDestroy(m.space);
   if (m.world) dWorldDestroy(m.world);
-  if (m.threading && m.ode_failed) KeepUntilExit(m.threading);
-  else if (m.threading) dThreadingFreeImplementation(m.threading);
+  if (m.threading && m.ode_failed)
+    KeepUntilExit(m.threading);
+  else if (m.threading)
+    dThreadingFreeImplementation(m.threading);
 }
 
 void World::SetJointTargets(const std::vector<double>& angle_rad, const std::vector<double>& velocity_radps) {
@@ -489,8 +488,7 @@ void World::StepPhysicsOnly(bool with_contacts) {
   if (dead_) return;
   try {
     m.record_contacts = false;
-    if (with_contacts)
-      dSpaceCollide2(reinterpret_cast<dGeomID>(m.robot_space), m.ground, &m, &Impl::NearCallback);
+    if (with_contacts) dSpaceCollide2(reinterpret_cast<dGeomID>(m.robot_space), m.ground, &m, &Impl::NearCallback);
     m.AutoDisable(config_.physics.step_s);
     dWorldStep(m.world, config_.physics.step_s);
     dJointGroupEmpty(m.contacts);
@@ -857,8 +855,10 @@ void World::RestoreState(const WorldState& s) {
       dBodySetAngularVel(body, b.w_W[0], b.w_W[1], b.w_W[2]);
       dBodySetForce(body, b.force_W[0], b.force_W[1], b.force_W[2]);
       dBodySetTorque(body, b.torque_W[0], b.torque_W[1], b.torque_W[2]);
-      if (b.enabled) dBodyEnable(body);
-      else dBodyDisable(body);
+      if (b.enabled)
+        dBodyEnable(body);
+      else
+        dBodyDisable(body);
       m.steps_left[i] = b.auto_disable_steps_left;
       m.time_left_s[i] = b.auto_disable_time_left_s;
     }

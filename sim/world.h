@@ -25,10 +25,10 @@ namespace naowalk::sim {
 
 enum class StepStatus {
   kOk,
-  kFell,         // torso below the fall height or tilted past the fall limit (sticky)
-  kNonFinite,    // a body position or velocity became NaN or Inf: the world is dead
-  kOdeError,     // ODE reported an internal error or failed assertion: the world is dead
-  kBadCommand,   // a joint command was not finite; the previous command was kept
+  kFell,        // torso below the fall height or tilted past the fall limit (sticky)
+  kNonFinite,   // a body position or velocity became NaN or Inf: the world is dead
+  kOdeError,    // ODE reported an internal error or failed assertion: the world is dead
+  kBadCommand,  // a joint command was not finite; the previous command was kept
 };
 const char* ToString(StepStatus status);
 
@@ -36,9 +36,9 @@ const char* ToString(StepStatus status);
 struct GroundTruth {
   double time_s = 0.0;
   Eigen::Isometry3d T_WT = Eigen::Isometry3d::Identity();  // torso link pose
-  Eigen::Vector3d v_WT = Eigen::Vector3d::Zero();           // torso COM linear velocity
-  Eigen::Vector3d w_WT = Eigen::Vector3d::Zero();           // torso angular velocity
-  Eigen::Vector3d p_WCom = Eigen::Vector3d::Zero();         // whole-body COM
+  Eigen::Vector3d v_WT = Eigen::Vector3d::Zero();          // torso COM linear velocity
+  Eigen::Vector3d w_WT = Eigen::Vector3d::Zero();          // torso angular velocity
+  Eigen::Vector3d p_WCom = Eigen::Vector3d::Zero();        // whole-body COM
   std::array<Eigen::Isometry3d, 2> T_WF{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
 };
 

@@ -18,23 +18,23 @@ enum class Stepper {
 };
 
 struct PhysicsConfig {
-  double step_s = 0.02;             // control period; one dWorldStep per period in SimSpark
-  int substeps = 1;                 // option: split each period into this many ODE steps
+  double step_s = 0.02;  // control period; one dWorldStep per period in SimSpark
+  int substeps = 1;      // option: split each period into this many ODE steps
   Stepper stepper = Stepper::kWorldStep;
-  int quickstep_iterations = 20;    // QuickStep only
+  int quickstep_iterations = 20;  // QuickStep only
   double gravity_mps2 = -9.81;
   double world_cfm = 1e-5;
-  double world_erp = 0.2;           // ODE default; SimSpark does not set it
-  bool auto_disable = true;         // SimSpark enables ODE auto-disable (default thresholds)
+  double world_erp = 0.2;    // ODE default; SimSpark does not set it
+  bool auto_disable = true;  // SimSpark enables ODE auto-disable (default thresholds)
   double contact_surface_layer_m = 0.001;
   int max_contacts_per_pair = 4;
   double contact_mu = std::numeric_limits<double>::infinity();
-  double contact_soft_erp = 0.4;    // foot/body-ground mix of 0.6 (robot) and 0.2 (ground)
+  double contact_soft_erp = 0.4;  // foot/body-ground mix of 0.6 (robot) and 0.2 (ground)
   double contact_soft_cfm = 1e-4;
-  double contact_slip = 5e-3;       // force-dependent slip, both directions
-  double linear_drag = 0.01;        // force = -k v on every body
-  double angular_drag = 0.01;       // torque = -k w on every body
-  bool self_collision = false;      // SimSpark disables collisions inside a robot
+  double contact_slip = 5e-3;   // force-dependent slip, both directions
+  double linear_drag = 0.01;    // force = -k v on every body
+  double angular_drag = 0.01;   // torque = -k w on every body
+  bool self_collision = false;  // SimSpark disables collisions inside a robot
   double joint_stop_erp = 0.8;
   double joint_stop_cfm = 1e-8;
   double joint_cfm = 1e-8;

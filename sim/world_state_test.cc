@@ -19,8 +19,8 @@ namespace {
 std::shared_ptr<const RobotModel> Nao(int type = 0) {
   static std::shared_ptr<const RobotModel> models[5];
   if (!models[type])
-    models[type] = std::make_shared<const RobotModel>(LoadRobotModel(
-        std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" + std::to_string(type) + ".urdf"));
+    models[type] = std::make_shared<const RobotModel>(
+        LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" + std::to_string(type) + ".urdf"));
   return models[type];
 }
 
@@ -129,7 +129,7 @@ TEST(WorldStateTest, RestoredWorldsRepeatTheFutureBitForBit) {
     EXPECT_EQ(RunTicks(world, again, kBefore, kAfter), original) << "same world";
 
     World fresh(Nao(), Noisy(timing), 7);  // another noise seed: the state brings its own stream
-    const WorldState copy = saved;          // a copy restores as well
+    const WorldState copy = saved;         // a copy restores as well
     fresh.RestoreState(copy);
     ExpectSameBodies(fresh.SaveState(), saved);
     Agent forked = saved_agent;

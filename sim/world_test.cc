@@ -19,8 +19,8 @@ constexpr double kWeight = 4.6071 * 9.81;  // 45.196 N
 std::shared_ptr<const RobotModel> Nao(int type = 0) {
   static std::shared_ptr<const RobotModel> models[5];
   if (!models[type])
-    models[type] = std::make_shared<const RobotModel>(LoadRobotModel(
-        std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" + std::to_string(type) + ".urdf"));
+    models[type] = std::make_shared<const RobotModel>(
+        LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" + std::to_string(type) + ".urdf"));
   return models[type];
 }
 
@@ -104,7 +104,7 @@ TEST(WorldTest, VelocityCommandsMoveAtTheCommandedRate) {
   std::vector<double> v(world.model().actuated_joints.size(), 0.0);
   v[head] = 0.5;
   world.SetJointVelocityCommands(v);
-  for (int k = 0; k < 51; ++k) world.Step();  // the first step still runs the command before
+  for (int k = 0; k < 51; ++k) world.Step();                      // the first step still runs the command before
   EXPECT_NEAR(world.sensors().joint_angle_rad[head], 0.5, 0.02);  // 0.5 rad/s for 1 s
 }
 
@@ -134,7 +134,7 @@ TEST(WorldTest, ACommandFirstActsOneCycleAfterItIsSent) {
     world.Step();
     const double q_t2 = world.sensors().joint_angle_rad[head];
     if (timing == Timing::kSimSpark) {
-      EXPECT_NEAR(q_t1 - q_t, 0.0, 2e-4);   // 2e-4 rad: about one rounding step of 0.01 deg
+      EXPECT_NEAR(q_t1 - q_t, 0.0, 2e-4);  // 2e-4 rad: about one rounding step of 0.01 deg
       EXPECT_NEAR(q_t2 - q_t, 0.04, 2e-4);
     } else {
       EXPECT_NEAR(q_t1 - q_t, 0.04, 2e-3);
@@ -184,7 +184,7 @@ TEST(WorldTest, DropFromTenCentimetresSettles) {
   }
   EXPECT_TRUE(status == StepStatus::kOk || status == StepStatus::kFell) << ToString(status);
   EXPECT_FALSE(world.dead());
-  EXPECT_LT(max_speed, 3.0);  // free fall from 0.1 m reaches 1.4 m/s; no explosion
+  EXPECT_LT(max_speed, 3.0);                          // free fall from 0.1 m reaches 1.4 m/s; no explosion
   EXPECT_LT(world.ground_truth().v_WT.norm(), 0.05);  // settled after 3 s
   EXPECT_GT(world.ground_truth().T_WT.translation().z(), 0.0);
 }
@@ -318,7 +318,9 @@ TEST(WorldDeterminismTest, SensorsAndSleepRepeatTheRunsRecordedBeforeTheSensorMo
   const struct {
     uint64_t hash;
     int still_ticks;
-  } recorded[4] = {{0xc5ec224ae6f15f5eull, 184}, {0x4f6755440741ff71ull, 0}, {0x3b9356ebd1fa1507ull, 189},
+  } recorded[4] = {{0xc5ec224ae6f15f5eull, 184},
+                   {0x4f6755440741ff71ull, 0},
+                   {0x3b9356ebd1fa1507ull, 189},
                    {0x702b3c21cdcb3bf5ull, 194}};
   for (int c = 0; c < 4; ++c) {
     SCOPED_TRACE(c);

@@ -159,7 +159,8 @@ TEST(AgentPerception, RecordedStandingEqualsTheWorldStandingType0) {
   // Joint angles: the commanded zero pose, in both, to the rounding.
   for (size_t i = 0; i < server.joint_angle_rad.size(); ++i) {
     EXPECT_NEAR(Deg(server.joint_angle_rad[i]), 0.0, 2 * kHalfDecimal) << robot.joints[i].name;
-    EXPECT_NEAR(Deg(server.joint_angle_rad[i]), Deg(world.joint_angle_rad[i]), 2 * kHalfDecimal) << robot.joints[i].name;
+    EXPECT_NEAR(Deg(server.joint_angle_rad[i]), Deg(world.joint_angle_rad[i]), 2 * kHalfDecimal)
+        << robot.joints[i].name;
   }
 }
 
@@ -195,7 +196,8 @@ TEST(AgentPerception, ToeForceAndCentreGoIntoTheFootFrame) {
   ASSERT_GE(toe_joint, 0);
   // The toe bent down by 30 deg (llj7 = -30 in SimSpark's sign), 10 N on the toe only.
   std::string m = "(time (now 1.00))(GYR (n torso) (rt 0.00 0.00 0.00))(ACC (n torso) (a 0.00 0.00 9.81))";
-  for (const AgentJoint& j : robot.joints) m += "(HJ (n " + j.perceptor + ") (ax " + (j.perceptor == "llj7" ? "-30.00" : "0.00") + "))";
+  for (const AgentJoint& j : robot.joints)
+    m += "(HJ (n " + j.perceptor + ") (ax " + (j.perceptor == "llj7" ? "-30.00" : "0.00") + "))";
   m += "(FRP (n lf1) (c 0.01 0.02 -0.01) (f 0.00 0.00 10.00))";
   const Perception p = ParseOrFail(parser, m);
   sim::SensorReadings s;

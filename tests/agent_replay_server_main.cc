@@ -28,7 +28,10 @@ int main(int argc, char** argv) {
     for (const auto& f : faults)
       if (!std::strcmp(argv[3], f.name)) fault = f.fault, known = true;
     if (!known) {
-      std::fprintf(stderr, "agent_replay_server: FAULT: expected none, silent, disconnect, truncated, malformed or oversized, got \"%s\"\n", argv[3]);
+      std::fprintf(stderr,
+                   "agent_replay_server: FAULT: expected none, silent, disconnect, truncated, malformed or oversized, "
+                   "got \"%s\"\n",
+                   argv[3]);
       return 2;
     }
     at = std::strtoul(argv[4], nullptr, 10);

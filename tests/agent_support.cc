@@ -34,10 +34,14 @@ std::string Unescape(const std::string& text, const std::string& where) {
     }
     if (i + 1 >= text.size()) throw std::runtime_error(where + ": a lone backslash at the end");
     const char c = text[++i];
-    if (c == '\\') out += '\\';
-    else if (c == 'n') out += '\n';
-    else if (c == 'r') out += '\r';
-    else if (c == 't') out += '\t';
+    if (c == '\\')
+      out += '\\';
+    else if (c == 'n')
+      out += '\n';
+    else if (c == 'r')
+      out += '\r';
+    else if (c == 't')
+      out += '\t';
     else if (c == 'x' && i + 2 < text.size()) {
       out += static_cast<char>(std::stoi(text.substr(i + 1, 2), nullptr, 16));
       i += 2;
@@ -79,7 +83,8 @@ bool WriteMessage(int fd, const std::string& payload) {
 bool ReadMessage(int fd, std::string& payload) {
   unsigned char prefix[4];
   if (!ReadAll(fd, reinterpret_cast<char*>(prefix), 4)) return false;
-  const uint32_t length = (uint32_t{prefix[0]} << 24) | (uint32_t{prefix[1]} << 16) | (uint32_t{prefix[2]} << 8) | prefix[3];
+  const uint32_t length =
+      (uint32_t{prefix[0]} << 24) | (uint32_t{prefix[1]} << 16) | (uint32_t{prefix[2]} << 8) | prefix[3];
   if (length > (1u << 20)) return false;
   payload.resize(length);
   return ReadAll(fd, payload.data(), length);
@@ -146,8 +151,7 @@ std::string WritePerception(const std::vector<AgentJoint>& joints, const std::ar
   if (mypos) {
     out += "(See ";
     AppendVector(out, "mypos", mypos->T_WT.translation());
-    Append(out, " (myorien %.2f))",
-           std::atan2(mypos->T_WT.linear()(1, 0), mypos->T_WT.linear()(0, 0)) * kRadToDeg);
+    Append(out, " (myorien %.2f))", std::atan2(mypos->T_WT.linear()(1, 0), mypos->T_WT.linear()(0, 0)) * kRadToDeg);
   }
   for (size_t i = 0; i < joints.size(); ++i) {
     out += "(HJ (n " + joints[i].perceptor + ") ";
@@ -269,8 +273,8 @@ void ReplayServer::Serve() {
     if (next == 0) {
       if (reply != scene) report_.problems.push_back(where + "expected \"" + scene + "\", got \"" + reply + "\"");
     } else if (next == 1) {
-      if (reply.rfind("(init (unum ", 0) != 0 || reply.find("(teamname ") == std::string::npos ||
-          reply.size() < 5 || reply.compare(reply.size() - 5, 5, "(syn)") != 0)
+      if (reply.rfind("(init (unum ", 0) != 0 || reply.find("(teamname ") == std::string::npos || reply.size() < 5 ||
+          reply.compare(reply.size() - 5, 5, "(syn)") != 0)
         report_.problems.push_back(where + "expected (init (unum N)(teamname T))(syn), got \"" + reply + "\"");
     } else if (next == 2) {
       if (reply.rfind("(beam ", 0) != 0 || reply.compare(reply.size() - 5, 5, "(syn)") != 0)

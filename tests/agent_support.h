@@ -55,7 +55,7 @@ struct ReplayReport {
   std::vector<std::string> replies;   // every agent message received, in order
   std::vector<std::string> problems;  // replies that broke the protocol, one line each
   size_t perceptions_sent = 0;
-  bool accepted = false;              // an agent connected
+  bool accepted = false;  // an agent connected
 };
 
 // Listens on 127.0.0.1 (a free port), serves one agent in its own thread: waits for the

@@ -95,8 +95,8 @@ TEST(ScenarioTest, SpeedMapSetsWalkTheirDirection) {
   const struct {
     const char* scenario;
     double readme_mean;
-  } sets[] = {{"map-forward-left", 0.596}, {"map-left", 0.406},  {"map-back-left", 0.579},
-              {"map-backward", 0.609},     {"map-back-right", 0.587}, {"map-right", 0.404},
+  } sets[] = {{"map-forward-left", 0.596},  {"map-left", 0.406},       {"map-back-left", 0.579},
+              {"map-backward", 0.609},      {"map-back-right", 0.587}, {"map-right", 0.404},
               {"map-forward-right", 0.599}, {"map-turn-left", 2.571}};
   for (const auto& set : sets) {
     for (uint64_t seed : {1001u, 1002u}) {
@@ -193,21 +193,25 @@ void ExpectConfigError(const std::function<void()>& f, const std::string& fragme
 }
 
 TEST(ScenarioBadInputTest, BadScenarioAndParamFiles) {
-  ExpectConfigError([] { ParseScenario("seconds: 10\ncommands: []\n", "s.yaml"); }, "s.yaml: commands: expected at least one");
+  ExpectConfigError([] { ParseScenario("seconds: 10\ncommands: []\n", "s.yaml"); },
+                    "s.yaml: commands: expected at least one");
   ExpectConfigError([] { ParseScenario("secs: 10\ncommands:\n  - {at_s: 0, walk: true}\n", "s.yaml"); },
                     "s.yaml: secs: expected one of the keys");
   ExpectConfigError([] { ParseScenario("commands:\n  - {at_s: 0, walk: true, step_x_m: fast}\n", "s.yaml"); },
                     "s.yaml: commands[0].step_x_m: expected one of params, got \"fast\"");
-  ExpectConfigError([] { ParseScenario("commands:\n  - {at_s: 2, walk: true}\n  - {at_s: 1, walk: false}\n", "s.yaml"); },
-                    "commands[1].at_s: expected times in increasing order");
+  ExpectConfigError(
+      [] { ParseScenario("commands:\n  - {at_s: 2, walk: true}\n  - {at_s: 1, walk: false}\n", "s.yaml"); },
+      "commands[1].at_s: expected times in increasing order");
   ExpectConfigError([] { ParseWalkParams("t_ss_s: 0.01\n", "p.yaml"); }, "p.yaml: t_ss_s: expected a number in");
-  ExpectConfigError([] { ParseWalkParams("step_length: 0.05\n", "p.yaml"); }, "p.yaml: step_length: expected one of the keys");
+  ExpectConfigError([] { ParseWalkParams("step_length: 0.05\n", "p.yaml"); },
+                    "p.yaml: step_length: expected one of the keys");
   ExpectConfigError([] { ParseWalkParams("z_swing_m: high\n", "p.yaml"); }, "p.yaml: z_swing_m: expected a number");
   ExpectConfigError([] { ParseWalkParams("servo_latency_compensation: 1.5\n", "p.yaml"); },
                     "p.yaml: servo_latency_compensation: expected");
   EXPECT_FALSE(ParseWalkParams("servo_latency_compensation: false\n", "p.yaml").servo_latency_compensation);
   EXPECT_EQ(ParseWalkParams(WalkParamsToYaml(walk::WalkParams{}), "round trip").servo_kp_per_s, 40.0);
-  ExpectConfigError([] { ScenarioPath(kConfigs, "moonwalk"); }, "--scenario: expected one of {backward, forward, lateral");
+  ExpectConfigError([] { ScenarioPath(kConfigs, "moonwalk"); },
+                    "--scenario: expected one of {backward, forward, lateral");
 }
 
 TEST(ScenarioBadInputTest, ObjectiveNeedsOneDirectionOrTurn) {
@@ -333,8 +337,9 @@ TEST_F(ScenarioParamsPathTest, MissingFileNamesTheScenarioAndEveryPathTried) {
                     scenario + ": params: expected a readable walk parameter file, got \"my_walk.yaml\" (tried " +
                         (dir_ / "my_walk.yaml").string() + ", " + kConfigs + "/my_walk.yaml)");
   ExpectConfigError([&] { ParamsPath(ScenarioWithParams("/nonexistent/walk.yaml"), kConfigs); },
-                    scenario + ": params: expected a readable walk parameter file, got \"/nonexistent/walk.yaml\" "
-                               "(tried /nonexistent/walk.yaml)");
+                    scenario +
+                        ": params: expected a readable walk parameter file, got \"/nonexistent/walk.yaml\" "
+                        "(tried /nonexistent/walk.yaml)");
 }
 
 TEST(ScenarioBadInputTest, ShippedFilesAllLoad) {
@@ -355,13 +360,14 @@ TEST(ScenarioTest, PushRecoveryWalkSurvivesOneNewtonSecondFromEverySide) {
   ApplyNoise(LoadNoiseConfig(kConfigs + "/noise_ga.yaml"), config, r.scenario);
   ClosedLoop loop(Nao(), config);
   PaperWalkController controller(*Nao(), r.params);
-  for (const Eigen::Vector3d& direction : {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0),
-                                           Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 1, 0)}) {
+  for (const Eigen::Vector3d& direction :
+       {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 1, 0)}) {
     for (const double impulse_ns : {1.0, 6.0}) {
       Scenario pushed = r.scenario;
       pushed.pushes = {{4.0, direction * impulse_ns / 0.1, 0.1}};
       for (uint64_t seed : {3001u, 3002u}) {
-        SCOPED_TRACE(testing::Message() << "push " << direction.transpose() << " " << impulse_ns << " N s, seed " << seed);
+        SCOPED_TRACE(testing::Message() << "push " << direction.transpose() << " " << impulse_ns << " N s, seed "
+                                        << seed);
         RunOptions options;
         options.seed = seed;
         const RunSummary s = loop.Run(ResolveParamsSteps(pushed, r.params), controller, options);

@@ -25,11 +25,12 @@ const std::vector<JointMapEntry>& JointMap() {
 
 OpenLoopReplay Replay(const std::string& file, const sim::WorldConfig& config = sim::WorldConfig{}) {
   const OpenLoopReplay r = ReplayOpenLoop(LoadRecording(kData + file), Nao(), JointMap(), config);
-  std::printf("%s (%s timing): %d rows, leg angles RMS %.4f deg (max %.3f); landing peak %.1f vs %.1f N; settled foot-force "
-              "sum RMS %.2f N, mean %.2f vs %.2f N\n",
-              file.c_str(), sim::ToString(config.timing), r.rows_compared, r.leg_angle_rms_deg, r.leg_angle_max_error_deg, r.peak_foot_force_sum_n,
-              r.recorded_peak_foot_force_sum_n, r.foot_force_sum_rms_n, r.foot_force_sum_mean_n,
-              r.recorded_foot_force_sum_mean_n);
+  std::printf(
+      "%s (%s timing): %d rows, leg angles RMS %.4f deg (max %.3f); landing peak %.1f vs %.1f N; settled foot-force "
+      "sum RMS %.2f N, mean %.2f vs %.2f N\n",
+      file.c_str(), sim::ToString(config.timing), r.rows_compared, r.leg_angle_rms_deg, r.leg_angle_max_error_deg,
+      r.peak_foot_force_sum_n, r.recorded_peak_foot_force_sum_n, r.foot_force_sum_rms_n, r.foot_force_sum_mean_n,
+      r.recorded_foot_force_sum_mean_n);
   return r;
 }
 
@@ -39,10 +40,11 @@ WalkReplay Walk(const std::string& file, const std::string& params_file, bool co
   params.servo_latency_compensation = compensation;
   const Scenario scenario = LoadScenario(kRoot + "/configs/scenarios/forward.yaml");
   const WalkReplay w = ReplayWalk(LoadRecording(kData + file), Nao(), JointMap(), params, scenario, sim::WorldConfig{});
-  std::printf("%s: fell %d at %.2f s (SimSpark %d at %.2f s), %.2f m (SimSpark %.2f m); first %.1f s: leg angles "
-              "RMS %.2f deg, progress within %.3f m\n",
-              file.c_str(), w.fell, w.fall_time_s, w.recorded_fell, w.recorded_fall_time_s, w.distance_x_m,
-              w.recorded_distance_x_m, w.early_s, w.early_leg_angle_rms_deg, w.early_progress_max_error_m);
+  std::printf(
+      "%s: fell %d at %.2f s (SimSpark %d at %.2f s), %.2f m (SimSpark %.2f m); first %.1f s: leg angles "
+      "RMS %.2f deg, progress within %.3f m\n",
+      file.c_str(), w.fell, w.fall_time_s, w.recorded_fell, w.recorded_fall_time_s, w.distance_x_m,
+      w.recorded_distance_x_m, w.early_s, w.early_leg_angle_rms_deg, w.early_progress_max_error_m);
   return w;
 }
 
@@ -55,7 +57,7 @@ TEST(SimSparkFidelityTest, ServoSquatReplayFollowsTheServer) {
   EXPECT_LT(r.leg_angle_rms_deg, 0.01);  // measured 0.0004
   EXPECT_LT(r.leg_angle_max_error_deg, 0.05);
   EXPECT_NEAR(r.peak_foot_force_sum_n, r.recorded_peak_foot_force_sum_n, 2.0);  // 213.6 vs 213.7 N
-  EXPECT_LT(r.foot_force_sum_rms_n, 0.5);  // measured 0.00 N
+  EXPECT_LT(r.foot_force_sum_rms_n, 0.5);                                       // measured 0.00 N
   EXPECT_NEAR(r.foot_force_sum_mean_n, r.recorded_foot_force_sum_mean_n, 0.1);
 }
 
@@ -69,7 +71,7 @@ TEST(SimSparkFidelityTest, StandReplaysFollowTheServer) {
     EXPECT_LT(r.leg_angle_rms_deg, 0.05);  // measured 0.009-0.011
     EXPECT_LT(r.leg_angle_max_error_deg, 0.5);
     EXPECT_NEAR(r.peak_foot_force_sum_n, r.recorded_peak_foot_force_sum_n, 3.0);  // 300.0 vs 299.8 N
-    EXPECT_LT(r.foot_force_sum_rms_n, 0.5);  // measured 0.02 N
+    EXPECT_LT(r.foot_force_sum_rms_n, 0.5);                                       // measured 0.02 N
     EXPECT_NEAR(r.foot_force_sum_mean_n, 45.2, 0.1);
   }
 }

@@ -33,8 +33,10 @@ void WriteAgentConfig(const std::string& log_path, const agent::AgentOptions& o,
       << ", team: " << o.team << ", unum: " << o.unum << ", scene: " << o.scene << ", robot_type: " << o.robot_type
       << "}\nscenario: " << scenario.name << "\nseconds: " << common::FormatDouble(seconds)
       << "\nsettle_s: " << common::FormatDouble(o.settle_s) << "\ntimeout_s: " << common::FormatDouble(o.timeout_s)
-      << "\nbeam: {x_m: " << common::FormatDouble(scenario.start_x_m) << ", y_m: " << common::FormatDouble(scenario.start_y_m)
-      << ", yaw_rad: " << common::FormatDouble(scenario.start_yaw_rad) << "}\nwalk_params:\n" << walk_yaml;
+      << "\nbeam: {x_m: " << common::FormatDouble(scenario.start_x_m)
+      << ", y_m: " << common::FormatDouble(scenario.start_y_m)
+      << ", yaw_rad: " << common::FormatDouble(scenario.start_yaw_rad) << "}\nwalk_params:\n"
+      << walk_yaml;
   common::WriteFileAtomically(log_path + ".config.yaml", out.str());
 }
 

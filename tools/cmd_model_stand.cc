@@ -126,7 +126,7 @@ int RunStand(const CommandLine& a) {
   sim::BeamPose beam;
   beam.joint_angle_rad = StandingPose(*model);
   world.Beam(beam);
-  world.SetJointTargets(beam.joint_angle_rad);  // the ideal timing's in-world servo
+  world.SetJointTargets(beam.joint_angle_rad);               // the ideal timing's in-world servo
   sim::AgentServo servo(*model, sim::AgentServoSettings{});  // SimSpark timing: the agent's
   std::vector<double> velocities;
 

@@ -107,8 +107,7 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
 
   // The experiment: scenario, base parameters, noise (applied as `naowalk walk --noise`).
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
-  const std::string params_path =
-      a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
+  const std::string params_path = a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
   const walk::WalkParams base_params = loop::LoadWalkParams(params_path);
   const std::string noise_path = a.String("noise", configs + "/noise_ga.yaml");
   const loop::NoiseConfig noise = loop::LoadNoiseConfig(noise_path);
@@ -127,7 +126,8 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
   // The walk-tuning problem (tools/optimize/walk_tuning.h): one const model shared by all
   // workers; each worker owns its world and builds a controller per candidate.
   tuning::WalkProblem problem;
-  problem.model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(base_params.robot_type)));
+  problem.model =
+      std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(base_params.robot_type)));
   problem.world = world_config;
   problem.scenario = run_scenario;
   problem.base_params = base_params;
@@ -192,8 +192,10 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
   const walk::WalkParams best_params = tuning::WithGenome(base_params, tuning::GeneNames(config), result.best_genome);
   common::WriteFileAtomically(out_dir + "/best.yaml", loop::WalkParamsToYaml(best_params));
   if (result.best_fitness >= tuning::kInvalidFitness)
-    std::fprintf(stderr, "naowalk optimize: warning: no candidate had valid walk parameters; %s/best.yaml is "
-                 "not a usable parameter file\n", out_dir.c_str());
+    std::fprintf(stderr,
+                 "naowalk optimize: warning: no candidate had valid walk parameters; %s/best.yaml is "
+                 "not a usable parameter file\n",
+                 out_dir.c_str());
 
   common::Summary s;
   s.Add("scenario", scenario.name);

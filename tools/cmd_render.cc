@@ -40,8 +40,8 @@ sim::SceneSnapshot FrameScene(const sim::RobotModel& model, const std::vector<lo
 
 // The row whose time is nearest to t_s (rows are in increasing time).
 size_t NearestRow(const std::vector<loop::RunLogRow>& rows, double t_s) {
-  const auto after = std::lower_bound(rows.begin(), rows.end(), t_s,
-                                      [](const loop::RunLogRow& row, double t) { return row.t_s < t; });
+  const auto after =
+      std::lower_bound(rows.begin(), rows.end(), t_s, [](const loop::RunLogRow& row, double t) { return row.t_s < t; });
   if (after == rows.begin()) return 0;
   const size_t i = static_cast<size_t>(after - rows.begin());
   if (after == rows.end() || t_s - rows[i - 1].t_s <= after->t_s - t_s) return i - 1;
@@ -70,8 +70,7 @@ CommandLine RenderCommandLine() {
 }
 
 int RunRender(const CommandLine& a) {
-  if (!a.Has("video") && !a.Has("frame"))
-    a.Fail("video", "either --video OUT.mp4 or --frame T OUT.png", "neither");
+  if (!a.Has("video") && !a.Has("frame")) a.Fail("video", "either --video OUT.mp4 or --frame T OUT.png", "neither");
   const std::string out_path = a.Has("frame") ? a.Path("frame") : a.String("video", "");
   const double fps = a.Number("fps", 25.0);
   const double frame_time_s = a.Number("frame", 0.0);
@@ -80,8 +79,10 @@ int RunRender(const CommandLine& a) {
 #ifndef NAOWALK_HAVE_RENDER
   (void)fps;
   (void)frame_time_s;
-  throw std::runtime_error("this naowalk was built without the renderer: install OSMesa and libpng "
-                           "(Debian libosmesa6-dev libpng-dev) and rebuild to render " + out_path);
+  throw std::runtime_error(
+      "this naowalk was built without the renderer: install OSMesa and libpng "
+      "(Debian libosmesa6-dev libpng-dev) and rebuild to render " +
+      out_path);
 #else
   render::RenderOptions options;
   const auto size = render::ParseImageSize(a.String("size", "640x480"));
@@ -121,7 +122,8 @@ int RunRender(const CommandLine& a) {
     for (long k = 0; k < frames; ++k) {
       const size_t i = NearestRow(rows, t_first + static_cast<double>(k) / fps);
       writer.AddFrame(renderer.Render(FrameScene(model, rows, i, T_WS)));
-      if ((k + 1) % progress_every == 0) progress.Update("[render] frame %ld/%ld  t=%5.2f s", k + 1, frames, rows[i].t_s);
+      if ((k + 1) % progress_every == 0)
+        progress.Update("[render] frame %ld/%ld  t=%5.2f s", k + 1, frames, rows[i].t_s);
     }
     writer.Close();
     progress.Finish();

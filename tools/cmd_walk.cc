@@ -38,8 +38,7 @@ CommandLine WalkCommandLine() {
 int RunWalk(const CommandLine& a) {
   const std::string configs = DataPath("configs");
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
-  const std::string params_path =
-      a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
+  const std::string params_path = a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
   const walk::WalkParams params = loop::LoadWalkParams(params_path);
   sim::WorldConfig world_config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
   ApplyTimingOption(a, world_config);
@@ -68,9 +67,8 @@ int RunWalk(const CommandLine& a) {
     if (!progress.quiet() && view.time_s >= next_progress_s - 1e-9) {
       next_progress_s += progress_every_s;
       const auto& truth = view.truth;
-      progress.Update("[walk %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(),
-                      view.time_s, truth.T_WT.translation().x(), truth.T_WT.translation().y(),
-                      view.output.telemetry.phase);
+      progress.Update("[walk %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(), view.time_s,
+                      truth.T_WT.translation().x(), truth.T_WT.translation().y(), view.output.telemetry.phase);
     }
   };
   const auto start = std::chrono::steady_clock::now();

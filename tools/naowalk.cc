@@ -44,8 +44,8 @@ std::string Usage() {
 
 int main(int argc, char** argv) {
   using namespace naowalk;
-  const bool help = argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
-                                  !std::strcmp(argv[1], "help"));
+  const bool help =
+      argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help"));
   if (argc < 2 || (help && argc == 2)) {
     std::fputs(Usage().c_str(), argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

@@ -29,8 +29,9 @@ struct WalkOutputs::Video {
 };
 
 void AddWalkOutputOptions(common::CommandLine& c, bool agent) {
-  c.AddText("log", "OUT.csv",
-            agent ? "per-tick log, as naowalk walk writes it" : "per-tick log for tools/plot.py walk and naowalk render");
+  c.AddText(
+      "log", "OUT.csv",
+      agent ? "per-tick log, as naowalk walk writes it" : "per-tick log for tools/plot.py walk and naowalk render");
   if (agent) return;  // the agent adds --json after its own options
   c.AddText("json", "OUT", "the summary as JSON (- for standard output)")
       .AddText("golden", "F", "record the trajectory as a golden run")
@@ -82,7 +83,9 @@ WalkOutputs::WalkOutputs(const common::CommandLine& a, const sim::RobotModel& mo
                                                              1.0 / (0.02 * video_->ticks_per_frame));
   }
 #else
-  if (want_video) a.Fail(video_path_.empty() ? "frame" : "video", "a build with OSMesa (libosmesa6-dev)", "a build without the renderer");
+  if (want_video)
+    a.Fail(video_path_.empty() ? "frame" : "video", "a build with OSMesa (libosmesa6-dev)",
+           "a build without the renderer");
 #endif
 }
 
@@ -106,8 +109,10 @@ void WalkOutputs::WriteEffectiveConfig(const loop::Scenario& scenario, const wal
   o << "# effective configuration of this naowalk walk run\nseed: " << seed << "\nscenario: " << scenario.name
     << "\nseconds: " << FormatDouble(scenario.seconds) << "\nstart: {x_m: " << FormatDouble(scenario.start_x_m)
     << ", y_m: " << FormatDouble(scenario.start_y_m) << ", yaw_rad: " << FormatDouble(scenario.start_yaw_rad)
-    << "}\nwalk_params:\n" << indent(loop::WalkParamsToYaml(params)) << "world:\n" << indent(sim::WorldConfigToYaml(world))
-    << "noise:\n" << indent(loop::NoiseConfigToYaml(noise));
+    << "}\nwalk_params:\n"
+    << indent(loop::WalkParamsToYaml(params)) << "world:\n"
+    << indent(sim::WorldConfigToYaml(world)) << "noise:\n"
+    << indent(loop::NoiseConfigToYaml(noise));
   common::WriteFileAtomically(first + ".config.yaml", o.str());
 }
 

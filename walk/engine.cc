@@ -47,8 +47,7 @@ const WalkParams& Validated(const WalkParams& p) {
 }
 
 KalmanFilter MakeKalman(const WalkParams& p) {
-  const Eigen::Vector4d w(p.kf_process_x_m, p.kf_process_xdot_mps, p.kf_process_theta_rad,
-                          p.kf_process_thetadot_radps);
+  const Eigen::Vector4d w(p.kf_process_x_m, p.kf_process_xdot_mps, p.kf_process_theta_rad, p.kf_process_thetadot_radps);
   const Eigen::Vector2d v(p.kf_meas_x_m, p.kf_meas_theta_rad);
   const Eigen::Matrix4d W = w.cwiseAbs2().asDiagonal();
   return KalmanFilter(W, v.cwiseAbs2().asDiagonal(), Eigen::Vector4d::Zero(), W * 10.0);
@@ -84,9 +83,8 @@ WalkEngine::WalkEngine(const WalkParams& params, const LegGeometry& geometry)
       machine_(PhaseDurations{params.t_init_s, params.t_ss_s, params.t_ds_s}),
       kf_{MakeKalman(params), MakeKalman(params)} {
   if (geometry.robot_type != params.robot_type) {
-    throw std::invalid_argument("WalkEngine: geometry.robot_type: expected " +
-                                std::to_string(params.robot_type) + " (params.robot_type), got " +
-                                std::to_string(geometry.robot_type));
+    throw std::invalid_argument("WalkEngine: geometry.robot_type: expected " + std::to_string(params.robot_type) +
+                                " (params.robot_type), got " + std::to_string(geometry.robot_type));
   }
   hip_mid_T_ = Eigen::Vector3d(geometry.p_T_hip.x(), 0.0, geometry.p_T_hip.z());
   const double alpha = model_.alpha();
@@ -98,8 +96,8 @@ WalkEngine::WalkEngine(const WalkParams& params, const LegGeometry& geometry)
   omega_plan_ = std::sqrt(nominal.mu);
   const AugmentedModel aug = AugmentWithIntegrator(DiscretizeZoh(nominal, kTickS), kTickS);
   Vector6d q;
-  q << params_.lqr_q_x, params_.lqr_q_xdot, params_.lqr_q_theta, params_.lqr_q_thetadot,
-      params_.lqr_q_int_x, params_.lqr_q_int_theta;
+  q << params_.lqr_q_x, params_.lqr_q_xdot, params_.lqr_q_theta, params_.lqr_q_thetadot, params_.lqr_q_int_x,
+      params_.lqr_q_int_theta;
   const Eigen::Vector2d r(params_.lqr_r_zmp, params_.lqr_r_thetaddot);
   lqr_ = SolveDiscreteLqr(aug.A, aug.B, q.asDiagonal(), r.asDiagonal());
   Reset();
@@ -137,12 +135,11 @@ void WalkEngine::Reset() {
     x_cmd_[i] = ref.x_des[i];
     prev_x_des_[i] = ref.x_des[i];
     prev_u_ref_[i] = ref.u_ref[i];
-    kf_[i].Reset(ref.x_des[i],
-                 Eigen::Vector4d(params_.kf_process_x_m, params_.kf_process_xdot_mps,
-                                 params_.kf_process_theta_rad, params_.kf_process_thetadot_radps)
-                         .cwiseAbs2()
-                         .asDiagonal() *
-                     10.0);
+    kf_[i].Reset(ref.x_des[i], Eigen::Vector4d(params_.kf_process_x_m, params_.kf_process_xdot_mps,
+                                               params_.kf_process_theta_rad, params_.kf_process_thetadot_radps)
+                                       .cwiseAbs2()
+                                       .asDiagonal() *
+                                   10.0);
   }
   bool clamped = false;
   stand_q_ = SolvePose(x_cmd_, ref, &clamped);
@@ -159,9 +156,8 @@ WalkEngine::Reference WalkEngine::ComputeReference() const {
   const double t = machine_.phase_time_s();
   const bool stepping = phase == WalkPhase::kSingleSupport || phase == WalkPhase::kDoubleSupport;
   const double t_step = params_.t_ss_s + params_.t_ds_s;
-  const SinusoidSample sin =
-      GlobalSinusoid(stepping ? t : 0.0, t_step, params_.t_ss_s, params_.z0_torso_m, params_.a_z_m,
-                     params_.ti_to_rad, params_.a_to_rad);
+  const SinusoidSample sin = GlobalSinusoid(stepping ? t : 0.0, t_step, params_.t_ss_s, params_.z0_torso_m,
+                                            params_.a_z_m, params_.ti_to_rad, params_.a_to_rad);
   ref.z_c_m = sin.z_c_m + HipHeightOffset(geometry_);
   ref.zddot_c_mps2 = sin.zddot_c_mps2;
 
@@ -207,8 +203,7 @@ WalkEngine::Reference WalkEngine::ComputeReference() const {
           // Double support: exact LIPM continuation under the moving ZMP of eq:zmpEquation.
           const Sample1d end = com_plan_[i].Eval(params_.t_ss_s);
           const double rdot = (zmp_f_next_[i] - zmp_f_i_[i]) / params_.t_ds_s;
-          chi[i] = LipmRampContinuation(end.x, end.v, zmp_f_i_[i], rdot, omega_plan_,
-                                        t - params_.t_ss_s);
+          chi[i] = LipmRampContinuation(end.x, end.v, zmp_f_i_[i], rdot, omega_plan_, t - params_.t_ss_s);
         }
       }
       break;
@@ -226,8 +221,7 @@ WalkEngine::Reference WalkEngine::ComputeReference() const {
     const double thd = heading[i] * sin.pitchdot_radps;
     const double thdd = heading[i] * sin.pitchddot_radps2;
     // chi = x_c + alpha l/(1+alpha) theta + offset, the quantity eq:lipm_new moves like a LIPM.
-    ref.x_des[i] =
-        Eigen::Vector4d(chi[i].x - lean_c_ * th - offset_W[i], chi[i].v - lean_c_ * thd, th, thd);
+    ref.x_des[i] = Eigen::Vector4d(chi[i].x - lean_c_ * th - offset_W[i], chi[i].v - lean_c_ * thd, th, thd);
     ref.u_ref[i] = Eigen::Vector2d(ref.zmp_W[i] - offset_W[i], thdd);
     ref.chi[i] = chi[i].x;
   }
@@ -260,24 +254,20 @@ void WalkEngine::StartStep(bool first_step, const WalkCommand& command) {
   }
   const Foot swing = Other(support_);
   next_foothold_ = planner_.Plan(support_, feet_W_[FootIndex(support_)], step);
-  swing_ = SwingTrajectory{feet_W_[FootIndex(swing)], next_foothold_.pose_W, params_.z_swing_m,
-                           params_.t_ss_s};
+  swing_ = SwingTrajectory{feet_W_[FootIndex(swing)], next_foothold_.pose_W, params_.z_swing_m, params_.t_ss_s};
   zmp_f_i_ = Position(feet_W_[FootIndex(support_)]);
   zmp_f_next_ = Position(next_foothold_.pose_W);
   // eq:com_traj_x0xf from the current chi to x_f = (f_i + f_{i+1}) / 2 over single support.
   for (int i = 0; i < 2; ++i) {
-    com_plan_[i] = ComPlan1d{zmp_f_i_[i], chi_[i],        0.5 * (zmp_f_i_[i] + zmp_f_next_[i]),
-                             0.0,         params_.t_ss_s, omega_plan_};
+    com_plan_[i] =
+        ComPlan1d{zmp_f_i_[i], chi_[i], 0.5 * (zmp_f_i_[i] + zmp_f_next_[i]), 0.0, params_.t_ss_s, omega_plan_};
   }
   ++step_count_;
-  step_x_scale_ = params_.max_step_x_m > 0.0
-                      ? std::clamp(step_applied_.x() / params_.max_step_x_m, -1.0, 1.0)
-                      : 0.0;
+  step_x_scale_ = params_.max_step_x_m > 0.0 ? std::clamp(step_applied_.x() / params_.max_step_x_m, -1.0, 1.0) : 0.0;
 }
 
 Eigen::Vector2d WalkEngine::MeasuredPelvis(const EngineInput& in) const {
-  const Eigen::Matrix3d R_WT = Rz(prev_torso_yaw_) *
-                               AxisRotation(Eigen::Vector3d::UnitY(), pitch_est_) *
+  const Eigen::Matrix3d R_WT = Rz(prev_torso_yaw_) * AxisRotation(Eigen::Vector3d::UnitY(), pitch_est_) *
                                AxisRotation(Eigen::Vector3d::UnitX(), roll_est_);
   const bool single = machine_.phase() == WalkPhase::kSingleSupport;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
@@ -301,8 +291,8 @@ JointVector WalkEngine::SolvePose(const std::array<Eigen::Vector4d, 2>& x_cmd, c
   const Eigen::Vector2d lean_W(x_cmd[0][2], x_cmd[1][2]);
   const double pitch = std::cos(yaw) * lean_W.x() + std::sin(yaw) * lean_W.y();
   const double roll = -(-std::sin(yaw) * lean_W.x() + std::cos(yaw) * lean_W.y());
-  const Eigen::Matrix3d R_WT = Rz(yaw) * AxisRotation(Eigen::Vector3d::UnitY(), pitch) *
-                               AxisRotation(Eigen::Vector3d::UnitX(), roll);
+  const Eigen::Matrix3d R_WT =
+      Rz(yaw) * AxisRotation(Eigen::Vector3d::UnitY(), pitch) * AxisRotation(Eigen::Vector3d::UnitX(), roll);
   const Eigen::Vector3d pelvis_W(x_cmd[0][0], x_cmd[1][0], ref.z_c_m);
   const Eigen::Vector3d p_WT = pelvis_W - R_WT * hip_mid_T_;
   JointVector q{};
@@ -354,8 +344,7 @@ EngineOutput WalkEngine::Tick(const EngineInput& in) {
   const double pitch_gyro = pitch_est_ + in.gyro_T.y() * kTickS;
   const double roll_gyro = roll_est_ + in.gyro_T.x() * kTickS;
   if (g_norm > 0.5 * kGravity && g_norm < 2.0 * kGravity) {
-    const double pitch_acc =
-        std::atan2(-in.accel_T.x(), std::hypot(in.accel_T.y(), in.accel_T.z()));
+    const double pitch_acc = std::atan2(-in.accel_T.x(), std::hypot(in.accel_T.y(), in.accel_T.z()));
     const double roll_acc = std::atan2(in.accel_T.y(), in.accel_T.z());
     // The first valid reading initialises the filter (no start-up transient).
     const double blend = tilt_initialized_ ? a : 0.0;
@@ -389,8 +378,7 @@ EngineOutput WalkEngine::Tick(const EngineInput& in) {
   // LQG on the state of the previous tick: Kalman update with y = [x_c, theta], then
   // u = u_ref - K [x_hat - x_des; x_i] and the one-tick model prediction.
   const Eigen::Vector2d pelvis = MeasuredPelvis(in);
-  const Eigen::Vector2d lean_meas =
-      Rz(prev_torso_yaw_).topLeftCorner<2, 2>() * Eigen::Vector2d(pitch_est_, -roll_est_);
+  const Eigen::Vector2d lean_meas = Rz(prev_torso_yaw_).topLeftCorner<2, 2>() * Eigen::Vector2d(pitch_est_, -roll_est_);
   std::array<Eigen::Vector4d, 2> x_pred;
   const Eigen::Vector2d u_fb_limit(params_.max_zmp_correction_m, kMaxThetaddotCorrection);
   for (int i = 0; i < 2; ++i) {
@@ -422,8 +410,7 @@ EngineOutput WalkEngine::Tick(const EngineInput& in) {
         step_applied_.setZero();
         closing_step_ = false;
         break;
-      default:
-        break;
+      default: break;
     }
   }
   if (up.step_started) {

@@ -100,8 +100,7 @@ class WalkEngine {
   void StartStep(bool first_step, const WalkCommand& command);
   Reference ComputeReference() const;
   Eigen::Vector2d MeasuredPelvis(const EngineInput& input) const;
-  JointVector SolvePose(const std::array<Eigen::Vector4d, 2>& x_cmd, const Reference& ref,
-                        bool* clamped) const;
+  JointVector SolvePose(const std::array<Eigen::Vector4d, 2>& x_cmd, const Reference& ref, bool* clamped) const;
   void FillOutput(const Reference& ref, EngineOutput* out) const;
 
   WalkParams params_;

@@ -64,16 +64,13 @@ struct Loop {
   JointVector q;
   Eigen::Matrix3d R_WT_prev = Eigen::Matrix3d::Identity();
   bool first = true;
-  explicit Loop(const WalkParams& p) : engine(p, LegGeometry::ForRobotType(p.robot_type)) {
-    q = engine.stand_pose();
-  }
+  explicit Loop(const WalkParams& p) : engine(p, LegGeometry::ForRobotType(p.robot_type)) { q = engine.stand_pose(); }
   EngineOutput Tick(const WalkCommand& cmd) {
     EngineInput in = StandingInput(q);
     in.command = cmd;
     LegAngles ql;
     for (int j = 0; j < 6; ++j) ql[j] = q[FirstLegJoint(Foot::kLeft) + j];
-    const Pose3 sole = LegForwardKinematics(LegGeometry::ForRobotType(engine.params().robot_type),
-                                            Foot::kLeft, ql);
+    const Pose3 sole = LegForwardKinematics(LegGeometry::ForRobotType(engine.params().robot_type), Foot::kLeft, ql);
     in.accel_T = sole.R * Eigen::Vector3d(0.0, 0.0, kGravity);
     const Eigen::Matrix3d R_WT = sole.R.transpose();
     if (!first) {
@@ -175,13 +172,11 @@ TEST(WalkEngine, WalksForwardThenStopsWithFeetSideBySide) {
   EXPECT_EQ(stopped.phase, WalkPhase::kIdle);
   EXPECT_NEAR(stopped.left_foot_W.x_m, stopped.right_foot_W.x_m, kSideBySideTolerance);
   EXPECT_NEAR(stopped.left_foot_W.yaw_rad, stopped.right_foot_W.yaw_rad, kSideBySideTolerance);
-  EXPECT_NEAR(stopped.left_foot_W.y_m - stopped.right_foot_W.y_m, p.foot_separation_m,
-              kSideBySideTolerance);
+  EXPECT_NEAR(stopped.left_foot_W.y_m - stopped.right_foot_W.y_m, p.foot_separation_m, kSideBySideTolerance);
   // The COM reference ends centred between the feet.
-  EXPECT_NEAR(stopped.pelvis_ref_W.y(), 0.5 * (stopped.left_foot_W.y_m + stopped.right_foot_W.y_m),
-              0.01);
-  std::printf("5 s forward: %d steps, feet at x = %.3f / %.3f m\n", walked.step_count,
-              walked.left_foot_W.x_m, walked.right_foot_W.x_m);
+  EXPECT_NEAR(stopped.pelvis_ref_W.y(), 0.5 * (stopped.left_foot_W.y_m + stopped.right_foot_W.y_m), 0.01);
+  std::printf("5 s forward: %d steps, feet at x = %.3f / %.3f m\n", walked.step_count, walked.left_foot_W.x_m,
+              walked.right_foot_W.x_m);
 }
 
 TEST(WalkEngine, DoubleSupportWalkAndTurn) {
@@ -195,7 +190,7 @@ TEST(WalkEngine, DoubleSupportWalkAndTurn) {
   EngineOutput walked, stopped;
   WalkThenStop(p, cmd, 4.0, &walked, &stopped);
   EXPECT_LT(walked.left_foot_W.yaw_rad, -0.5);  // turned right (clockwise)
-  EXPECT_LT(walked.pelvis_ref_W.y(), -0.05);   // drifted right
+  EXPECT_LT(walked.pelvis_ref_W.y(), -0.05);    // drifted right
   EXPECT_EQ(stopped.phase, WalkPhase::kIdle);
   EXPECT_NEAR(stopped.left_foot_W.yaw_rad, stopped.right_foot_W.yaw_rad, kSideBySideTolerance);
 }
@@ -222,8 +217,8 @@ TEST(WalkEngine, ClosedLoopStaysOnReferenceForEveryFeedbackGain) {
     double gain;
     WalkCommand cmd;
   };
-  for (const Case& c : {Case{0.0, {true, 0.06, 0.02, -0.1}}, Case{0.5, {true, 0.06, 0.02, -0.1}},
-                        Case{1.0, {true, 0.05, 0.0, 0.0}}}) {
+  for (const Case& c :
+       {Case{0.0, {true, 0.06, 0.02, -0.1}}, Case{0.5, {true, 0.06, 0.02, -0.1}}, Case{1.0, {true, 0.05, 0.0, 0.0}}}) {
     const double gain = c.gain;
     WalkParams p;
     p.feedback_gain = gain;

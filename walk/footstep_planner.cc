@@ -23,12 +23,10 @@ Eigen::Vector3d FootstepPlanner::Target(const WalkCommand& command) const {
   const auto finite_or_zero = [](double v) { return std::isfinite(v) ? v : 0.0; };
   return {std::clamp(finite_or_zero(command.step_x_m), limits_.min_step_x_m, limits_.max_step_x_m),
           std::clamp(finite_or_zero(command.step_y_m), -limits_.max_step_y_m, limits_.max_step_y_m),
-          std::clamp(finite_or_zero(command.step_theta_rad), -limits_.max_step_theta_rad,
-                     limits_.max_step_theta_rad)};
+          std::clamp(finite_or_zero(command.step_theta_rad), -limits_.max_step_theta_rad, limits_.max_step_theta_rad)};
 }
 
-Eigen::Vector3d FootstepPlanner::Ramp(const Eigen::Vector3d& applied,
-                                      const Eigen::Vector3d& target) const {
+Eigen::Vector3d FootstepPlanner::Ramp(const Eigen::Vector3d& applied, const Eigen::Vector3d& target) const {
   const Eigen::Vector3d limit(limits_.ramp_x_m, limits_.ramp_y_m, limits_.ramp_theta_rad);
   Eigen::Vector3d out;
   for (int i = 0; i < 3; ++i) {

@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "walk/pose2d.h"
 #include "walk/nao_joints.h"
+#include "walk/pose2d.h"
 
 namespace naowalk::walk {
 

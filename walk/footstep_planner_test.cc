@@ -17,8 +17,7 @@ struct PlannerWalk {
   double min_sep = 1e9;
 };
 
-PlannerWalk Walk(const FootstepPlanner& planner, const WalkCommand& cmd, int steps,
-                 int stop_steps) {
+PlannerWalk Walk(const FootstepPlanner& planner, const WalkCommand& cmd, int steps, int stop_steps) {
   PlannerWalk w;
   const double half = 0.5 * planner.limits().foot_separation_m;
   w.feet[0] = geometry::Pose2d{0, half, 0};
@@ -73,8 +72,7 @@ TEST(WalkFootstepPlanner, LimitsRampAndSeparation) {
   FootstepLimits limits;
   const FootstepPlanner planner{limits};
   const Eigen::Vector3d t = planner.Target(WalkCommand{true, 1.0, -1.0, 5.0});
-  EXPECT_EQ(t,
-            Eigen::Vector3d(limits.max_step_x_m, -limits.max_step_y_m, limits.max_step_theta_rad));
+  EXPECT_EQ(t, Eigen::Vector3d(limits.max_step_x_m, -limits.max_step_y_m, limits.max_step_theta_rad));
   EXPECT_EQ(planner.Target(WalkCommand{false, 0.05, 0, 0}), Eigen::Vector3d::Zero());
   EXPECT_EQ(planner.Target(WalkCommand{true, NAN, 0, 0}), Eigen::Vector3d::Zero());
   const Eigen::Vector3d r = planner.Ramp(Eigen::Vector3d::Zero(), t);
@@ -82,8 +80,7 @@ TEST(WalkFootstepPlanner, LimitsRampAndSeparation) {
   EXPECT_NEAR(r.y(), -limits.ramp_y_m, kExact);
   EXPECT_NEAR(r.z(), limits.ramp_theta_rad, kExact);
   // A large sideways lead step is capped at the maximum separation.
-  const Footstep fs =
-      planner.Plan(Foot::kRight, geometry::Pose2d{0, -0.055, 0}, Eigen::Vector3d(0, 0.08, 0));
+  const Footstep fs = planner.Plan(Foot::kRight, geometry::Pose2d{0, -0.055, 0}, Eigen::Vector3d(0, 0.08, 0));
   EXPECT_NEAR(fs.pose_W.y_m + 0.055, limits.max_foot_separation_m, kExact);
   // Diagonal walking while turning never crosses the feet.
   const PlannerWalk w = Walk(planner, WalkCommand{true, 0.05, -0.03, -0.3}, 40, 0);

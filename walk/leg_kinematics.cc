@@ -28,8 +28,7 @@ Eigen::Vector3d Mirror(const Eigen::Vector3d& v, Foot foot) {
 }
 
 Eigen::Vector3d HipYawPitchAxis(Foot foot) {
-  return foot == Foot::kLeft ? Eigen::Vector3d(0.0, kInvSqrt2, -kInvSqrt2)
-                             : Eigen::Vector3d(0.0, kInvSqrt2, kInvSqrt2);
+  return foot == Foot::kLeft ? Eigen::Vector3d(0.0, kInvSqrt2, -kInvSqrt2) : Eigen::Vector3d(0.0, kInvSqrt2, kInvSqrt2);
 }
 
 // Joint frames of one leg chain: joint positions o and axes w in T, plus the sole pose.
@@ -99,10 +98,8 @@ LegAngles AnalyticGuess(const LegGeometry& g, Foot foot, const Pose3& t) {
   const double l1 = g.hip_to_knee.norm();
   const double l2 = g.knee_to_ankle.norm();
   const double dist = std::clamp(d.norm(), std::abs(l1 - l2) + 1e-6, l1 + l2 - 1e-9);
-  const double knee_inner =
-      std::acos(std::clamp((l1 * l1 + l2 * l2 - dist * dist) / (2 * l1 * l2), -1.0, 1.0));
-  const double gamma =
-      std::acos(std::clamp((l2 * l2 + dist * dist - l1 * l1) / (2 * l2 * dist), -1.0, 1.0));
+  const double knee_inner = std::acos(std::clamp((l1 * l1 + l2 * l2 - dist * dist) / (2 * l1 * l2), -1.0, 1.0));
+  const double gamma = std::acos(std::clamp((l2 * l2 + dist * dist - l1 * l1) / (2 * l2 * dist), -1.0, 1.0));
   LegAngles q{};
   q[3] = M_PI - knee_inner;
   q[5] = std::atan2(d_F.y(), d_F.z());
@@ -122,8 +119,8 @@ LegAngles AnalyticGuess(const LegGeometry& g, Foot foot, const Pose3& t) {
 
 // Damped Gauss-Newton (Levenberg-Marquardt) on the 6-vector pose error from *q, projected onto
 // the joint box after every step. Returns the final squared error; *e receives the error.
-double Refine(const LegGeometry& geometry, Foot foot, const Pose3& sole_T, const LegAngles& lo,
-              const LegAngles& hi, LegAngles* q_io, Vector6d* e_out) {
+double Refine(const LegGeometry& geometry, Foot foot, const Pose3& sole_T, const LegAngles& lo, const LegAngles& hi,
+              LegAngles* q_io, Vector6d* e_out) {
   LegAngles q = *q_io;
   LegChain c = ComputeChain(geometry, foot, q);
   Vector6d e = PoseError(sole_T, c.sole, c.R[6]);
@@ -151,8 +148,7 @@ double Refine(const LegGeometry& geometry, Foot foot, const Pose3& sole_T, const
       const double cost_new = e_new.squaredNorm();
       if (std::isfinite(cost_new) && cost_new < cost) {
         // Creeping along a boundary of the workspace (unreachable target): give up early.
-        if (cost - cost_new < kIkMinRelativeProgress * cost &&
-            cost > kIkReachableError * kIkReachableError) {
+        if (cost - cost_new < kIkMinRelativeProgress * cost && cost > kIkReachableError * kIkReachableError) {
           stalled = true;
         }
         q = q_new;
@@ -209,8 +205,7 @@ LegGeometry LegGeometry::ForRobotType(int type) {
       g.ankle_to_roll = Eigen::Vector3d(-0.017758828, 0.0, -0.005);  // half the toe length back
       g.has_toe = true;
       break;
-    default:
-      break;
+    default: break;
   }
   return g;
 }
@@ -234,8 +229,7 @@ LegAngles LegGeometry::QMax(Foot foot) const {
 }
 
 double LegGeometry::StandingHeight() const {
-  return -(p_T_hip.z() + hip_to_knee.z() + knee_to_ankle.z() + ankle_to_roll.z() +
-           roll_to_sole.z());
+  return -(p_T_hip.z() + hip_to_knee.z() + knee_to_ankle.z() + ankle_to_roll.z() + roll_to_sole.z());
 }
 
 Pose3 LegForwardKinematics(const LegGeometry& geometry, Foot foot, const LegAngles& q) {
@@ -260,16 +254,14 @@ LegIkResult LegInverseKinematics(const LegGeometry& geometry, Foot foot, const P
   // branch the refinement can stall, so a few fixed alternative seeds (HipYawPitch spread over
   // its range, the roll joints centred) are tried in turn and the best solution kept.
   constexpr int kSeedCount = 11;
-  const double hyp_seeds[kSeedCount] = {0.0,   0.0,  -0.3, -0.7, -1.1, -1.5,
-                                        -0.15, -0.5, -0.9, -1.3, 0.0};
+  const double hyp_seeds[kSeedCount] = {0.0, 0.0, -0.3, -0.7, -1.1, -1.5, -0.15, -0.5, -0.9, -1.3, 0.0};
   LegAngles q{};
   Vector6d e = Vector6d::Constant(1e9);
   double cost = e.squaredNorm();
   // Beyond the stretched leg no other seed can help.
-  const Eigen::Vector3d p_ankle =
-      sole_T.p - sole_T.R * (geometry.roll_to_sole + geometry.ankle_to_roll);
-  const bool too_far = (geometry.HipAnchor(foot) - p_ankle).norm() >
-                       geometry.hip_to_knee.norm() + geometry.knee_to_ankle.norm() + 0.02;
+  const Eigen::Vector3d p_ankle = sole_T.p - sole_T.R * (geometry.roll_to_sole + geometry.ankle_to_roll);
+  const bool too_far =
+      (geometry.HipAnchor(foot) - p_ankle).norm() > geometry.hip_to_knee.norm() + geometry.knee_to_ankle.norm() + 0.02;
   const int seeds = too_far ? 1 : kSeedCount;
   for (int seed = 0; seed < seeds && std::sqrt(cost) > kIkReachableError; ++seed) {
     LegAngles q_seed = guess;
@@ -292,8 +284,7 @@ LegIkResult LegInverseKinematics(const LegGeometry& geometry, Foot foot, const P
     // A joint resting on its limit counts as clamped (the solver was held there).
     if (q[j] <= lo[j] + 1e-12 || q[j] >= hi[j] - 1e-12) result.clamped = true;
   }
-  result.reachable =
-      e.head<3>().norm() <= kIkReachableError && e.tail<3>().norm() <= kIkReachableError;
+  result.reachable = e.head<3>().norm() <= kIkReachableError && e.tail<3>().norm() <= kIkReachableError;
   return result;
 }
 

@@ -34,8 +34,8 @@ struct LegGeometry {
   Eigen::Vector3d ankle_to_roll{0.0, 0.0, -0.005};  // ankle-roll anchor in the ankle frame
   Eigen::Vector3d roll_to_sole{0.03, 0.0, -0.045};  // sole point (foot-box bottom centre)
   Eigen::Vector3d thigh_com{0.01, 0.0, -0.04};      // thigh body centre in the thigh frame
-  double elbow_x_m = 0.09;  // shoulder -> elbow anchor along the upper arm (m)
-  bool has_toe = false;     // type 4: foot split into foot + toe (toe joint held at 0)
+  double elbow_x_m = 0.09;                          // shoulder -> elbow anchor along the upper arm (m)
+  bool has_toe = false;                             // type 4: foot split into foot + toe (toe joint held at 0)
   // Joint limits of the LEFT leg (rad, URDF sign), in LegAngles order.
   LegAngles q_min{};
   LegAngles q_max{};

@@ -131,8 +131,7 @@ TEST(WalkLegKinematics, IkInvertsFkOnRandomReachablePoses) {
       }
     }
   }
-  std::printf("IK round trip: %d poses, worst error %.3g (%d near-singular skipped)\n", total,
-              worst, skipped);
+  std::printf("IK round trip: %d poses, worst error %.3g (%d near-singular skipped)\n", total, worst, skipped);
   EXPECT_LT(skipped, total / 100);
 }
 

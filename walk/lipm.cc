@@ -52,8 +52,7 @@ LipmDiscrete DiscretizeZoh(const LipmContinuous& model, double dt_s) {
 
 Matrix6d ExpmPade(const Matrix6d& M) {
   // [6/6] Pade coefficients c_k = (2q-k)! q! / ((2q)! k! (q-k)!), q = 6.
-  constexpr double c[7] = {1.0,         1.0 / 2.0,     5.0 / 44.0,    1.0 / 66.0,
-                           1.0 / 792.0, 1.0 / 15840.0, 1.0 / 665280.0};
+  constexpr double c[7] = {1.0, 1.0 / 2.0, 5.0 / 44.0, 1.0 / 66.0, 1.0 / 792.0, 1.0 / 15840.0, 1.0 / 665280.0};
   const double norm = M.cwiseAbs().colwise().sum().maxCoeff();
   int squarings = 0;
   if (norm > 0.5) squarings = std::min(60, static_cast<int>(std::ceil(std::log2(norm / 0.5))));

@@ -12,8 +12,7 @@ namespace {
 constexpr double kRk4Tolerance = 1e-10;
 constexpr int kRk4SubSteps = 2000;
 
-Eigen::Vector4d Rk4Tick(const LipmContinuous& c, const Eigen::Vector4d& x0,
-                        const Eigen::Vector2d& u, double dt) {
+Eigen::Vector4d Rk4Tick(const LipmContinuous& c, const Eigen::Vector4d& x0, const Eigen::Vector2d& u, double dt) {
   Eigen::Vector4d x = x0;
   const double h = dt / kRk4SubSteps;
   auto f = [&](const Eigen::Vector4d& s) -> Eigen::Vector4d { return c.A * s + c.B * u; };
@@ -37,8 +36,8 @@ TEST(WalkLipm, MatchesEquationLipmNew) {
   // xddot_c = mu (x_c + alpha l/(1+alpha) theta - p) - alpha beta l/(1+alpha beta) thetaddot
   const Eigen::Vector4d x(0.01, 0.2, 0.05, -0.3);
   const Eigen::Vector2d u(0.03, 1.5);
-  const double xddot = c.mu * (x[0] + alpha * m.l_m / (1 + alpha) * x[2] - u[0]) -
-                       alpha * beta * m.l_m / (1 + alpha * beta) * u[1];
+  const double xddot =
+      c.mu * (x[0] + alpha * m.l_m / (1 + alpha) * x[2] - u[0]) - alpha * beta * m.l_m / (1 + alpha * beta) * u[1];
   EXPECT_NEAR((c.A * x + c.B * u)[1], xddot, 1e-12);
   EXPECT_GT(m.l_m, 0.1);
   EXPECT_LT(m.l_m, 0.2);

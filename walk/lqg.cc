@@ -16,8 +16,8 @@ constexpr double kDoublingTolerance = 1e-14;
 constexpr double kTargetResidual = 1e-12;
 
 // One Riccati-difference step P <- A'PA - A'PB (R + B'PB)^-1 B'PA + Q.
-Matrix6d RiccatiStep(const Matrix6d& A, const Matrix62d& B, const Matrix6d& Q,
-                     const Eigen::Matrix2d& R, const Matrix6d& P) {
+Matrix6d RiccatiStep(const Matrix6d& A, const Matrix62d& B, const Matrix6d& Q, const Eigen::Matrix2d& R,
+                     const Matrix6d& P) {
   const Eigen::Matrix2d S = R + B.transpose() * P * B;
   const Matrix26d BtPA = B.transpose() * P * A;
   const Matrix6d next = A.transpose() * P * A - BtPA.transpose() * S.ldlt().solve(BtPA) + Q;
@@ -44,14 +44,13 @@ AugmentedModel AugmentWithIntegrator(const LipmDiscrete& model, double dt_s) {
   return m;
 }
 
-double RiccatiResidual(const Matrix6d& A, const Matrix62d& B, const Matrix6d& Q,
-                       const Eigen::Matrix2d& R, const Matrix6d& P) {
+double RiccatiResidual(const Matrix6d& A, const Matrix62d& B, const Matrix6d& Q, const Eigen::Matrix2d& R,
+                       const Matrix6d& P) {
   const Matrix6d res = RiccatiStep(A, B, Q, R, P) - P;
   return res.norm() / std::max(1.0, P.norm());
 }
 
-LqrGains SolveDiscreteLqr(const Matrix6d& A, const Matrix62d& B, const Matrix6d& Q,
-                          const Eigen::Matrix2d& R) {
+LqrGains SolveDiscreteLqr(const Matrix6d& A, const Matrix62d& B, const Matrix6d& Q, const Eigen::Matrix2d& R) {
   if (!A.allFinite() || !B.allFinite() || !Q.allFinite() || !R.allFinite()) {
     throw std::invalid_argument("SolveDiscreteLqr: A, B, Q, R: expected finite, got NaN/inf");
   }
@@ -108,8 +107,8 @@ LqrGains SolveDiscreteLqr(const Matrix6d& A, const Matrix62d& B, const Matrix6d&
   return out;
 }
 
-KalmanFilter::KalmanFilter(const Eigen::Matrix4d& W, const Eigen::Matrix2d& V,
-                           const Eigen::Vector4d& x0, const Eigen::Matrix4d& P0)
+KalmanFilter::KalmanFilter(const Eigen::Matrix4d& W, const Eigen::Matrix2d& V, const Eigen::Vector4d& x0,
+                           const Eigen::Matrix4d& P0)
     : W_(W), V_(V), x_(x0), P_(P0) {}
 
 void KalmanFilter::Predict(const LipmDiscrete& model, const Eigen::Vector2d& u) {

@@ -40,12 +40,11 @@ struct LqrGains {
 // (quadratic convergence), polished by Riccati-difference iterations, and returns K, P and the
 // relative residual. Q must be symmetric positive semi-definite, R positive definite; throws
 // std::invalid_argument otherwise or when (A, B) is not stabilisable (no convergence).
-LqrGains SolveDiscreteLqr(const Matrix6d& A, const Matrix62d& B, const Matrix6d& Q,
-                          const Eigen::Matrix2d& R);
+LqrGains SolveDiscreteLqr(const Matrix6d& A, const Matrix62d& B, const Matrix6d& Q, const Eigen::Matrix2d& R);
 
 // Relative DARE residual of P (see LqrGains::residual).
-double RiccatiResidual(const Matrix6d& A, const Matrix62d& B, const Matrix6d& Q,
-                       const Eigen::Matrix2d& R, const Matrix6d& P);
+double RiccatiResidual(const Matrix6d& A, const Matrix62d& B, const Matrix6d& Q, const Eigen::Matrix2d& R,
+                       const Matrix6d& P);
 
 // Discrete Kalman filter x_{k+1} = A x_k + B u_k + w, y_k = C x_k + v, w ~ N(0, W),
 // v ~ N(0, V). Allocation free; never throws.

@@ -64,8 +64,8 @@ LqgExperimentResult RunLqgExperiment(LqgExperiment kind, std::uint64_t seed, dou
   const AugmentedModel aug = AugmentWithIntegrator(d, kTickS);
   Vector6d qd;
   qd << p.lqr_q_x, p.lqr_q_xdot, p.lqr_q_theta, p.lqr_q_thetadot, p.lqr_q_int_x, p.lqr_q_int_theta;
-  const LqrGains lqr = SolveDiscreteLqr(
-      aug.A, aug.B, qd.asDiagonal(), Eigen::Vector2d(p.lqr_r_zmp, p.lqr_r_thetaddot).asDiagonal());
+  const LqrGains lqr =
+      SolveDiscreteLqr(aug.A, aug.B, qd.asDiagonal(), Eigen::Vector2d(p.lqr_r_zmp, p.lqr_r_thetaddot).asDiagonal());
   const Eigen::Vector4d w_std(p.kf_process_x_m, p.kf_process_xdot_mps, p.kf_process_theta_rad,
                               p.kf_process_thetadot_radps);
   const Eigen::Vector2d v_std(kMeasNoiseX, kMeasNoiseTheta);
@@ -89,10 +89,9 @@ LqgExperimentResult RunLqgExperiment(LqgExperiment kind, std::uint64_t seed, dou
       const ComPlan1d plan{f_i, chi0, 0.5 * (f_i + f_next), 0.0, kStepS, omega};
       const Sample1d chi = plan.Eval(t);
       if (k % ticks_per_step == ticks_per_step - 1) chi0 = plan.Eval(kStepS).x;
-      const SinusoidSample s =
-          GlobalSinusoid(t, kStepS, kStepS, 0.0, 0.0, p.ti_to_rad, kTorsoAmplitude);
-      x_des[k] = Eigen::Vector4d(chi.x - c * s.pitch_rad - offset, chi.v - c * s.pitchdot_radps,
-                                 s.pitch_rad, s.pitchdot_radps);
+      const SinusoidSample s = GlobalSinusoid(t, kStepS, kStepS, 0.0, 0.0, p.ti_to_rad, kTorsoAmplitude);
+      x_des[k] = Eigen::Vector4d(chi.x - c * s.pitch_rad - offset, chi.v - c * s.pitchdot_radps, s.pitch_rad,
+                                 s.pitchdot_radps);
       u_ref[k] = Eigen::Vector2d(f_i - offset, s.pitchddot_radps2);
     }
   }
@@ -110,9 +109,8 @@ LqgExperimentResult RunLqgExperiment(LqgExperiment kind, std::uint64_t seed, dou
     x[2] += kInitialErrorTheta;
   }
   const Eigen::Matrix4d W = w_std.cwiseAbs2().asDiagonal();
-  KalmanFilter kf(
-      W, v_std.cwiseAbs2().asDiagonal(), x_des[0],
-      Eigen::Vector4d(kInitialErrorX, 0.05, kInitialErrorTheta, 0.2).cwiseAbs2().asDiagonal());
+  KalmanFilter kf(W, v_std.cwiseAbs2().asDiagonal(), x_des[0],
+                  Eigen::Vector4d(kInitialErrorX, 0.05, kInitialErrorTheta, 0.2).cwiseAbs2().asDiagonal());
   Eigen::Vector2d x_i = Eigen::Vector2d::Zero();
   const Matrix24d C = MeasurementC();
   for (int k = 0; k < n; ++k) {

@@ -41,8 +41,7 @@ struct LqgExperimentResult {
 // Runs one experiment for duration_s (s) of 0.02 s ticks. Deterministic in seed across
 // platforms' standard libraries (std::mt19937_64 plus an explicit Box-Muller transform).
 // Throws std::invalid_argument if duration_s is not in (0, 3600].
-LqgExperimentResult RunLqgExperiment(LqgExperiment kind, std::uint64_t seed,
-                                     double duration_s = 10);
+LqgExperimentResult RunLqgExperiment(LqgExperiment kind, std::uint64_t seed, double duration_s = 10);
 
 // Standard normal draws: std::mt19937_64 and the Box-Muller transform (both values of each
 // pair are used), reproducible across standard libraries.

@@ -20,9 +20,8 @@ TEST(WalkLqgExperiment, KalmanEstimateBeatsMeasurement) {
     std::printf(
         "seed %llu: RMS x estimate %.4f m / measurement %.4f m = %.3f; theta %.4f / "
         "%.4f rad = %.3f\n",
-        static_cast<unsigned long long>(seed), r.rms_estimate_error_x_m,
-        r.rms_measurement_error_x_m, ratio_x, r.rms_estimate_error_theta_rad,
-        r.rms_measurement_error_theta_rad, ratio_theta);
+        static_cast<unsigned long long>(seed), r.rms_estimate_error_x_m, r.rms_measurement_error_x_m, ratio_x,
+        r.rms_estimate_error_theta_rad, r.rms_measurement_error_theta_rad, ratio_theta);
     EXPECT_LT(ratio_x, kMaxKalmanRatio);
     EXPECT_LT(ratio_theta, kMaxKalmanRatio);
     // The measurement noise really has the configured size.
@@ -33,8 +32,7 @@ TEST(WalkLqgExperiment, KalmanEstimateBeatsMeasurement) {
 
 TEST(WalkLqgExperiment, TrackingFollowsReferenceUnderNoise) {
   const LqgExperimentResult r = RunLqgExperiment(LqgExperiment::kTracking, 7);
-  std::printf("tracking RMS x %.4f m, theta %.4f rad\n", r.rms_tracking_error_x_m,
-              r.rms_tracking_error_theta_rad);
+  std::printf("tracking RMS x %.4f m, theta %.4f rad\n", r.rms_tracking_error_x_m, r.rms_tracking_error_theta_rad);
   // Tracking error (including the initial 2 cm offset) stays below the sensor noise.
   EXPECT_LT(r.rms_tracking_error_x_m, r.meas_noise_x_m);
   // After the first second the error never exceeds 3 sensor sigmas, and its RMS is below one,

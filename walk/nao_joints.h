@@ -37,11 +37,10 @@ constexpr int kJointCount = 22;
 
 // Real-Nao joint names, indexed by Joint.
 constexpr std::array<const char*, kJointCount> kJointNames = {
-    "HeadYaw",      "HeadPitch",      "LShoulderPitch", "LShoulderRoll", "LElbowYaw",
-    "LElbowRoll",   "RShoulderPitch", "RShoulderRoll",  "RElbowYaw",     "RElbowRoll",
-    "LHipYawPitch", "LHipRoll",       "LHipPitch",      "LKneePitch",    "LAnklePitch",
-    "LAnkleRoll",   "RHipYawPitch",   "RHipRoll",       "RHipPitch",     "RKneePitch",
-    "RAnklePitch",  "RAnkleRoll",
+    "HeadYaw",        "HeadPitch",     "LShoulderPitch", "LShoulderRoll", "LElbowYaw",    "LElbowRoll",
+    "RShoulderPitch", "RShoulderRoll", "RElbowYaw",      "RElbowRoll",    "LHipYawPitch", "LHipRoll",
+    "LHipPitch",      "LKneePitch",    "LAnklePitch",    "LAnkleRoll",    "RHipYawPitch", "RHipRoll",
+    "RHipPitch",      "RKneePitch",    "RAnklePitch",    "RAnkleRoll",
 };
 
 // Joint angles in radians, indexed by Joint.

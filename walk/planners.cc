@@ -13,20 +13,17 @@ Sample1d Hermite(double p0, double m0, double p1, double m1, double h, double s)
   const double u = s / h;
   const double u2 = u * u, u3 = u2 * u;
   Sample1d out;
-  out.x = (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * h * m0 + (-2 * u3 + 3 * u2) * p1 +
-          (u3 - u2) * h * m1;
-  out.v = ((6 * u2 - 6 * u) * p0 + (3 * u2 - 4 * u + 1) * h * m0 + (-6 * u2 + 6 * u) * p1 +
-           (3 * u2 - 2 * u) * h * m1) /
-          h;
-  out.a = ((12 * u - 6) * p0 + (6 * u - 4) * h * m0 + (-12 * u + 6) * p1 + (6 * u - 2) * h * m1) /
-          (h * h);
+  out.x = (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * h * m0 + (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * h * m1;
+  out.v =
+      ((6 * u2 - 6 * u) * p0 + (3 * u2 - 4 * u + 1) * h * m0 + (-6 * u2 + 6 * u) * p1 + (3 * u2 - 2 * u) * h * m1) / h;
+  out.a = ((12 * u - 6) * p0 + (6 * u - 4) * h * m0 + (-12 * u + 6) * p1 + (6 * u - 2) * h * m1) / (h * h);
   return out;
 }
 
 }  // namespace
 
-Eigen::Vector2d ZmpReference(const Eigen::Vector2d& f_i, const Eigen::Vector2d& f_next, double t_s,
-                             double t_ss_s, double t_ds_s) {
+Eigen::Vector2d ZmpReference(const Eigen::Vector2d& f_i, const Eigen::Vector2d& f_next, double t_s, double t_ss_s,
+                             double t_ds_s) {
   if (t_s < t_ss_s) return f_i;
   if (t_ds_s > 0.0 && t_s < t_ss_s + t_ds_s) {
     return f_i + (f_next - f_i) * ((t_s - t_ss_s) / t_ds_s);
@@ -45,8 +42,7 @@ Sample1d ComPlan1d::Eval(double t_s) const {
   return s;
 }
 
-Sample1d LipmRampContinuation(double x0, double v0, double r0, double rdot, double omega,
-                              double tau_s) {
+Sample1d LipmRampContinuation(double x0, double v0, double r0, double rdot, double omega, double tau_s) {
   const double c = std::cosh(omega * tau_s), sh = std::sinh(omega * tau_s);
   Sample1d s;
   const double r = r0 + rdot * tau_s;
@@ -95,8 +91,8 @@ Eigen::Vector4d SwingTrajectory::Velocity(double t_s) const {
   return out;
 }
 
-SinusoidSample GlobalSinusoid(double t_s, double t_step_s, double t_ss_s, double z0_m, double a_z_m,
-                              double ti_to_rad, double a_to_rad) {
+SinusoidSample GlobalSinusoid(double t_s, double t_step_s, double t_ss_s, double z0_m, double a_z_m, double ti_to_rad,
+                              double a_to_rad) {
   const double w = 2.0 * M_PI / t_step_s;
   const double phi = -M_PI * t_ss_s / t_step_s;
   SinusoidSample s;

@@ -13,8 +13,8 @@ namespace naowalk::walk {
 // eq:zmpEquation: r = f_i for 0 <= t < T_ss, then f_i + L_s (t - T_ss) / T_ds for
 // T_ss <= t < T_ss + T_ds with L_s = f_next - f_i; r = f_next from T_ss + T_ds on. With
 // T_ds = 0 the ZMP jumps to f_next at t = T_ss. Positions in any horizontal frame (m).
-Eigen::Vector2d ZmpReference(const Eigen::Vector2d& f_i, const Eigen::Vector2d& f_next, double t_s,
-                             double t_ss_s, double t_ds_s);
+Eigen::Vector2d ZmpReference(const Eigen::Vector2d& f_i, const Eigen::Vector2d& f_next, double t_s, double t_ss_s,
+                             double t_ds_s);
 
 // Position, velocity and acceleration of a 1-D trajectory sample.
 struct Sample1d {
@@ -38,8 +38,7 @@ struct ComPlan1d {
 // Continuation of the LIPM from (x0, v0) at t0 while the ZMP moves linearly, r(t) = r0 +
 // rdot (t - t0) (the double-support segment of eq:zmpEquation); exact for the LIPM:
 //   x = r + (x0 - r0) cosh(omega tau) + (v0 - rdot) / omega sinh(omega tau).
-Sample1d LipmRampContinuation(double x0, double v0, double r0, double rdot, double omega,
-                              double tau_s);
+Sample1d LipmRampContinuation(double x0, double v0, double r0, double rdot, double omega, double tau_s);
 
 // Clamped cubic spline through three knots (t = 0, T/2, T) with zero slope at both ends: the
 // swing planner's curve for one coordinate.
@@ -73,7 +72,7 @@ struct SinusoidSample {
   double pitch_rad = 0.0, pitchdot_radps = 0.0, pitchddot_radps2 = 0.0;
   double arm_phase = 0.0;
 };
-SinusoidSample GlobalSinusoid(double t_s, double t_step_s, double t_ss_s, double z0_m, double a_z_m,
-                              double ti_to_rad, double a_to_rad);
+SinusoidSample GlobalSinusoid(double t_s, double t_step_s, double t_ss_s, double z0_m, double a_z_m, double ti_to_rad,
+                              double a_to_rad);
 
 }  // namespace naowalk::walk

@@ -43,8 +43,7 @@ TEST(WalkComPlanner, RampContinuationSatisfiesLipm) {
   const double omega = 5.5, r0 = 0.05, rdot = -0.5;
   for (double tau = 0.01; tau < 0.1; tau += 0.01) {
     const auto x = [&](double t) { return LipmRampContinuation(0.02, 0.1, r0, rdot, omega, t).x; };
-    const double xddot =
-        (x(tau + kFdStepS) - 2 * x(tau) + x(tau - kFdStepS)) / (kFdStepS * kFdStepS);
+    const double xddot = (x(tau + kFdStepS) - 2 * x(tau) + x(tau - kFdStepS)) / (kFdStepS * kFdStepS);
     EXPECT_NEAR(xddot, omega * omega * (x(tau) - (r0 + rdot * tau)), kFdTolerance * 100);
   }
   const Sample1d s0 = LipmRampContinuation(0.02, 0.1, r0, rdot, omega, 0.0);
@@ -107,9 +106,7 @@ TEST(WalkSinusoidPlanner, HeightPeaksMidSingleSupport) {
   EXPECT_NEAR(start.arm_phase, -1.0, kExact);
   EXPECT_NEAR(GlobalSinusoid(t_step, t_step, t_ss, 0.35, 0.01, 0.05, 0.02).arm_phase, 1.0, kExact);
   // zddot is the second derivative of z.
-  const auto z = [&](double t) {
-    return GlobalSinusoid(t, t_step, t_ss, 0.35, 0.01, 0.05, 0.02).z_c_m;
-  };
+  const auto z = [&](double t) { return GlobalSinusoid(t, t_step, t_ss, 0.35, 0.01, 0.05, 0.02).z_c_m; };
   const double fd = (z(0.1 + kFdStepS) - 2 * z(0.1) + z(0.1 - kFdStepS)) / (kFdStepS * kFdStepS);
   EXPECT_NEAR(fd, GlobalSinusoid(0.1, t_step, t_ss, 0.35, 0.01, 0.05, 0.02).zddot_c_mps2, 1e-4);
 }

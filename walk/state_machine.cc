@@ -13,14 +13,10 @@ constexpr double kTimerEpsilonS = 1e-9;
 
 const char* ToString(WalkPhase phase) {
   switch (phase) {
-    case WalkPhase::kIdle:
-      return "Idle";
-    case WalkPhase::kInitialize:
-      return "Initialize";
-    case WalkPhase::kSingleSupport:
-      return "SingleSupport";
-    case WalkPhase::kDoubleSupport:
-      return "DoubleSupport";
+    case WalkPhase::kIdle: return "Idle";
+    case WalkPhase::kInitialize: return "Initialize";
+    case WalkPhase::kSingleSupport: return "SingleSupport";
+    case WalkPhase::kDoubleSupport: return "DoubleSupport";
   }
   return "Unknown";
 }

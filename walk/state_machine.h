@@ -49,7 +49,7 @@ struct PhaseUpdate {
   double phase_time_s = 0.0;  // time in Initialize, or since the start of the current step
   bool transitioned = false;
   WalkTrigger trigger = WalkTrigger::kWalkCommand;  // valid when transitioned
-  bool step_started = false;  // a new step (SingleSupport from t = 0) begins this tick
+  bool step_started = false;                        // a new step (SingleSupport from t = 0) begins this tick
 };
 
 // Timer-driven machine. Step time runs over SingleSupport and DoubleSupport of one step

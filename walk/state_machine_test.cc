@@ -83,8 +83,7 @@ TEST(WalkStateMachine, StopDuringInitializeReturnsToIdle) {
 }
 
 TEST(WalkStateMachine, TableCoversEveryState) {
-  for (WalkPhase p : {WalkPhase::kIdle, WalkPhase::kInitialize, WalkPhase::kSingleSupport,
-                      WalkPhase::kDoubleSupport}) {
+  for (WalkPhase p : {WalkPhase::kIdle, WalkPhase::kInitialize, WalkPhase::kSingleSupport, WalkPhase::kDoubleSupport}) {
     bool out = false, in = false;
     for (const WalkTransition& t : WalkTransitionTable()) {
       out = out || t.from == p;

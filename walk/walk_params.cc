@@ -106,32 +106,29 @@ void WalkParams::Validate() const {
   for (const ParamField& f : WalkParamFields()) {
     const double v = f.Get(*this);
     if (!std::isfinite(v) || v < f.min || v > f.max) {
-      throw std::invalid_argument(std::string("walk params: ") + f.name +
-                                  ": expected a number in [" + Format(f.min) + ", " +
-                                  Format(f.max) + "] " + f.unit + ", got " + Format(v));
+      throw std::invalid_argument(std::string("walk params: ") + f.name + ": expected a number in [" + Format(f.min) +
+                                  ", " + Format(f.max) + "] " + f.unit + ", got " + Format(v));
     }
   }
   if (min_foot_separation_m > foot_separation_m || foot_separation_m > max_foot_separation_m) {
     throw std::invalid_argument(
         "walk params: foot_separation_m: expected a number in [min_foot_separation_m, "
         "max_foot_separation_m] = [" +
-        Format(min_foot_separation_m) + ", " + Format(max_foot_separation_m) + "] m, got " +
-        Format(foot_separation_m));
+        Format(min_foot_separation_m) + ", " + Format(max_foot_separation_m) + "] m, got " + Format(foot_separation_m));
   }
   // Leave the knee at least 1 cm short of straight at the top of the height oscillation.
   const double straight = LegGeometry::ForRobotType(robot_type).StandingHeight();
   if (z0_torso_m + a_z_m > straight - 0.01) {
-    throw std::invalid_argument(
-        "walk params: z0_torso_m: expected z0_torso_m + a_z_m <= " + Format(straight - 0.01) +
-        " m for robot_type " + std::to_string(robot_type) + ", got " + Format(z0_torso_m + a_z_m));
+    throw std::invalid_argument("walk params: z0_torso_m: expected z0_torso_m + a_z_m <= " + Format(straight - 0.01) +
+                                " m for robot_type " + std::to_string(robot_type) + ", got " +
+                                Format(z0_torso_m + a_z_m));
   }
 }
 
 bool SetParamByName(WalkParams& params, std::string_view name, double value) {
   for (const ParamField& f : WalkParamFields()) {
     if (name != f.name) continue;
-    if (f.int_member != nullptr &&
-        (!std::isfinite(value) || value != std::floor(value) || std::abs(value) > 1e6)) {
+    if (f.int_member != nullptr && (!std::isfinite(value) || value != std::floor(value) || std::abs(value) > 1e6)) {
       return false;
     }
     if (f.bool_member != nullptr && value != 0.0 && value != 1.0) return false;

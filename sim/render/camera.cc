@@ -33,8 +33,7 @@ Vec3 UpFor(const Vec3& p_WE, const Vec3& p_WT) {
 
 }  // namespace
 
-CameraPose ComputeCameraPose(const RenderOptions& options,
-                             const naowalk::sim::SceneSnapshot& scene) {
+CameraPose ComputeCameraPose(const RenderOptions& options, const naowalk::sim::SceneSnapshot& scene) {
   CameraPose pose;
   const Vec3& p_WB = scene.torso_p_W;
   const double d = options.follow_distance_m;
@@ -42,8 +41,7 @@ CameraPose ComputeCameraPose(const RenderOptions& options,
     case CameraMode::kFollow: {
       // Behind the torso heading, rotated towards its right side.
       const double yaw = scene.torso_yaw_rad + kPi + kFollowSideAngle_rad;
-      pose.p_WE = {p_WB[0] + d * std::cos(yaw), p_WB[1] + d * std::sin(yaw),
-                   p_WB[2] + options.follow_height_m};
+      pose.p_WE = {p_WB[0] + d * std::cos(yaw), p_WB[1] + d * std::sin(yaw), p_WB[2] + options.follow_height_m};
       pose.p_WT = p_WB;
       break;
     }
@@ -66,10 +64,8 @@ Matrix4 ViewMatrix(const CameraPose& pose) {
   const Vec3 s = Normalized(Cross(f, pose.up_W));
   const Vec3 u = Cross(s, f);
   const Vec3& e = pose.p_WE;
-  return {s[0], u[0], -f[0], 0.0,
-          s[1], u[1], -f[1], 0.0,
-          s[2], u[2], -f[2], 0.0,
-          -Dot(s, e), -Dot(u, e), Dot(f, e), 1.0};
+  return {s[0], u[0], -f[0], 0.0, s[1],       u[1],       -f[1],     0.0,
+          s[2], u[2], -f[2], 0.0, -Dot(s, e), -Dot(u, e), Dot(f, e), 1.0};
 }
 
 Matrix4 ProjectionMatrix(double fov_deg, int width, int height) {
@@ -77,14 +73,13 @@ Matrix4 ProjectionMatrix(double fov_deg, int width, int height) {
   const double aspect = static_cast<double>(width) / height;
   const double n = kNearClip_m;
   const double r = kFarClip_m;
-  return {f / aspect, 0.0, 0.0, 0.0,
-          0.0, f, 0.0, 0.0,
-          0.0, 0.0, (r + n) / (n - r), -1.0,
-          0.0, 0.0, 2.0 * r * n / (n - r), 0.0};
+  return {
+      f / aspect, 0.0, 0.0, 0.0, 0.0, f, 0.0, 0.0, 0.0, 0.0, (r + n) / (n - r), -1.0, 0.0, 0.0, 2.0 * r * n / (n - r),
+      0.0};
 }
 
-std::optional<PixelPoint> ProjectToPixel(const CameraPose& pose, double fov_deg, int width,
-                                         int height, const std::array<double, 3>& p_W) {
+std::optional<PixelPoint> ProjectToPixel(const CameraPose& pose, double fov_deg, int width, int height,
+                                         const std::array<double, 3>& p_W) {
   const Matrix4 v = ViewMatrix(pose);
   const Matrix4 p = ProjectionMatrix(fov_deg, width, height);
   // Eye coordinates, then clip coordinates (column-major products).
@@ -95,8 +90,7 @@ std::optional<PixelPoint> ProjectToPixel(const CameraPose& pose, double fov_deg,
   if (-eye[2] < kNearClip_m) return std::nullopt;
   std::array<double, 4> clip{};
   for (int row = 0; row < 4; ++row) {
-    clip[row] = p[row] * eye[0] + p[4 + row] * eye[1] + p[8 + row] * eye[2] +
-                p[12 + row] * eye[3];
+    clip[row] = p[row] * eye[0] + p[4 + row] * eye[1] + p[8 + row] * eye[2] + p[12 + row] * eye[3];
   }
   const double ndc_x = clip[0] / clip[3];
   const double ndc_y = clip[1] / clip[3];

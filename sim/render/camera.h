@@ -13,9 +13,9 @@ namespace naowalk::render {
 
 // A look-at camera in the world frame W, metres.
 struct CameraPose {
-  std::array<double, 3> p_WE{0.0, 0.0, 0.0};     // eye
-  std::array<double, 3> p_WT{0.0, 0.0, 0.0};     // look-at target, differs from the eye
-  std::array<double, 3> up_W{0.0, 0.0, 1.0};     // not parallel to p_WT - p_WE
+  std::array<double, 3> p_WE{0.0, 0.0, 0.0};  // eye
+  std::array<double, 3> p_WT{0.0, 0.0, 0.0};  // look-at target, differs from the eye
+  std::array<double, 3> up_W{0.0, 0.0, 1.0};  // not parallel to p_WT - p_WE
 };
 
 // Clip planes of the perspective projection, metres from the eye along the view axis.
@@ -25,8 +25,7 @@ inline constexpr double kFarClip_m = 200.0;
 // The camera for `options.camera` looking at `scene.torso_p_W` (kFollow, kSide) or at
 // `options.target` (kFixed). Stateless: the pose depends on this snapshot only.
 // Up is world +z, or world +x when the view is vertical.
-CameraPose ComputeCameraPose(const RenderOptions& options,
-                             const naowalk::sim::SceneSnapshot& scene);
+CameraPose ComputeCameraPose(const RenderOptions& options, const naowalk::sim::SceneSnapshot& scene);
 
 // Column-major 4x4 matrices, as glLoadMatrixd takes them.
 using Matrix4 = std::array<double, 16>;
@@ -47,7 +46,7 @@ struct PixelPoint {
 
 // Where the world point p_W lands in a width x height image seen from `pose`;
 // std::nullopt when the point is not in front of the near clip plane.
-std::optional<PixelPoint> ProjectToPixel(const CameraPose& pose, double fov_deg, int width,
-                                         int height, const std::array<double, 3>& p_W);
+std::optional<PixelPoint> ProjectToPixel(const CameraPose& pose, double fov_deg, int width, int height,
+                                         const std::array<double, 3>& p_W);
 
 }  // namespace naowalk::render

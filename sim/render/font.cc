@@ -85,8 +85,7 @@ int HudCellPx(int image_height) { return 1 + image_height / 360; }
 std::string HudText(const naowalk::sim::SceneSnapshot& scene) {
   const std::string phase = scene.overlay.phase.empty() ? "-" : scene.overlay.phase;
   char text[128];
-  std::snprintf(text, sizeof(text), "T %.2f S  VX %.2f M/S  PHASE ", scene.time_s,
-                scene.overlay.speed_x_mps);
+  std::snprintf(text, sizeof(text), "T %.2f S  VX %.2f M/S  PHASE ", scene.time_s, scene.overlay.speed_x_mps);
   return text + phase;
 }
 

@@ -10,9 +10,9 @@
 
 namespace naowalk::render {
 
-inline constexpr int kGlyphWidth = 5;   // font cells per glyph row
-inline constexpr int kGlyphHeight = 7;  // glyph rows
-inline constexpr int kGlyphAdvance = 6; // cells from one glyph to the next (1 blank column)
+inline constexpr int kGlyphWidth = 5;    // font cells per glyph row
+inline constexpr int kGlyphHeight = 7;   // glyph rows
+inline constexpr int kGlyphAdvance = 6;  // cells from one glyph to the next (1 blank column)
 
 // Seven rows, top first; bit 4 of a row is its leftmost cell, bit 0 its rightmost.
 using Glyph = std::array<uint8_t, kGlyphHeight>;

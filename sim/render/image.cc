@@ -26,9 +26,8 @@ bool EncodePng(FILE* file, const Image& image) {
     return false;
   }
   png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   const size_t stride = static_cast<size_t>(image.width) * 3;
   for (int row = 0; row < image.height; ++row) {
@@ -45,16 +44,14 @@ void WritePng(const std::string& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<size_t>(image.width) * image.height * 3) {
     throw std::invalid_argument("render: " + path + ": image: expected 3 * width * height = " +
-                                std::to_string(3L * image.width * image.height) +
-                                " bytes of RGB for " + std::to_string(image.width) + "x" +
-                                std::to_string(image.height) + ", got " +
+                                std::to_string(3L * image.width * image.height) + " bytes of RGB for " +
+                                std::to_string(image.width) + "x" + std::to_string(image.height) + ", got " +
                                 std::to_string(image.rgb.size()));
   }
   const std::string tmp = path + ".tmp";
   FILE* file = std::fopen(tmp.c_str(), "wb");
   if (file == nullptr) {
-    throw std::runtime_error("render: " + path + ": cannot open \"" + tmp +
-                             "\" for writing: " + std::strerror(errno));
+    throw std::runtime_error("render: " + path + ": cannot open \"" + tmp + "\" for writing: " + std::strerror(errno));
   }
   const bool encoded = EncodePng(file, image);
   const bool flushed = std::fflush(file) == 0;
@@ -62,9 +59,9 @@ void WritePng(const std::string& path, const Image& image) {
   const bool closed = std::fclose(file) == 0;
   if (!encoded || !flushed || !closed) {
     std::remove(tmp.c_str());
-    throw std::runtime_error("render: " + path + ": cannot write PNG data to \"" + tmp +
-                             "\"" + (encoded ? std::string(": ") + std::strerror(saved_errno)
-                                             : std::string(" (libpng error)")));
+    throw std::runtime_error(
+        "render: " + path + ": cannot write PNG data to \"" + tmp + "\"" +
+        (encoded ? std::string(": ") + std::strerror(saved_errno) : std::string(" (libpng error)")));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int rename_errno = errno;

@@ -46,8 +46,8 @@ TEST(RenderOptionsTest, BadImageSizesNameExpectedAndGot) {
             "render: size: expected WIDTHxHEIGHT with each in [16, 4096], got 10x480");
   EXPECT_EQ(InvalidArgumentMessage([] { ParseImageSize("abc"); }),
             "render: size: expected WIDTHxHEIGHT with each in [16, 4096], got \"abc\"");
-  for (const char* bad : {"640x", "x480", "640X480", "640x480x3", "-640x480", "+640x480",
-                          "640 x480", "4097x480", "640x99999999999", ""}) {
+  for (const char* bad : {"640x", "x480", "640X480", "640x480x3", "-640x480", "+640x480", "640 x480", "4097x480",
+                          "640x99999999999", ""}) {
     EXPECT_NE(InvalidArgumentMessage([bad] { ParseImageSize(bad); }), "") << bad;
   }
 }
@@ -69,16 +69,13 @@ TEST(RenderOptionsTest, ValidateNamesTheBadOption) {
 
   options = RenderOptions{};
   options.follow_distance_m = 0.0;
-  EXPECT_NE(InvalidArgumentMessage([&] { ValidateRenderOptions(options); })
-                .find("follow_distance_m"),
+  EXPECT_NE(InvalidArgumentMessage([&] { ValidateRenderOptions(options); }).find("follow_distance_m"),
             std::string::npos);
 
   options = RenderOptions{};
   options.camera = CameraMode::kFixed;
   options.camera_position = options.target;
-  EXPECT_NE(InvalidArgumentMessage([&] { ValidateRenderOptions(options); })
-                .find("camera_position"),
-            std::string::npos);
+  EXPECT_NE(InvalidArgumentMessage([&] { ValidateRenderOptions(options); }).find("camera_position"), std::string::npos);
 }
 
 }  // namespace

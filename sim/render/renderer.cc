@@ -1,7 +1,7 @@
 #include "sim/render/renderer.h"
 
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 
 #include <algorithm>
 #include <cmath>
@@ -42,17 +42,21 @@ constexpr double kSupportRingRadius_m = 0.11;
 // only matter for the look from a low camera.
 constexpr double kOverlayLift_m = 0.002;
 
-void Colour(const std::array<uint8_t, 3>& rgb, uint8_t alpha = 255) {
-  glColor4ub(rgb[0], rgb[1], rgb[2], alpha);
-}
+void Colour(const std::array<uint8_t, 3>& rgb, uint8_t alpha = 255) { glColor4ub(rgb[0], rgb[1], rgb[2], alpha); }
 
 // Owns an OSMesa context (RAII).
 class OsMesaContext {
  public:
   OsMesaContext() {
-    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA,          OSMESA_DEPTH_BITS, 24,
-                           OSMESA_STENCIL_BITS, 8,                    OSMESA_PROFILE,
-                           OSMESA_COMPAT_PROFILE, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           8,
+                           OSMESA_PROFILE,
+                           OSMESA_COMPAT_PROFILE,
+                           0};
     context_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (context_ == nullptr) {
       throw std::runtime_error(
@@ -83,18 +87,29 @@ std::array<double, 16> ShapePose(const SceneShape& shape) {
     w = 1.0, x = y = z = 0.0;
   }
   const Vec3& p = shape.p_WS;
-  return {1 - 2 * (y * y + z * z), 2 * (x * y + w * z),     2 * (x * z - w * y),     0.0,
-          2 * (x * y - w * z),     1 - 2 * (x * x + z * z), 2 * (y * z + w * x),     0.0,
-          2 * (x * z + w * y),     2 * (y * z - w * x),     1 - 2 * (x * x + y * y), 0.0,
-          p[0],                    p[1],                    p[2],                    1.0};
+  return {1 - 2 * (y * y + z * z),
+          2 * (x * y + w * z),
+          2 * (x * z - w * y),
+          0.0,
+          2 * (x * y - w * z),
+          1 - 2 * (x * x + z * z),
+          2 * (y * z + w * x),
+          0.0,
+          2 * (x * z + w * y),
+          2 * (y * z - w * x),
+          1 - 2 * (x * x + y * y),
+          0.0,
+          p[0],
+          p[1],
+          p[2],
+          1.0};
 }
 
 // Projects world points along the sun direction onto z = 0 (column-major):
 // p' = p - (p_z / l_z) l.
 std::array<double, 16> ShadowMatrix() {
   const Vec3& l = kSunDirection_W;
-  return {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0,
-          -l[0] / l[2], -l[1] / l[2], 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
+  return {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -l[0] / l[2], -l[1] / l[2], 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
 }
 
 // Flat ring on z = height around (x, y), as a triangle strip.
@@ -124,10 +139,9 @@ struct Renderer::Impl {
   // The colour buffer is declared first so that it outlives the context drawing into it.
   std::vector<uint8_t> rgba;  // OSMesa colour buffer, bottom row first
   OsMesaContext context;
-  GLuint lists = 0;           // display lists, indexed by Mesh
+  GLuint lists = 0;  // display lists, indexed by Mesh
 
-  enum Mesh { kBoxMesh, kSphereMesh, kClosedCylinderMesh, kOpenCylinderMesh,
-              kHemisphereMesh, kMeshCount };
+  enum Mesh { kBoxMesh, kSphereMesh, kClosedCylinderMesh, kOpenCylinderMesh, kHemisphereMesh, kMeshCount };
 
   Impl(int width, int height) : rgba(static_cast<size_t>(width) * height * 4) {
     MakeCurrent(width, height);
@@ -138,8 +152,8 @@ struct Renderer::Impl {
 
   void MakeCurrent(int width, int height) {
     if (!OSMesaMakeCurrent(context.get(), rgba.data(), GL_UNSIGNED_BYTE, width, height)) {
-      throw std::runtime_error("render: OSMesa: cannot make the context current (" +
-                               std::to_string(width) + "x" + std::to_string(height) + ")");
+      throw std::runtime_error("render: OSMesa: cannot make the context current (" + std::to_string(width) + "x" +
+                               std::to_string(height) + ")");
     }
   }
 
@@ -205,8 +219,7 @@ struct Renderer::Impl {
       for (int i = 0; i <= kSlices; ++i) {
         const double b = 2.0 * kPi * i / kSlices;
         for (double a : {a1, a0}) {
-          const double p[3] = {std::cos(a) * std::cos(b), std::cos(a) * std::sin(b),
-                               std::sin(a)};
+          const double p[3] = {std::cos(a) * std::cos(b), std::cos(a) * std::sin(b), std::sin(a)};
           glNormal3dv(p);
           glVertex3dv(p);
         }
@@ -273,9 +286,7 @@ Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
-CameraPose Renderer::Camera(const SceneSnapshot& scene) const {
-  return ComputeCameraPose(options_, scene);
-}
+CameraPose Renderer::Camera(const SceneSnapshot& scene) const { return ComputeCameraPose(options_, scene); }
 
 Image Renderer::Render(const SceneSnapshot& scene) {
   if (!impl_) throw std::logic_error("render: Render called on a moved-from Renderer");
@@ -309,11 +320,9 @@ Image Renderer::Render(const SceneSnapshot& scene) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   Colour({52, 110, 52});
-  FlatRect(-kGroundHalfExtent_m, -kGroundHalfExtent_m, kGroundHalfExtent_m,
-           kGroundHalfExtent_m, 0.0);
+  FlatRect(-kGroundHalfExtent_m, -kGroundHalfExtent_m, kGroundHalfExtent_m, kGroundHalfExtent_m, 0.0);
   Colour({62, 150, 62});
-  FlatRect(-kFieldHalfLength_m, -kFieldHalfWidth_m, kFieldHalfLength_m, kFieldHalfWidth_m,
-           0.0);
+  FlatRect(-kFieldHalfLength_m, -kFieldHalfWidth_m, kFieldHalfLength_m, kFieldHalfWidth_m, 0.0);
   Colour({78, 166, 78});
   glLineWidth(1.0f);
   glBegin(GL_LINES);
@@ -381,8 +390,7 @@ Image Renderer::Render(const SceneSnapshot& scene) {
     if (overlay.support_foot == 0 || overlay.support_foot == 1) {
       Colour({250, 220, 30});
       const Vec3& s = overlay.support_foot_p_W;
-      Ring(s[0], s[1], 3.0 * kOverlayLift_m, kSupportRingRadius_m - 0.012,
-           kSupportRingRadius_m);
+      Ring(s[0], s[1], 3.0 * kOverlayLift_m, kSupportRingRadius_m - 0.012, kSupportRingRadius_m);
     }
   }
 
@@ -391,15 +399,13 @@ Image Renderer::Render(const SceneSnapshot& scene) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  FlatRect(-kGroundHalfExtent_m, -kGroundHalfExtent_m, kGroundHalfExtent_m,
-           kGroundHalfExtent_m, 0.0);
+  FlatRect(-kGroundHalfExtent_m, -kGroundHalfExtent_m, kGroundHalfExtent_m, kGroundHalfExtent_m, 0.0);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
   // Robot, lit by the sun (directional light, set in world coordinates).
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
-  const GLfloat sun[4] = {static_cast<GLfloat>(kSunDirection_W[0]),
-                          static_cast<GLfloat>(kSunDirection_W[1]),
+  const GLfloat sun[4] = {static_cast<GLfloat>(kSunDirection_W[0]), static_cast<GLfloat>(kSunDirection_W[1]),
                           static_cast<GLfloat>(kSunDirection_W[2]), 0.0f};
   const GLfloat ambient[4] = {0.45f, 0.45f, 0.47f, 1.0f};
   const GLfloat diffuse[4] = {0.62f, 0.62f, 0.60f, 1.0f};

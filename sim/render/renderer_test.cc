@@ -29,8 +29,8 @@ Rgb PixelAt(const Image& image, int col, int row) {
 
 // The test's own look-at + perspective projection (gluLookAt / gluPerspective), written
 // without the renderer's matrices: returns (x right, y down) in pixels.
-std::array<double, 2> ProjectByHand(const Vec3& eye, const Vec3& target, double fov_deg,
-                                    int width, int height, const Vec3& p) {
+std::array<double, 2> ProjectByHand(const Vec3& eye, const Vec3& target, double fov_deg, int width, int height,
+                                    const Vec3& p) {
   auto sub = [](const Vec3& a, const Vec3& b) { return Vec3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
   auto dot = [](const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
   auto unit = [&](const Vec3& a) {
@@ -39,14 +39,12 @@ std::array<double, 2> ProjectByHand(const Vec3& eye, const Vec3& target, double 
   };
   const Vec3 forward = unit(sub(target, eye));
   const Vec3 right = unit({forward[1], -forward[0], 0.0});  // forward x +z
-  const Vec3 up = {right[1] * forward[2] - right[2] * forward[1],
-                   right[2] * forward[0] - right[0] * forward[2],
+  const Vec3 up = {right[1] * forward[2] - right[2] * forward[1], right[2] * forward[0] - right[0] * forward[2],
                    right[0] * forward[1] - right[1] * forward[0]};
   const Vec3 d = sub(p, eye);
   const double depth = dot(d, forward);
   const double focal_px = 0.5 * height / std::tan(0.5 * fov_deg * M_PI / 180.0);
-  return {0.5 * width + focal_px * dot(d, right) / depth,
-          0.5 * height - focal_px * dot(d, up) / depth};
+  return {0.5 * width + focal_px * dot(d, right) / depth, 0.5 * height - focal_px * dot(d, up) / depth};
 }
 
 RenderOptions FixedCamera(int width, int height) {
@@ -65,12 +63,11 @@ TEST(RendererTest, ProjectToPixelMatchesHandWrittenPinhole) {
   const RenderOptions options = FixedCamera(320, 240);
   const SceneSnapshot scene = testing::StandingNao();
   const CameraPose pose = ComputeCameraPose(options, scene);
-  for (const Vec3& p : {Vec3{0.0, 0.0, 0.385}, Vec3{0.0, 0.0, 0.54}, Vec3{0.3, 0.2, 0.0},
-                        Vec3{-1.0, 2.0, 1.5}}) {
+  for (const Vec3& p : {Vec3{0.0, 0.0, 0.385}, Vec3{0.0, 0.0, 0.54}, Vec3{0.3, 0.2, 0.0}, Vec3{-1.0, 2.0, 1.5}}) {
     const auto pixel = ProjectToPixel(pose, options.fov_deg, options.width, options.height, p);
     ASSERT_TRUE(pixel.has_value());
-    const auto expected = ProjectByHand(options.camera_position, options.target,
-                                        options.fov_deg, options.width, options.height, p);
+    const auto expected =
+        ProjectByHand(options.camera_position, options.target, options.fov_deg, options.width, options.height, p);
     EXPECT_NEAR(pixel->x, expected[0], kProjectionAgreement_px);
     EXPECT_NEAR(pixel->y, expected[1], kProjectionAgreement_px);
   }
@@ -90,8 +87,8 @@ TEST(RendererTest, TorsoIsDrawnWhereItProjectsAndTheSkyAboveTheHeadIsEmpty) {
   ASSERT_EQ(image.height, 241);
   ASSERT_EQ(image.rgb.size(), 321u * 241u * 3u);
 
-  const auto torso = ProjectByHand(options.camera_position, options.target, options.fov_deg,
-                                   options.width, options.height, scene.torso_p_W);
+  const auto torso = ProjectByHand(options.camera_position, options.target, options.fov_deg, options.width,
+                                   options.height, scene.torso_p_W);
   const int tc = static_cast<int>(torso[0]);
   const int tr = static_cast<int>(torso[1]);
   for (int row = tr - kWindow_px; row <= tr + kWindow_px; ++row) {
@@ -106,8 +103,8 @@ TEST(RendererTest, TorsoIsDrawnWhereItProjectsAndTheSkyAboveTheHeadIsEmpty) {
 
   // Sky: everything above a point 0.15 m over the head, in a band around the head column.
   // Rays through it rise from the 0.45 m eye, so they meet neither the ground nor the robot.
-  const auto above = ProjectByHand(options.camera_position, options.target, options.fov_deg,
-                                   options.width, options.height, {0.0, 0.0, 0.54 + 0.065 + 0.15});
+  const auto above = ProjectByHand(options.camera_position, options.target, options.fov_deg, options.width,
+                                   options.height, {0.0, 0.0, 0.54 + 0.065 + 0.15});
   ASSERT_GT(above[1], 5.0);
   int sky_pixels = 0;
   for (int row = 0; row <= static_cast<int>(above[1]); ++row) {
@@ -212,14 +209,14 @@ TEST(RendererTest, FootholdOverlayAndShadowAppearWhereTheyProject) {
   const Rgb off = PixelAt(without, static_cast<int>(foothold->x), static_cast<int>(foothold->y));
   EXPECT_GT(off[1], off[0] + 40);  // field green
   EXPECT_GT(off[1], off[2] + 40);
-  EXPECT_GT(on[2], off[2] + 15);   // the translucent cyan fill raises blue
+  EXPECT_GT(on[2], off[2] + 15);  // the translucent cyan fill raises blue
 
   // The shadow of a ball floating clear of the robot: its centre projected along the sun
   // onto z = 0 is darker than the same ground point without the ball.
   SceneSnapshot with_ball = scene;
   const Vec3 ball{0.7, -0.3, 0.4};
-  with_ball.shapes.push_back(testing::Shape(naowalk::sim::ShapeKind::kSphere, {0.05, 0, 0}, ball,
-                                            naowalk::sim::BodyPart::kOther, "ball"));
+  with_ball.shapes.push_back(
+      testing::Shape(naowalk::sim::ShapeKind::kSphere, {0.05, 0, 0}, ball, naowalk::sim::BodyPart::kOther, "ball"));
   const Vec3 shadow{ball[0] - ball[2] * kSunDirection_W[0] / kSunDirection_W[2],
                     ball[1] - ball[2] * kSunDirection_W[1] / kSunDirection_W[2], 0.0};
   const auto shadow_px = ProjectToPixel(pose, options.fov_deg, 320, 240, shadow);
@@ -254,11 +251,10 @@ TEST(RendererTest, FollowAndSideCamerasAimAtTheTorso) {
   // In both, the torso (the look-at point) is drawn at the image centre. The arms are
   // taken off: from the side the right arm hides the torso centre.
   SceneSnapshot armless = scene;
-  armless.shapes.erase(std::remove_if(armless.shapes.begin(), armless.shapes.end(),
-                                      [](const naowalk::sim::SceneShape& shape) {
-                                        return shape.part == naowalk::sim::BodyPart::kArm;
-                                      }),
-                       armless.shapes.end());
+  armless.shapes.erase(
+      std::remove_if(armless.shapes.begin(), armless.shapes.end(),
+                     [](const naowalk::sim::SceneShape& shape) { return shape.part == naowalk::sim::BodyPart::kArm; }),
+      armless.shapes.end());
   ASSERT_LT(armless.shapes.size(), scene.shapes.size());
   for (CameraMode mode : {CameraMode::kFollow, CameraMode::kSide}) {
     options.camera = mode;

@@ -7,9 +7,8 @@
 
 namespace naowalk::render::testing {
 
-inline naowalk::sim::SceneShape Shape(naowalk::sim::ShapeKind kind,
-                                      std::array<double, 3> size, std::array<double, 3> p_WS,
-                                      naowalk::sim::BodyPart part, const char* link,
+inline naowalk::sim::SceneShape Shape(naowalk::sim::ShapeKind kind, std::array<double, 3> size,
+                                      std::array<double, 3> p_WS, naowalk::sim::BodyPart part, const char* link,
                                       std::array<double, 4> q_WS = {1.0, 0.0, 0.0, 0.0}) {
   naowalk::sim::SceneShape shape;
   shape.kind = kind;
@@ -35,19 +34,18 @@ inline naowalk::sim::SceneSnapshot StandingNao() {
       Shape(ShapeKind::kSphere, {0.065, 0, 0}, {0.0, 0.0, 0.54}, BodyPart::kHead, "head"),
   };
   for (double side : {1.0, -1.0}) {
-    scene.shapes.push_back(Shape(ShapeKind::kCylinder, {0.03, 0.07, 0}, {0.0, 0.055 * side, 0.29},
-                                 BodyPart::kLeg, side > 0 ? "lhip" : "rhip",
-                                 {c45, c45, 0.0, 0.0}));  // axis along y
-    scene.shapes.push_back(Shape(ShapeKind::kBox, {0.07, 0.07, 0.12}, {0.01, 0.055 * side, 0.22},
-                                 BodyPart::kLeg, side > 0 ? "lthigh" : "rthigh"));
-    scene.shapes.push_back(Shape(ShapeKind::kBox, {0.08, 0.07, 0.11}, {0.005, 0.055 * side, 0.09},
-                                 BodyPart::kLeg, side > 0 ? "lshank" : "rshank"));
-    scene.shapes.push_back(Shape(ShapeKind::kBox, {0.16, 0.08, 0.02}, {0.02, 0.055 * side, 0.01},
-                                 BodyPart::kFoot, side > 0 ? "lfoot" : "rfoot"));
-    scene.shapes.push_back(Shape(ShapeKind::kCapsule, {0.025, 0.07, 0}, {0.0, 0.098 * side, 0.41},
-                                 BodyPart::kArm, side > 0 ? "lupperarm" : "rupperarm"));
-    scene.shapes.push_back(Shape(ShapeKind::kCylinder, {0.022, 0.09, 0}, {0.0, 0.098 * side, 0.31},
-                                 BodyPart::kArm, side > 0 ? "llowerarm" : "rlowerarm"));
+    scene.shapes.push_back(Shape(ShapeKind::kCylinder, {0.03, 0.07, 0}, {0.0, 0.055 * side, 0.29}, BodyPart::kLeg,
+                                 side > 0 ? "lhip" : "rhip", {c45, c45, 0.0, 0.0}));  // axis along y
+    scene.shapes.push_back(Shape(ShapeKind::kBox, {0.07, 0.07, 0.12}, {0.01, 0.055 * side, 0.22}, BodyPart::kLeg,
+                                 side > 0 ? "lthigh" : "rthigh"));
+    scene.shapes.push_back(Shape(ShapeKind::kBox, {0.08, 0.07, 0.11}, {0.005, 0.055 * side, 0.09}, BodyPart::kLeg,
+                                 side > 0 ? "lshank" : "rshank"));
+    scene.shapes.push_back(Shape(ShapeKind::kBox, {0.16, 0.08, 0.02}, {0.02, 0.055 * side, 0.01}, BodyPart::kFoot,
+                                 side > 0 ? "lfoot" : "rfoot"));
+    scene.shapes.push_back(Shape(ShapeKind::kCapsule, {0.025, 0.07, 0}, {0.0, 0.098 * side, 0.41}, BodyPart::kArm,
+                                 side > 0 ? "lupperarm" : "rupperarm"));
+    scene.shapes.push_back(Shape(ShapeKind::kCylinder, {0.022, 0.09, 0}, {0.0, 0.098 * side, 0.31}, BodyPart::kArm,
+                                 side > 0 ? "llowerarm" : "rlowerarm"));
   }
   scene.overlay.planned_footholds = {{0.12, 0.055, 0.0}, {0.24, -0.055, 0.0}, {0.36, 0.055, 0.2}};
   for (int i = 0; i <= 20; ++i) {

@@ -85,8 +85,8 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     : path_(path), width_(width), height_(height) {
   if (width < 16 || width > 4096 || height < 16 || height > 4096) {
     throw std::invalid_argument("render: video: " + path +
-                                ": size: expected WIDTHxHEIGHT with each in [16, 4096], got " +
-                                std::to_string(width) + "x" + std::to_string(height));
+                                ": size: expected WIDTHxHEIGHT with each in [16, 4096], got " + std::to_string(width) +
+                                "x" + std::to_string(height));
   }
   if (!(fps > 0.0 && fps <= 1000.0)) {
     std::ostringstream out;
@@ -99,17 +99,15 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
   if (name.empty()) {
-    throw std::invalid_argument("render: video: \"" + path +
-                                "\": expected a file path, got a directory");
+    throw std::invalid_argument("render: video: \"" + path + "\": expected a file path, got a directory");
   }
   struct stat dir_stat {};
   if (stat(dir.c_str(), &dir_stat) != 0 || !S_ISDIR(dir_stat.st_mode)) {
-    throw std::runtime_error("render: video: cannot write \"" + path + "\": directory \"" +
-                             dir + "\" does not exist");
+    throw std::runtime_error("render: video: cannot write \"" + path + "\": directory \"" + dir + "\" does not exist");
   }
   if (access(dir.c_str(), W_OK | X_OK) != 0) {
-    throw std::runtime_error("render: video: cannot write \"" + path + "\": directory \"" +
-                             dir + "\" is not writable: " + Errno(errno));
+    throw std::runtime_error("render: video: cannot write \"" + path + "\": directory \"" + dir +
+                             "\" is not writable: " + Errno(errno));
   }
 
   // Keep the extension on the partial file so ffmpeg picks the container from it.
@@ -125,8 +123,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   std::string log_template = std::string(tmpdir && *tmpdir ? tmpdir : "/tmp") + "/naowalk-ffmpeg-XXXXXX.log";
   const int log_fd = mkostemps(log_template.data(), 4, O_CLOEXEC);
   if (log_fd < 0) {
-    throw std::runtime_error("render: video: cannot create ffmpeg's log \"" + log_template + "\": " +
-                             Errno(errno));
+    throw std::runtime_error("render: video: cannot create ffmpeg's log \"" + log_template + "\": " + Errno(errno));
   }
   log_path_ = log_template;
   int fds[2];
@@ -134,19 +131,17 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     const int error = errno;
     close(log_fd);
     unlink(log_path_.c_str());
-    throw std::runtime_error("render: video: " + path + ": cannot create a pipe: " +
-                             Errno(error));
+    throw std::runtime_error("render: video: " + path + ": cannot create a pipe: " + Errno(error));
   }
 
   char fps_text[32];
   std::snprintf(fps_text, sizeof(fps_text), "%.9g", fps);
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  std::vector<std::string> args = {
-      "ffmpeg", "-hide_banner", "-nostats", "-loglevel", "error", "-y",
-      "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-r", fps_text, "-i", "-",
-      // yuv420p needs even sizes: pad odd ones by one black column or row.
-      "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-      "-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p"};
+  std::vector<std::string> args = {"ffmpeg", "-hide_banner", "-nostats", "-loglevel", "error", "-y", "-f", "rawvideo",
+                                   "-pix_fmt", "rgb24", "-s", size, "-r", fps_text, "-i", "-",
+                                   // yuv420p needs even sizes: pad odd ones by one black column or row.
+                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast",
+                                   "-crf", "20", "-pix_fmt", "yuv420p"};
   if (!has_ext) {
     args.push_back("-f");
     args.push_back("mp4");
@@ -171,8 +166,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     unlink(log_path_.c_str());
     pid_ = -1;
     throw std::runtime_error("render: video: " + path +
-                             ": cannot start ffmpeg (is it installed and on PATH?): " +
-                             Errno(spawn_error));
+                             ": cannot start ffmpeg (is it installed and on PATH?): " + Errno(spawn_error));
   }
   pipe_fd_ = fds[1];
 }
@@ -187,11 +181,9 @@ void VideoWriter::AddFrame(const Image& frame) {
   }
   if (frame.width != width_ || frame.height != height_ ||
       frame.rgb.size() != static_cast<size_t>(width_) * height_ * 3) {
-    throw std::invalid_argument("render: video: " + path_ + ": frame: expected " +
-                                std::to_string(width_) + "x" + std::to_string(height_) +
-                                " RGB, got " + std::to_string(frame.width) + "x" +
-                                std::to_string(frame.height) + " with " +
-                                std::to_string(frame.rgb.size()) + " bytes");
+    throw std::invalid_argument("render: video: " + path_ + ": frame: expected " + std::to_string(width_) + "x" +
+                                std::to_string(height_) + " RGB, got " + std::to_string(frame.width) + "x" +
+                                std::to_string(frame.height) + " with " + std::to_string(frame.rgb.size()) + " bytes");
   }
   int write_error = 0;
   {
@@ -215,9 +207,8 @@ void VideoWriter::AddFrame(const Image& frame) {
     if (why.empty()) why = "ffmpeg exited early";
     unlink(part_path_.c_str());
     unlink(log_path_.c_str());
-    throw std::runtime_error("render: video: " + path_ + ": cannot send frame " +
-                             std::to_string(frames_written_) + " to ffmpeg (" +
-                             Errno(write_error) + "): " + why);
+    throw std::runtime_error("render: video: " + path_ + ": cannot send frame " + std::to_string(frames_written_) +
+                             " to ffmpeg (" + Errno(write_error) + "): " + why);
   }
   ++frames_written_;
 }
@@ -239,8 +230,8 @@ void VideoWriter::Close() {
   if (std::rename(part_path_.c_str(), path_.c_str()) != 0) {
     const int error = errno;
     unlink(part_path_.c_str());
-    throw std::runtime_error("render: video: cannot rename \"" + part_path_ + "\" to \"" +
-                             path_ + "\": " + Errno(error));
+    throw std::runtime_error("render: video: cannot rename \"" + part_path_ + "\" to \"" + path_ +
+                             "\": " + Errno(error));
   }
 }
 

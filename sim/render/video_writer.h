@@ -1,8 +1,8 @@
 // Encodes Images to an H.264 video by piping raw RGB frames to Debian's `ffmpeg`.
 #pragma once
 
-#include <string>
 #include <sys/types.h>
+#include <string>
 
 #include "sim/render/image.h"
 

@@ -39,7 +39,8 @@ std::string RunCommand(const std::string& command) {
 std::string Probe(const std::string& path) {
   std::string out = RunCommand(
       "ffprobe -v error -count_frames -select_streams v:0 "
-      "-show_entries stream=width,height,nb_read_frames -of csv=p=0 '" + path + "'");
+      "-show_entries stream=width,height,nb_read_frames -of csv=p=0 '" +
+      path + "'");
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out;
 }
@@ -89,8 +90,10 @@ TEST_F(RenderVideoWriterTest, TwoSecondsAt25FpsDecodeTo50Frames) {
   EXPECT_EQ(Probe(path), "320,240,50");
   EXPECT_EQ(FileCount(), 1);
   // Duration: 50 frames at 25 fps.
-  const std::string duration = RunCommand("ffprobe -v error -select_streams v:0 -show_entries "
-                                   "stream=duration -of csv=p=0 '" + path + "'");
+  const std::string duration = RunCommand(
+      "ffprobe -v error -select_streams v:0 -show_entries "
+      "stream=duration -of csv=p=0 '" +
+      path + "'");
   EXPECT_NEAR(std::atof(duration.c_str()), 2.0, 0.05) << duration;
 }
 
@@ -105,8 +108,8 @@ TEST_F(RenderVideoWriterTest, OddSizeIsPaddedToEvenAndKeepsItsColours) {
   EXPECT_EQ(Probe(path), "322,242,10");
 
   // Decode the last frame and compare the mean colour of each half with what was sent.
-  const std::string raw = RunCommand("ffmpeg -v error -sseof -0.04 -i '" + path +
-                              "' -frames:v 1 -f rawvideo -pix_fmt rgb24 -");
+  const std::string raw =
+      RunCommand("ffmpeg -v error -sseof -0.04 -i '" + path + "' -frames:v 1 -f rawvideo -pix_fmt rgb24 -");
   ASSERT_EQ(raw.size(), 322u * 242u * 3u);
   double left[3] = {0, 0, 0}, right[3] = {0, 0, 0}, pad_max = 0;
   int n_left = 0, n_right = 0;

@@ -116,8 +116,7 @@ TEST(FuzzRegression, Perception) { ReplayAll("fuzz_perception", FuzzPerception);
 // the checksum the target recomputes agrees with the optimiser's own.
 TEST(FuzzRegression, SeedCheckpointsAreValid) {
   for (const fs::path& file : Inputs("fuzz_checkpoint")) {
-    if (file.parent_path().filename() != "fuzz_checkpoint" ||
-        file.parent_path().parent_path().filename() != "corpus")
+    if (file.parent_path().filename() != "fuzz_checkpoint" || file.parent_path().parent_path().filename() != "corpus")
       continue;
     std::ifstream in(file, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -56,9 +56,9 @@ int FuzzPerception(const uint8_t* data, size_t size);
 
 // The libFuzzer entry point for one target, compiled only into the fuzzer binaries.
 #ifdef NAOWALK_FUZZ
-#define NAOWALK_FUZZ_ENTRY(function)                                       \
+#define NAOWALK_FUZZ_ENTRY(function)                                        \
   extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) { \
-    return naowalk::fuzz::function(data, size);                            \
+    return naowalk::fuzz::function(data, size);                             \
   }
 #else
 #define NAOWALK_FUZZ_ENTRY(function)

@@ -20,8 +20,7 @@ void CheckModel(const sim::RobotModel& m) {
   const int n_joints = static_cast<int>(m.joints.size());
   for (int j = 0; j < n_joints; ++j) {
     const sim::JointSpec& joint = m.joints[j];
-    if (joint.parent_link < 0 || joint.parent_link >= n_links || joint.child_link <= 0 ||
-        joint.child_link >= n_links)
+    if (joint.parent_link < 0 || joint.parent_link >= n_links || joint.child_link <= 0 || joint.child_link >= n_links)
       OracleFailure("urdf: joint '" + joint.name + "' has a link index out of range");
     if (m.links[joint.child_link].parent_joint != j)
       OracleFailure("urdf: joint '" + joint.name + "' is not its child link's parent_joint");

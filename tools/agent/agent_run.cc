@@ -37,7 +37,8 @@ class TruthEstimate {
       if (link < 0) continue;
       for (const sim::CollisionShape& shape : model.links[static_cast<size_t>(link)].collisions)
         if (shape.kind == sim::ShapeKind::kBox)
-          lowest = std::min(lowest, (T[static_cast<size_t>(link)] * shape.T_LS).translation().z() - 0.5 * shape.size.z());
+          lowest =
+              std::min(lowest, (T[static_cast<size_t>(link)] * shape.T_LS).translation().z() - 0.5 * shape.size.z());
     }
     stand_height_m_ = -lowest;
     accel_.fill(Eigen::Vector3d::Zero());
@@ -60,9 +61,10 @@ class TruthEstimate {
   void Fill(const sim::SensorReadings& s, const loop::ControllerTelemetry& t, sim::GroundTruth& truth) {
     Eigen::Vector3d g_T = accel_sum_ / static_cast<double>(std::max(1, accel_count_));
     up_z_ = g_T.norm() > kMinGravityMps2 ? g_T.normalized().z() : up_z_;
-    const Eigen::Matrix3d R_tilt = g_T.norm() > kMinGravityMps2
-                                       ? Eigen::Quaterniond::FromTwoVectors(g_T, Eigen::Vector3d::UnitZ()).toRotationMatrix()
-                                       : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d R_tilt =
+        g_T.norm() > kMinGravityMps2
+            ? Eigen::Quaterniond::FromTwoVectors(g_T, Eigen::Vector3d::UnitZ()).toRotationMatrix()
+            : Eigen::Matrix3d::Identity();
     const Eigen::Vector3d previous = truth.T_WT.translation();
     if (server_) {
       const double yaw = myorien_deg_ * M_PI / 180.0;
@@ -149,10 +151,11 @@ const char* ToString(AgentStatus status) {
 
 bool IsFault(AgentStatus status) { return status != AgentStatus::kOk && status != AgentStatus::kFell; }
 
-AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>& joints, const loop::Scenario& scenario,
-                     loop::Controller& controller, const AgentOptions& options) {
+AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>& joints,
+                     const loop::Scenario& scenario, loop::Controller& controller, const AgentOptions& options) {
   if (!IsValidTeamName(options.team))
-    throw std::invalid_argument("agent: --team: expected 1..64 letters, digits, '_' or '-', got \"" + options.team + "\"");
+    throw std::invalid_argument("agent: --team: expected 1..64 letters, digits, '_' or '-', got \"" + options.team +
+                                "\"");
   if (!(options.timeout_s > 0))
     throw std::invalid_argument("agent: --timeout-s: expected a positive number of seconds");
   if (scenario.HasParamsSteps())
@@ -223,8 +226,8 @@ AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>
     return fault(failed, result.error);
 
   // Settle: ramp from the perceived joint angles to the initial pose, then hold it.
-  Eigen::Isometry3d T_W_start = Eigen::Translation3d(beam_x, beam_y, 0.0) *
-                                Eigen::AngleAxisd(scenario.start_yaw_rad, Eigen::Vector3d::UnitZ());
+  Eigen::Isometry3d T_W_start =
+      Eigen::Translation3d(beam_x, beam_y, 0.0) * Eigen::AngleAxisd(scenario.start_yaw_rad, Eigen::Vector3d::UnitZ());
   TruthEstimate estimate(model, stand_pose, T_W_start);
   sim::AgentServo servo(
       model, sim::AgentServoSettings{options.settle_servo.kp_per_s, options.settle_servo.latency_compensation, kStepS});

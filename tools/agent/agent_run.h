@@ -40,7 +40,7 @@ struct AgentOptions {
   int unum = 1;
   std::string scene = "rsg/agent/nao/nao_hetero.rsg";  // sent with the model's robot type
   int robot_type = 0;
-  double settle_s = 2.0;   // after the beam: half moving to the initial pose, half holding it
+  double settle_s = 2.0;  // after the beam: half moving to the initial pose, half holding it
   // The agent-side servo of the settle (its step_s is SimSpark's cycle, 0.02 s, whatever is set
   // here); the paper's controller passes its walk parameters' servo_kp_per_s and
   // servo_latency_compensation, so that the settle holds the pose as its walk will.
@@ -71,7 +71,7 @@ struct AgentResult {
   // or the fall. trajectory_hash hashes the bytes of every walk perception.
   loop::RunSummary summary;
   AgentStatus status = AgentStatus::kOk;
-  std::string error;                 // one line when IsFault(status)
+  std::string error;  // one line when IsFault(status)
   bool ground_truth_from_server = false;
   long messages_received = 0;
   long walk_ticks = 0;

@@ -26,7 +26,8 @@ std::string BeamMessage(double x_m, double y_m, double yaw_deg) {
   return text;
 }
 
-EffectorWriter::EffectorWriter(std::vector<AgentJoint> joints) : joints_(std::move(joints)), sent_(joints_.size(), 0.0) {
+EffectorWriter::EffectorWriter(std::vector<AgentJoint> joints)
+    : joints_(std::move(joints)), sent_(joints_.size(), 0.0) {
   buffer_.reserve(joints_.size() * kBytesPerEffector + 8);
 }
 

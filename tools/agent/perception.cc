@@ -95,7 +95,8 @@ bool PerceptionParser::Parse(std::string_view message, Perception& out) {
   if (!seen_gyr) return Fail(start, "message", "", "(GYR (n torso) (rt X Y Z))");
   if (!seen_acc) return Fail(start, "message", "", "(ACC (n torso) (a X Y Z))");
   for (size_t j = 0; j < joints_.size(); ++j)
-    if (!hj_seen_[j]) return Fail(start, "message", "", "(HJ (n " + joints_[j].perceptor + ") (ax X)) for " + joints_[j].name);
+    if (!hj_seen_[j])
+      return Fail(start, "message", "", "(HJ (n " + joints_[j].perceptor + ") (ax X)) for " + joints_[j].name);
   return true;
 }
 
@@ -178,8 +179,8 @@ SensorConversion::SensorConversion(const sim::RobotModel& model, const std::vect
   for (int side = 0; side < 2; ++side) {
     const int foot = model.FindLink(sensors.foot_links[static_cast<size_t>(side)]);
     if (foot < 0)
-      throw std::invalid_argument(model.source + ": expected foot link " + sensors.foot_links[static_cast<size_t>(side)] +
-                                  ", found none");
+      throw std::invalid_argument(model.source + ": expected foot link " +
+                                  sensors.foot_links[static_cast<size_t>(side)] + ", found none");
     // SimSpark's body sits at the link's centre of mass: its <inertial> origin.
     foot_centre_[static_cast<size_t>(side)] = model.links[static_cast<size_t>(foot)].p_LC;
     // A toe is a link hinged to the foot (type 4's ltoe/rtoe).

@@ -47,11 +47,11 @@ enum FrpIndex { kFrpLeftFoot = 0, kFrpRightFoot = 1, kFrpLeftToe = 2, kFrpRightT
 
 // One perception in SimSpark's units and frames.
 struct Perception {
-  double now_s = 0.0;                                    // server time (time (now X))
-  Eigen::Vector3d gyr_degps = Eigen::Vector3d::Zero();   // GYR rt, torso body frame
-  Eigen::Vector3d acc_mps2 = Eigen::Vector3d::Zero();    // ACC a, torso body frame
-  std::vector<double> hinge_deg;                         // HJ ax per actuated joint, model order
-  std::array<FrpReading, 4> frp;                         // lf, rf, lf1, rf1 (FrpIndex)
+  double now_s = 0.0;                                   // server time (time (now X))
+  Eigen::Vector3d gyr_degps = Eigen::Vector3d::Zero();  // GYR rt, torso body frame
+  Eigen::Vector3d acc_mps2 = Eigen::Vector3d::Zero();   // ACC a, torso body frame
+  std::vector<double> hinge_deg;                        // HJ ax per actuated joint, model order
+  std::array<FrpReading, 4> frp;                        // lf, rf, lf1, rf1 (FrpIndex)
   // The robot's own pose from a See that carries both (mypos X Y Z) and (myorien DEG): field
   // frame, m and deg. `on_torso`: that See came before the first HJ, where the torso's
   // perceptors are (a head camera's See comes after hj2).

@@ -160,7 +160,8 @@ LinkStatus ServerLink::Receive(std::string& payload) {
   unsigned char prefix[4];
   LinkStatus status = ReadExactly(reinterpret_cast<char*>(prefix), sizeof(prefix), deadline, "length prefix");
   if (status != LinkStatus::kOk) return status;
-  const uint32_t length = (uint32_t{prefix[0]} << 24) | (uint32_t{prefix[1]} << 16) | (uint32_t{prefix[2]} << 8) | prefix[3];
+  const uint32_t length =
+      (uint32_t{prefix[0]} << 24) | (uint32_t{prefix[1]} << 16) | (uint32_t{prefix[2]} << 8) | prefix[3];
   if (length == 0 || length > max_message_bytes_) {
     error_ = "expected a length prefix of 1.." + std::to_string(max_message_bytes_) + " bytes, got " +
              std::to_string(length);

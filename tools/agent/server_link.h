@@ -19,10 +19,10 @@ class AgentError : public std::runtime_error {
 
 enum class LinkStatus {
   kOk,
-  kTimeout,   // nothing (or not the whole message) within the timeout
-  kClosed,    // the server closed the connection
-  kOversized, // the length prefix is 0 or more than the maximum
-  kIoError,   // the socket failed otherwise
+  kTimeout,    // nothing (or not the whole message) within the timeout
+  kClosed,     // the server closed the connection
+  kOversized,  // the length prefix is 0 or more than the maximum
+  kIoError,    // the socket failed otherwise
 };
 
 class ServerLink {

@@ -66,8 +66,7 @@ bool SexpParser::Parse(std::string_view text) {
     } else {
       if (open_.empty()) return Fail(offset, "\"(\" at the top level", "\"" + Excerpt(text, i) + "\"");
       size_t end = i;
-      while (end < text.size() && !IsSpace(text[end]) && text[end] != '(' && text[end] != ')' &&
-             !IsControl(text[end]))
+      while (end < text.size() && !IsSpace(text[end]) && text[end] != '(' && text[end] != ')' && !IsControl(text[end]))
         ++end;
       SexpNode node;
       node.atom = text.substr(i, end - i);
@@ -79,9 +78,10 @@ bool SexpParser::Parse(std::string_view text) {
   }
   if (!open_.empty()) {
     const uint32_t start = nodes_[static_cast<size_t>(open_.back())].offset;
-    return Fail(static_cast<uint32_t>(text.size()),
-                "\")\" to close the list opened at byte " + std::to_string(start) + " (\"" + Excerpt(text, start) + "\")",
-                "the end of the message");
+    return Fail(
+        static_cast<uint32_t>(text.size()),
+        "\")\" to close the list opened at byte " + std::to_string(start) + " (\"" + Excerpt(text, start) + "\")",
+        "the end of the message");
   }
   if (nodes_.empty()) return Fail(0, "at least one list", "an empty message");
   return true;

@@ -15,8 +15,7 @@
 namespace naowalk::common {
 namespace {
 [[noreturn]] void Fail(const std::string& path, const std::string& what) {
-  throw std::runtime_error(path + ": expected a writable file, got " + what + " (" +
-                           std::strerror(errno) + ")");
+  throw std::runtime_error(path + ": expected a writable file, got " + what + " (" + std::strerror(errno) + ")");
 }
 }  // namespace
 

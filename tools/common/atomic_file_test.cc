@@ -91,9 +91,8 @@ TEST_F(AtomicFile, StaleTemporariesOfDeadProcessesAreRemoved) {
   ASSERT_EQ(::waitpid(child, nullptr, 0), child);  // its pid is now free: a dead writer
   const std::string dead = std::to_string(child), alive = std::to_string(::getppid());
   const std::vector<std::string> names = {"checkpoint.bin.tmp." + dead, "history.csv.tmp." + dead,
-                                         "history.csv.tmp." + alive, "notes.tmp.txt", "checkpoint.bin"};
-  for (const std::string& name : names)
-    WriteFileAtomically((dir_ / name).string(), "x");
+                                          "history.csv.tmp." + alive, "notes.tmp.txt", "checkpoint.bin"};
+  for (const std::string& name : names) WriteFileAtomically((dir_ / name).string(), "x");
   EXPECT_EQ(RemoveStaleTemporaries(dir_.string()), 2);
   EXPECT_TRUE(fs::exists(dir_ / ("history.csv.tmp." + alive)));
   EXPECT_TRUE(fs::exists(dir_ / "notes.tmp.txt"));

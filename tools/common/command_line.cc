@@ -167,8 +167,7 @@ struct CommandLine::Impl {
     }
     // CLI11 checks required and exclusive options before it reports unknown words; an unknown
     // word is the first thing to fix, as in "naowalk walk --no-such-option".
-    const bool requirement =
-        dynamic_cast<const CLI::RequiredError*>(&e) || dynamic_cast<const CLI::ExcludesError*>(&e);
+    const bool requirement = dynamic_cast<const CLI::RequiredError*>(&e) || dynamic_cast<const CLI::ExcludesError*>(&e);
     if (dynamic_cast<const CLI::ExtrasError*>(&e) || (requirement && !app.remaining().empty())) {
       const std::vector<std::string> rest = app.remaining();
       for (const std::string& word : rest)

@@ -77,7 +77,7 @@ class CommandLine {
   // Results, after Parse(); the values have passed their checks. A name that was not declared
   // (or of the wrong kind) throws std::logic_error: a bug, not bad input.
   bool Declares(const std::string& name) const;  // the command has the option
-  bool Has(const std::string& name) const;  // the option or flag was given
+  bool Has(const std::string& name) const;       // the option or flag was given
   bool Flag(const std::string& name) const;
   std::string String(const std::string& name, const std::string& fallback) const;
   std::optional<std::string> OptionalString(const std::string& name) const;

@@ -61,9 +61,13 @@ TEST(CommandLine, AValueSpelledLikeHelpIsAValue) {
 }
 
 TEST(CommandLine, HelpWinsOverEveryError) {
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"--help"}, {"-h"}, {"--no-such-option", "-h"}, {"--seed", "3", "--help"},
-        {"--seed", "abc", "--help"}, {"--golden", "a", "--check", "b", "-h"}, {"-h", "--seconds"}}) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"--help"},
+                                               {"-h"},
+                                               {"--no-such-option", "-h"},
+                                               {"--seed", "3", "--help"},
+                                               {"--seed", "abc", "--help"},
+                                               {"--golden", "a", "--check", "b", "-h"},
+                                               {"-h", "--seconds"}}) {
     CommandLine c = Example();
     EXPECT_THROW(c.Parse(args), HelpRequested) << args.front();
   }
@@ -73,7 +77,8 @@ TEST(CommandLine, HelpListsEveryOptionInOrderWithContinuationLinesIndented) {
   const std::string help = Example().Help();
   EXPECT_EQ(help.rfind("usage: naowalk demo --scenario NAME [options]\nDemonstrates the parser.\n\noptions:\n", 0), 0u)
       << help;
-  EXPECT_NE(help.find("  --scenario NAME    a scenario\n                     second line\n"), std::string::npos) << help;
+  EXPECT_NE(help.find("  --scenario NAME    a scenario\n                     second line\n"), std::string::npos)
+      << help;
   EXPECT_NE(help.find("  --frame T OUT.png  a still\n"), std::string::npos) << help;
   EXPECT_NE(help.find("  --quiet            no progress\n  --help, -h         this help\n"), std::string::npos) << help;
   EXPECT_LT(help.find("--seconds"), help.find("--seed"));
@@ -89,7 +94,8 @@ TEST(CommandLine, EachProblemIsOneLineNamingTheOptionWhatWasExpectedAndWhatWasFo
   EXPECT_EQ(Error({"--speed", "3"}).find(s + "expected one of the options --scenario"), 0u);
   EXPECT_EQ(Error({"--scenario", "x", "stray"}).find(s + "expected one of the options"), 0u);
   EXPECT_NE(Error({"--scenario", "x", "stray"}).find("got \"stray\", which no option takes"), std::string::npos);
-  EXPECT_EQ(Error({"--scenario", "x", "--seconds"}), s + "--seconds: expected a value, got the end of the command line");
+  EXPECT_EQ(Error({"--scenario", "x", "--seconds"}),
+            s + "--seconds: expected a value, got the end of the command line");
   EXPECT_EQ(Error({"--scenario", "x", "--seconds", "abc"}),
             s + "--seconds: expected a number in [0.020000, 3600.000000], got \"abc\"");
   EXPECT_EQ(Error({"--scenario", "x", "--seconds", "1e12"}),
@@ -98,9 +104,11 @@ TEST(CommandLine, EachProblemIsOneLineNamingTheOptionWhatWasExpectedAndWhatWasFo
             s + "--seconds: expected a number in [0.020000, 3600.000000], got \"nan\"");
   EXPECT_EQ(Error({"--scenario", "x", "--seed", "1.5"}),
             s + "--seed: expected an integer in [0, 4611686018427387904], got \"1.5\"");
-  EXPECT_EQ(Error({"--scenario", "x", "--timing", "fast"}), s + "--timing: expected one of simspark, ideal, got \"fast\"");
+  EXPECT_EQ(Error({"--scenario", "x", "--timing", "fast"}),
+            s + "--timing: expected one of simspark, ideal, got \"fast\"");
   EXPECT_EQ(Error({"--scenario", ""}), s + "--scenario: expected a non-empty value, got an empty string");
-  EXPECT_EQ(Error({"--scenario", "x", "--seed", "1", "--seed", "2"}), s + "--seed: expected the option once, got it 2 times");
+  EXPECT_EQ(Error({"--scenario", "x", "--seed", "1", "--seed", "2"}),
+            s + "--seed: expected the option once, got it 2 times");
   EXPECT_EQ(Error({"--scenario", "x", "--golden", "a", "--check", "b"}),
             s + "--golden: expected either --golden or --check, got both");
   EXPECT_EQ(Error({"--scenario", "x", "--frame", "11", "f.png"}),

@@ -42,9 +42,7 @@ void Summary::AddHash(const std::string& key, uint64_t hash) {
   std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(hash));
   Add(key, std::string(buf));
 }
-void Summary::AddRaw(const std::string& key, const std::string& json) {
-  entries_.push_back({key, json, json});
-}
+void Summary::AddRaw(const std::string& key, const std::string& json) { entries_.push_back({key, json, json}); }
 
 std::string Summary::ToText() const {
   std::string out;

@@ -19,7 +19,7 @@ class Summary {
   void Add(const std::string& key, bool value);
   void Add(const std::string& key, const std::string& value);
   void Add(const std::string& key, const char* value) { Add(key, std::string(value)); }
-  void AddHash(const std::string& key, uint64_t hash);  // 16 hex digits, as a string
+  void AddHash(const std::string& key, uint64_t hash);           // 16 hex digits, as a string
   void AddRaw(const std::string& key, const std::string& json);  // pre-formatted JSON value
 
   std::string ToText() const;  // "key: value" lines
@@ -34,6 +34,6 @@ class Summary {
 
 std::string JsonEscape(const std::string& s);
 using naowalk::FormatDouble;  // sim/format_double.h: the shortest text that reads back exactly
-using naowalk::QuoteInput;  // sim/quote_input.h, header-only: common does not link sim
+using naowalk::QuoteInput;    // sim/quote_input.h, header-only: common does not link sim
 
 }  // namespace naowalk::common

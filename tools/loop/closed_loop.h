@@ -32,11 +32,11 @@ struct RunSummary {
   uint64_t seed = 0;
   double sim_time_s = 0.0;
   bool fell = false;
-  double fall_time_s = -1.0;       // -1 if it did not fall
-  double distance_x_m = 0.0;       // torso displacement along the field x axis
-  double deviation_y_m = 0.0;      // torso displacement along the field y axis
-  double heading_change_rad = 0.0; // unwrapped torso yaw change (positive = left)
-  double mean_speed_x_mps = 0.0;   // distance_x / time walked (until the fall, if any)
+  double fall_time_s = -1.0;        // -1 if it did not fall
+  double distance_x_m = 0.0;        // torso displacement along the field x axis
+  double deviation_y_m = 0.0;       // torso displacement along the field y axis
+  double heading_change_rad = 0.0;  // unwrapped torso yaw change (positive = left)
+  double mean_speed_x_mps = 0.0;    // distance_x / time walked (until the fall, if any)
   // Along the scenario's objective (Objective): for kPaper and kDirection the displacement
   // along its direction and across it (m), for kTurn the heading turned its way (rad) and the
   // displacement (m); progress_rate is progress / time walked (m/s or rad/s).
@@ -48,9 +48,9 @@ struct RunSummary {
   // forward and to its left whatever the turning (the omnidirectional test's "diagonal").
   double body_forward_m = 0.0;
   double body_left_m = 0.0;
-  int steps = 0;                   // controller's step count
+  int steps = 0;  // controller's step count
   sim::StepStatus final_status = sim::StepStatus::kOk;
-  bool controller_fault = false;   // the controller reported invalid input at least once
+  bool controller_fault = false;  // the controller reported invalid input at least once
   uint64_t trajectory_hash = 0;
 };
 
@@ -70,9 +70,9 @@ struct TickView {
 
 struct RunOptions {
   uint64_t seed = 1;
-  double seconds = -1.0;        // < 0: the scenario's duration
-  bool stop_on_fall = true;     // the GA's early stop; a fall is final anyway
-  double settle_after_fall_s = 0.0;  // keep simulating this long after a fall (videos)
+  double seconds = -1.0;                         // < 0: the scenario's duration
+  bool stop_on_fall = true;                      // the GA's early stop; a fall is final anyway
+  double settle_after_fall_s = 0.0;              // keep simulating this long after a fall (videos)
   std::function<void(const TickView&)> on_tick;  // called after every step (logs, video)
 };
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "walk/pose2d.h"
 #include "sim/world.h"
 #include "tools/loop/step_command.h"
+#include "walk/pose2d.h"
 
 namespace naowalk::loop {
 

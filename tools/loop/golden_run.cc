@@ -114,8 +114,7 @@ GoldenRun ParseGoldenRun(const std::string& text, const std::string& source) {
       const bool last = c + 1 == row.size();
       if (!last && comma == std::string::npos)
         fail(std::to_string(row.size()) + " comma-separated numbers", std::to_string(c + 1));
-      if (last && comma != std::string::npos)
-        fail(std::to_string(row.size()) + " comma-separated numbers", "more");
+      if (last && comma != std::string::npos) fail(std::to_string(row.size()) + " comma-separated numbers", "more");
       const std::string field = line.substr(field_start, last ? std::string::npos : comma - field_start);
       if (!ParseFinite(field, &row[c])) fail(std::string(kGoldenColumns[c]) + ": a finite number", Quoted(field));
       field_start = comma + 1;

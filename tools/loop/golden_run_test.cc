@@ -101,7 +101,8 @@ TEST(GoldenRun, FirstDifferenceNamesTickAndQuantity) {
   const GoldenRun golden = ParseGoldenRun(kValid, "g.csv");
   GoldenRun run = golden;
   run.rows[1][3] += 1e-12;
-  EXPECT_EQ(FirstGoldenDifference(golden, run, 0.0).value_or(""), "tick 1 (t = 0.04 s): torso_z: golden 3, got 3.000000000001");
+  EXPECT_EQ(FirstGoldenDifference(golden, run, 0.0).value_or(""),
+            "tick 1 (t = 0.04 s): torso_z: golden 3, got 3.000000000001");
   EXPECT_FALSE(FirstGoldenDifference(golden, run, 1e-9).has_value());
   // -0 and +0 differ bit for bit.
   run = golden;

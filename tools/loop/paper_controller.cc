@@ -27,7 +27,7 @@ walk::LegGeometry LegGeometryOfModel(const sim::RobotModel& model, int preferred
       throw std::invalid_argument(model.source + ": expected link '" + foot_links[f] +
                                   "' of a Nao foot, got no such link");
   }
-  std::array<std::array<walk::LegAngles, 2>, 2> leg_angles{};  // [pose][foot]
+  std::array<std::array<walk::LegAngles, 2>, 2> leg_angles{};   // [pose][foot]
   std::array<std::array<Eigen::Isometry3d, 2>, 2> foot_pose{};  // [pose][foot], in the torso
   for (int p = 0; p < 2; ++p) {
     std::vector<double> q(model.actuated_joints.size(), 0.0);
@@ -134,9 +134,8 @@ void PaperWalkController::Tick(const sim::SensorReadings& sensors, const StepCom
   servo_.Compute(sensors.joint_angle_rad, out.q_target, out.joint_velocity_radps);
   ControllerTelemetry& t = out.telemetry;
   t.phase = walk::ToString(last_.phase);
-  t.support_foot = last_.phase == walk::WalkPhase::kSingleSupport
-                       ? (last_.support_foot == walk::Foot::kLeft ? 0 : 1)
-                       : -1;
+  t.support_foot =
+      last_.phase == walk::WalkPhase::kSingleSupport ? (last_.support_foot == walk::Foot::kLeft ? 0 : 1) : -1;
   t.step_count = last_.step_count;
   t.pelvis_ref = last_.pelvis_ref_W;
   t.pelvis_est = last_.pelvis_est_W;

@@ -31,7 +31,8 @@ struct Trial {
   // True when the walk stays up on every seed after `impulse_ns` along `direction`.
   bool Survives(const Eigen::Vector3d& direction, double impulse_ns) const {
     loop::Scenario scenario = base;
-    if (impulse_ns > 0) scenario.pushes.push_back({kPushAt_s, direction * (impulse_ns / kPushDuration_s), kPushDuration_s});
+    if (impulse_ns > 0)
+      scenario.pushes.push_back({kPushAt_s, direction * (impulse_ns / kPushDuration_s), kPushDuration_s});
     for (int s = 0; s < seeds; ++s) {
       loop::RunOptions options;
       options.seed = first_seed + static_cast<uint64_t>(s);
@@ -52,8 +53,8 @@ int main(int argc, char** argv) {
     loop::Scenario scenario = loop::LoadScenario(kRoot + "/configs/scenarios/push-recovery.yaml");
     sim::WorldConfig world;
     loop::ApplyNoise(loop::LoadNoiseConfig(kRoot + "/configs/noise_ga.yaml"), world, scenario);
-    auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(
-        kRoot + "/models/nao_type" + std::to_string(params.robot_type) + ".urdf"));
+    auto model = std::make_shared<const sim::RobotModel>(
+        sim::LoadRobotModel(kRoot + "/models/nao_type" + std::to_string(params.robot_type) + ".urdf"));
     loop::ClosedLoop closed_loop(model, world);
     loop::PaperWalkController controller(*model, params);
     const loop::Scenario resolved = loop::ResolveParamsSteps(scenario, params);

@@ -21,8 +21,7 @@ constexpr double kMassToleranceKg = 1e-6;
 constexpr double kComToleranceM = 1e-6;
 
 sim::RobotModel LoadType(int type) {
-  return sim::LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" +
-                             std::to_string(type) + ".urdf");
+  return sim::LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" + std::to_string(type) + ".urdf");
 }
 
 const char* kFootLink[2] = {"lfoot", "rfoot"};

@@ -19,11 +19,12 @@ using common::FormatDouble;
 constexpr double kQuaternionNormTolerance = 1e-6;
 
 // The columns before the joints and after them, in file order.
-constexpr const char* kLeadColumns[] = {"t",          "phase",      "pelvis_ref_x", "pelvis_ref_y", "pelvis_est_x",
-                                        "pelvis_est_y", "com_true_x", "com_true_y",   "zmp_ref_x",    "zmp_ref_y",
-                                        "zmp_meas_x", "zmp_meas_y", "lfoot_x",      "lfoot_y",      "lfoot_yaw",
-                                        "rfoot_x",    "rfoot_y",    "rfoot_yaw",    "support"};
-constexpr const char* kTorsoColumns[] = {"torso_x", "torso_y", "torso_z", "torso_qw", "torso_qx", "torso_qy", "torso_qz"};
+constexpr const char* kLeadColumns[] = {
+    "t",          "phase",     "pelvis_ref_x", "pelvis_ref_y", "pelvis_est_x", "pelvis_est_y", "com_true_x",
+    "com_true_y", "zmp_ref_x", "zmp_ref_y",    "zmp_meas_x",   "zmp_meas_y",   "lfoot_x",      "lfoot_y",
+    "lfoot_yaw",  "rfoot_x",   "rfoot_y",      "rfoot_yaw",    "support"};
+constexpr const char* kTorsoColumns[] = {"torso_x",  "torso_y",  "torso_z", "torso_qw",
+                                         "torso_qx", "torso_qy", "torso_qz"};
 constexpr const char* kNextColumns[] = {"next_x", "next_y", "next_yaw"};
 
 std::vector<std::string> SplitCsv(const std::string& line) {
@@ -107,7 +108,8 @@ RunLogRow RunLogRecorder::Record(const TickView& v) {
 
 std::vector<RunLogRow> ReadRunLog(const std::string& path, const sim::RobotModel& model) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": expected a readable CSV log from \"naowalk walk --log\", got no such file");
+  if (!in)
+    throw std::runtime_error(path + ": expected a readable CSV log from \"naowalk walk --log\", got no such file");
   std::ostringstream text;
   text << in.rdbuf();
   return ParseRunLog(text.str(), path, model);
@@ -124,8 +126,8 @@ std::vector<RunLogRow> ParseRunLog(const std::string& text, const std::string& p
     const auto it = column.find(name);
     if (it == column.end())
       throw std::runtime_error(path + ":1: expected a column \"" + name + "\" in the header, got none (" +
-                               std::to_string(header.size()) + " columns; is it a naowalk walk log of " +
-                               model.source + "?)");
+                               std::to_string(header.size()) + " columns; is it a naowalk walk log of " + model.source +
+                               "?)");
     return it->second;
   };
   std::vector<size_t> lead, torso, next, q_target, q;
@@ -176,8 +178,8 @@ std::vector<RunLogRow> ParseRunLog(const std::string& text, const std::string& p
     for (size_t col : q) r.q_rad.push_back(number_at(col));
     for (size_t i = 0; i < 3; ++i) r.p_WT[i] = number_at(torso[i]);
     for (size_t i = 0; i < 4; ++i) r.q_WT[i] = number_at(torso[3 + i]);
-    const double norm = std::sqrt(r.q_WT[0] * r.q_WT[0] + r.q_WT[1] * r.q_WT[1] + r.q_WT[2] * r.q_WT[2] +
-                                  r.q_WT[3] * r.q_WT[3]);
+    const double norm =
+        std::sqrt(r.q_WT[0] * r.q_WT[0] + r.q_WT[1] * r.q_WT[1] + r.q_WT[2] * r.q_WT[2] + r.q_WT[3] * r.q_WT[3]);
     if (std::abs(norm - 1.0) > kQuaternionNormTolerance)
       throw std::runtime_error(where(torso[3]) + ": expected a unit torso quaternion (qw..qz), got norm " +
                                FormatDouble(norm));

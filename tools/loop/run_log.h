@@ -38,10 +38,10 @@ struct RunLogRow {
   std::string phase;
   std::array<double, 2> pelvis_ref{}, pelvis_est{}, com_true_S{}, zmp_ref{}, zmp_meas{};
   std::array<double, 3> left_foot{}, right_foot{}, next_foothold{};  // (x, y, yaw)
-  bool has_next_foothold = true;  // false for logs written before the next_* columns
+  bool has_next_foothold = true;                                     // false for logs written before the next_* columns
   int support_foot = -1;
-  std::vector<double> q_target_rad, q_rad;  // model order of the actuated joints
-  std::array<double, 3> p_WT{};             // torso position in the world (m)
+  std::vector<double> q_target_rad, q_rad;         // model order of the actuated joints
+  std::array<double, 3> p_WT{};                    // torso position in the world (m)
   std::array<double, 4> q_WT{1.0, 0.0, 0.0, 0.0};  // torso orientation (w, x, y, z)
 };
 

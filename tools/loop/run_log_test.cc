@@ -99,8 +99,8 @@ TEST(RunLog, AWrittenLogReadsBackBitForBitAndDrawsTheLiveOverlayAtEveryTick) {
     EXPECT_EQ(from_log.planned_footholds.size(), 3u);  // both feet and the next foothold
 #ifdef NAOWALK_HAVE_RENDER
     // The HUD text the renderer draws from each.
-    sim::SceneSnapshot live = sim::SceneFromPose(*run.model, RunLogTorsoPose(run.rows[i]), run.rows[i].q_rad,
-                                                 run.rows[i].t_s);
+    sim::SceneSnapshot live =
+        sim::SceneFromPose(*run.model, RunLogTorsoPose(run.rows[i]), run.rows[i].q_rad, run.rows[i].t_s);
     live.overlay = run.live_overlays[i];
     sim::SceneSnapshot rendered = sim::SceneFromPose(*run.model, RunLogTorsoPose(read[i]), read[i].q_rad, read[i].t_s);
     rendered.overlay = from_log;

@@ -80,23 +80,25 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
     b.Read("xy_m", s.beam_noise_xy_m, 0, 0.5, "m");
     b.Read("yaw_rad", s.beam_noise_yaw_rad, 0, 1, "rad");
   });
-  if (r.Has("objective")) r.Section("objective", [&](YamlReader& o) {
-    if (o.Has("direction_deg") == o.Has("turn"))
-      throw ConfigError(o.Where("direction_deg") +
-                        ": expected exactly one of direction_deg (a walking direction) or turn (left or "
-                        "right) in objective, got " + (o.Has("turn") ? "both" : "neither"));
-    double deg = 0.0;
-    std::string turn;
-    o.Read("direction_deg", deg, -180, 180, "deg");
-    o.Read("turn", turn, {"left", "right"});
-    if (turn.empty()) {
-      s.objective.kind = Objective::Kind::kDirection;
-      s.objective.direction_rad = deg * M_PI / 180.0;
-    } else {
-      s.objective.kind = Objective::Kind::kTurn;
-      s.objective.turn_sign = turn == "left" ? 1.0 : -1.0;
-    }
-  });
+  if (r.Has("objective"))
+    r.Section("objective", [&](YamlReader& o) {
+      if (o.Has("direction_deg") == o.Has("turn"))
+        throw ConfigError(o.Where("direction_deg") +
+                          ": expected exactly one of direction_deg (a walking direction) or turn (left or "
+                          "right) in objective, got " +
+                          (o.Has("turn") ? "both" : "neither"));
+      double deg = 0.0;
+      std::string turn;
+      o.Read("direction_deg", deg, -180, 180, "deg");
+      o.Read("turn", turn, {"left", "right"});
+      if (turn.empty()) {
+        s.objective.kind = Objective::Kind::kDirection;
+        s.objective.direction_rad = deg * M_PI / 180.0;
+      } else {
+        s.objective.kind = Objective::Kind::kTurn;
+        s.objective.turn_sign = turn == "left" ? 1.0 : -1.0;
+      }
+    });
   const YAML::Node commands = root.IsMap() ? root["commands"] : YAML::Node();
   if (commands.IsDefined() && !commands.IsNull()) {
     if (!commands.IsSequence())
@@ -141,14 +143,15 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
         throw ConfigError(source + ": top level: expected string keys, got a key that is " +
                           sim::DescribeYaml(item.first));
       const std::string key = item.first.Scalar();
-      static const char* kKeys[] = {"name",     "description", "seconds",  "params",   "start",
-                                    "beam_noise", "objective", "commands", "pushes"};
+      static const char* kKeys[] = {"name",       "description", "seconds",  "params", "start",
+                                    "beam_noise", "objective",   "commands", "pushes"};
       bool ok = false;
       for (const char* k : kKeys) ok = ok || key == k;
       if (!ok)
         throw ConfigError(source + ": " + key +
                           ": expected one of the keys {name, description, seconds, params, start, beam_noise, "
-                          "objective, commands, pushes}, got unknown key " + sim::QuoteInput(key));
+                          "objective, commands, pushes}, got unknown key " +
+                          sim::QuoteInput(key));
     }
   }
   if (s.commands.empty()) throw ConfigError(source + ": commands: expected at least one command, got none");
@@ -235,9 +238,12 @@ walk::WalkParams LoadWalkParams(const std::string& path) {
 std::string WalkParamsToYaml(const walk::WalkParams& params) {
   sim::YamlWriter w;
   for (const walk::ParamField& field : walk::WalkParamFields()) {
-    if (field.bool_member) w.Key(field.name, field.Get(params) != 0.0);
-    else if (field.int_member) w.Key(field.name, static_cast<int>(field.Get(params)));
-    else w.Key(field.name, field.Get(params));
+    if (field.bool_member)
+      w.Key(field.name, field.Get(params) != 0.0);
+    else if (field.int_member)
+      w.Key(field.name, static_cast<int>(field.Get(params)));
+    else
+      w.Key(field.name, field.Get(params));
   }
   return w.Finish();
 }

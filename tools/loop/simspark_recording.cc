@@ -143,7 +143,8 @@ Recording LoadRecording(const std::string& path) {
     r.rows.push_back(std::move(row));
     r.phase.push_back(phase >= 0 ? cells[static_cast<size_t>(phase)] : "");
   }
-  if (r.rows.size() < 3) throw sim::ConfigError(path + ": expected at least 3 rows, got " + std::to_string(r.rows.size()));
+  if (r.rows.size() < 3)
+    throw sim::ConfigError(path + ": expected at least 3 rows, got " + std::to_string(r.rows.size()));
   return r;
 }
 
@@ -159,7 +160,8 @@ std::vector<JointMapEntry> LoadJointMap(const std::string& path) {
   for (int number = 2; std::getline(in, line); ++number) {
     const std::vector<std::string> c = SplitCsv(line);
     if (c.size() < 4 || (c[3] != "1" && c[3] != "-1"))
-      throw sim::ConfigError(path + ":" + std::to_string(number) + ": expected joint,effector,perceptor,sign with sign 1 or -1");
+      throw sim::ConfigError(path + ":" + std::to_string(number) +
+                             ": expected joint,effector,perceptor,sign with sign 1 or -1");
     map.push_back({c[0], c[1], c[2], c[3] == "1" ? 1 : -1});
   }
   return map;

@@ -62,7 +62,7 @@ struct WalkReplay {
   double distance_x_m = 0.0, recorded_distance_x_m = 0.0;  // walk start to its end or fall
   double early_s = 0.0;                                    // the window of the two below
   double early_leg_angle_rms_deg = 0.0;
-  double early_progress_max_error_m = 0.0;                 // forward progress, naowalk - SimSpark
+  double early_progress_max_error_m = 0.0;  // forward progress, naowalk - SimSpark
 };
 // The recording's protocol: the recorded commands until the first `walk` row, then the paper's
 // controller with `params`, commanded by `scenario` from the walk's start. A fall is SimSpark's

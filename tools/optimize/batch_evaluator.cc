@@ -8,8 +8,7 @@ ThreadPoolBatchEvaluator::ThreadPoolBatchEvaluator(EvaluatorFactory factory, int
   if (threads < 0)
     throw std::invalid_argument("ThreadPoolBatchEvaluator: threads: expected an integer >= 0, got " +
                                 std::to_string(threads));
-  if (!factory)
-    throw std::invalid_argument("ThreadPoolBatchEvaluator: factory: expected a callable, got empty");
+  if (!factory) throw std::invalid_argument("ThreadPoolBatchEvaluator: factory: expected a callable, got empty");
   int n = threads;
   if (n == 0) n = static_cast<int>(std::thread::hardware_concurrency());
   if (n < 1) n = 1;
@@ -79,8 +78,7 @@ void ThreadPoolBatchEvaluator::WorkerLoop(int worker, EvaluatorFactory factory) 
   }
 }
 
-std::vector<EvaluationResult> ThreadPoolBatchEvaluator::EvaluateBatch(
-    const std::vector<EvaluationTask>& tasks) {
+std::vector<EvaluationResult> ThreadPoolBatchEvaluator::EvaluateBatch(const std::vector<EvaluationTask>& tasks) {
   std::vector<EvaluationResult> results(tasks.size());
   std::vector<std::string> errors(tasks.size());
   if (tasks.empty()) return results;
@@ -100,8 +98,8 @@ std::vector<EvaluationResult> ThreadPoolBatchEvaluator::EvaluateBatch(
   }
   for (size_t i = 0; i < tasks.size(); ++i) {
     if (!errors[i].empty())
-      throw std::runtime_error("evaluation of task " + std::to_string(i) + " (seed " +
-                               std::to_string(tasks[i].seed) + ") failed: " + errors[i]);
+      throw std::runtime_error("evaluation of task " + std::to_string(i) + " (seed " + std::to_string(tasks[i].seed) +
+                               ") failed: " + errors[i]);
   }
   return results;
 }

@@ -27,8 +27,7 @@ struct EvaluationResult {
 // Evaluates one genome (in parameter units, inside the bounds) with one evaluation seed
 // (all randomness of the evaluation, e.g. sensor noise, must come from it). May throw; the
 // batch evaluator reports the exception.
-using Evaluator = std::function<EvaluationResult(const std::vector<double>& genome,
-                                                 uint64_t evaluation_seed)>;
+using Evaluator = std::function<EvaluationResult(const std::vector<double>& genome, uint64_t evaluation_seed)>;
 
 // Makes an independent evaluator (its own simulated world). Each worker thread calls it
 // once, on that thread, so evaluators never share state.

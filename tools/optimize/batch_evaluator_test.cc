@@ -86,8 +86,8 @@ TEST(ThreadPoolBatchEvaluator, EvaluatorExceptionIsRethrownForTheLowestFailingTa
     pool.EvaluateBatch(tasks);
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "evaluation of task 7 (seed " + std::to_string(tasks[7].seed) +
-                                         ") failed: robot exploded");
+    EXPECT_EQ(std::string(e.what()),
+              "evaluation of task 7 (seed " + std::to_string(tasks[7].seed) + ") failed: robot exploded");
   }
   EXPECT_EQ(calls.load(), 40);  // the batch finished before the rethrow
   // The pool is still usable.

@@ -94,8 +94,8 @@ class Reader {
   }
   bool AtEnd() const { return pos_ == bytes_.size(); }
   [[noreturn]] void Malformed(const std::string& expected, const std::string& got) const {
-    throw std::runtime_error(where_ + ": malformed checkpoint payload at byte " + std::to_string(pos_) +
-                             ": expected " + expected + ", got " + got);
+    throw std::runtime_error(where_ + ": malformed checkpoint payload at byte " + std::to_string(pos_) + ": expected " +
+                             expected + ", got " + got);
   }
 
  private:
@@ -154,8 +154,8 @@ OptimizerState DecodeCheckpoint(const std::string& bytes, const std::string& whe
   const bool v2 = bytes.size() >= kHeaderSize && std::memcmp(bytes.data(), kMagicV2, sizeof(kMagicV2)) == 0;
   if (bytes.size() < kHeaderSize || (!v1 && !v2 && std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0))
     throw std::runtime_error(where + ": expected a naowalk checkpoint (magic NWOPTCK3, NWOPTCK2 or NWOPTCK1, " +
-                             std::to_string(kHeaderSize) + "-byte header), got " +
-                             std::to_string(bytes.size()) + " bytes without it (corrupt)");
+                             std::to_string(kHeaderSize) + "-byte header), got " + std::to_string(bytes.size()) +
+                             " bytes without it (corrupt)");
   Reader header(bytes, 8, where);
   const uint64_t length = header.U64();
   const uint64_t checksum = header.U64();
@@ -164,8 +164,8 @@ OptimizerState DecodeCheckpoint(const std::string& bytes, const std::string& whe
                              std::to_string(bytes.size() - kHeaderSize) + " (truncated or corrupt)");
   const uint64_t actual = common::Fnv1a64(std::string_view(bytes).substr(kHeaderSize, length));
   if (actual != checksum)
-    throw std::runtime_error(where + ": expected payload checksum " + Hex(checksum) + ", got " +
-                             Hex(actual) + " (corrupt)");
+    throw std::runtime_error(where + ": expected payload checksum " + Hex(checksum) + ", got " + Hex(actual) +
+                             " (corrupt)");
   Reader r(bytes, kHeaderSize, where);
   OptimizerState s;
   s.fingerprint = r.U64();

@@ -52,8 +52,8 @@ struct CmaState {
 struct OptimizerState {
   uint64_t fingerprint = 0;  // ConfigFingerprint of the run's configuration
   int generations_done = 0;
-  int64_t evaluations = 0;   // evaluator calls so far
-  std::string rng_state;     // Rng::SaveState()
+  int64_t evaluations = 0;  // evaluator calls so far
+  std::string rng_state;    // Rng::SaveState()
   // Last evaluated generation, in parameter units, with mean fitness and mean metrics.
   std::vector<std::vector<double>> population;
   std::vector<double> fitness;

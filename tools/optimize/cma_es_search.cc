@@ -38,8 +38,7 @@ CmaConstants MakeCmaConstants(const OptimizerConfig& c) {
   k.d_sigma = 1.0 + 2.0 * std::max(0.0, std::sqrt((k.mu_eff - 1.0) / (n + 1.0)) - 1.0) + k.c_sigma;
   k.c_c = (4.0 + k.mu_eff / n) / (n + 4.0 + 2.0 * k.mu_eff / n);
   k.c_1 = 2.0 / ((n + 1.3) * (n + 1.3) + k.mu_eff);
-  k.c_mu = std::min(1.0 - k.c_1,
-                    2.0 * (k.mu_eff - 2.0 + 1.0 / k.mu_eff) / ((n + 2.0) * (n + 2.0) + k.mu_eff));
+  k.c_mu = std::min(1.0 - k.c_1, 2.0 * (k.mu_eff - 2.0 + 1.0 / k.mu_eff) / ((n + 2.0) * (n + 2.0) + k.mu_eff));
   k.chi_n = std::sqrt(n) * (1.0 - 1.0 / (4.0 * n) + 1.0 / (21.0 * n * n));
   return k;
 }
@@ -63,8 +62,7 @@ int RoundToInt(double x) { return static_cast<int>(std::floor(x + 0.5)); }
 
 class CmaEsSearch : public Search {
  public:
-  CmaEsSearch(const OptimizerConfig& config, OptimizerState& state, Rng& rng)
-      : c_(config), state_(state), rng_(rng) {
+  CmaEsSearch(const OptimizerConfig& config, OptimizerState& state, Rng& rng) : c_(config), state_(state), rng_(rng) {
     if (state_.generations_done == 0) Init();
   }
 
@@ -162,8 +160,8 @@ class CmaEsSearch : public Search {
     CmaState& s = state_.cma;
     const double alpha_sigma = h.sigma_factor > 0.0 ? h.sigma_factor : 1.0 + 2.0 / (c_.bounds.size() + 10.0);
     if (s.noise_s_bar > 0.0) {
-      s.evaluations_per_candidate = std::min<double>(h.max_evaluations_per_candidate,
-                                                     s.evaluations_per_candidate * h.evaluation_factor);
+      s.evaluations_per_candidate =
+          std::min<double>(h.max_evaluations_per_candidate, s.evaluations_per_candidate * h.evaluation_factor);
       s.sigma = std::min(s.sigma * alpha_sigma, 10.0);
     } else {
       s.evaluations_per_candidate = std::max<double>(c_.evaluations_per_candidate,

@@ -21,23 +21,23 @@ int GaTournament(const OptimizerConfig& c, Rng& rng, const std::vector<double>& 
   int winner = -1;
   for (int t = 0; t < c.tournament_size; ++t) {
     const int k = static_cast<int>(rng.UniformInt(fitness.size()));
-    if (winner < 0 || fitness[k] < fitness[winner] || (fitness[k] == fitness[winner] && k < winner))
-      winner = k;
+    if (winner < 0 || fitness[k] < fitness[winner] || (fitness[k] == fitness[winner] && k < winner)) winner = k;
   }
   return winner;
 }
 
 class GaSearch : public Search {
  public:
-  GaSearch(const OptimizerConfig& config, OptimizerState& state, Rng& rng)
-      : c_(config), state_(state), rng_(rng) {}
+  GaSearch(const OptimizerConfig& config, OptimizerState& state, Rng& rng) : c_(config), state_(state), rng_(rng) {}
 
   GenerationRequest Ask() override {
     request_ = {};
     kept_fitness_.clear();
     kept_metrics_.clear();
-    if (state_.generations_done == 0) Initial();
-    else Breed();
+    if (state_.generations_done == 0)
+      Initial();
+    else
+      Breed();
     return request_;
   }
 
@@ -52,8 +52,7 @@ class GaSearch : public Search {
   }
 
  private:
-  void Add(std::vector<double> genome, int evaluations, double fitness = 0.0,
-           std::vector<double> metrics = {}) {
+  void Add(std::vector<double> genome, int evaluations, double fitness = 0.0, std::vector<double> metrics = {}) {
     request_.genomes.push_back(std::move(genome));
     request_.evaluations.push_back(evaluations);
     kept_fitness_.push_back(fitness);

@@ -41,7 +41,8 @@ MpiBatchEvaluator::~MpiBatchEvaluator() {
 int MpiBatchEvaluator::Parallelism() const { return local_->Parallelism() * size_; }
 
 std::vector<EvaluationResult> MpiBatchEvaluator::EvaluateBatch(const std::vector<EvaluationTask>& tasks) {
-  if (rank_ != 0) throw std::logic_error("MpiBatchEvaluator::EvaluateBatch: expected rank 0, got rank " + std::to_string(rank_));
+  if (rank_ != 0)
+    throw std::logic_error("MpiBatchEvaluator::EvaluateBatch: expected rank 0, got rank " + std::to_string(rank_));
   std::vector<EvaluationResult> results;
   Round(&tasks, &results);
   return results;
@@ -53,8 +54,7 @@ void MpiBatchEvaluator::ServeUntilStopped() {
   }
 }
 
-bool MpiBatchEvaluator::Round(const std::vector<EvaluationTask>* root_tasks,
-                              std::vector<EvaluationResult>* results) {
+bool MpiBatchEvaluator::Round(const std::vector<EvaluationTask>* root_tasks, std::vector<EvaluationResult>* results) {
   // Header: command, task count, genome length.
   uint64_t header[3] = {kEvaluate, 0, 0};
   if (rank_ == 0) {
@@ -102,8 +102,8 @@ bool MpiBatchEvaluator::Round(const std::vector<EvaluationTask>* root_tasks,
       packed.insert(packed.end(), r.metrics.begin(), r.metrics.end());
     }
   } catch (const std::exception& e) {
-    const std::string message = "rank " + std::to_string(rank_) + " (tasks " + std::to_string(lo) +
-                                ".." + std::to_string(hi) + "): " + e.what();
+    const std::string message = "rank " + std::to_string(rank_) + " (tasks " + std::to_string(lo) + ".." +
+                                std::to_string(hi) + "): " + e.what();
     packed.assign(1, 1.0);
     for (unsigned char ch : message) packed.push_back(ch);
   }
@@ -119,8 +119,8 @@ bool MpiBatchEvaluator::Round(const std::vector<EvaluationTask>* root_tasks,
     }
     all.resize(total);
   }
-  Check(MPI_Gatherv(packed.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-                    MPI_DOUBLE, 0, MPI_COMM_WORLD),
+  Check(MPI_Gatherv(packed.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
+                    MPI_COMM_WORLD),
         "MPI_Gatherv results");
   if (rank_ != 0) return true;
 

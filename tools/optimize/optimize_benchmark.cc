@@ -34,7 +34,10 @@ void BM_OverheadPerGeneration(benchmark::State& state, opt::Algorithm algorithm)
   const bool write = state.range(1) != 0;
   const opt::OptimizerConfig c = Config(algorithm, static_cast<int>(state.range(0)), kGenerations);
   opt::ThreadPoolBatchEvaluator pool(
-      [] { return opt::Evaluator([](const std::vector<double>& x, uint64_t) { return opt::EvaluationResult{x[0], {}}; }); }, 1);
+      [] {
+        return opt::Evaluator([](const std::vector<double>& x, uint64_t) { return opt::EvaluationResult{x[0], {}}; });
+      },
+      1);
   const std::string dir = "/tmp/naowalk_optimize_benchmark";
   for (auto _ : state) {
     state.PauseTiming();
@@ -49,9 +52,15 @@ void BM_OverheadPerGeneration(benchmark::State& state, opt::Algorithm algorithm)
   std::filesystem::remove_all(dir);
 }
 BENCHMARK_CAPTURE(BM_OverheadPerGeneration, ga, opt::Algorithm::kGa)
-    ->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({40, 0})
+    ->Args({40, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_OverheadPerGeneration, cma_es, opt::Algorithm::kCmaEs)
-    ->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({40, 0})
+    ->Args({40, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Spins for ~1 ms of thread CPU time.
 double BurnOneMillisecond() {
@@ -73,7 +82,11 @@ double BurnOneMillisecond() {
 // A batch of 120 ~1 ms evaluations (one generation of population 40 x 3) on N threads.
 void BM_ThreadScaling(benchmark::State& state) {
   opt::ThreadPoolBatchEvaluator pool(
-      [] { return opt::Evaluator([](const std::vector<double>&, uint64_t) { return opt::EvaluationResult{BurnOneMillisecond(), {}}; }); },
+      [] {
+        return opt::Evaluator([](const std::vector<double>&, uint64_t) {
+          return opt::EvaluationResult{BurnOneMillisecond(), {}};
+        });
+      },
       static_cast<int>(state.range(0)));
   std::vector<opt::EvaluationTask> tasks(120, opt::EvaluationTask{std::vector<double>(8, 0.0), 1});
   for (auto _ : state) benchmark::DoNotOptimize(pool.EvaluateBatch(tasks));

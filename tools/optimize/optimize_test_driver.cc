@@ -51,23 +51,38 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     try {
-      if (a == "--resume") resume = true;
-      else if (a == "--mpi") mpi = true;
-      else if (a == "--threads") threads = std::stoi(next());
-      else if (a == "--sleep-ms") sleep_ms = std::stoi(next());
-      else if (a == "--generations") config.generations = std::stoi(next());
-      else if (a == "--population") config.population = std::stoi(next());
-      else if (a == "--seed") config.seed = std::stoull(next());
-      else if (a == "--noise-handling") config.cma_noise.enabled = true;
-      else if (a == "--noise") noise_sd = std::stod(next());
+      if (a == "--resume")
+        resume = true;
+      else if (a == "--mpi")
+        mpi = true;
+      else if (a == "--threads")
+        threads = std::stoi(next());
+      else if (a == "--sleep-ms")
+        sleep_ms = std::stoi(next());
+      else if (a == "--generations")
+        config.generations = std::stoi(next());
+      else if (a == "--population")
+        config.population = std::stoi(next());
+      else if (a == "--seed")
+        config.seed = std::stoull(next());
+      else if (a == "--noise-handling")
+        config.cma_noise.enabled = true;
+      else if (a == "--noise")
+        noise_sd = std::stod(next());
       else if (a == "--algorithm") {
         const std::string v = next();
-        if (v == "ga") config.algorithm = opt::Algorithm::kGa;
-        else if (v == "cma_es") config.algorithm = opt::Algorithm::kCmaEs;
-        else return Usage("--algorithm: expected ga or cma_es, got " + v);
-      } else if (!a.empty() && a[0] == '-') return Usage("unknown option " + a);
-      else if (out_dir.empty()) out_dir = a;
-      else return Usage("unexpected argument " + a);
+        if (v == "ga")
+          config.algorithm = opt::Algorithm::kGa;
+        else if (v == "cma_es")
+          config.algorithm = opt::Algorithm::kCmaEs;
+        else
+          return Usage("--algorithm: expected ga or cma_es, got " + v);
+      } else if (!a.empty() && a[0] == '-')
+        return Usage("unknown option " + a);
+      else if (out_dir.empty())
+        out_dir = a;
+      else
+        return Usage("unexpected argument " + a);
     } catch (const std::exception& e) {
       return Usage(a + ": " + e.what());
     }
@@ -102,8 +117,8 @@ int main(int argc, char** argv) {
     options.out_dir = out_dir;
     options.resume = resume;
     const opt::RunResult result = optimizer.Run(options);
-    std::printf("best %.17g after %d generations, %lld evaluations\n", result.best_fitness,
-                result.generations_done, static_cast<long long>(result.evaluations));
+    std::printf("best %.17g after %d generations, %lld evaluations\n", result.best_fitness, result.generations_done,
+                static_cast<long long>(result.evaluations));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "optimize_test_driver: %s\n", e.what());

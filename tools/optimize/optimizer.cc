@@ -31,17 +31,15 @@ std::string Hex(uint64_t v) {
 
 void CheckShape(const OptimizerConfig& c, const OptimizerState& s, const std::string& where) {
   const size_t n = c.bounds.size();
-  bool ok = s.population.size() == static_cast<size_t>(c.population) &&
-            s.fitness.size() == s.population.size() && s.metrics.size() == s.population.size() &&
-            s.generations_done >= 1 && s.history.size() == static_cast<size_t>(s.generations_done);
+  bool ok = s.population.size() == static_cast<size_t>(c.population) && s.fitness.size() == s.population.size() &&
+            s.metrics.size() == s.population.size() && s.generations_done >= 1 &&
+            s.history.size() == static_cast<size_t>(s.generations_done);
   for (const auto& g : s.population) ok = ok && g.size() == n;
   if (c.algorithm == Algorithm::kCmaEs)
-    ok = ok && s.cma.mean.size() == n && s.cma.C.size() == n * n && s.cma.p_c.size() == n &&
-         s.cma.p_sigma.size() == n;
+    ok = ok && s.cma.mean.size() == n && s.cma.C.size() == n * n && s.cma.p_c.size() == n && s.cma.p_sigma.size() == n;
   if (!ok)
-    throw std::runtime_error(where + ": expected a state of " + std::to_string(c.population) +
-                             " candidates of " + std::to_string(n) +
-                             " parameters, got a checkpoint of another shape (corrupt)");
+    throw std::runtime_error(where + ": expected a state of " + std::to_string(c.population) + " candidates of " +
+                             std::to_string(n) + " parameters, got a checkpoint of another shape (corrupt)");
 }
 
 // Per metric over the candidates: the median (mean of the two middle values for an even
@@ -59,7 +57,8 @@ void MetricStatistics(const std::vector<std::vector<double>>& metrics, std::vect
       sum += values[k];
     }
     (*mean)[m] = sum / static_cast<double>(values.size());
-    std::sort(values.begin(), values.end(), [](double a, double b) { return a < b || (!std::isnan(a) && std::isnan(b)); });
+    std::sort(values.begin(), values.end(),
+              [](double a, double b) { return a < b || (!std::isnan(a) && std::isnan(b)); });
     const size_t h = values.size() / 2;
     (*median)[m] = values.size() % 2 ? values[h] : 0.5 * (values[h - 1] + values[h]);
   }
@@ -79,8 +78,8 @@ std::string HistoryCsv(const OptimizerConfig& config, const std::vector<HistoryR
                        const std::vector<std::string>& metric_names) {
   std::string out = HistoryCsvHeader(config, metric_names) + "\n";
   for (const HistoryRow& r : rows) {
-    out += std::to_string(r.generation) + "," + FormatDouble(r.best) + "," + FormatDouble(r.mean) +
-           "," + FormatDouble(r.worst) + "," + std::to_string(r.evaluations);
+    out += std::to_string(r.generation) + "," + FormatDouble(r.best) + "," + FormatDouble(r.mean) + "," +
+           FormatDouble(r.worst) + "," + std::to_string(r.evaluations);
     for (double v : r.best_genome) out += "," + FormatDouble(v);
     for (const std::vector<double>* stat : {&r.best_metrics, &r.median_metrics, &r.mean_metrics})
       for (size_t m = 0; m < metric_names.size(); ++m)
@@ -114,20 +113,20 @@ RunResult Optimizer::Run(const RunOptions& options) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir))
-      throw std::runtime_error(dir + ": cannot create output directory: " +
-                               (ec ? ec.message() : std::string("not a directory")));
+      throw std::runtime_error(
+          dir + ": cannot create output directory: " + (ec ? ec.message() : std::string("not a directory")));
     common::RemoveStaleTemporaries(dir);  // a run killed mid-write leaves "<file>.tmp.<pid>"
     if (options.resume) {
       if (!fs::exists(checkpoint_path))
-        throw std::runtime_error(checkpoint_path +
-                                 ": cannot resume: no checkpoint (run without resume to start)");
+        throw std::runtime_error(checkpoint_path + ": cannot resume: no checkpoint (run without resume to start)");
       state = DecodeCheckpoint(common::ReadFile(checkpoint_path), checkpoint_path);
       if (state.fingerprint != fingerprint)
         throw std::runtime_error(checkpoint_path + ": checkpoint is from another configuration (fingerprint " +
                                  Hex(state.fingerprint) + ", expected " + Hex(fingerprint) + ")");
       CheckShape(c, state, checkpoint_path);
     } else if (fs::exists(checkpoint_path) || fs::exists(history_path)) {
-      throw std::runtime_error(dir + ": already holds results (checkpoint.bin or history.csv); pass "
+      throw std::runtime_error(dir +
+                               ": already holds results (checkpoint.bin or history.csv); pass "
                                "resume to continue that run or choose another directory");
     }
     common::WriteFileAtomically(dir + "/config.yaml", ToYaml(c));

@@ -47,11 +47,11 @@ struct RunOptions {
 };
 
 struct RunResult {
-  std::vector<double> best_genome;  // best candidate over all generations, parameter units
-  double best_fitness = 0.0;        // its mean fitness
-  std::vector<double> best_metrics; // its mean metrics
-  int64_t evaluations = 0;          // evaluator calls in the whole run
-  double wall_time_s = 0.0;         // this session only
+  std::vector<double> best_genome;   // best candidate over all generations, parameter units
+  double best_fitness = 0.0;         // its mean fitness
+  std::vector<double> best_metrics;  // its mean metrics
+  int64_t evaluations = 0;           // evaluator calls in the whole run
+  double wall_time_s = 0.0;          // this session only
   int generations_done = 0;
 };
 

@@ -2,11 +2,10 @@
 
 #include <cctype>
 
-
 #include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -32,9 +31,7 @@ void CheckRange(bool ok, const std::string& where, const std::string& key, const
 
 }  // namespace
 
-std::string AlgorithmName(Algorithm algorithm) {
-  return algorithm == Algorithm::kGa ? "ga" : "cma_es";
-}
+std::string AlgorithmName(Algorithm algorithm) { return algorithm == Algorithm::kGa ? "ga" : "cma_es"; }
 
 void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::string>& allowed,
                              const std::string& where) {
@@ -44,38 +41,31 @@ void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::st
   CheckRange(c.threads >= 0 && c.threads <= 1024, where, "threads", "an integer in [0, 1024]",
              std::to_string(c.threads));
   CheckRange(c.evaluations_per_candidate >= 1 && c.evaluations_per_candidate <= 1000, where,
-             "evaluations_per_candidate", "an integer in [1, 1000]",
-             std::to_string(c.evaluations_per_candidate));
+             "evaluations_per_candidate", "an integer in [1, 1000]", std::to_string(c.evaluations_per_candidate));
   CheckRange(c.elite_count >= 0 && c.elite_count <= c.population - 1, where, "ga.elite_count",
              "an integer in [0, population - 1 = " + std::to_string(c.population - 1) + "]",
              std::to_string(c.elite_count));
-  CheckRange(c.tournament_size >= 1 && c.tournament_size <= c.population, where,
-             "ga.tournament_size",
-             "an integer in [1, population = " + std::to_string(c.population) + "]",
-             std::to_string(c.tournament_size));
+  CheckRange(c.tournament_size >= 1 && c.tournament_size <= c.population, where, "ga.tournament_size",
+             "an integer in [1, population = " + std::to_string(c.population) + "]", std::to_string(c.tournament_size));
   CheckRange(in(c.crossover_rate, 0, 1), where, "ga.crossover_rate", "a number in [0, 1]",
              FormatDouble(c.crossover_rate));
-  CheckRange(in(c.blend_alpha, 0, 2), where, "ga.blend_alpha", "a number in [0, 2]",
-             FormatDouble(c.blend_alpha));
-  CheckRange(in(c.mutation_rate, 0, 1), where, "ga.mutation_rate", "a number in [0, 1]",
-             FormatDouble(c.mutation_rate));
-  CheckRange(c.mutation_sigma_fraction > 0 && c.mutation_sigma_fraction <= 1, where,
-             "ga.mutation_sigma_fraction", "a number in (0, 1]",
-             FormatDouble(c.mutation_sigma_fraction));
-  CheckRange(c.initial_sigma_fraction > 0 && c.initial_sigma_fraction <= 1, where,
-             "cma_es.initial_sigma_fraction", "a number in (0, 1]",
-             FormatDouble(c.initial_sigma_fraction));
+  CheckRange(in(c.blend_alpha, 0, 2), where, "ga.blend_alpha", "a number in [0, 2]", FormatDouble(c.blend_alpha));
+  CheckRange(in(c.mutation_rate, 0, 1), where, "ga.mutation_rate", "a number in [0, 1]", FormatDouble(c.mutation_rate));
+  CheckRange(c.mutation_sigma_fraction > 0 && c.mutation_sigma_fraction <= 1, where, "ga.mutation_sigma_fraction",
+             "a number in (0, 1]", FormatDouble(c.mutation_sigma_fraction));
+  CheckRange(c.initial_sigma_fraction > 0 && c.initial_sigma_fraction <= 1, where, "cma_es.initial_sigma_fraction",
+             "a number in (0, 1]", FormatDouble(c.initial_sigma_fraction));
   const CmaNoiseHandling& h = c.cma_noise;
   CheckRange(h.reevaluation_rate > 0 && h.reevaluation_rate <= 1, where, "cma_es.noise_handling.reevaluation_rate",
              "a number in (0, 1]", FormatDouble(h.reevaluation_rate));
   CheckRange(h.theta > 0 && h.theta <= 2, where, "cma_es.noise_handling.theta", "a number in (0, 2]",
              FormatDouble(h.theta));
-  CheckRange(h.cumulation > 0 && h.cumulation <= 1, where, "cma_es.noise_handling.cumulation",
-             "a number in (0, 1]", FormatDouble(h.cumulation));
+  CheckRange(h.cumulation > 0 && h.cumulation <= 1, where, "cma_es.noise_handling.cumulation", "a number in (0, 1]",
+             FormatDouble(h.cumulation));
   CheckRange(h.sigma_factor == 0 || in(h.sigma_factor, 1, 2), where, "cma_es.noise_handling.sigma_factor",
              "0 (automatic) or a number in [1, 2]", FormatDouble(h.sigma_factor));
-  CheckRange(in(h.evaluation_factor, 1, 4), where, "cma_es.noise_handling.evaluation_factor",
-             "a number in [1, 4]", FormatDouble(h.evaluation_factor));
+  CheckRange(in(h.evaluation_factor, 1, 4), where, "cma_es.noise_handling.evaluation_factor", "a number in [1, 4]",
+             FormatDouble(h.evaluation_factor));
   CheckRange(h.max_evaluations_per_candidate >= c.evaluations_per_candidate && h.max_evaluations_per_candidate <= 1000,
              where, "cma_es.noise_handling.max_evaluations_per_candidate",
              "an integer in [evaluations_per_candidate = " + std::to_string(c.evaluations_per_candidate) + ", 1000]",
@@ -100,10 +90,9 @@ void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::st
     CheckRange(identifier, where, key + ".name", "a name of letters, digits and _", "a name with other characters");
     CheckRange(seen.insert(b.name).second, where, key + ".name", "a name not used before",
                "duplicate \"" + b.name + "\"");
-    CheckRange(std::isfinite(b.min) && std::isfinite(b.max), where, key,
-               "finite min and max", FormatDouble(b.min) + ", " + FormatDouble(b.max));
-    CheckRange(b.min <= b.max, where, key + ".max", "a number >= min = " + FormatDouble(b.min),
-               FormatDouble(b.max));
+    CheckRange(std::isfinite(b.min) && std::isfinite(b.max), where, key, "finite min and max",
+               FormatDouble(b.min) + ", " + FormatDouble(b.max));
+    CheckRange(b.min <= b.max, where, key + ".max", "a number >= min = " + FormatDouble(b.min), FormatDouble(b.max));
   }
   if (!c.initial_guess.empty()) {
     CheckRange(c.initial_guess.size() == c.bounds.size(), where, "initial_guess",
@@ -111,8 +100,7 @@ void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::st
                std::to_string(c.initial_guess.size()) + " values");
     for (size_t i = 0; i < c.bounds.size(); ++i) {
       const ParameterBound& b = c.bounds[i];
-      CheckRange(in(c.initial_guess[i], b.min, b.max), where,
-                 "bounds[" + std::to_string(i) + "].initial",
+      CheckRange(in(c.initial_guess[i], b.min, b.max), where, "bounds[" + std::to_string(i) + "].initial",
                  "a number in [" + FormatDouble(b.min) + ", " + FormatDouble(b.max) + "]",
                  FormatDouble(c.initial_guess[i]));
     }
@@ -190,8 +178,7 @@ OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::st
   return c;
 }
 
-OptimizerConfig LoadOptimizerConfig(const std::string& yaml_path,
-                                    const std::vector<std::string>& allowed) {
+OptimizerConfig LoadOptimizerConfig(const std::string& yaml_path, const std::vector<std::string>& allowed) {
   return ParseOptimizerConfig(YAML::Dump(sim::LoadYamlFile(yaml_path)), yaml_path, allowed);
 }
 

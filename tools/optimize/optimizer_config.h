@@ -96,8 +96,7 @@ struct OptimizerConfig {
 // Checks the invariants LoadOptimizerConfig enforces, for configurations built in code.
 // `where` prefixes the message. Throws std::runtime_error
 // "<where>: <key path>: expected <what>, got <what>".
-void ValidateOptimizerConfig(const OptimizerConfig& config,
-                             const std::vector<std::string>& allowed_parameter_names,
+void ValidateOptimizerConfig(const OptimizerConfig& config, const std::vector<std::string>& allowed_parameter_names,
                              const std::string& where = "optimizer config");
 
 // Loads ga.yaml. Schema (every key optional except bounds; defaults as in OptimizerConfig):

@@ -63,8 +63,7 @@ TEST(OptimizerConfig, ParsesEveryKey) {
 }
 
 TEST(OptimizerConfig, MissingKeysTakeTheDocumentedDefaults) {
-  const OptimizerConfig c =
-      ParseOptimizerConfig("bounds: [{name: step_y, min: -0.05, max: 0.05}]", "ga.yaml", kNames);
+  const OptimizerConfig c = ParseOptimizerConfig("bounds: [{name: step_y, min: -0.05, max: 0.05}]", "ga.yaml", kNames);
   const OptimizerConfig defaults;
   EXPECT_EQ(c.algorithm, Algorithm::kGa);
   EXPECT_EQ(c.population, 40);
@@ -113,20 +112,17 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
        "evaluations_per_candidate, ga, generations, population, seed, threads}, got unknown key "
        "\"populaton\""},
       {b + "population: 1\n", "ga.yaml: population: expected an integer in [2, 1000000], got \"1\""},
-      {b + "ga: {reevaluate_elites: sometimes}\n", "ga.yaml: ga.reevaluate_elites: expected true or false, got \"sometimes\""},
-      {b + "population: many\n",
-       "ga.yaml: population: expected an integer in [2, 1000000], got \"many\""},
-      {b + "population: 2.5\n",
-       "ga.yaml: population: expected an integer in [2, 1000000], got \"2.5\""},
+      {b + "ga: {reevaluate_elites: sometimes}\n",
+       "ga.yaml: ga.reevaluate_elites: expected true or false, got \"sometimes\""},
+      {b + "population: many\n", "ga.yaml: population: expected an integer in [2, 1000000], got \"many\""},
+      {b + "population: 2.5\n", "ga.yaml: population: expected an integer in [2, 1000000], got \"2.5\""},
       {b + "generations: 0\n", "ga.yaml: generations: expected an integer in [1, 100000000], got \"0\""},
       {b + "threads: -1\n", "ga.yaml: threads: expected an integer in [0, 1024], got \"-1\""},
       {b + "threads: 1025\n", "ga.yaml: threads: expected an integer in [0, 1024], got \"1025\""},
       {b + "seed: -3\n", "ga.yaml: seed: expected an unsigned 64-bit integer, got \"-3\""},
       {b + "algorithm: pso\n", "ga.yaml: algorithm: expected one of ga|cma_es, got \"pso\""},
-      {b + "ga: {crossover_rate: 1.5}\n",
-       "ga.yaml: ga.crossover_rate: expected a number in [0, 1], got \"1.5\""},
-      {b + "ga: {mutation_rate: -0.1}\n",
-       "ga.yaml: ga.mutation_rate: expected a number in [0, 1], got \"-0.1\""},
+      {b + "ga: {crossover_rate: 1.5}\n", "ga.yaml: ga.crossover_rate: expected a number in [0, 1], got \"1.5\""},
+      {b + "ga: {mutation_rate: -0.1}\n", "ga.yaml: ga.mutation_rate: expected a number in [0, 1], got \"-0.1\""},
       {b + "ga: {elite: 2}\n",
        "ga.yaml: ga.elite: expected one of the keys {blend_alpha, crossover_rate, elite_count, "
        "mutation_rate, mutation_sigma_fraction, reevaluate_elites, tournament_size}, got unknown key \"elite\""},
@@ -147,10 +143,8 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
       {"bounds: [{name: step_x, min: 0, max: 1, initial: 0.5}, {name: step_y, min: 0, max: 1}]\n",
        "ga.yaml: bounds[1].initial: expected an initial value (all bounds or none have one), got "
        "nothing"},
-      {b + "population: 4\npopulation: 5\n",
-       "ga.yaml: population: expected each key once, got a duplicate key"},
-      {b + "ga: {elite_count: 40}\n",
-       "ga.yaml: ga.elite_count: expected an integer in [0, 39], got \"40\""},
+      {b + "population: 4\npopulation: 5\n", "ga.yaml: population: expected each key once, got a duplicate key"},
+      {b + "ga: {elite_count: 40}\n", "ga.yaml: ga.elite_count: expected an integer in [0, 39], got \"40\""},
       {b + "evaluation_budget: -5\n",
        "ga.yaml: evaluation_budget: expected an integer in [0, 9007199254740992], got \"-5\""},
       {b + "cma_es: {noise_handling: {theta: 0}}\n",
@@ -169,20 +163,20 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
 }
 
 TEST(OptimizerConfig, BadYamlAndMissingFileNameTheFile) {
-  EXPECT_EQ(ErrorOf("population: [1,\n"), "ga.yaml:2: expected valid YAML, got a syntax error: end of sequence flow not found");
+  EXPECT_EQ(ErrorOf("population: [1,\n"),
+            "ga.yaml:2: expected valid YAML, got a syntax error: end of sequence flow not found");
   try {
     LoadOptimizerConfig("/nonexistent/ga.yaml", kNames);
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "/nonexistent/ga.yaml: expected a readable YAML file, got no such file");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/ga.yaml: expected a readable YAML file, got no such file");
   }
 }
 
 // The shipped example uses the paper's 8 walk parameters.
 TEST(OptimizerConfig, ShippedExampleLoads) {
-  const std::vector<std::string> paper = {"step_x", "step_y", "step_theta", "z_swing",
-                                          "t_ss", "torso_inclination", "a_z", "a_torso"};
+  const std::vector<std::string> paper = {"step_x", "step_y", "step_theta", "z_swing", "t_ss", "torso_inclination",
+                                          "a_z",    "a_torso"};
   const OptimizerConfig c =
       LoadOptimizerConfig(std::string(NAOWALK_SOURCE_DIR) + "/tools/optimize/ga_example.yaml", paper);
   ASSERT_EQ(c.bounds.size(), 8u);

@@ -26,8 +26,7 @@ using testing::SphereCentre;
 
 // Fresh scratch directory per test.
 std::string ScratchDir(const std::string& name) {
-  const fs::path dir = fs::path(NAOWALK_BINARY_DIR) / "optimize_test_tmp" /
-                       (name + "_" + std::to_string(::getpid()));
+  const fs::path dir = fs::path(NAOWALK_BINARY_DIR) / "optimize_test_tmp" / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
@@ -44,10 +43,12 @@ OptimizerConfig Config(Algorithm algorithm, int dims, int population, int genera
   return c;
 }
 
-RunResult Minimise(const OptimizerConfig& c, std::function<double(const std::vector<double>&)> f,
-                   int threads = 2, const std::string& out_dir = "") {
+RunResult Minimise(const OptimizerConfig& c, std::function<double(const std::vector<double>&)> f, int threads = 2,
+                   const std::string& out_dir = "") {
   ThreadPoolBatchEvaluator pool(
-      [f] { return Evaluator([f](const std::vector<double>& x, uint64_t) { return EvaluationResult{f(x), {}}; }); },
+      [f] { return Evaluator([f](const std::vector<double>& x, uint64_t) {
+              return EvaluationResult{f(x), {}};
+            }); },
       threads);
   Optimizer optimizer(c, pool);
   RunOptions options;
@@ -132,9 +133,8 @@ TEST(Optimizer, InitialGuessIsCandidateZeroOfTheFirstGaGeneration) {
 // NaN fitness counts as +infinity (worst): it never becomes the best.
 TEST(Optimizer, NanFitnessRanksWorst) {
   OptimizerConfig c = Config(Algorithm::kGa, 2, 10, 5);
-  const RunResult r = Minimise(c, [](const std::vector<double>& x) {
-    return x[0] > 0.0 ? std::nan("") : testing::ShiftedSphere(x);
-  });
+  const RunResult r =
+      Minimise(c, [](const std::vector<double>& x) { return x[0] > 0.0 ? std::nan("") : testing::ShiftedSphere(x); });
   EXPECT_TRUE(std::isfinite(r.best_fitness));
   EXPECT_LE(r.best_genome[0], 0.0);
 }
@@ -290,7 +290,8 @@ TEST(Optimizer, MetricNamesMustMatchTheEvaluatorsMetrics) {
     optimizer.Run(options);
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "optimizer: metric_names: expected 2 names, one per metric of the evaluator, got 1");
+    EXPECT_EQ(std::string(e.what()),
+              "optimizer: metric_names: expected 2 names, one per metric of the evaluator, got 1");
   }
 }
 
@@ -318,7 +319,8 @@ TEST(Optimizer, Version1CheckpointReadsWithoutRowMetrics) {
 
 std::map<std::string, std::string> Snapshot(const std::string& dir) {
   std::map<std::string, std::string> files;
-  for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = common::ReadFile(e.path().string());
+  for (const auto& e : fs::directory_iterator(dir))
+    files[e.path().filename().string()] = common::ReadFile(e.path().string());
   return files;
 }
 
@@ -396,8 +398,9 @@ TEST_F(OptimizerBadInput, ExistingResultsAreNotOverwrittenWithoutResume) {
   options.out_dir = dir_;
   int evaluations = 0;
   EXPECT_EQ(RunError(config_, options, &evaluations),
-            dir_ + ": already holds results (checkpoint.bin or history.csv); pass resume to continue "
-                   "that run or choose another directory");
+            dir_ +
+                ": already holds results (checkpoint.bin or history.csv); pass resume to continue "
+                "that run or choose another directory");
   EXPECT_EQ(evaluations, 0);
   EXPECT_EQ(Snapshot(dir_), before_);
 }
@@ -460,8 +463,7 @@ TEST_F(OptimizerBadInput, FlippedByteInCheckpointIsReportedAsCorrupt) {
 TEST_F(OptimizerBadInput, ResumeWithoutCheckpointIsRefused) {
   fs::remove(dir_ + "/checkpoint.bin");
   before_ = Snapshot(dir_);
-  EXPECT_EQ(Resume(config_),
-            dir_ + "/checkpoint.bin: cannot resume: no checkpoint (run without resume to start)");
+  EXPECT_EQ(Resume(config_), dir_ + "/checkpoint.bin: cannot resume: no checkpoint (run without resume to start)");
   EXPECT_EQ(Snapshot(dir_), before_);
 }
 
@@ -469,7 +471,10 @@ TEST_F(OptimizerBadInput, EvaluatorFailureLeavesTheLastCheckpointResumable) {
   OptimizerConfig c = config_;
   c.generations = 6;
   ThreadPoolBatchEvaluator failing(
-      [] { return Evaluator([](const std::vector<double>&, uint64_t) -> EvaluationResult { throw std::runtime_error("sim died"); }); },
+      [] {
+        return Evaluator(
+            [](const std::vector<double>&, uint64_t) -> EvaluationResult { throw std::runtime_error("sim died"); });
+      },
       1);
   Optimizer optimizer(c, failing);
   RunOptions options;
@@ -548,7 +553,8 @@ TEST(Optimizer, UhCmaEsRaisesEvaluationsOnlyWhenNoiseDominates) {
     RunOptions options;
     options.out_dir = base + (noise > 0 ? "/noisy" : "/clean");
     optimizer.Run(options);
-    const std::vector<int64_t> per_generation = EvaluationsPerGeneration(common::ReadFile(options.out_dir + "/history.csv"));
+    const std::vector<int64_t> per_generation =
+        EvaluationsPerGeneration(common::ReadFile(options.out_dir + "/history.csv"));
     ASSERT_EQ(per_generation.size(), 25u);
     if (noise == 0.0) {
       for (int64_t e : per_generation) {

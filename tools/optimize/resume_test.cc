@@ -24,8 +24,7 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kProblemArgs = {"--generations", "12", "--sleep-ms", "4"};
 
 std::string ScratchDir(const std::string& name) {
-  const fs::path dir = fs::path(NAOWALK_BINARY_DIR) / "optimize_test_tmp" /
-                       (name + "_" + std::to_string(::getpid()));
+  const fs::path dir = fs::path(NAOWALK_BINARY_DIR) / "optimize_test_tmp" / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir.string();
 }

@@ -27,8 +27,8 @@ std::vector<int> RankOrder(const std::vector<double>& fitness) {
   return order;
 }
 
-void MeanOfEvaluations(const std::vector<EvaluationResult>& results, size_t first, size_t count,
-                       double* fitness, std::vector<double>* metrics) {
+void MeanOfEvaluations(const std::vector<EvaluationResult>& results, size_t first, size_t count, double* fitness,
+                       std::vector<double>* metrics) {
   const size_t metric_count = results[first].metrics.size();
   double sum = 0.0;
   metrics->assign(metric_count, 0.0);
@@ -40,8 +40,7 @@ void MeanOfEvaluations(const std::vector<EvaluationResult>& results, size_t firs
   *fitness = sum / static_cast<double>(count);
 }
 
-void CheckResultsMatch(const GenerationRequest& request,
-                       const std::vector<std::vector<EvaluationResult>>& results) {
+void CheckResultsMatch(const GenerationRequest& request, const std::vector<std::vector<EvaluationResult>>& results) {
   bool ok = results.size() == request.genomes.size();
   for (size_t k = 0; ok && k < results.size(); ++k)
     ok = results[k].size() == static_cast<size_t>(request.evaluations[k]);

@@ -19,12 +19,11 @@ std::vector<int> RankOrder(const std::vector<double>& fitness);
 
 // Mean fitness (NaN counts as +inf) and mean metrics of results[first, first + count), summed
 // in order.
-void MeanOfEvaluations(const std::vector<EvaluationResult>& results, size_t first, size_t count,
-                       double* fitness, std::vector<double>* metrics);
+void MeanOfEvaluations(const std::vector<EvaluationResult>& results, size_t first, size_t count, double* fitness,
+                       std::vector<double>* metrics);
 
 // Throws unless results has one entry per candidate, each of the requested size.
-void CheckResultsMatch(const GenerationRequest& request,
-                       const std::vector<std::vector<EvaluationResult>>& results);
+void CheckResultsMatch(const GenerationRequest& request, const std::vector<std::vector<EvaluationResult>>& results);
 
 std::unique_ptr<Search> MakeGaSearch(const OptimizerConfig& config, OptimizerState& state, Rng& rng);
 std::unique_ptr<Search> MakeCmaEsSearch(const OptimizerConfig& config, OptimizerState& state, Rng& rng);

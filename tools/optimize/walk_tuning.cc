@@ -43,8 +43,8 @@ void CheckBoundsInsideFields(const optimize::OptimizerConfig& c, const std::stri
 walk::WalkParams WithGenome(walk::WalkParams params, const std::vector<std::string>& gene_names,
                             const std::vector<double>& genome) {
   if (genome.size() != gene_names.size())
-    throw std::invalid_argument("tuning::WithGenome: expected " + std::to_string(gene_names.size()) +
-                                " genes, got " + std::to_string(genome.size()));
+    throw std::invalid_argument("tuning::WithGenome: expected " + std::to_string(gene_names.size()) + " genes, got " +
+                                std::to_string(genome.size()));
   for (size_t i = 0; i < gene_names.size(); ++i) walk::SetParamByName(params, gene_names[i], genome[i]);
   return params;
 }
@@ -65,7 +65,8 @@ optimize::EvaluationResult EvaluateWalk(const WalkProblem& problem, loop::Closed
   options.seconds = problem.seconds;
   options.stop_on_fall = true;
   const loop::RunSummary r = closed_loop.Run(loop::ResolveParamsSteps(problem.scenario, params), *controller, options);
-  return optimize::EvaluationResult{r.fitness, {r.distance_x_m, r.deviation_y_m, r.fell ? 1.0 : 0.0, r.mean_speed_x_mps}};
+  return optimize::EvaluationResult{r.fitness,
+                                    {r.distance_x_m, r.deviation_y_m, r.fell ? 1.0 : 0.0, r.mean_speed_x_mps}};
 }
 
 optimize::EvaluatorFactory MakeWalkEvaluatorFactory(const WalkProblem& problem) {

@@ -187,7 +187,8 @@ class PythonController : public loop::Controller {
     py::gil_scoped_acquire gil;
     if (py::hasattr(object_, "reset")) object_.attr("reset")();
   }
-  void Tick(const sim::SensorReadings& sensors, const loop::StepCommand& command, loop::ControllerOutput& out) override {
+  void Tick(const sim::SensorReadings& sensors, const loop::StepCommand& command,
+            loop::ControllerOutput& out) override {
     {
       py::gil_scoped_acquire gil;
       // Copies: the controller may keep what it is given.
@@ -243,29 +244,33 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("name", [](const sim::RobotModel& r) { return r.name; })
       .def_property_readonly("source", [](const sim::RobotModel& r) { return r.source; })
       .def_property_readonly("total_mass_kg", [](const sim::RobotModel& r) { return r.total_mass_kg; })
-      .def_property_readonly("joint_names",
-                             [](const sim::RobotModel& r) {
-                               std::vector<std::string> names;
-                               for (int j : r.actuated_joints) names.push_back(r.joints[j].name);
-                               return names;
-                             },
-                             "Actuated joints in model order (the order of every joint array).")
-      .def_property_readonly("joint_limits_rad",
-                             [](const sim::RobotModel& r) {
-                               py::array_t<double> a({static_cast<py::ssize_t>(r.actuated_joints.size()), py::ssize_t{2}});
-                               for (size_t i = 0; i < r.actuated_joints.size(); ++i) {
-                                 a.mutable_at(i, 0) = r.joints[r.actuated_joints[i]].lower_rad;
-                                 a.mutable_at(i, 1) = r.joints[r.actuated_joints[i]].upper_rad;
-                               }
-                               return a;
-                             },
-                             "(n, 2) lower and upper limits, rad.")
+      .def_property_readonly(
+          "joint_names",
+          [](const sim::RobotModel& r) {
+            std::vector<std::string> names;
+            for (int j : r.actuated_joints) names.push_back(r.joints[j].name);
+            return names;
+          },
+          "Actuated joints in model order (the order of every joint array).")
+      .def_property_readonly(
+          "joint_limits_rad",
+          [](const sim::RobotModel& r) {
+            py::array_t<double> a({static_cast<py::ssize_t>(r.actuated_joints.size()), py::ssize_t{2}});
+            for (size_t i = 0; i < r.actuated_joints.size(); ++i) {
+              a.mutable_at(i, 0) = r.joints[r.actuated_joints[i]].lower_rad;
+              a.mutable_at(i, 1) = r.joints[r.actuated_joints[i]].upper_rad;
+            }
+            return a;
+          },
+          "(n, 2) lower and upper limits, rad.")
       .def("__repr__", [](const sim::RobotModel& r) {
         return "<naowalk.RobotModel " + r.name + " from " + r.source + ", " + std::to_string(r.actuated_joints.size()) +
                " joints>";
       });
-  m.def("load_robot_model", [](const std::string& path) { return std::make_shared<sim::RobotModel>(sim::LoadRobotModel(path)); },
-        py::arg("urdf_path"), "Loads a URDF (raises ModelError naming the file and the problem).");
+  m.def(
+      "load_robot_model",
+      [](const std::string& path) { return std::make_shared<sim::RobotModel>(sim::LoadRobotModel(path)); },
+      py::arg("urdf_path"), "Loads a URDF (raises ModelError naming the file and the problem).");
 
   py::class_<sim::WorldConfig>(m, "WorldConfig", "Physics, servo, sensor and fall settings (sim/world_config.h).")
       .def(py::init<>(), "The defaults: SimSpark's physics and agent timing.")
@@ -290,7 +295,8 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("name", [](const loop::Scenario& s) { return s.name; })
       .def_property_readonly("seconds", [](const loop::Scenario& s) { return s.seconds; })
       .def_property_readonly("source_path", [](const loop::Scenario& s) { return s.source_path; })
-      .def("params_path", [](const loop::Scenario& s, const std::string& configs) { return loop::ParamsPath(s, configs); });
+      .def("params_path",
+           [](const loop::Scenario& s, const std::string& configs) { return loop::ParamsPath(s, configs); });
   m.def("load_scenario", &loop::LoadScenario, py::arg("yaml_path"));
   m.def("scenario_path", &loop::ScenarioPath, py::arg("configs_dir"), py::arg("name"));
 
@@ -305,7 +311,8 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("step_count", [](const sim::WorldState& s) { return s.step_count; })
       .def_property_readonly("trajectory_hash", [](const sim::WorldState& s) { return s.trajectory_hash; })
       .def("__copy__", [](const sim::WorldState& s) { return sim::WorldState(s); })
-      .def("__deepcopy__", [](const sim::WorldState& s, py::dict) { return sim::WorldState(s); }, py::arg("memo"));
+      .def(
+          "__deepcopy__", [](const sim::WorldState& s, py::dict) { return sim::WorldState(s); }, py::arg("memo"));
 
   py::class_<sim::World>(m, "World", "One simulated robot in its own ODE world (sim/world.h).")
       .def(py::init<ModelPtr, const sim::WorldConfig&, uint64_t>(), py::arg("model"), py::arg("config"),
@@ -321,8 +328,9 @@ PYBIND11_MODULE(_core, m) {
           [](sim::World& w, const py::handle& angle, const py::handle& velocity) {
             const size_t n = w.model().actuated_joints.size();
             const std::vector<double> q = JointVector(angle, n, "joint targets (rad)");
-            const std::vector<double> v = velocity.is_none() ? std::vector<double>{}
-                                                             : JointVector(velocity, n, "joint target velocities (rad/s)");
+            const std::vector<double> v = velocity.is_none()
+                                              ? std::vector<double>{}
+                                              : JointVector(velocity, n, "joint target velocities (rad/s)");
             w.SetJointTargets(q, v);
           },
           py::arg("angle_rad"), py::arg("velocity_radps") = py::none(),
@@ -331,7 +339,8 @@ PYBIND11_MODULE(_core, m) {
       .def(
           "set_joint_velocities",
           [](sim::World& w, const py::handle& velocity) {
-            w.SetJointVelocityCommands(JointVector(velocity, w.model().actuated_joints.size(), "joint velocities (rad/s)"));
+            w.SetJointVelocityCommands(
+                JointVector(velocity, w.model().actuated_joints.size(), "joint velocities (rad/s)"));
           },
           py::arg("velocity_radps"), "SimSpark's effectors: joint velocities (rad/s), acting one cycle later.")
       .def(
@@ -344,7 +353,8 @@ PYBIND11_MODULE(_core, m) {
       .def(
           "step",
           [](sim::World& w, int steps) {
-            if (steps < 1) throw py::value_error("naowalk: steps: expected an integer >= 1, got " + std::to_string(steps));
+            if (steps < 1)
+              throw py::value_error("naowalk: steps: expected an integer >= 1, got " + std::to_string(steps));
             sim::StepStatus status = sim::StepStatus::kOk;
             {
               py::gil_scoped_release release;
@@ -363,7 +373,8 @@ PYBIND11_MODULE(_core, m) {
             pose.y_m = y;
             pose.yaw_rad = yaw;
             pose.torso_z_m = torso_z;
-            if (!joints.is_none()) pose.joint_angle_rad = JointVector(joints, w.model().actuated_joints.size(), "beam joint angles (rad)");
+            if (!joints.is_none())
+              pose.joint_angle_rad = JointVector(joints, w.model().actuated_joints.size(), "beam joint angles (rad)");
             for (double v : {x, y, yaw, torso_z})
               if (!std::isfinite(v)) throw py::value_error("naowalk: beam: expected finite x, y, yaw, torso_z");
             w.Beam(pose);
@@ -376,12 +387,13 @@ PYBIND11_MODULE(_core, m) {
           "sensors", [](py::object self) { return SensorViews(self.cast<const sim::World&>().sensors(), self); },
           "What the robot perceives: a dict of live read-only numpy views (no copy; they change when the\n"
           "world steps, copy to keep).")
-      .def("ground_truth",
-           [](const sim::World& w) {
-             const sim::GroundTruth truth = w.ground_truth();
-             return GroundTruthDict(truth);
-           },
-           "Exact torso, COM and feet state (copies).")
+      .def(
+          "ground_truth",
+          [](const sim::World& w) {
+            const sim::GroundTruth truth = w.ground_truth();
+            return GroundTruthDict(truth);
+          },
+          "Exact torso, COM and feet state (copies).")
       .def("save_state", &sim::World::SaveState,
            "The whole simulation state, bit for bit (a WorldState, a copy): bodies, servo timing, sensor\n"
            "history and noise, time, fall flag.")
@@ -398,9 +410,11 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("fallen", &sim::World::fallen)
       .def_property_readonly("dead", &sim::World::dead)
       .def_property_readonly("trajectory_hash", &sim::World::trajectory_hash)
-      .def_property_readonly("timing", [](const sim::World& w) { return std::string(sim::ToString(w.config().timing)); });
+      .def_property_readonly("timing",
+                             [](const sim::World& w) { return std::string(sim::ToString(w.config().timing)); });
 
-  py::class_<sim::AgentServo>(m, "AgentServo", "The SimSpark agent's joint servo: targets -> velocities (sim/agent_servo.h).")
+  py::class_<sim::AgentServo>(m, "AgentServo",
+                              "The SimSpark agent's joint servo: targets -> velocities (sim/agent_servo.h).")
       .def(py::init([](const ModelPtr& model, double kp, bool latency_compensation) {
              return sim::AgentServo(*model, sim::AgentServoSettings{kp, latency_compensation, 0.02});
            }),
@@ -493,7 +507,8 @@ PYBIND11_MODULE(_core, m) {
           [](envs::WalkEnv& e, const py::handle& action) {
             auto a = FloatArray(action, {e.action_size()}, "Env.step action");
             e.CheckAction(a.data());
-            if (e.episode_over()) throw py::value_error("naowalk: Env.step: expected reset() after the episode ended, got step()");
+            if (e.episode_over())
+              throw py::value_error("naowalk: Env.step: expected reset() after the episode ended, got step()");
             py::array_t<float> obs(e.observation_size());
             float* o = obs.mutable_data();
             envs::StepResult r;
@@ -523,19 +538,22 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("world", &envs::WalkEnv::world, py::return_value_policy::reference_internal);
 
   py::class_<envs::VectorWalkEnv>(m, "VectorWalkEnv", "n WalkEnvs on a thread pool (tools/python/vector_env.h).")
-      .def(py::init([make_spec](const ModelPtr& model, const sim::WorldConfig& world, const loop::Scenario& scenario,
-                                const walk::WalkParams& params, const envs::TaskSettings& settings, int n, int threads) {
-             return std::make_unique<envs::VectorWalkEnv>(make_spec(model, world, scenario, params, settings), n, threads);
-           }),
-           py::arg("model"), py::arg("world"), py::arg("scenario"), py::arg("params"), py::arg("settings"), py::arg("n"),
-           py::arg("threads"))
+      .def(
+          py::init([make_spec](const ModelPtr& model, const sim::WorldConfig& world, const loop::Scenario& scenario,
+                               const walk::WalkParams& params, const envs::TaskSettings& settings, int n, int threads) {
+            return std::make_unique<envs::VectorWalkEnv>(make_spec(model, world, scenario, params, settings), n,
+                                                         threads);
+          }),
+          py::arg("model"), py::arg("world"), py::arg("scenario"), py::arg("params"), py::arg("settings"), py::arg("n"),
+          py::arg("threads"))
       .def_property_readonly("count", &envs::VectorWalkEnv::count)
       .def_property_readonly("threads", &envs::VectorWalkEnv::threads)
       .def("env", &envs::VectorWalkEnv::env, py::return_value_policy::reference_internal, py::arg("index"))
       .def(
           "reset",
           [](envs::VectorWalkEnv& v, std::optional<uint64_t> seed) {
-            py::array_t<float> obs({static_cast<py::ssize_t>(v.count()), static_cast<py::ssize_t>(v.env(0).observation_size())});
+            py::array_t<float> obs(
+                {static_cast<py::ssize_t>(v.count()), static_cast<py::ssize_t>(v.env(0).observation_size())});
             float* o = obs.mutable_data();
             {
               py::gil_scoped_release release;
@@ -558,8 +576,9 @@ PYBIND11_MODULE(_core, m) {
             std::fill(final_return.mutable_data(), final_return.mutable_data() + n, 0.0);
             std::fill(final_distance.mutable_data(), final_distance.mutable_data() + n, 0.0);
             std::fill(final_length.mutable_data(), final_length.mutable_data() + n, 0);
-            const envs::BatchOutput out{obs.mutable_data(),         reward.mutable_data(),       terminated.mutable_data(),
-                                        truncated.mutable_data(),   final_obs.mutable_data(),    final_return.mutable_data(),
+            const envs::BatchOutput out{obs.mutable_data(),          reward.mutable_data(),
+                                        terminated.mutable_data(),   truncated.mutable_data(),
+                                        final_obs.mutable_data(),    final_return.mutable_data(),
                                         final_length.mutable_data(), final_distance.mutable_data()};
             {
               py::gil_scoped_release release;

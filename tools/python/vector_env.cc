@@ -7,7 +7,8 @@
 namespace naowalk::envs {
 
 VectorWalkEnv::VectorWalkEnv(const EnvSpec& spec, int count, int threads) : pool_(threads) {
-  if (count < 1) throw std::invalid_argument("naowalk VectorEnv: n: expected an integer >= 1, got " + std::to_string(count));
+  if (count < 1)
+    throw std::invalid_argument("naowalk VectorEnv: n: expected an integer >= 1, got " + std::to_string(count));
   for (int i = 0; i < count; ++i) envs_.push_back(std::make_unique<WalkEnv>(spec));
   job_errors_.resize(count);
 }

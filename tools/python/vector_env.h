@@ -24,8 +24,8 @@ struct BatchOutput {
   bool* truncated = nullptr;
   // Rows of environments whose episode ended; others untouched.
   float* final_observation = nullptr;
-  double* final_return = nullptr;    // that episode's return
-  int* final_length = nullptr;       // its steps
+  double* final_return = nullptr;  // that episode's return
+  int* final_length = nullptr;     // its steps
   double* final_distance_x_m = nullptr;
 };
 

@@ -28,9 +28,8 @@ constexpr int kStepExtras = 2;                        // the engine's planned he
 
 void CheckRange(const char* name, double value, double low, double high) {
   if (!(value >= low && value <= high))
-    throw std::invalid_argument(std::string("naowalk env: ") + name + ": expected a number in [" +
-                                std::to_string(low) + ", " + std::to_string(high) + "], got " +
-                                std::to_string(value));
+    throw std::invalid_argument(std::string("naowalk env: ") + name + ": expected a number in [" + std::to_string(low) +
+                                ", " + std::to_string(high) + "], got " + std::to_string(value));
 }
 
 }  // namespace
@@ -79,7 +78,8 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   joint_count_ = n;
   if (s.task == Task::kWalkDirect && s.residual != Residual::kJoints)
     throw std::invalid_argument(std::string("naowalk env: residual: expected joints for walk-direct (its action is "
-                                            "every joint's target), got ") + ToString(s.residual));
+                                            "every joint's target), got ") +
+                                ToString(s.residual));
   if (s.residual != Residual::kJoints) {
     step_actions_ = 3;
     action_joint_ = {-1, -1, -1};
@@ -88,14 +88,20 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   const bool joint_actions = s.residual != Residual::kStep;
   if (!s.residual_joints.empty()) {
     if (s.task != Task::kWalkResidual)
-      throw std::invalid_argument("naowalk env: residual_joints: expected none for walk-direct (its action is every "
-                                  "joint's target), got " + std::to_string(s.residual_joints.size()));
+      throw std::invalid_argument(
+          "naowalk env: residual_joints: expected none for walk-direct (its action is every "
+          "joint's target), got " +
+          std::to_string(s.residual_joints.size()));
     if (!joint_actions)
-      throw std::invalid_argument("naowalk env: residual_joints: expected none with residual=step (use step+joints), "
-                                  "got " + std::to_string(s.residual_joints.size()));
+      throw std::invalid_argument(
+          "naowalk env: residual_joints: expected none with residual=step (use step+joints), "
+          "got " +
+          std::to_string(s.residual_joints.size()));
     for (const std::string& name : s.residual_joints) {
       const int i = model.FindActuated(name);
-      if (i < 0) throw std::invalid_argument("naowalk env: residual_joints: expected actuated joint names of " + model.source + ", got \"" + name + "\"");
+      if (i < 0)
+        throw std::invalid_argument("naowalk env: residual_joints: expected actuated joint names of " + model.source +
+                                    ", got \"" + name + "\"");
       action_joint_.push_back(i);
     }
   } else if (joint_actions) {
@@ -258,8 +264,7 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
   const double dx = dead ? 0.0 : x - x_previous_m_;
   x_previous_m_ = dead ? x_previous_m_ : x;
   distance_x_m_ += dx;
-  result.reward = dx / step_s - spec_.settings.effort_weight * effort -
-                  (fell_ ? spec_.settings.fall_penalty : 0.0);
+  result.reward = dx / step_s - spec_.settings.effort_weight * effort - (fell_ ? spec_.settings.fall_penalty : 0.0);
   result.terminated = fell_;
   result.truncated = !fell_ && tick_ >= episode_ticks_;
   episode_over_ = result.terminated || result.truncated;

@@ -141,7 +141,7 @@ class WalkEnv {
   int action_size_ = 0;
   std::vector<int> action_joint_;  // action component -> actuated joint (-1: step component)
   std::vector<std::string> action_names_;
-  int step_actions_ = 0;           // 3 with a step residual (the first components), else 0
+  int step_actions_ = 0;  // 3 with a step residual (the first components), else 0
   int observation_size_ = 0;
   long episode_ticks_ = 0;
   std::vector<float> action_low_, action_high_;
@@ -151,9 +151,9 @@ class WalkEnv {
   sim::WorldState built_state_;  // world_ as constructed, for a reset with the same seed
   loop::PaperWalkController controller_;
   sim::AgentServo servo_;
-  loop::ControllerOutput out_;           // the engine's targets (residual) before the offsets
-  std::vector<double> q_target_rad_;     // what goes to the servo
-  std::vector<double> velocity_radps_;   // what the servo sends
+  loop::ControllerOutput out_;          // the engine's targets (residual) before the offsets
+  std::vector<double> q_target_rad_;    // what goes to the servo
+  std::vector<double> velocity_radps_;  // what the servo sends
   uint64_t seed_stream_ = 0;
   uint64_t episode_seed_ = 0;
   int tick_ = 0;

@@ -162,8 +162,8 @@ std::vector<double> RunVector(int threads) {
   std::vector<double> reward(n), final_return(n), final_distance(n);
   bool terminated[3], truncated[3];
   std::vector<int> final_length(n);
-  const BatchOutput out{obs.data(), reward.data(), terminated, truncated, final_obs.data(),
-                        final_return.data(), final_length.data(), final_distance.data()};
+  const BatchOutput out{obs.data(),       reward.data(),       terminated,          truncated,
+                        final_obs.data(), final_return.data(), final_length.data(), final_distance.data()};
   vec.Reset(11, obs.data());
   std::vector<double> trace;
   for (int k = 0; k < 40; ++k) {  // 40 steps: two auto-resets of 15-step episodes
