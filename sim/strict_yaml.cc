@@ -256,6 +256,10 @@ YamlWriter& YamlWriter::Key(const std::string& key, const std::vector<std::strin
   out_ << YAML::EndSeq;
   return *this;
 }
+YamlWriter& YamlWriter::Document(const std::string& key, const std::string& yaml_text) {
+  out_ << YAML::Key << key << YAML::Value << YAML::Load(yaml_text);
+  return *this;
+}
 YamlWriter& YamlWriter::BeginMap(const std::string& key) {
   out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
   return *this;

@@ -67,6 +67,8 @@ class YamlWriter {
   YamlWriter& Key(const std::string& key, const std::string& value);
   YamlWriter& Key(const std::string& key, const char* value) { return Key(key, std::string(value)); }
   YamlWriter& Key(const std::string& key, const std::vector<std::string>& values);  // [a, b]
+  // Another writer's document (e.g. WorldConfigToYaml's) nested under `key`.
+  YamlWriter& Document(const std::string& key, const std::string& yaml_text);
   // A nested block mapping under `key`, closed by EndMap.
   YamlWriter& BeginMap(const std::string& key);
   YamlWriter& EndMap();

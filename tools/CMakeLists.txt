@@ -37,7 +37,7 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/naowalk)
 foreach(dir models configs)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/share/naowalk/${dir} SYMBOLIC)
 endforeach()
-target_link_libraries(naowalk PRIVATE naowalk_agent naowalk_loop naowalk_sim naowalk_common naowalk_warnings)
+target_link_libraries(naowalk PRIVATE naowalk_agent naowalk_loop naowalk_sim naowalk_config naowalk_common naowalk_warnings)
 # naowalk_optimize is defined later (tools/optimize); with NAOWALK_WITH_MPI and MPI found it
 # carries NAOWALK_HAVE_MPI=1 and MPI::MPI_CXX as PUBLIC usage requirements, so naowalk gets
 # both from this link.

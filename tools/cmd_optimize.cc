@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "sim/strict_yaml.h"
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/summary.h"
@@ -47,15 +48,6 @@ std::string Duration(double s) {
   else
     std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
   return buf;
-}
-
-std::string Indent(const std::string& yaml) {
-  std::string out = "  ";
-  for (char ch : yaml) {
-    out += ch;
-    if (ch == '\n') out += "  ";
-  }
-  return out.substr(0, out.size() - 2);
 }
 
 }  // namespace
@@ -158,15 +150,19 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
   bool effective_written = false;
   auto write_effective = [&]() {
     if (effective_written) return;
-    std::ostringstream o;
-    o << "# effective configuration of this naowalk optimize run (optimiser: config.yaml)\n"
-      << "scenario: " << scenario.name << "\nscenario_seconds: " << common::FormatDouble(seconds)
-      << "\nga_config: " << config_path << "\nparams_file: " << params_path << "\nnoise_file: " << noise_path
-      << "\nseed: " << config.seed << "\nbase_params:\n"
-      << Indent(loop::WalkParamsToYaml(base_params)) << "world:\n"
-      << Indent(sim::WorldConfigToYaml(world_config)) << "noise:\n"
-      << Indent(loop::NoiseConfigToYaml(noise));
-    common::WriteFileAtomically(out_dir + "/effective.yaml", o.str());
+    sim::YamlWriter w;
+    w.Key("scenario", scenario.name)
+        .Key("scenario_seconds", seconds)
+        .Key("ga_config", config_path)
+        .Key("params_file", params_path)
+        .Key("noise_file", noise_path)
+        .Key("seed", static_cast<unsigned long long>(config.seed))
+        .Document("base_params", loop::WalkParamsToYaml(base_params))
+        .Document("world", sim::WorldConfigToYaml(world_config))
+        .Document("noise", loop::NoiseConfigToYaml(noise));
+    common::WriteFileAtomically(
+        out_dir + "/effective.yaml",
+        "# effective configuration of this naowalk optimize run (optimiser: config.yaml)\n" + w.Finish());
     effective_written = true;
   };
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sim/scene_from_pose.h"
+#include "sim/strict_yaml.h"
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/summary.h"
@@ -97,23 +98,18 @@ void WalkOutputs::WriteEffectiveConfig(const loop::Scenario& scenario, const wal
   for (const std::string* p : {&log_path_, &golden_path_, &video_path_, &frame_path_})
     if (first.empty() && !p->empty()) first = *p;
   if (first.empty()) return;
-  auto indent = [](const std::string& yaml) {
-    std::string out = "  ";
-    for (char c : yaml) {
-      out += c;
-      if (c == '\n') out += "  ";
-    }
-    return out.substr(0, out.size() - 2);
-  };
-  std::ostringstream o;
-  o << "# effective configuration of this naowalk walk run\nseed: " << seed << "\nscenario: " << scenario.name
-    << "\nseconds: " << FormatDouble(scenario.seconds) << "\nstart: {x_m: " << FormatDouble(scenario.start_x_m)
-    << ", y_m: " << FormatDouble(scenario.start_y_m) << ", yaw_rad: " << FormatDouble(scenario.start_yaw_rad)
-    << "}\nwalk_params:\n"
-    << indent(loop::WalkParamsToYaml(params)) << "world:\n"
-    << indent(sim::WorldConfigToYaml(world)) << "noise:\n"
-    << indent(loop::NoiseConfigToYaml(noise));
-  common::WriteFileAtomically(first + ".config.yaml", o.str());
+  sim::YamlWriter w;
+  w.Key("seed", static_cast<unsigned long long>(seed)).Key("scenario", scenario.name).Key("seconds", scenario.seconds);
+  w.BeginMap("start")
+      .Key("x_m", scenario.start_x_m)
+      .Key("y_m", scenario.start_y_m)
+      .Key("yaw_rad", scenario.start_yaw_rad)
+      .EndMap();
+  w.Document("walk_params", loop::WalkParamsToYaml(params))
+      .Document("world", sim::WorldConfigToYaml(world))
+      .Document("noise", loop::NoiseConfigToYaml(noise));
+  common::WriteFileAtomically(first + ".config.yaml",
+                              "# effective configuration of this naowalk walk run\n" + w.Finish());
 }
 
 void WalkOutputs::OnTick(const loop::TickView& v) {
