@@ -73,16 +73,26 @@ foreach(dir tools tools/loop tools/agent tools/optimize tools/python tests)
 endforeach()
 
 # Installable package: libraries, headers, models and configs; find_package(naowalk).
+if(NOT DEFINED NAOWALK_OPTIMIZE_HAVE_MPI)
+  set(NAOWALK_OPTIMIZE_HAVE_MPI OFF)
+endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS naowalk_config naowalk_geometry naowalk_sensor_model naowalk_sim naowalk_walk naowalk_loop
-        naowalk_common naowalk_warnings
+set(naowalk_installed_libraries naowalk_config naowalk_geometry naowalk_sensor_model naowalk_sim naowalk_walk
+    naowalk_loop naowalk_common naowalk_warnings)
+set(naowalk_installed_headers sim walk tools/loop tools/common)
+if(TARGET naowalk_walk_tuning)
+  # The optimiser (GA, CMA-ES, ask/tell, the run loop) and the walk-tuning problem on it.
+  list(APPEND naowalk_installed_libraries naowalk_optimize naowalk_walk_tuning)
+  list(APPEND naowalk_installed_headers tools/optimize)
+endif()
+install(TARGETS ${naowalk_installed_libraries}
         EXPORT naowalkTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 if(TARGET naowalk)
   install(TARGETS naowalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-foreach(dir sim walk tools/loop tools/common)
+foreach(dir ${naowalk_installed_headers})
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} FILES_MATCHING PATTERN "*.h"
           PATTERN "render" EXCLUDE)
 endforeach()

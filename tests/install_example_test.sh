@@ -34,6 +34,7 @@ run_isolated() {
 }
 
 run_isolated "$tmp/build/sway_controller"
+run_isolated "$tmp/build/tune_step_length"
 run_isolated "$prefix/bin/naowalk" walk --scenario forward --seconds 2 --quiet --json walk.json
 grep -q '"fell": false' walk.json
 python_dir=$(find "$prefix/lib" -path '*/dist-packages/naowalk' -type d | head -1)

@@ -11,12 +11,13 @@ add_library(naowalk_optimize
   rng.cc
   search.cc
 )
-target_include_directories(naowalk_optimize PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(naowalk_optimize PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(naowalk_optimize
   PUBLIC Threads::Threads naowalk_common
   PRIVATE naowalk_config Eigen3::Eigen naowalk_warnings)
 
 set(NAOWALK_OPTIMIZE_HAVE_MPI OFF)
+set(NAOWALK_OPTIMIZE_HAVE_MPI OFF PARENT_SCOPE)
 if(NAOWALK_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
   if(MPI_CXX_FOUND)
@@ -24,6 +25,7 @@ if(NAOWALK_WITH_MPI)
     target_sources(naowalk_optimize PRIVATE mpi_batch_evaluator.cc)
     target_link_libraries(naowalk_optimize PUBLIC MPI::MPI_CXX)
     target_compile_definitions(naowalk_optimize PUBLIC NAOWALK_HAVE_MPI=1)
+    set(NAOWALK_OPTIMIZE_HAVE_MPI ON PARENT_SCOPE)  # naowalkConfig.cmake then finds MPI too
   else()
     message(WARNING "NAOWALK_WITH_MPI is ON but MPI was not found; building without MPI")
   endif()
