@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "tools/loop/simspark_recording.h"
+#include "tools/loop/walk_params_file.h"
 
 namespace naowalk::loop {
 namespace {

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "tools/loop/scenario.h"
+#include "tools/loop/walk_params_file.h"
 #include "tools/optimize/optimizer.h"
 #include "tools/optimize/walk_tuning.h"
 

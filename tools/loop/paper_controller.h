@@ -8,6 +8,7 @@
 
 #include "sim/agent_servo.h"
 #include "tools/loop/controller.h"
+#include "tools/loop/walk_params_file.h"  // the paper controller's users load its parameters
 #include "walk/engine.h"
 
 namespace naowalk::loop {

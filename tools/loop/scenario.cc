@@ -1,4 +1,5 @@
 #include "tools/loop/scenario.h"
+#include "tools/loop/walk_params_file.h"
 
 #include <algorithm>
 #include <cmath>

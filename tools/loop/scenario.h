@@ -8,7 +8,6 @@
 
 #include "sim/world_config.h"
 #include "tools/loop/step_command.h"
-#include "walk/walk_params.h"
 
 namespace naowalk::loop {
 
@@ -67,8 +66,7 @@ struct Scenario {
 // no longer marked: what ClosedLoop::Run and agent::RunAgent take. Other segments and keys are
 // unchanged.
 Scenario ResolveParamsSteps(const Scenario& scenario, double step_x_m, double step_y_m, double step_theta_rad);
-// The same with the walk parameters' step_x_m, step_y_m and step_theta_rad.
-Scenario ResolveParamsSteps(const Scenario& scenario, const walk::WalkParams& params);
+// (With the walk parameters' step: tools/loop/walk_params_file.h.)
 
 // Loads and validates a scenario file; ConfigError names the file and key.
 Scenario LoadScenario(const std::string& path);
@@ -80,12 +78,6 @@ std::string ScenarioPath(const std::string& configs_dir, const std::string& name
 // exists there, else in configs_dir (where the shipped scenarios keep theirs). Throws
 // ConfigError naming the scenario file and every path tried if none exists.
 std::string ParamsPath(const Scenario& scenario, const std::string& configs_dir);
-
-// Walk parameters from YAML: keys are the WalkParams field names (walk::WalkParamFields()),
-// every value range-checked; missing keys keep the defaults; unknown keys are errors.
-walk::WalkParams LoadWalkParams(const std::string& path);
-walk::WalkParams ParseWalkParams(const std::string& yaml_text, const std::string& source_name);
-std::string WalkParamsToYaml(const walk::WalkParams& params);
 
 // Sensor and beam noise for --noise: sensors.{joint_angle_rad, ...}, beam.{xy_m, yaw_rad}.
 struct NoiseConfig {
