@@ -13,6 +13,7 @@
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/golden_run.h"
 #include "tools/loop/run_log.h"
+#include "tools/loop/walk_params_file.h"
 
 namespace naowalk::cli {
 
