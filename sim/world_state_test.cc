@@ -3,6 +3,7 @@
 // servo motion, pushes, ODE's sleeping robot and its waking, in both timings; states of other
 // models or configurations are refused.
 #include "sim/world.h"
+#include "sim/world_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -16,13 +17,8 @@
 namespace naowalk::sim {
 namespace {
 
-std::shared_ptr<const RobotModel> Nao(int type = 0) {
-  static std::shared_ptr<const RobotModel> models[5];
-  if (!models[type])
-    models[type] = std::make_shared<const RobotModel>(
-        LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" + std::to_string(type) + ".urdf"));
-  return models[type];
-}
+using testing::MixBits;
+using testing::Nao;
 
 WorldConfig Noisy(Timing timing = Timing::kSimSpark) {
   WorldConfig config;
@@ -31,25 +27,10 @@ WorldConfig Noisy(Timing timing = Timing::kSimSpark) {
   return config;
 }
 
-uint64_t Mix(uint64_t h, double v) {
-  uint64_t bits;
-  std::memcpy(&bits, &v, sizeof(bits));
-  h = (h ^ bits) * 0x100000001b3ull;
-  return h ^ (h >> 29);
-}
-
 // Every body's trajectory so far (the world's hash) and every sensor reading of this tick.
 uint64_t TickHash(const World& world) {
-  const SensorReadings& s = world.sensors();
-  uint64_t h = Mix(world.trajectory_hash(), s.time_s);
-  for (double v : s.joint_angle_rad) h = Mix(h, v);
-  for (double v : s.joint_rate_radps) h = Mix(h, v);
-  for (int k = 0; k < 3; ++k) h = Mix(Mix(h, s.gyro_T[k]), s.accel_T[k]);
-  for (const FootSensor& f : s.feet) {
-    h = Mix(h, f.in_contact);
-    for (int k = 0; k < 3; ++k) h = Mix(Mix(Mix(Mix(h, f.force_F[k]), f.cop_F[k]), f.force_W[k]), f.cop_W[k]);
-  }
-  return Mix(Mix(h, world.time_s()), world.fallen());
+  const uint64_t h = testing::SensorHash(world.trajectory_hash(), world.sensors());
+  return MixBits(MixBits(h, world.time_s()), world.fallen());
 }
 
 // An agent that swings its legs, arms and head (targets through its servo), stops sending

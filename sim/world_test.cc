@@ -1,5 +1,6 @@
 // The simulated Nao standing, servoing, dropping, and repeating itself bit for bit.
 #include "sim/world.h"
+#include "sim/world_test_util.h"
 
 #include "sim/agent_servo.h"
 
@@ -16,13 +17,9 @@ namespace {
 
 constexpr double kWeight = 4.6071 * 9.81;  // 45.196 N
 
-std::shared_ptr<const RobotModel> Nao(int type = 0) {
-  static std::shared_ptr<const RobotModel> models[5];
-  if (!models[type])
-    models[type] = std::make_shared<const RobotModel>(
-        LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" + std::to_string(type) + ".urdf"));
-  return models[type];
-}
+using testing::MixBits;
+using testing::Nao;
+using testing::SensorHash;
 
 std::vector<double> ArmsDown(const RobotModel& m) {
   std::vector<double> q(m.actuated_joints.size(), 0.0);
@@ -287,26 +284,6 @@ TEST(WorldDeterminismTest, ThreadsGiveTheSequentialResults) {
   for (int i = 0; i < kWorlds; ++i) threads.emplace_back([&, i] { threaded[i] = run(i); });
   for (auto& t : threads) t.join();
   EXPECT_EQ(sequential, threaded);
-}
-
-uint64_t MixBits(uint64_t h, double v) {
-  uint64_t b;
-  std::memcpy(&b, &v, 8);
-  h = (h ^ b) * 0x100000001b3ull;
-  return h ^ (h >> 29);
-}
-
-uint64_t SensorHash(uint64_t h, const SensorReadings& s) {
-  h = MixBits(h, s.time_s);
-  for (double v : s.joint_angle_rad) h = MixBits(h, v);
-  for (double v : s.joint_rate_radps) h = MixBits(h, v);
-  for (int k = 0; k < 3; ++k) h = MixBits(MixBits(h, s.gyro_T[k]), s.accel_T[k]);
-  for (const auto& f : s.feet) {
-    h = MixBits(h, f.in_contact ? 1.0 : 0.0);
-    for (int k = 0; k < 3; ++k)
-      h = MixBits(MixBits(MixBits(MixBits(h, f.force_F[k]), f.cop_F[k]), f.force_W[k]), f.cop_W[k]);
-  }
-  return h;
 }
 
 // Four 400-tick runs recorded before the sensor model moved to sim/sensor_model.cc and
