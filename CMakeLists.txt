@@ -77,6 +77,9 @@ if(NOT DEFINED NAOWALK_OPTIMIZE_HAVE_MPI)
   set(NAOWALK_OPTIMIZE_HAVE_MPI OFF)
 endif()
 include(GNUInstallDirs)
+set(naowalk_installed_scripts tools/plot.py tools/validate_walk.sh tools/pick_robust_genome.py
+    tools/joint_saturation.py tools/sample_efficiency.py)
+list(TRANSFORM naowalk_installed_scripts PREPEND ${PROJECT_SOURCE_DIR}/)
 include(CMakePackageConfigHelpers)
 set(naowalk_installed_libraries naowalk_config naowalk_geometry naowalk_sensor_model naowalk_sim naowalk_walk
     naowalk_loop naowalk_common naowalk_warnings)
@@ -97,6 +100,10 @@ foreach(dir ${naowalk_installed_headers})
           PATTERN "render" EXCLUDE)
 endforeach()
 install(DIRECTORY models configs DESTINATION ${CMAKE_INSTALL_DATADIR}/naowalk)
+# The documents the help names (docs/agent.md, ...) and the scripts that work on naowalk's
+# outputs, beside the data: <prefix>/share/naowalk/{docs,tools}.
+install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DATADIR}/naowalk FILES_MATCHING PATTERN "*.md")
+install(PROGRAMS ${naowalk_installed_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/naowalk/tools)
 install(EXPORT naowalkTargets NAMESPACE naowalk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/naowalk)
 configure_package_config_file(cmake/naowalkConfig.cmake.in ${PROJECT_BINARY_DIR}/naowalkConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/naowalk)

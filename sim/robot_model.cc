@@ -10,6 +10,8 @@
 #include <mutex>
 #include <sstream>
 
+#include "sim/input_file.h"
+
 namespace naowalk::sim {
 namespace {
 
@@ -244,12 +246,10 @@ RobotModel ParseRobotModel(const std::string& urdf_xml, const std::string& sourc
 }
 
 RobotModel LoadRobotModel(const std::string& urdf_path) {
-  std::ifstream in(urdf_path, std::ios::binary);
-  if (!in) throw ModelError(urdf_path + ": expected a readable URDF file, got no such file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ModelError(urdf_path + ": read error");
-  return ParseRobotModel(text.str(), urdf_path);
+  std::string reason;
+  const std::optional<std::string> text = ReadInputFile(urdf_path, reason);
+  if (!text) throw ModelError(urdf_path + ": expected a readable URDF file, got " + reason);
+  return ParseRobotModel(*text, urdf_path);
 }
 
 }  // namespace naowalk::sim

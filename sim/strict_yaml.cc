@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "sim/format_double.h"
+#include "sim/input_file.h"
 
 namespace naowalk::sim {
 
@@ -29,11 +30,12 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& source_name
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": expected a readable YAML file, got no such file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseYamlText(text.str(), path);
+  std::string reason;
+  const std::optional<std::string> text = ReadInputFile(path, reason);
+  if (!text)
+    throw ConfigError(path + ": expected " + (reason == "a directory" ? "a" : "a readable") + " YAML file, got " +
+                      reason);
+  return ParseYamlText(*text, path);
 }
 
 YamlReader::YamlReader(const YAML::Node& node, std::string file, std::string path)
@@ -206,6 +208,50 @@ void YamlReader::Section(const std::string& key, const std::function<void(YamlRe
   sub.RejectUnknownKeys();
 }
 
+namespace {
+// The Levenshtein distance: single-character insertions, deletions and substitutions.
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t substitute = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      diagonal = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitute});
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::optional<std::string> NearestKey(const std::string& key, const std::vector<std::string>& known) {
+  std::optional<std::string> best;
+  size_t best_distance = 0;
+  for (const std::string& candidate : known) {
+    const size_t d = EditDistance(key, candidate);
+    if (!best || d < best_distance) {
+      best = candidate;
+      best_distance = d;
+    }
+  }
+  // A suggestion only for a slip of a few characters, not for any word at all.
+  if (!best || best_distance > std::max<size_t>(2, std::min(key.size(), best->size()) / 3)) return std::nullopt;
+  return best;
+}
+
+std::string UnknownKeyMessage(const std::string& where, const std::string& key, const std::vector<std::string>& known) {
+  const std::optional<std::string> nearest = NearestKey(key, known);
+  std::string rest;
+  for (const std::string& k : known)
+    if (k != nearest) rest += (rest.empty() ? "" : ", ") + k;
+  if (nearest)
+    return where + ": expected a known key, got unknown key " + QuoteInput(key) + "; did you mean " + *nearest +
+           "? (the other keys: " + rest + ")";
+  return where + ": expected one of the keys {" + rest + "}, got unknown key " + QuoteInput(key);
+}
+
 void YamlReader::RejectUnknownKeys() const {
   if (!node_.IsMap()) return;
   for (const auto& item : node_) {
@@ -213,11 +259,8 @@ void YamlReader::RejectUnknownKeys() const {
       throw ConfigError(file_ + ": " + (path_.empty() ? std::string("top level") : path_) +
                         ": expected string keys, got a key that is " + DescribeYaml(item.first));
     const std::string key = item.first.Scalar();
-    if (!known_.count(key)) {
-      std::string list;
-      for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
-      throw ConfigError(Where(key) + ": expected one of the keys {" + list + "}, got unknown key " + QuoteInput(key));
-    }
+    if (!known_.count(key))
+      throw ConfigError(UnknownKeyMessage(Where(key), key, std::vector<std::string>(known_.begin(), known_.end())));
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -83,6 +84,12 @@ class YamlWriter {
  private:
   YAML::Emitter out_;
 };
+
+// The known key nearest to an unknown `key` (edit distance), if it is near enough to be a slip.
+std::optional<std::string> NearestKey(const std::string& key, const std::vector<std::string>& known);
+// "<where>: expected a known key, got unknown key "stp_x_m"; did you mean step_x_m? (the other
+// keys: ...)", or without a near key "<where>: expected one of the keys {...}, got unknown key ...".
+std::string UnknownKeyMessage(const std::string& where, const std::string& key, const std::vector<std::string>& known);
 
 // Parses YAML text, turning yaml-cpp parse errors into ConfigError naming the file and line.
 YAML::Node ParseYamlText(const std::string& text, const std::string& source_name);

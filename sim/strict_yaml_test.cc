@@ -47,6 +47,35 @@ TEST(StrictYaml, AnUnknownLongKeyIsQuotedAsAnExcerpt) {
   EXPECT_NE(message.find("got unknown key \"" + std::string(80, 'k') + "...\""), std::string::npos) << message;
 }
 
+TEST(StrictYaml, AnUnknownKeyNamesTheNearestKnownKeyFirst) {
+  YamlReader r(ParseYamlText("stp_x_m: 0.05\n", "p.yaml"), "p.yaml", "");
+  double step_x_m = 0, step_y_m = 0, t_ss_s = 0;
+  r.Read("t_ss_s", t_ss_s, 0, 1);
+  r.Read("step_y_m", step_y_m, -1, 1);
+  r.Read("step_x_m", step_x_m, -1, 1);
+  EXPECT_EQ(Message([&] { r.RejectUnknownKeys(); }),
+            "p.yaml: stp_x_m: expected a known key, got unknown key \"stp_x_m\"; did you mean step_x_m? (the other "
+            "keys: step_y_m, t_ss_s)");
+}
+
+TEST(StrictYaml, AnUnknownKeyFarFromEveryKnownKeyListsThemAll) {
+  YamlReader r(ParseYamlText("colour: red\n", "p.yaml"), "p.yaml", "");
+  double step_x_m = 0, t_ss_s = 0;
+  r.Read("t_ss_s", t_ss_s, 0, 1);
+  r.Read("step_x_m", step_x_m, -1, 1);
+  EXPECT_EQ(Message([&] { r.RejectUnknownKeys(); }),
+            "p.yaml: colour: expected one of the keys {step_x_m, t_ss_s}, got unknown key \"colour\"");
+  EXPECT_EQ(NearestKey("step_xm", {"step_x_m", "step_y_m"}), std::optional<std::string>("step_x_m"));
+  EXPECT_EQ(NearestKey("gravity", {"step_x_m", "step_y_m"}), std::nullopt);
+}
+
+TEST(StrictYaml, ADirectoryIsNoYamlFile) {
+  const std::string dir = ::testing::TempDir();
+  EXPECT_EQ(Message([&] { LoadYamlFile(dir); }), dir + ": expected a YAML file, got a directory");
+  EXPECT_EQ(Message([&] { LoadYamlFile(dir + "/no_such.yaml"); }),
+            dir + "/no_such.yaml: expected a readable YAML file, got no such file");
+}
+
 TEST(StrictYaml, QuoteInputCutsAtALineOr80BytesAndHidesControlCharacters) {
   EXPECT_EQ(QuoteInput("fast"), "\"fast\"");
   EXPECT_EQ(QuoteInput(""), "\"\"");

@@ -18,9 +18,9 @@ expect_error() {  # expect_error <fragment> <args...>
     echo "FAIL (not one line): naowalk $*"; echo "$out"; failures=$((failures + 1)); return
   fi
   # Input is quoted as an excerpt (one line, 80 bytes), so no message grows with the input
-  # (the longest, a list of the known keys, is about 450 characters).
-  if [ ${#out} -gt 600 ]; then
-    echo "FAIL (${#out} characters, over 600): naowalk $*"; echo "$out"; failures=$((failures + 1)); return
+  # (the longest, the nearest key and then the 43 other walk parameters, is about 810).
+  if [ ${#out} -gt 900 ]; then
+    echo "FAIL (${#out} characters, over 900): naowalk $*"; echo "$out"; failures=$((failures + 1)); return
   fi
   echo "ok: naowalk $* -> $out"
 }
@@ -46,7 +46,7 @@ for i in $(seq 100); do echo "user$i:x:$i:$i:User $i:/home/user$i:/bin/sh"; done
 expect_error "passwd: top level: expected a mapping of keys, got \"$(tr '\n' ' ' <"$tmp/passwd" | head -c 80)...\"" \
   walk --scenario forward --params "$tmp/passwd"
 expect_error "...\"" optimize --scenario forward --out "$tmp/opt" --config "$tmp/passwd"
-expect_error "--seconds: expected a number in [0.000000, 36000.000000], got \"$(printf '9%.0s' $(seq 80))...\"" \
+expect_error "--seconds: expected a number in [0, 36000], got \"$(printf '9%.0s' $(seq 80))...\"" \
   stand --seconds "$(printf '9%.0s' $(seq 2000))"
 expect_error "expected a command (model, stand, walk, lqg, optimize, render, agent), got \"$(printf 'x%.0s' $(seq 80))...\"" \
   "$(printf 'x%.0s' $(seq 1000))"
@@ -91,4 +91,44 @@ expect_error "unknown option \"--speed\"" render --log "$tmp/none.csv" --video "
 expect_error "--log: expected a value" render --log
 expect_error "no such file" render --log "$tmp/none.csv" --video "$tmp/v.mp4"
 [ -e "$tmp/opt" ] && { echo "FAIL: a refused optimize created its --out directory"; failures=$((failures + 1)); }
+# A directory where a file is expected: every reader says so (never an empty file).
+mkdir "$tmp/adir"
+expect_error "adir: expected a YAML file, got a directory" walk --scenario forward --params "$tmp/adir"
+expect_error "adir: expected a YAML file, got a directory" walk --scenario forward --noise "$tmp/adir"
+expect_error "adir: expected a YAML file, got a directory" walk --scenario forward --config "$tmp/adir"
+expect_error "adir: expected a YAML file, got a directory" walk --scenario "$tmp/adir"
+expect_error "adir: expected a YAML file, got a directory" stand --config "$tmp/adir"
+expect_error "adir: expected a YAML file, got a directory" optimize "${o[@]}" --config "$tmp/adir"
+expect_error "adir: expected a readable URDF file, got a directory" model --urdf "$tmp/adir"
+expect_error "adir: expected a readable CSV log from \"naowalk walk --log\", got a directory" \
+  render --log "$tmp/adir" --video "$tmp/v.mp4"
+expect_error "--check: expected a readable golden file, got a directory" walk --scenario forward --check "$tmp/adir"
+# Output paths are checked before any work: a directory as an output file fails at once, with
+# no summary on standard output and nothing written beside it.
+for option in --log --json --golden --video; do
+  expect_error "$option: expected a file to write, got a directory \"$tmp/adir\"" \
+    walk --scenario forward --quiet "$option" "$tmp/adir"
+done
+expect_error "--frame: expected a file to write, got a directory" walk --scenario forward --frame 1 "$tmp/adir"
+expect_error "--json: expected a file to write, got a directory" stand --json "$tmp/adir"
+expect_error "--json: expected a file to write, got a directory" model --json "$tmp/adir"
+expect_error "--csv: expected a file to write, got a directory" lqg --experiment kalman --csv "$tmp/adir"
+expect_error "--video: expected a file to write, got a directory" render --log "$tmp/none.csv" --video "$tmp/adir"
+expect_error "--log: expected a file to write, got a directory" agent --scenario forward --log "$tmp/adir"
+expect_error "--json: expected a file in a writable directory, got" walk --scenario forward --json /nonexistent/s.json
+out=$("$naowalk" walk --scenario forward --quiet --log "$tmp/adir" 2>/dev/null)
+[ -z "$out" ] || { echo "FAIL: a refused --log still printed a summary: $out"; failures=$((failures + 1)); }
+ls "$tmp" | grep -q "adir\." && { echo "FAIL: a refused output left $(ls "$tmp" | grep "adir\.")"; failures=$((failures + 1)); }
+# Messages: ranges by the one number formatter, each option named once with its dashes.
+expect_error "naowalk walk: --seconds: expected a number in [0.02, 3600], got \"0\"" walk --scenario forward --seconds 0
+expect_error "naowalk render: --size: expected WIDTHxHEIGHT with each in [16, 4096], got 0x0" \
+  render --log "$tmp/none.csv" --video "$tmp/v.mp4" --size 0x0
+expect_error "naowalk walk: --camera: expected one of follow, side, fixed" \
+  walk --scenario forward --video "$tmp/v.mp4" --camera top
+mkdir -p "$tmp/used" && : >"$tmp/used/history.csv"
+expect_error "pass --resume to continue that run" optimize --scenario forward --out "$tmp/used" --generations 1
+# An unknown key names the nearest key first.
+printf 'stp_x_m: 0.05\n' > "$tmp/typo.yaml"
+expect_error "stp_x_m: expected a known key, got unknown key \"stp_x_m\"; did you mean step_x_m? (the other keys:" \
+  walk --scenario forward --params "$tmp/typo.yaml"
 exit $failures

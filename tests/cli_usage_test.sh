@@ -87,4 +87,49 @@ for scenario in "$tmp/mine/beside.yaml" "$tmp/absolute.yaml"; do
   fi
 done
 
+# ---- Configuration names, as a scenario's params: resolves them ----
+# A bare name is the file as given, else in configs/ (from any directory).
+mkdir "$tmp/elsewhere"
+if (cd "$tmp/elsewhere" && "$naowalk" walk --scenario forward --params walk_forward_ga.yaml --noise noise_ga \
+      --config world.yaml --seconds 0.1 --quiet --log l.csv >/dev/null 2>"$tmp/err"); then
+  grep -q "noise_ga" "$tmp/err" && fail "bare names: $(cat "$tmp/err")"
+  pass "walk --params walk_forward_ga.yaml --noise noise_ga --config world.yaml from another directory"
+else
+  fail "bare config names from another directory: $(cat "$tmp/err")"
+fi
+# A file of that name in the working directory wins over configs/.
+sed 's/^t_ss_s: .*/t_ss_s: 0.2/' "$(dirname "$0")/../configs/walk_forward.yaml" >"$tmp/elsewhere/walk_forward.yaml"
+(cd "$tmp/elsewhere" && "$naowalk" walk --scenario forward --params walk_forward.yaml --seconds 0.1 --quiet \
+  --log l.csv >/dev/null 2>&1) && grep -qx "  t_ss_s: 0.2" "$tmp/elsewhere/l.csv.config.yaml" &&
+  pass "a config in the working directory wins" || fail "walk --params walk_forward.yaml did not read ./walk_forward.yaml"
+
+# ---- --json - : standard output is the JSON alone ----
+for cmd in "walk --scenario forward --seconds 0.2 --quiet" "stand --seconds 0.2" "model" \
+           "lqg --experiment kalman --seconds 0.2" "walk --scenario forward --seconds 0.2 --quiet --golden $tmp/g.csv"; do
+  # shellcheck disable=SC2086  # $cmd is several words on purpose
+  if "$naowalk" $cmd --json - 2>/dev/null | /usr/bin/python3 -c "import json, sys; json.load(sys.stdin)"; then
+    pass "naowalk $cmd --json - is JSON"
+  else
+    fail "naowalk $cmd --json -: standard output is not JSON alone"
+  fi
+done
+# Without --json -, the summary is the last thing on standard output.
+last=$("$naowalk" walk --scenario forward --seconds 0.2 --quiet --golden "$tmp/g2.csv" | tail -n 1)
+[[ "$last" == trajectory_hash:* ]] && pass "the summary comes last" || fail "the last line is not the summary's: $last"
+
+# ---- Version and help ----
+version=$("$naowalk" --version)
+[[ "$version" =~ ^naowalk\ [0-9]+\.[0-9]+\.[0-9]+$ ]] && pass "naowalk --version: $version" ||
+  fail "naowalk --version: expected \"naowalk X.Y.Z\", got \"$version\""
+help=$("$naowalk" walk --help)
+for scenario in $(ls "$(dirname "$0")/../configs/scenarios" | sed 's/\.yaml$//'); do
+  grep -qE "(^| )$scenario(,|$)" <<<"$help" || fail "walk --help does not list the scenario $scenario"
+done
+for cmd in model stand walk lqg optimize render agent; do
+  long=$("$naowalk" "$cmd" --help | awk 'length($0) > 80')
+  [ -z "$long" ] || fail "naowalk $cmd --help has lines over 80 characters: $long"
+done
+grep -q "share/naowalk" <<<"$("$naowalk" --help)" && pass "naowalk --help names the data directory" ||
+  fail "naowalk --help does not say where configs and docs are"
+
 exit $failures

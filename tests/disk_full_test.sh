@@ -112,7 +112,7 @@ if [ "$saved" -ge 8 ]; then
   fail "the GA run finished all 8 generations although the disk filled after generation 2"
 else
   [ $rc -ne 0 ] && pass "disk full mid-run: exit $rc after $saved of 8 generations" || fail "disk full mid-run exits 0"
-  grep -q "midrun/run/.*No space left on device" mid.err && grep -q "rerun with resume" mid.err &&
+  grep -q "midrun/run/.*No space left on device" mid.err && grep -q "rerun with --resume" mid.err &&
     pass "mid-run error names the path and the way on: $(cat mid.err)" || { fail "mid-run error:"; cat mid.err; }
   awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' midrun/run/history.csv &&
     pass "history.csv whole" || fail "history.csv torn"

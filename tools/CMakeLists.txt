@@ -29,14 +29,16 @@ add_executable(naowalk
   cmd_lqg.cc
   cmd_optimize.cc
   cmd_agent.cc
+  command_support.cc
   walk_outputs.cc
 )
 # The CLI finds its data at <exe>/../share/naowalk (tools/common/data_dir.h): installed, that is
 # <prefix>/share/naowalk; in the build tree, build/share/naowalk linking to the source tree.
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/naowalk)
-foreach(dir models configs)
+foreach(dir models configs docs tools)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/share/naowalk/${dir} SYMBOLIC)
 endforeach()
+target_compile_definitions(naowalk PRIVATE NAOWALK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(naowalk PRIVATE naowalk_agent naowalk_loop naowalk_sim naowalk_config naowalk_common naowalk_warnings)
 # naowalk_optimize is defined later (tools/optimize); with NAOWALK_WITH_MPI and MPI found it
 # carries NAOWALK_HAVE_MPI=1 and MPI::MPI_CXX as PUBLIC usage requirements, so naowalk gets

@@ -13,6 +13,7 @@
 #include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #include "tools/loop/paper_controller.h"
+#include "tools/loop/run_report.h"
 #include "tools/loop/simspark_recording.h"
 #include "tools/walk_outputs.h"
 
@@ -45,7 +46,7 @@ void WriteAgentConfig(const std::string& log_path, const agent::AgentOptions& o,
 CommandLine AgentCommandLine() {
   CommandLine c("agent", "--scenario NAME [options]",
                 "Plays one robot on an rcssserver3d 0.7.x with the paper's controller (sync mode; see docs/agent.md).");
-  c.AddText("scenario", "NAME", "the scenario to walk (its start is the beam, its commands the walk)")
+  c.AddText("scenario", "NAME", ScenarioHelp("the scenario to walk (its start is the beam, its commands the walk):"))
       .Required("a scenario name (forward, omni, ...)")
       .AddText("params", "F", "walk parameters YAML (default: the scenario's params:)")
       .AddText("host", "H", "server address (default 127.0.0.1)")
@@ -63,9 +64,10 @@ CommandLine AgentCommandLine() {
 }
 
 int RunAgent(const CommandLine& a) {
+  CheckOutputOptions(a, {"log", "json"});
   const std::string configs = DataPath("configs");
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
-  const std::string params_path = a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
+  const std::string params_path = a.Has("params") ? ConfigOption(a, "params") : loop::ParamsPath(scenario, configs);
   walk::WalkParams params = loop::LoadWalkParams(params_path);
   params.robot_type = static_cast<int>(a.Integer("robot-type", params.robot_type));
 
@@ -114,17 +116,15 @@ int RunAgent(const CommandLine& a) {
   }
   // naowalk walk's keys, then the agent's own.
   const loop::RunSummary& r = result.summary;
-  common::Summary s;
   // seed 0: the server owns its randomness (beam noise); the timing is the server's own.
-  AddRunSummary(r, 0, "server", agent::ToString(result.status), wall, s);
+  common::Summary s = loop::RunReport(r, 0, "server", agent::ToString(result.status), wall);
   s.Add("ground_truth", result.ground_truth_from_server ? "server" : "odometry");
   s.Add("server", options.host + ":" + std::to_string(options.port));
   s.Add("robot_type", options.robot_type);
   s.Add("messages_received", static_cast<long long>(result.messages_received));
   s.Add("walk_ticks", static_cast<long long>(result.walk_ticks));
-  std::fputs(s.ToText().c_str(), stdout);
-  if (auto json = a.OptionalString("json")) WriteOutput(*json, s.ToJson());
-  outputs.Finish(r);  // the log of the ticks played, even after a fault
+  outputs.Finish(r, TextOutput(a));  // the log of the ticks played, even after a fault
+  PrintSummary(a, s);
   if (agent::IsFault(result.status)) {
     std::fprintf(stderr, "naowalk agent: %s\n", result.error.c_str());
     return 1;

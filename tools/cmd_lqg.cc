@@ -61,6 +61,9 @@ int RunLqg(const CommandLine& a) {
   const walk::LqgExperiment kind = name == "kalman" ? walk::LqgExperiment::kKalman : walk::LqgExperiment::kTracking;
   const auto seed = static_cast<uint64_t>(a.Integer("seed", 1));
   const double seconds = a.Number("seconds", 10.0);
+  CheckOutputOptions(a, {"csv", "json"});
+  if (JsonToStdout(a) && a.String("csv", "") == "-")
+    a.Fail("csv", "a file when --json is - (standard output holds the JSON alone)", "-");
 
   const walk::LqgExperimentResult r = walk::RunLqgExperiment(kind, seed, seconds);
 
@@ -83,9 +86,8 @@ int RunLqg(const CommandLine& a) {
   s.Add("rms_tracking_error_theta_rad", r.rms_tracking_error_theta_rad);
   // Below 1: the closed loop follows the reference more closely than the sensor noise level.
   s.Add("tracking_to_measurement_ratio_x", Ratio(r.rms_tracking_error_x_m, r.rms_measurement_error_x_m));
-  std::fputs(s.ToText().c_str(), stdout);
   if (auto csv = a.OptionalString("csv")) WriteOutput(*csv, ToCsv(r));
-  if (auto json = a.OptionalString("json")) WriteOutput(*json, s.ToJson());
+  PrintSummary(a, s);
   return 0;
 }
 

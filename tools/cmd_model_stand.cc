@@ -12,32 +12,6 @@
 
 namespace naowalk::cli {
 
-std::string DataPath(const std::string& relative) { return common::DataDir() + "/" + relative; }
-
-void AddTimingOption(CommandLine& c) {
-  c.AddChoice("timing", "T",
-              "simspark (default: SimSpark's agent loop, commands act one cycle\n"
-              "after they are sent) or ideal (not SimSpark: in-world servo, no delay)",
-              {"simspark", "ideal"});
-}
-
-void ApplyTimingOption(const CommandLine& a, sim::WorldConfig& config) {
-  if (!a.Has("timing")) return;
-  config.timing = a.String("timing", "") == "simspark" ? sim::Timing::kSimSpark : sim::Timing::kIdeal;
-}
-
-std::string DefaultModelPath(int robot_type) {
-  return DataPath("models/nao_type" + std::to_string(robot_type) + ".urdf");
-}
-
-void WriteOutput(const std::string& path, const std::string& text) {
-  if (path == "-") {
-    std::fputs(text.c_str(), stdout);
-    return;
-  }
-  common::WriteFileAtomically(path, text);
-}
-
 namespace {
 
 // --urdf F or --robot-type N (not both).
@@ -85,6 +59,7 @@ CommandLine StandCommandLine() {
 }
 
 int RunModel(const CommandLine& a) {
+  CheckOutputOptions(a, {"json"});
   const sim::RobotModel model = sim::LoadRobotModel(ModelPathFrom(a));
   const std::vector<double> zero(model.actuated_joints.size(), 0.0);
   const auto poses = model.LinkPosesInRoot(zero);
@@ -111,15 +86,15 @@ int RunModel(const CommandLine& a) {
   s.AddRaw("com_zero_pose_m", "[" + common::FormatDouble(com.x()) + ", " + common::FormatDouble(com.y()) + ", " +
                                   common::FormatDouble(com.z()) + "]");
   s.Add("torso_height_standing_m", -lowest);
-  std::fputs(s.ToText().c_str(), stdout);
-  if (auto json = a.OptionalString("json")) WriteOutput(*json, s.ToJson());
+  PrintSummary(a, s);
   return 0;
 }
 
 int RunStand(const CommandLine& a) {
   const double seconds = a.Number("seconds", 10.0);
   const uint64_t seed = static_cast<uint64_t>(a.Integer("seed", 1));
-  sim::WorldConfig config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
+  CheckOutputOptions(a, {"json"});
+  sim::WorldConfig config = a.Has("config") ? sim::LoadWorldConfig(ConfigOption(a, "config")) : sim::WorldConfig{};
   ApplyTimingOption(a, config);
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(ModelPathFrom(a)));
   sim::World world(model, config, seed);
@@ -155,8 +130,7 @@ int RunStand(const CommandLine& a) {
   s.Add("wall_time_s", wall);
   s.Add("realtime_factor", wall > 0 ? world.time_s() / wall : 0.0);
   s.AddHash("trajectory_hash", world.trajectory_hash());
-  std::fputs(s.ToText().c_str(), stdout);
-  if (auto json = a.OptionalString("json")) WriteOutput(*json, s.ToJson());
+  PrintSummary(a, s);
   return status == sim::StepStatus::kNonFinite || status == sim::StepStatus::kOdeError ? 1 : 0;
 }
 

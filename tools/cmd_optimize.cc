@@ -82,7 +82,7 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
 
   // Optimiser configuration: the file, then the command-line overrides.
   const std::string configs = DataPath("configs");
-  const std::string config_path = a.String("config", configs + "/ga_forward.yaml");
+  const std::string config_path = ConfigOption(a, "config", configs + "/ga_forward.yaml");
   const std::vector<std::string> genome_names = tuning::GenomeNames();
   optimize::OptimizerConfig config = optimize::LoadOptimizerConfig(config_path, genome_names);
   tuning::CheckBoundsInsideFields(config, config_path);
@@ -100,9 +100,9 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
 
   // The experiment: scenario, base parameters, noise (applied as `naowalk walk --noise`).
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
-  const std::string params_path = a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
+  const std::string params_path = a.Has("params") ? ConfigOption(a, "params") : loop::ParamsPath(scenario, configs);
   const walk::WalkParams base_params = loop::LoadWalkParams(params_path);
-  const std::string noise_path = a.String("noise", configs + "/noise_ga.yaml");
+  const std::string noise_path = ConfigOption(a, "noise", configs + "/noise_ga.yaml");
   const loop::NoiseConfig noise = loop::LoadNoiseConfig(noise_path);
   sim::WorldConfig world_config;
   ApplyTimingOption(a, world_config);

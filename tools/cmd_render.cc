@@ -72,6 +72,7 @@ CommandLine RenderCommandLine() {
 int RunRender(const CommandLine& a) {
   if (!a.Has("video") && !a.Has("frame")) a.Fail("video", "either --video OUT.mp4 or --frame T OUT.png", "neither");
   const std::string out_path = a.Has("frame") ? a.Path("frame") : a.String("video", "");
+  CheckOutputPath(a, a.Has("frame") ? "frame" : "video", out_path);
   const double fps = a.Number("fps", 25.0);
   const double frame_time_s = a.Number("frame", 0.0);
   const std::string urdf =
@@ -85,11 +86,19 @@ int RunRender(const CommandLine& a) {
       out_path);
 #else
   render::RenderOptions options;
-  const auto size = render::ParseImageSize(a.String("size", "640x480"));
+  std::pair<int, int> size;
+  try {
+    size = render::ParseImageSize(a.String("size", "640x480"));
+  } catch (const std::invalid_argument& e) {
+    FailOption(a, "size", e);
+  }
   options.width = size.first;
   options.height = size.second;
-  options.camera = render::ParseCameraMode(a.String("camera", "follow"));
-  common::CheckDirectoryWritable(common::DirectoryOf(out_path));
+  try {
+    options.camera = render::ParseCameraMode(a.String("camera", "follow"));
+  } catch (const std::invalid_argument& e) {
+    FailOption(a, "camera", e);
+  }
 
   const sim::RobotModel model = sim::LoadRobotModel(urdf);
   const std::string log_path = a.String("log", "");

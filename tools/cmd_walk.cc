@@ -10,6 +10,7 @@
 #include "tools/common/summary.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/paper_controller.h"
+#include "tools/loop/run_report.h"
 #include "tools/walk_outputs.h"
 
 namespace naowalk::cli {
@@ -17,18 +18,16 @@ namespace naowalk::cli {
 CommandLine WalkCommandLine() {
   CommandLine c("walk", "--scenario NAME [options]",
                 "Runs one scenario closed loop on the simulated Nao and prints its summary.");
-  c.AddText("scenario", "NAME",
-            "forward, omni, lateral, backward, turn, stop-and-go, stand, push,\n"
-            "push-recovery,\n"
-            "or a scenario YAML file")
+  c.AddText("scenario", "NAME", ScenarioHelp("a shipped scenario (configs/scenarios):"))
       .Required("a scenario name (forward, omni, ...)")
       .AddText("params", "F",
-               "walk parameters YAML (default: the scenario's params:, relative to\n"
-               "its file, then to configs/; else configs/walk_default.yaml)")
+               "walk parameters YAML: a path, else a file name in configs/ (default: the scenario's params:, "
+               "beside its file, then in configs/; else configs/walk_default.yaml)")
       .AddNumber("seconds", "S", "simulated time in s (default: the scenario's)", 0.02, 3600.0)
       .AddInteger("seed", "N", "seed of every random draw (default 1)", 0, 1LL << 62)
-      .AddText("noise", "F", "sensor and start-pose noise YAML (e.g. configs/noise_ga.yaml)")
-      .AddText("config", "F", "world YAML: physics, servos, sensors (default: configs/world.yaml's values)");
+      .AddText("noise", "F", "sensor and start-pose noise YAML, a path or a name in configs/ (e.g. noise_ga.yaml)")
+      .AddText("config", "F",
+               "world YAML, a path or a name in configs/: physics, servos, sensors (default: world.yaml's values)");
   AddTimingOption(c);
   AddWalkOutputOptions(c, /*agent=*/false);
   c.AddFlag("quiet", "no progress on standard error");
@@ -36,16 +35,19 @@ CommandLine WalkCommandLine() {
 }
 
 int RunWalk(const CommandLine& a) {
+  CheckOutputOptions(a, {"log", "json", "golden", "video"});
+  if (a.Has("frame")) CheckOutputPath(a, "frame", a.Path("frame"));
   const std::string configs = DataPath("configs");
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
-  const std::string params_path = a.Has("params") ? a.String("params", "") : loop::ParamsPath(scenario, configs);
+  const std::string params_path = a.Has("params") ? ConfigOption(a, "params") : loop::ParamsPath(scenario, configs);
   const walk::WalkParams params = loop::LoadWalkParams(params_path);
-  sim::WorldConfig world_config = a.Has("config") ? sim::LoadWorldConfig(a.String("config", "")) : sim::WorldConfig{};
+  sim::WorldConfig world_config =
+      a.Has("config") ? sim::LoadWorldConfig(ConfigOption(a, "config")) : sim::WorldConfig{};
   ApplyTimingOption(a, world_config);
   loop::Scenario run_scenario = scenario;
   loop::NoiseConfig noise;
   if (a.Has("noise")) {
-    noise = loop::LoadNoiseConfig(a.String("noise", ""));
+    noise = loop::LoadNoiseConfig(ConfigOption(a, "noise"));
     loop::ApplyNoise(noise, world_config, run_scenario);
   }
   loop::RunOptions options;
@@ -76,12 +78,11 @@ int RunWalk(const CommandLine& a) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();
 
-  common::Summary s;
-  AddRunSummary(r, static_cast<long long>(r.seed), sim::ToString(world_config.timing), sim::ToString(r.final_status),
-                wall, s);
-  std::fputs(s.ToText().c_str(), stdout);
-  if (auto json = a.OptionalString("json")) WriteOutput(*json, s.ToJson());
-  return outputs.Finish(r);
+  const common::Summary s = loop::RunReport(r, static_cast<long long>(r.seed), sim::ToString(world_config.timing),
+                                            sim::ToString(r.final_status), wall);
+  const int status = outputs.Finish(r, TextOutput(a));
+  PrintSummary(a, s);
+  return status;
 }
 
 }  // namespace naowalk::cli

@@ -4,10 +4,13 @@
 // std::exception (exit 1) on bad input.
 #pragma once
 
+#include <cstdio>
+#include <initializer_list>
 #include <string>
 
 #include "sim/world_config.h"
 #include "tools/common/command_line.h"
+#include "tools/common/summary.h"
 
 namespace naowalk::cli {
 
@@ -32,11 +35,31 @@ int RunAgent(const CommandLine& args);
 // models/nao_type<N>.urdf inside the data directory naowalk was built from or installed to.
 std::string DefaultModelPath(int robot_type);
 std::string DataPath(const std::string& relative);
+// The configuration file an option names (loop::ConfigFilePath: as given, else a bare name in
+// the data directory's configs/), or `fallback` when the option was not given.
+std::string ConfigOption(const CommandLine& a, const std::string& option, const std::string& fallback = "");
+// The help of --scenario: `lead`, the shipped scenario names, then "or a scenario YAML file".
+std::string ScenarioHelp(const std::string& lead);
 // Declares --timing simspark|ideal, with its help.
 void AddTimingOption(CommandLine& c);
 // --timing, when given, overrides the world's agent timing (sim::Timing).
 void ApplyTimingOption(const CommandLine& a, sim::WorldConfig& config);
 // Writes text to a file atomically, or to stdout for "-".
 void WriteOutput(const std::string& path, const std::string& text);
+
+// Output checks, made before any work starts, so that a refused path costs no run and leaves
+// nothing beside it: `path` ("-" and "" pass) is no directory and its directory is writable,
+// else UsageError naming --option.
+void CheckOutputPath(const CommandLine& a, const std::string& option, const std::string& path);
+// CheckOutputPath for each of `options` the command declares and was given.
+void CheckOutputOptions(const CommandLine& a, std::initializer_list<const char*> options);
+// --json - : standard output is the JSON alone, so every other line goes to TextOutput().
+bool JsonToStdout(const CommandLine& a);
+std::FILE* TextOutput(const CommandLine& a);
+// A library parser's std::invalid_argument ("render: size: expected ..., got ...") as the
+// option's UsageError: "naowalk <command>: --<option>: expected ..., got ...".
+[[noreturn]] void FailOption(const CommandLine& a, const std::string& option, const std::exception& error);
+// The summary as "key: value" lines on standard output (unless --json -) and as JSON to --json.
+void PrintSummary(const CommandLine& a, const common::Summary& summary);
 
 }  // namespace naowalk::cli

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tools/commands.h"
+#include "tools/common/data_dir.h"
 #include "tools/common/summary.h"
 
 namespace {
@@ -28,6 +29,15 @@ const Command kCommands[] = {
     {naowalk::cli::AgentCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunAgent(a); }},
 };
 
+// The data directory, or where it should be, for the usage text (which prints without one).
+std::string DataDirForHelp() {
+  try {
+    return naowalk::common::DataDir();
+  } catch (const std::exception&) {
+    return "<prefix>/share/naowalk";
+  }
+}
+
 // The overall usage: every command with its summary, from the commands' own declarations.
 std::string Usage() {
   std::string out = "usage: naowalk <command> [options]\ncommands:\n";
@@ -37,7 +47,10 @@ std::string Usage() {
     std::snprintf(name, sizeof name, "  %-10s", line.command().c_str());
     out += name + line.summary() + "\n";
   }
-  return out + "\"naowalk <command> --help\" (or -h) prints the options of one command.\n";
+  return out +
+         "\"naowalk <command> --help\" (or -h) prints the options of one command; \"naowalk --version\" the\n"
+         "version. Configs, models and docs are in " +
+         DataDirForHelp() + ".\n";
 }
 
 }  // namespace
@@ -46,6 +59,10 @@ int main(int argc, char** argv) {
   using namespace naowalk;
   const bool help =
       argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help"));
+  if (argc == 2 && !std::strcmp(argv[1], "--version")) {
+    std::printf("naowalk %s\n", NAOWALK_VERSION);
+    return 0;
+  }
   if (argc < 2 || (help && argc == 2)) {
     std::fputs(Usage().c_str(), argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

@@ -27,8 +27,13 @@ import math
 import os
 import sys
 
-import matplotlib
-import numpy as np
+try:
+    import matplotlib
+    import numpy as np
+except ModuleNotFoundError as missing:  # another python3 first on PATH (pyenv, conda, a venv)
+    print(f"plot.py: expected Python's {missing.name} module (Debian python3-matplotlib, python3-numpy), got none in "
+          f"{sys.executable}; run /usr/bin/python3 {sys.argv[0]} ...", file=sys.stderr)
+    sys.exit(2)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)

@@ -20,9 +20,22 @@ import subprocess
 import sys
 import tempfile
 
-import yaml
+try:
+    import yaml
+except ModuleNotFoundError as missing:  # another python3 first on PATH (pyenv, conda, a venv)
+    print(f"sample_efficiency.py: expected Python's {missing.name} module (Debian python3-yaml), got none in "
+          f"{sys.executable}; run /usr/bin/python3 {sys.argv[0]} ...", file=sys.stderr)
+    sys.exit(2)
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # source tree or <prefix>/share/naowalk
+
+
+def default_naowalk():
+    """The build tree's naowalk, else the installed one beside this share/naowalk, else PATH's."""
+    for candidate in (os.path.join(ROOT, "build/tools/naowalk"), os.path.join(ROOT, "../../bin/naowalk")):
+        if os.access(candidate, os.X_OK):
+            return os.path.normpath(candidate)
+    return "naowalk"
 
 
 def fail(message):
@@ -78,7 +91,7 @@ def main():
     ap.add_argument("--first-seed", type=int, default=1001)
     ap.add_argument("--every", type=int, default=10, help="validate every N-th generation")
     ap.add_argument("--noise", default=os.path.join(ROOT, "configs/noise_ga.yaml"))
-    ap.add_argument("--naowalk", default=os.path.join(ROOT, "build/tools/naowalk"))
+    ap.add_argument("--naowalk", default=default_naowalk())
     ap.add_argument("--csv", help="write every validated generation here")
     a = ap.parse_args()
     if a.every < 1 or a.seeds < 1:

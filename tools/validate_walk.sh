@@ -3,9 +3,12 @@
 # progress along the scenario's objective (m/s, or rad/s for a turn), and falls.
 #   usage: tools/validate_walk.sh PARAMS.yaml [SCENARIO=forward] [SEEDS=20] [FIRST_SEED=1001]
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/.." && pwd)  # the source tree, or <prefix>/share/naowalk installed
 params=$1; scenario=${2:-forward}; seeds=${3:-20}; first=${4:-1001}
-naowalk=${NAOWALK:-$root/build/tools/naowalk}
+if [ -n "${NAOWALK:-}" ]; then naowalk=$NAOWALK
+elif [ -x "$root/build/tools/naowalk" ]; then naowalk=$root/build/tools/naowalk
+elif [ -x "$root/../../bin/naowalk" ]; then naowalk=$(cd "$root/../../bin" && pwd)/naowalk
+else naowalk=naowalk; fi
 for ((s = first; s < first + seeds; ++s)); do
   "$naowalk" walk --scenario "$scenario" --params "$params" --noise "$root/configs/noise_ga.yaml" \
     --seed "$s" --quiet | awk -v s="$s" '/^fell:/ {f = $2} /^mean_speed_x_mps:/ {v = $2}

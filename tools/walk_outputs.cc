@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/input_file.h"
 #include "sim/scene_from_pose.h"
 #include "sim/strict_yaml.h"
 #include "tools/commands.h"
@@ -65,17 +66,27 @@ WalkOutputs::WalkOutputs(const common::CommandLine& a, const sim::RobotModel& mo
   for (const std::string* p : {&log_path_, &golden_path_, &video_path_, &frame_path_})
     if (!p->empty()) common::CheckDirectoryWritable(common::DirectoryOf(*p));
   if (!check_path_.empty()) {
-    if (!std::ifstream(check_path_)) a.Fail("check", "a readable golden file", "no such file \"" + check_path_ + "\"");
+    if (const auto why = UnreadableFileReason(check_path_))
+      a.Fail("check", "a readable golden file", *why + " \"" + check_path_ + "\"");
     golden_ = loop::ParseGoldenRun(common::ReadFile(check_path_), check_path_);
   }
   if (!log_path_.empty()) log_ = loop::RunLogHeader(model);
   const bool want_video = !video_path_.empty() || !frame_path_.empty();
 #ifdef NAOWALK_HAVE_RENDER
   if (want_video) {
-    const auto size = render::ParseImageSize(a.String("size", "640x480"));
+    std::pair<int, int> size;
+    try {
+      size = render::ParseImageSize(a.String("size", "640x480"));
+    } catch (const std::invalid_argument& e) {
+      FailOption(a, "size", e);
+    }
     video_->options.width = size.first;
     video_->options.height = size.second;
-    video_->options.camera = render::ParseCameraMode(a.String("camera", "follow"));
+    try {
+      video_->options.camera = render::ParseCameraMode(a.String("camera", "follow"));
+    } catch (const std::invalid_argument& e) {
+      FailOption(a, "camera", e);
+    }
     const double fps = a.Number("fps", 25.0);
     video_->ticks_per_frame = std::max(1, static_cast<int>(std::lround(1.0 / (fps * 0.02))));
     video_->renderer = std::make_unique<render::Renderer>(video_->options);
@@ -147,7 +158,7 @@ void WalkOutputs::OnTick(const loop::TickView& v) {
 #endif
 }
 
-int WalkOutputs::Finish(const loop::RunSummary& r) {
+int WalkOutputs::Finish(const loop::RunSummary& r, std::FILE* text_out) {
 #ifdef NAOWALK_HAVE_RENDER
   if (video_->writer) video_->writer->Close();
   if (!frame_path_.empty())
@@ -162,43 +173,18 @@ int WalkOutputs::Finish(const loop::RunSummary& r) {
   run.rows = std::move(trajectory_);
   if (!golden_path_.empty()) {
     common::WriteFileAtomically(golden_path_, loop::GoldenRunToText(run));
-    std::printf("golden: %s\n", golden_path_.c_str());
+    std::fprintf(text_out, "golden: %s\n", golden_path_.c_str());
   }
   if (check_path_.empty()) return 0;
 
   // Compare against the golden file: exactly by default, else within the tolerance.
   if (const auto difference = loop::FirstGoldenDifference(golden_, run, tolerance_)) {
-    std::printf("check: FAILED against %s: %s\n", check_path_.c_str(), difference->c_str());
+    std::fprintf(text_out, "check: FAILED against %s: %s\n", check_path_.c_str(), difference->c_str());
     return 3;
   }
-  std::printf("check: OK against %s (%zu ticks, %s)\n", check_path_.c_str(), run.rows.size(),
-              tolerance_ == 0 ? "exact" : ("tolerance " + FormatDouble(tolerance_)).c_str());
+  std::fprintf(text_out, "check: OK against %s (%zu ticks, %s)\n", check_path_.c_str(), run.rows.size(),
+               tolerance_ == 0 ? "exact" : ("tolerance " + FormatDouble(tolerance_)).c_str());
   return 0;
-}
-
-void AddRunSummary(const loop::RunSummary& r, long long seed, const std::string& timing, const std::string& status,
-                   double wall, common::Summary& s) {
-  s.Add("scenario", r.scenario);
-  s.Add("seed", seed);
-  s.Add("timing", timing);
-  s.Add("sim_time_s", r.sim_time_s);
-  s.Add("fell", r.fell);
-  s.Add("fall_time_s", r.fall_time_s);
-  s.Add("distance_x_m", r.distance_x_m);
-  s.Add("deviation_y_m", r.deviation_y_m);
-  s.Add("heading_change_rad", r.heading_change_rad);
-  s.Add("mean_speed_x_mps", r.mean_speed_x_mps);
-  s.Add("body_forward_m", r.body_forward_m);
-  s.Add("body_left_m", r.body_left_m);
-  s.Add("progress", r.progress);
-  s.Add("off_course_m", r.off_course_m);
-  s.Add("progress_rate", r.progress_rate);
-  s.Add("steps", r.steps);
-  s.Add("status", status);
-  s.Add("fitness", r.fitness);
-  s.Add("wall_time_s", wall);
-  s.Add("realtime_factor", wall > 0 ? r.sim_time_s / wall : 0.0);
-  s.AddHash("trajectory_hash", r.trajectory_hash);
 }
 
 }  // namespace naowalk::cli

@@ -3,6 +3,7 @@
 // frame, and the effective configuration beside them. All files are written atomically.
 #pragma once
 
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,11 +17,6 @@
 #include "tools/loop/walk_params_file.h"
 
 namespace naowalk::cli {
-
-// The summary keys of a run, as naowalk walk prints them (naowalk agent adds its own after
-// them); `timing` and `status` are the caller's words for the world and how the run ended.
-void AddRunSummary(const loop::RunSummary& run, long long seed, const std::string& timing, const std::string& status,
-                   double wall_time_s, common::Summary& summary);
 
 // Declares --log and --json and, unless for the agent, --golden, --check, --tolerance,
 // --video, --fps, --size, --camera and --frame.
@@ -37,8 +33,9 @@ class WalkOutputs {
   void WriteEffectiveConfig(const loop::Scenario& scenario, const walk::WalkParams& params,
                             const sim::WorldConfig& world, const loop::NoiseConfig& noise, uint64_t seed);
   void OnTick(const loop::TickView& view);
-  // Writes the files; returns the exit status (3 if --check found a difference).
-  int Finish(const loop::RunSummary& summary);
+  // Writes the files and says so on `text_out`; returns the exit status (3 if --check found a
+  // difference).
+  int Finish(const loop::RunSummary& summary, std::FILE* text_out);
 
  private:
   struct Video;

@@ -1,5 +1,7 @@
 """naowalk's C++ API in Python: models, worlds, sensors as views, beam, errors, run_scenario."""
+import json
 import os
+import subprocess
 import threading
 
 import numpy as np
@@ -88,6 +90,31 @@ def test_bad_joint_commands_raise_and_leave_the_world_untouched():
     with pytest.raises(ValueError, match="steps"):
         world.step(0)
     assert (world.trajectory_hash, world.time_s) == state
+
+
+def test_run_scenario_returns_the_cli_json_key_for_key_and_digit_for_digit():
+    cli = subprocess.run([os.environ["NAOWALK_CLI"], "walk", "--scenario", "forward", "--seconds", "1",
+                          "--params", "walk_forward_ga.yaml", "--noise", "noise_ga.yaml", "--seed", "7",
+                          "--quiet", "--json", "-"], check=True, capture_output=True, text=True)
+    expected = json.loads(cli.stdout)  # stdout is the JSON alone with --json -
+    got = naowalk.run_scenario("forward", params="walk_forward_ga.yaml", noise="noise_ga.yaml", seed=7, seconds=1.0)
+    assert list(got) == list(expected)
+    for key in ("wall_time_s", "realtime_factor"):  # the only keys a clock decides
+        del got[key], expected[key]
+    assert got == expected
+    assert got["status"] == "ok" and isinstance(got["progress"], float) and len(got["trajectory_hash"]) == 16
+
+
+def test_version_is_the_cli_version():
+    cli = subprocess.run([os.environ["NAOWALK_CLI"], "--version"], check=True, capture_output=True, text=True)
+    assert cli.stdout == "naowalk %s\n" % naowalk.__version__
+
+
+def test_a_directory_given_as_a_config_file_is_an_error(tmp_path):
+    for kwargs in ({"params": str(tmp_path)}, {"noise": str(tmp_path)}, {"config": str(tmp_path)},
+                   {"scenario": str(tmp_path)}):
+        with pytest.raises(ValueError, match=": expected a YAML file, got a directory"):
+            naowalk.run_scenario(seconds=0.1, **kwargs)
 
 
 def test_run_scenario_with_the_paper_controller_matches_the_cli_numbers():

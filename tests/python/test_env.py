@@ -97,7 +97,7 @@ def test_zero_residual_walks_like_the_paper_closed_loop():
         if terminated or truncated:
             break
     summary = naowalk.run_scenario("forward", params="walk_forward.yaml", seconds=2.0, seed=1)
-    assert env.world.trajectory_hash == summary["trajectory_hash"]
+    assert "%016x" % env.world.trajectory_hash == summary["trajectory_hash"]
     assert info["distance_x_m"] == pytest.approx(summary["distance_x_m"], abs=1e-12)
     assert total == pytest.approx(info["episode_return"])
 
@@ -157,7 +157,7 @@ def test_residual_on_chosen_joints():
     for _ in range(50):
         *_, truncated, info = env.step(np.zeros(6, np.float32))
     assert truncated
-    assert env.world.trajectory_hash == naowalk.run_scenario("forward", seconds=1.0, seed=2)["trajectory_hash"]
+    assert "%016x" % env.world.trajectory_hash == naowalk.run_scenario("forward", seconds=1.0, seed=2)["trajectory_hash"]
     with pytest.raises(ValueError, match=r"expected shape \(6,\), got \(22,\)"):
         env.step(np.zeros(22, np.float32))
     with pytest.raises(ValueError, match=r"residual_joints: expected actuated joint names .*got \"LElbow\""):

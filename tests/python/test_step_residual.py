@@ -34,7 +34,7 @@ def test_zero_step_action_is_the_engine_bit_for_bit(residual):
     env = naowalk.Env(residual=residual, episode_seconds=2.0)
     info = walk(env, np.zeros(env.action_space.shape, np.float32), seed=3)
     summary = naowalk.run_scenario("forward", params="walk_forward.yaml", seconds=2.0, seed=3)
-    assert env.world.trajectory_hash == summary["trajectory_hash"]
+    assert "%016x" % env.world.trajectory_hash == summary["trajectory_hash"]
     assert info["distance_x_m"] == summary["distance_x_m"]
 
 

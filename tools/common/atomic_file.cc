@@ -12,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/input_file.h"
+
 namespace naowalk::common {
 namespace {
 [[noreturn]] void Fail(const std::string& path, const std::string& what) {
@@ -81,11 +83,10 @@ int RemoveStaleTemporaries(const std::string& directory) {
 }
 
 std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": expected a readable file, got " + std::strerror(errno));
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
+  std::string reason;
+  std::optional<std::string> text = ReadInputFile(path, reason);
+  if (!text) throw std::runtime_error(path + ": expected a readable file, got " + reason);
+  return std::move(*text);
 }
 
 void CheckDirectoryWritable(const std::string& directory) {

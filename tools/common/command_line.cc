@@ -16,6 +16,29 @@ namespace {
 // Option names and their help start in the first column, the help text in column 22: the
 // widest option, "--frame T OUT.png", leaves two spaces.
 constexpr size_t kHelpColumn = 21;
+// Help lines end by column 80; longer text wraps between words.
+constexpr size_t kHelpWidth = 80;
+
+// `text` wrapped between words into lines of at most `width` characters (a longer word stays
+// whole); its own line breaks are kept.
+std::vector<std::string> WrapWords(const std::string& text, size_t width) {
+  std::vector<std::string> lines;
+  std::istringstream paragraphs(text);
+  std::string paragraph;
+  while (std::getline(paragraphs, paragraph)) {
+    std::istringstream words(paragraph);
+    std::string word, line;
+    while (words >> word) {
+      if (!line.empty() && line.size() + 1 + word.size() > width) {
+        lines.push_back(line);
+        line.clear();
+      }
+      line += (line.empty() ? "" : " ") + word;
+    }
+    lines.push_back(line);
+  }
+  return lines;
+}
 
 enum class Kind { kText, kNumber, kInteger, kChoice, kNumberAndPath, kFlag };
 
@@ -54,7 +77,7 @@ CLI::Validator NonEmpty() {
 }
 
 CLI::Validator NumberIn(double min, double max) {
-  const std::string expected = "a number in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  const std::string expected = "a number in [" + FormatDouble(min) + ", " + FormatDouble(max) + "]";
   return CLI::Validator(
       [=](std::string& s) {
         const auto v = ParseNumber(s);
@@ -125,12 +148,22 @@ struct CommandLine::Impl {
 
   std::string HelpText() const {
     std::ostringstream o;
-    o << "usage: naowalk " << command << " " << synopsis << "\n" << summary << "\n\noptions:\n";
+    const std::vector<std::string> usage = WrapWords("usage: naowalk " + command + " " + synopsis, kHelpWidth);
+    for (size_t i = 0; i < usage.size(); ++i) o << (i ? "         " : "") << usage[i] << "\n";
+    for (const std::string& line : WrapWords(summary, kHelpWidth)) o << line << "\n";
+    o << "\noptions:\n";
     for (const Decl& d : decls)
-      CLI::detail::format_help(o, "--" + d.name + (d.value_name.empty() ? "" : " " + d.value_name), d.help,
+      CLI::detail::format_help(o, "--" + d.name + (d.value_name.empty() ? "" : " " + d.value_name), Wrapped(d.help),
                                kHelpColumn);
     CLI::detail::format_help(o, "--help, -h", "this help", kHelpColumn);
     return o.str();
+  }
+  // An option's help, wrapped to end by kHelpWidth beside the help column.
+  static std::string Wrapped(const std::string& help) {
+    std::string out;
+    for (const std::string& line : WrapWords(help, kHelpWidth - kHelpColumn - 1))
+      out += (out.empty() ? "" : "\n") + line;
+    return out;
   }
 
   CLI::Option& Add(const std::string& name, const std::string& value_name, const std::string& help, Kind kind) {

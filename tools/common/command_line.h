@@ -10,7 +10,7 @@
 // Every problem (unknown option, missing value, wrong type, out of range, an option twice,
 // options that exclude each other, a missing required option) throws UsageError with one line
 // naming the subcommand and the option, what was expected and what was found, for example
-// `naowalk stand: --seconds: expected a number in [0.000000, 36000.000000], got "abc"`.
+// `naowalk stand: --seconds: expected a number in [0, 36000], got "abc"`.
 // "--help" or "-h" (other than as an option's value) throws HelpRequested instead, whatever
 // else is wrong. CLI11 stays inside command_line.cc.
 #pragma once

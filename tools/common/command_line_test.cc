@@ -97,11 +97,11 @@ TEST(CommandLine, EachProblemIsOneLineNamingTheOptionWhatWasExpectedAndWhatWasFo
   EXPECT_EQ(Error({"--scenario", "x", "--seconds"}),
             s + "--seconds: expected a value, got the end of the command line");
   EXPECT_EQ(Error({"--scenario", "x", "--seconds", "abc"}),
-            s + "--seconds: expected a number in [0.020000, 3600.000000], got \"abc\"");
+            s + "--seconds: expected a number in [0.02, 3600], got \"abc\"");
   EXPECT_EQ(Error({"--scenario", "x", "--seconds", "1e12"}),
-            s + "--seconds: expected a number in [0.020000, 3600.000000], got \"1e12\"");
+            s + "--seconds: expected a number in [0.02, 3600], got \"1e12\"");
   EXPECT_EQ(Error({"--scenario", "x", "--seconds", "nan"}),
-            s + "--seconds: expected a number in [0.020000, 3600.000000], got \"nan\"");
+            s + "--seconds: expected a number in [0.02, 3600], got \"nan\"");
   EXPECT_EQ(Error({"--scenario", "x", "--seed", "1.5"}),
             s + "--seed: expected an integer in [0, 4611686018427387904], got \"1.5\"");
   EXPECT_EQ(Error({"--scenario", "x", "--timing", "fast"}),
@@ -112,7 +112,7 @@ TEST(CommandLine, EachProblemIsOneLineNamingTheOptionWhatWasExpectedAndWhatWasFo
   EXPECT_EQ(Error({"--scenario", "x", "--golden", "a", "--check", "b"}),
             s + "--golden: expected either --golden or --check, got both");
   EXPECT_EQ(Error({"--scenario", "x", "--frame", "11", "f.png"}),
-            s + "--frame: expected a number in [0.000000, 10.000000], got \"11\"");
+            s + "--frame: expected a number in [0, 10], got \"11\"");
   EXPECT_EQ(Error({"--scenario", "x", "--frame", "1"}),
             s + "--frame: expected 2 values (T OUT.png), got 1 before the end of the command line");
   EXPECT_EQ(Error({"--scenario", "x", "--quiet=yes"}), s + "--quiet: expected no value, got one");

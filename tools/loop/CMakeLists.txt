@@ -4,12 +4,13 @@ add_library(naowalk_loop
   golden_run.cc
   paper_controller.cc
   run_log.cc
+  run_report.cc
   scenario.cc
   simspark_recording.cc
 )
 target_include_directories(naowalk_loop PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(naowalk_loop PUBLIC naowalk_geometry naowalk_sim naowalk_walk
-                                   PRIVATE naowalk_common naowalk_config naowalk_warnings)
+target_link_libraries(naowalk_loop PUBLIC naowalk_geometry naowalk_sim naowalk_walk naowalk_common
+                                   PRIVATE naowalk_config naowalk_warnings)
 
 if(NAOWALK_BUILD_BENCHMARKS)
   add_executable(loop_benchmark loop_benchmark.cc)

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/input_file.h"
 #include "tools/common/summary.h"
 
 namespace naowalk::loop {
@@ -107,12 +108,11 @@ RunLogRow RunLogRecorder::Record(const TickView& v) {
 }
 
 std::vector<RunLogRow> ReadRunLog(const std::string& path, const sim::RobotModel& model) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw std::runtime_error(path + ": expected a readable CSV log from \"naowalk walk --log\", got no such file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseRunLog(text.str(), path, model);
+  std::string reason;
+  const std::optional<std::string> text = ReadInputFile(path, reason);
+  if (!text)
+    throw std::runtime_error(path + ": expected a readable CSV log from \"naowalk walk --log\", got " + reason);
+  return ParseRunLog(*text, path, model);
 }
 
 std::vector<RunLogRow> ParseRunLog(const std::string& text, const std::string& path, const sim::RobotModel& model) {

@@ -144,15 +144,10 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
         throw ConfigError(source + ": top level: expected string keys, got a key that is " +
                           sim::DescribeYaml(item.first));
       const std::string key = item.first.Scalar();
-      static const char* kKeys[] = {"name",       "description", "seconds",  "params", "start",
-                                    "beam_noise", "objective",   "commands", "pushes"};
-      bool ok = false;
-      for (const char* k : kKeys) ok = ok || key == k;
-      if (!ok)
-        throw ConfigError(source + ": " + key +
-                          ": expected one of the keys {name, description, seconds, params, start, beam_noise, "
-                          "objective, commands, pushes}, got unknown key " +
-                          sim::QuoteInput(key));
+      static const std::vector<std::string> kKeys = {"name",       "description", "seconds",  "params", "start",
+                                                     "beam_noise", "objective",   "commands", "pushes"};
+      if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
+        throw ConfigError(sim::UnknownKeyMessage(source + ": " + key, key, kKeys));
     }
   }
   if (s.commands.empty()) throw ConfigError(source + ": commands: expected at least one command, got none");
@@ -188,18 +183,31 @@ std::string ParamsPath(const Scenario& scenario, const std::string& configs_dir)
                     sim::QuoteInput(scenario.params_file) + " (tried " + list + ")");
 }
 
+std::string ConfigFilePath(const std::string& configs_dir, const std::string& name) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(name, ec) || name.find('/') != std::string::npos) return name;
+  fs::path in_configs = fs::path(configs_dir) / name;
+  if (!in_configs.has_extension()) in_configs += ".yaml";
+  return fs::exists(in_configs, ec) ? in_configs.string() : name;
+}
+
+std::vector<std::string> ShippedScenarioNames(const std::string& configs_dir) {
+  std::error_code ec;
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(configs_dir + "/scenarios", ec))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 std::string ScenarioPath(const std::string& configs_dir, const std::string& name) {
   const std::string dir = configs_dir + "/scenarios";
   const std::string path = dir + "/" + name + ".yaml";
   if (std::filesystem::exists(path)) return path;
   if (name.find('/') != std::string::npos || name.find(".yaml") != std::string::npos) return name;  // a file
   std::string known;
-  std::error_code ec;
-  std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  for (const auto& n : ShippedScenarioNames(configs_dir)) known += (known.empty() ? "" : ", ") + n;
   throw ConfigError("--scenario: expected one of {" + known + "} or a scenario file, got " + sim::QuoteInput(name));
 }
 

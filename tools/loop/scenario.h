@@ -71,6 +71,8 @@ Scenario ResolveParamsSteps(const Scenario& scenario, double step_x_m, double st
 // Loads and validates a scenario file; ConfigError names the file and key.
 Scenario LoadScenario(const std::string& path);
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name);
+// The names of configs/scenarios/*.yaml, sorted; none if the folder cannot be read.
+std::vector<std::string> ShippedScenarioNames(const std::string& configs_dir);
 // configs/scenarios/<name>.yaml under the data directory; a clear error lists the known names.
 std::string ScenarioPath(const std::string& configs_dir, const std::string& name);
 // The walk parameter file of a scenario: <configs_dir>/walk_default.yaml without a `params:`
@@ -78,6 +80,11 @@ std::string ScenarioPath(const std::string& configs_dir, const std::string& name
 // exists there, else in configs_dir (where the shipped scenarios keep theirs). Throws
 // ConfigError naming the scenario file and every path tried if none exists.
 std::string ParamsPath(const Scenario& scenario, const std::string& configs_dir);
+// A configuration file named on the command line or in Python (--params, --noise, --config):
+// the path as given if anything is there (a directory too, for the reader to refuse), else a
+// bare file name (no '/') in configs_dir, with ".yaml" added if it has no extension, as a
+// scenario's params: resolves; else the name as given, for the reader's "no such file".
+std::string ConfigFilePath(const std::string& configs_dir, const std::string& name);
 
 // Sensor and beam noise for --noise: sensors.{joint_angle_rad, ...}, beam.{xy_m, yaw_rad}.
 struct NoiseConfig {

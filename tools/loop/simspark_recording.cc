@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "sim/input_file.h"
 #include "sim/world.h"
 #include "tools/loop/paper_controller.h"
 
@@ -123,8 +124,9 @@ int Recording::Column(const std::string& name) const {
 }
 
 Recording LoadRecording(const std::string& path) {
+  if (const auto why = UnreadableFileReason(path))
+    throw sim::ConfigError(path + ": expected a readable recording (CSV), got " + *why);
   std::ifstream in(path);
-  if (!in) throw sim::ConfigError(path + ": expected a readable recording (CSV), got no such file");
   Recording r;
   r.source = path;
   std::string line;
@@ -149,8 +151,9 @@ Recording LoadRecording(const std::string& path) {
 }
 
 std::vector<JointMapEntry> LoadJointMap(const std::string& path) {
+  if (const auto why = UnreadableFileReason(path))
+    throw sim::ConfigError(path + ": expected the joint map (CSV), got " + *why);
   std::ifstream in(path);
-  if (!in) throw sim::ConfigError(path + ": expected the joint map (CSV), got no such file");
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = SplitCsv(line);

@@ -118,7 +118,7 @@ RunResult Optimizer::Run(const RunOptions& options) {
     common::RemoveStaleTemporaries(dir);  // a run killed mid-write leaves "<file>.tmp.<pid>"
     if (options.resume) {
       if (!fs::exists(checkpoint_path))
-        throw std::runtime_error(checkpoint_path + ": cannot resume: no checkpoint (run without resume to start)");
+        throw std::runtime_error(checkpoint_path + ": cannot resume: no checkpoint (run without --resume to start)");
       state = DecodeCheckpoint(common::ReadFile(checkpoint_path), checkpoint_path);
       if (state.fingerprint != fingerprint)
         throw std::runtime_error(checkpoint_path + ": checkpoint is from another configuration (fingerprint " +
@@ -127,7 +127,7 @@ RunResult Optimizer::Run(const RunOptions& options) {
     } else if (fs::exists(checkpoint_path) || fs::exists(history_path)) {
       throw std::runtime_error(dir +
                                ": already holds results (checkpoint.bin or history.csv); pass "
-                               "resume to continue that run or choose another directory");
+                               "--resume to continue that run or choose another directory");
     }
     common::WriteFileAtomically(dir + "/config.yaml", ToYaml(c));
     if (options.resume) common::WriteFileAtomically(history_path, HistoryCsv(c, state.history, options.metric_names));
@@ -210,13 +210,13 @@ RunResult Optimizer::Run(const RunOptions& options) {
         throw std::runtime_error(std::string(e.what()) + "; generation " + std::to_string(g + 1) + " was not saved (" +
                                  (g == 0 ? std::string("no checkpoint exists yet); fix the cause and rerun")
                                          : "the checkpoint still holds generation " + std::to_string(g) +
-                                               "); fix the cause and rerun with resume"));
+                                               "); fix the cause and rerun with --resume"));
       }
       try {
         common::WriteFileAtomically(history_path, HistoryCsv(c, state.history, options.metric_names));
       } catch (const std::runtime_error& e) {
         throw std::runtime_error(std::string(e.what()) + "; the checkpoint holds generation " + std::to_string(g + 1) +
-                                 ", and resume rewrites history.csv from it");
+                                 ", and --resume rewrites history.csv from it");
       }
     }
 

@@ -108,9 +108,9 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
   };
   const std::vector<Case> cases = {
       {b + "populaton: 3\n",
-       "ga.yaml: populaton: expected one of the keys {algorithm, bounds, cma_es, evaluation_budget, "
-       "evaluations_per_candidate, ga, generations, population, seed, threads}, got unknown key "
-       "\"populaton\""},
+       "ga.yaml: populaton: expected a known key, got unknown key \"populaton\"; did you mean population? (the "
+       "other keys: algorithm, bounds, cma_es, evaluation_budget, evaluations_per_candidate, ga, generations, seed, "
+       "threads)"},
       {b + "population: 1\n", "ga.yaml: population: expected an integer in [2, 1000000], got \"1\""},
       {b + "ga: {reevaluate_elites: sometimes}\n",
        "ga.yaml: ga.reevaluate_elites: expected true or false, got \"sometimes\""},

@@ -399,7 +399,7 @@ TEST_F(OptimizerBadInput, ExistingResultsAreNotOverwrittenWithoutResume) {
   int evaluations = 0;
   EXPECT_EQ(RunError(config_, options, &evaluations),
             dir_ +
-                ": already holds results (checkpoint.bin or history.csv); pass resume to continue "
+                ": already holds results (checkpoint.bin or history.csv); pass --resume to continue "
                 "that run or choose another directory");
   EXPECT_EQ(evaluations, 0);
   EXPECT_EQ(Snapshot(dir_), before_);
@@ -463,7 +463,7 @@ TEST_F(OptimizerBadInput, FlippedByteInCheckpointIsReportedAsCorrupt) {
 TEST_F(OptimizerBadInput, ResumeWithoutCheckpointIsRefused) {
   fs::remove(dir_ + "/checkpoint.bin");
   before_ = Snapshot(dir_);
-  EXPECT_EQ(Resume(config_), dir_ + "/checkpoint.bin: cannot resume: no checkpoint (run without resume to start)");
+  EXPECT_EQ(Resume(config_), dir_ + "/checkpoint.bin: cannot resume: no checkpoint (run without --resume to start)");
   EXPECT_EQ(Snapshot(dir_), before_);
 }
 

@@ -34,6 +34,7 @@ set(_package_dir ${CMAKE_CURRENT_BINARY_DIR}/naowalk)
 pybind11_add_module(naowalk_python MODULE module.cc)
 set_target_properties(naowalk_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${_package_dir})
 target_link_libraries(naowalk_python PRIVATE naowalk_envs naowalk_warnings)
+target_compile_definitions(naowalk_python PRIVATE NAOWALK_VERSION="${PROJECT_VERSION}")
 # pybind11 links with -flto; =auto runs its LTRANS jobs in parallel (plain -flto warns "using
 # serial compilation").
 target_link_options(naowalk_python PRIVATE -flto=auto)
@@ -54,7 +55,8 @@ endforeach()
 add_custom_target(naowalk_python_package ALL DEPENDS ${_package_outputs})
 add_dependencies(naowalk_python naowalk_python_package)
 
-install(TARGETS naowalk_python LIBRARY DESTINATION ${NAOWALK_PYTHON_INSTALL_DIR}/naowalk)
+# OPTIONAL: after building only the CLI (--target naowalk), cmake --install installs what was built.
+install(TARGETS naowalk_python LIBRARY DESTINATION ${NAOWALK_PYTHON_INSTALL_DIR}/naowalk OPTIONAL)
 install(FILES ${_package_sources} DESTINATION ${NAOWALK_PYTHON_INSTALL_DIR}/naowalk)
 
 set(NAOWALK_PYTHON_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR})

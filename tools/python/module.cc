@@ -15,6 +15,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -23,6 +24,7 @@
 #include "sim/world.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/paper_controller.h"
+#include "tools/loop/run_report.h"
 #include "tools/loop/scenario.h"
 #include "tools/python/vector_env.h"
 #include "tools/python/walk_env.h"
@@ -138,26 +140,12 @@ py::array_t<float, py::array::c_style | py::array::forcecast> FloatArray(const p
   return a;
 }
 
-py::dict SummaryDict(const loop::RunSummary& s, const sim::WorldConfig& config) {
-  py::dict d;
-  d["scenario"] = s.scenario;
-  d["seed"] = s.seed;
-  d["timing"] = sim::ToString(config.timing);
-  d["sim_time_s"] = s.sim_time_s;
-  d["fell"] = s.fell;
-  d["fall_time_s"] = s.fall_time_s;
-  d["distance_x_m"] = s.distance_x_m;
-  d["deviation_y_m"] = s.deviation_y_m;
-  d["heading_change_rad"] = s.heading_change_rad;
-  d["mean_speed_x_mps"] = s.mean_speed_x_mps;
-  d["body_forward_m"] = s.body_forward_m;
-  d["body_left_m"] = s.body_left_m;
-  d["steps"] = s.steps;
-  d["final_status"] = sim::ToString(s.final_status);
-  d["controller_fault"] = s.controller_fault;
-  d["trajectory_hash"] = s.trajectory_hash;
-  d["paper_fitness"] = loop::PaperFitness(s);
-  return d;
+// The run's report (tools/loop/run_report.h) as the dict json.loads makes of `naowalk walk
+// --json`: the CLI's keys, values and spellings.
+py::object SummaryDict(const loop::RunSummary& s, const sim::WorldConfig& config, double wall_time_s) {
+  const common::Summary report = loop::RunReport(s, static_cast<long long>(s.seed), sim::ToString(config.timing),
+                                                 sim::ToString(s.final_status), wall_time_s);
+  return py::module_::import("json").attr("loads")(report.ToJson());
 }
 
 // A Python object as a loop::Controller: tick(sensors, command) returns the joint targets (rad),
@@ -299,6 +287,7 @@ PYBIND11_MODULE(_core, m) {
            [](const loop::Scenario& s, const std::string& configs) { return loop::ParamsPath(s, configs); });
   m.def("load_scenario", &loop::LoadScenario, py::arg("yaml_path"));
   m.def("scenario_path", &loop::ScenarioPath, py::arg("configs_dir"), py::arg("name"));
+  m.def("config_file_path", &loop::ConfigFilePath, py::arg("configs_dir"), py::arg("name"));
 
   py::class_<loop::NoiseConfig>(m, "NoiseConfig", "Sensor and beam noise (configs/noise_ga.yaml).");
   m.def("load_noise", &loop::LoadNoiseConfig, py::arg("yaml_path"));
@@ -438,6 +427,7 @@ PYBIND11_MODULE(_core, m) {
         // The scenario's "params" steps take the walk parameters' step, whoever controls.
         const loop::Scenario resolved = loop::ResolveParamsSteps(scenario, params);
         loop::RunSummary summary;
+        const auto start = std::chrono::steady_clock::now();
         if (controller.is_none()) {
           loop::PaperWalkController paper(*model, params);
           py::gil_scoped_release release;
@@ -447,7 +437,8 @@ PYBIND11_MODULE(_core, m) {
           py::gil_scoped_release release;
           summary = closed_loop.Run(resolved, python, options);
         }
-        return SummaryDict(summary, config);
+        return SummaryDict(summary, config,
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       },
       py::arg("model"), py::arg("config"), py::arg("scenario"), py::arg("params"), py::arg("controller") = py::none(),
       py::arg("seed") = 1, py::arg("seconds") = -1.0,
@@ -590,6 +581,7 @@ PYBIND11_MODULE(_core, m) {
           py::arg("actions"));
 
 #ifdef NAOWALK_HAVE_RENDER
+  m.attr("__version__") = NAOWALK_VERSION;
   m.attr("has_renderer") = true;
   py::class_<render::Renderer>(m, "Renderer", "Off-screen OSMesa renderer (sim/render/renderer.h).")
       .def(py::init([](int width, int height, const std::string& camera, bool overlays) {
@@ -620,6 +612,7 @@ PYBIND11_MODULE(_core, m) {
           py::arg("world"), py::arg("phase") = "", py::arg("speed_x_mps") = 0.0,
           "The world as an (height, width, 3) uint8 RGB array, top row first.");
 #else
+  m.attr("__version__") = NAOWALK_VERSION;
   m.attr("has_renderer") = false;
 #endif
 }

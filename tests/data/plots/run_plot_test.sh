@@ -90,6 +90,14 @@ sed '3s/^\(\([^,]*,\)\{16\}\)[^,]*/\1fast/' "$here/ga_history_speed.csv" >"$out/
 expect_error 2 "$out/bad_speed.csv" "line 3" "best.speed_x_mps" "\"fast\"" -- ga --csv "$out/bad_speed.csv" --out "$out/x.png"
 [ -e "$out/x.png" ] && fail "a failed run wrote $out/x.png"
 
+# Without Debian's modules (python -S leaves dist-packages out, as another python3 on PATH
+# would): one line naming the module and the interpreter to use, exit 2.
+"$python" -S "$plot" walk --csv "$here/walk.csv" --out-prefix "$out/nomodule" >"$out/stdout" 2>"$out/stderr"
+got=$?
+[ "$got" -eq 2 ] || fail "plot.py without matplotlib: expected exit 2, got $got"
+[ "$(wc -l <"$out/stderr")" -eq 1 ] && grep -qF "run /usr/bin/python3" "$out/stderr" ||
+  fail "plot.py without matplotlib: expected a one-line hint, got: $(cat "$out/stderr")"
+
 if [ "$failures" -ne 0 ]; then
   echo "run_plot_test: $failures failure(s)" >&2
   exit 1

@@ -18,7 +18,7 @@ import os as _os
 
 from . import _core
 from ._core import (AgentServo, ConfigError, ModelError, RobotModel, WalkParams, WorldConfig,  # noqa: F401
-                    WorldState, has_renderer)
+                    WorldState, __version__, has_renderer)
 
 __all__ = ["World", "Env", "VectorEnv", "run_scenario", "load_robot", "load_world_config", "load_walk_params",
            "load_scenario", "data_dir", "ConfigError", "ModelError", "AgentServo", "WorldState",
@@ -47,14 +47,10 @@ def data_dir():
     return _DATA_DIR
 
 
-def _config_path(name, folder=""):
-    """A file name of the data directory's configs/<folder> or a path as given."""
-    if _os.path.sep in name or _os.path.exists(name):
-        return name
-    path = _os.path.join(_DATA_DIR, "configs", folder, name)
-    if not path.endswith(".yaml"):
-        path += ".yaml"
-    return path
+def _config_path(name):
+    """A path as given, else a bare file name in the data directory's configs/ (".yaml" added
+    when it has no extension), as the CLI's --params, --noise and --config resolve it."""
+    return _core.config_file_path(_os.path.join(_DATA_DIR, "configs"), name)
 
 
 def load_robot(robot=0):
