@@ -1,16 +1,15 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, and walk the Nao forward for 10 s (the paper's
-# maximum-speed scenario) with the GA-tuned parameters, printing the summary and rendering
-# out/forward.mp4 off-screen; then installs naowalk to /usr/local, where /usr/bin/python3 finds
-# the Python module (import naowalk).
+# The main job: installs what the demo needs, builds the CLI alone and installs it to
+# /usr/local, then walks the Nao forward for 10 s (the paper's maximum-speed scenario) with the
+# GA-tuned parameters, rendering out/forward.mp4 off-screen, and prints the run's summary last.
+# (tools/test.sh installs and builds the rest: tests, benchmarks, the Python module.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/install_deps.sh
-tools/build.sh
+tools/install_deps.sh demo
+tools/build.sh --demo
+SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+$SUDO cmake --install build >build/install.log 2>&1 || { cat build/install.log >&2; exit 1; }
+echo "naowalk: installed to $(sed -n 's/^CMAKE_INSTALL_PREFIX:PATH=//p' build/CMakeCache.txt) (log: build/install.log)" >&2
 mkdir -p out
 ./build/tools/naowalk walk --scenario forward --params configs/walk_forward_ga.yaml \
   --json out/forward.json --log out/forward.csv --video out/forward.mp4 --camera follow --frame 5.0 out/forward_5s.png
-# The CLI, the C++ package and the Python module to /usr/local (in Debian python3's sys.path).
-SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-$SUDO cmake --install build >/dev/null
-(cd / && /usr/bin/python3 -c "import naowalk; print('naowalk Python module:', naowalk.__file__)")

@@ -55,9 +55,10 @@ endforeach()
 add_custom_target(naowalk_python_package ALL DEPENDS ${_package_outputs})
 add_dependencies(naowalk_python naowalk_python_package)
 
-# OPTIONAL: after building only the CLI (--target naowalk), cmake --install installs what was built.
+# The build tree's package, OPTIONAL: after building only the CLI (tools/build.sh --demo),
+# cmake --install installs what was built and no half package.
 install(TARGETS naowalk_python LIBRARY DESTINATION ${NAOWALK_PYTHON_INSTALL_DIR}/naowalk OPTIONAL)
-install(FILES ${_package_sources} DESTINATION ${NAOWALK_PYTHON_INSTALL_DIR}/naowalk)
+install(FILES ${_package_outputs} DESTINATION ${NAOWALK_PYTHON_INSTALL_DIR}/naowalk OPTIONAL)
 
 set(NAOWALK_PYTHON_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR})
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/python ${PROJECT_BINARY_DIR}/tests/python)
