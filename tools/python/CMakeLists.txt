@@ -55,10 +55,18 @@ endforeach()
 add_custom_target(naowalk_python_package ALL DEPENDS ${_package_outputs})
 add_dependencies(naowalk_python naowalk_python_package)
 
-# The build tree's package, OPTIONAL: after building only the CLI (tools/build.sh --demo),
-# cmake --install installs what was built and no half package.
-install(TARGETS naowalk_python LIBRARY DESTINATION ${NAOWALK_PYTHON_INSTALL_DIR}/naowalk OPTIONAL)
-install(FILES ${_package_outputs} DESTINATION ${NAOWALK_PYTHON_INSTALL_DIR}/naowalk OPTIONAL)
+# The package, only once its module is built: after building the CLI alone (tools/build.sh
+# --demo), cmake --install installs what was built and no half package or empty folder.
+string(JOIN "\" \"" _package_files ${_package_sources})
+install(CODE "
+  if(EXISTS \"$<TARGET_FILE:naowalk_python>\")
+    file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${NAOWALK_PYTHON_INSTALL_DIR}/naowalk\" TYPE MODULE
+         FILES \"$<TARGET_FILE:naowalk_python>\")
+    file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${NAOWALK_PYTHON_INSTALL_DIR}/naowalk\" TYPE FILE
+         FILES \"${_package_files}\")
+  else()
+    message(STATUS \"naowalk Python module: not built, not installed (tools/build.sh builds it)\")
+  endif()")
 
 set(NAOWALK_PYTHON_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR})
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/python ${PROJECT_BINARY_DIR}/tests/python)
