@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Re-scores the distinct per-generation best genomes of a GA history over fresh noise seeds.
 
 The GA keeps elites without re-evaluating them, so its best fitness may be a lucky draw of 3

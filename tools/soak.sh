@@ -34,7 +34,7 @@ done
 kill -KILL "$pid"
 wait "$pid" 2>/dev/null || true
 
-python3 - "$out/rss.csv" <<'PY'
+/usr/bin/python3 - "$out/rss.csv" <<'PY'
 import csv, sys
 rows = [(float(r["elapsed_s"]), float(r["rss_kb"]) / 1024, int(float(r["evaluations"] or 0)))
         for r in csv.DictReader(open(sys.argv[1]))]

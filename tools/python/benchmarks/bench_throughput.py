@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Throughput of the forward walk: C++ closed loop vs naowalk.Env vs naowalk.VectorEnv.
 
     /usr/bin/python3 tools/python/benchmarks/bench_throughput.py [--steps N] [--envs N] [--repeats R]

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A compact PPO (PyTorch) that learns a residual on top of the paper's walk engine.
 
     /usr/bin/python3 tools/python/examples/ppo_walk.py [--residual step] [--iterations 150] [--out out/ppo]
