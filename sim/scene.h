@@ -35,7 +35,10 @@ struct SceneOverlay {
   std::array<double, 3> support_foot_p_W{0.0, 0.0, 0.0};
   std::string
       phase;  // the walk phase as walk::ToString names it: "Idle", "Initialize", "SingleSupport", "DoubleSupport"
+  // Forward (world-x) speed (m/s): the torso's mean velocity over the last speed_window_s
+  // seconds, or as its producer says when speed_window_s is 0.
   double speed_x_mps = 0.0;
+  double speed_window_s = 0.0;
 };
 
 struct SceneSnapshot {

@@ -84,8 +84,11 @@ int HudCellPx(int image_height) { return 1 + image_height / 360; }
 
 std::string HudText(const naowalk::sim::SceneSnapshot& scene) {
   const std::string phase = scene.overlay.phase.empty() ? "-" : scene.overlay.phase;
+  // The speed's averaging window in the label, e.g. VX(1S), when there is one.
+  char window[32] = "";
+  if (scene.overlay.speed_window_s > 0.0) std::snprintf(window, sizeof(window), "(%gS)", scene.overlay.speed_window_s);
   char text[128];
-  std::snprintf(text, sizeof(text), "T %.2f S  VX %.2f M/S  PHASE ", scene.time_s, scene.overlay.speed_x_mps);
+  std::snprintf(text, sizeof(text), "T %.2f S  VX%s %.2f M/S  PHASE ", scene.time_s, window, scene.overlay.speed_x_mps);
   return text + phase;
 }
 

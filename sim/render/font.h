@@ -30,7 +30,8 @@ bool HasGlyph(char c);
 inline constexpr int kHudOriginPx = 8;
 int HudCellPx(int image_height);
 
-// The HUD line for `scene`, e.g. "T 1.24 S  VX 0.15 M/S  PHASE SS".
+// The HUD line for `scene`, e.g. "T 1.24 S  VX(1S) 0.82 M/S  PHASE SingleSupport": time, the
+// overlay's forward speed with its averaging window (none shown for a window of 0) and phase.
 std::string HudText(const naowalk::sim::SceneSnapshot& scene);
 
 }  // namespace naowalk::render

@@ -144,7 +144,14 @@ TEST(RendererTest, HudShowsTheGlyphsOfItsText) {
   RenderOptions options;
   const SceneSnapshot scene = testing::StandingNao();
   const std::string text = HudText(scene);
-  ASSERT_EQ(text, "T 1.24 S  VX 0.12 M/S  PHASE ds");
+  ASSERT_EQ(text, "T 1.24 S  VX(1S) 0.12 M/S  PHASE ds");
+  for (char c : text) EXPECT_TRUE(HasGlyph(c)) << "'" << c << "' would be drawn as '?'";
+  // The label names the speed's window, and none when its producer gives none.
+  SceneSnapshot half = scene;
+  half.overlay.speed_window_s = 0.5;
+  EXPECT_EQ(HudText(half), "T 1.24 S  VX(0.5S) 0.12 M/S  PHASE ds");
+  half.overlay.speed_window_s = 0.0;
+  EXPECT_EQ(HudText(half), "T 1.24 S  VX 0.12 M/S  PHASE ds");
   const Image image = Renderer(options).Render(scene);
   const int cell = HudCellPx(options.height);
   const Rgb white{255, 255, 255};

@@ -57,6 +57,7 @@ inline naowalk::sim::SceneSnapshot StandingNao() {
   scene.overlay.support_foot_p_W = {0.02, 0.055, 0.0};
   scene.overlay.phase = "ds";
   scene.overlay.speed_x_mps = 0.12;
+  scene.overlay.speed_window_s = 1.0;
   return scene;
 }
 
