@@ -30,11 +30,10 @@ namespace {
 using common::FormatDouble;
 
 // The scene of log row `i`: the robot from its logged pose and angles, and the run log's overlays.
-sim::SceneSnapshot FrameScene(const sim::RobotModel& model, const std::vector<loop::RunLogRow>& rows, size_t i,
-                              const Eigen::Isometry3d& T_WS) {
+sim::SceneSnapshot FrameScene(const sim::RobotModel& model, const std::vector<loop::RunLogRow>& rows, size_t i) {
   const loop::RunLogRow& row = rows[i];
   sim::SceneSnapshot scene = sim::SceneFromPose(model, loop::RunLogTorsoPose(row), row.q_rad, row.t_s);
-  scene.overlay = loop::RunLogOverlay(rows, i, T_WS);
+  scene.overlay = loop::RunLogOverlay(rows, i);
   return scene;
 }
 
@@ -94,7 +93,6 @@ int RunRender(const CommandLine& a) {
   const sim::RobotModel model = sim::LoadRobotModel(urdf);
   const std::string log_path = a.String("log", "");
   const std::vector<loop::RunLogRow> rows = loop::ReadRunLog(log_path, model);
-  const Eigen::Isometry3d T_WS = loop::RunLogStartFrame(rows.front());
   render::Renderer renderer(options);
   const double t_first = rows.front().t_s, t_last = rows.back().t_s;
   common::Progress progress(a.Flag("quiet"));
@@ -110,7 +108,7 @@ int RunRender(const CommandLine& a) {
       a.Fail("frame", "a time in the log, [" + FormatDouble(t_first) + ", " + FormatDouble(t_last) + "] s",
              FormatDouble(frame_time_s));
     const size_t i = NearestRow(rows, frame_time_s);
-    render::WritePng(out_path, renderer.Render(FrameScene(model, rows, i, T_WS)));
+    render::WritePng(out_path, renderer.Render(FrameScene(model, rows, i)));
     s.Add("frame", out_path);
     s.Add("frame_time_s", rows[i].t_s);
   } else {
@@ -121,7 +119,7 @@ int RunRender(const CommandLine& a) {
     render::VideoWriter writer(out_path, options.width, options.height, fps);
     for (long k = 0; k < frames; ++k) {
       const size_t i = NearestRow(rows, t_first + static_cast<double>(k) / fps);
-      writer.AddFrame(renderer.Render(FrameScene(model, rows, i, T_WS)));
+      writer.AddFrame(renderer.Render(FrameScene(model, rows, i)));
       if ((k + 1) % progress_every == 0)
         progress.Update("[render] frame %ld/%ld  t=%5.2f s", k + 1, frames, rows[i].t_s);
     }

@@ -47,7 +47,7 @@ void AddWalkOutputOptions(common::CommandLine& c, bool agent) {
 }
 
 WalkOutputs::WalkOutputs(const common::CommandLine& a, const sim::RobotModel& model, double seconds)
-    : model_(&model), video_(std::make_unique<Video>()) {
+    : recorder_(model), model_(&model), video_(std::make_unique<Video>()) {
   // The agent declares --log only.
   auto text = [&](const char* name) { return a.Declares(name) ? a.String(name, "") : std::string(); };
   log_path_ = text("log");
