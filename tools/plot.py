@@ -5,9 +5,11 @@ Subcommands:
   lqg  --csv F --out PNG         state estimator (t, truth, measured, estimate) or
                                  controller in noise (t, reference, output, control);
                                  the kind is detected from the header.
-  walk --csv F --out-prefix P    P_topview.png (COM, ZMP, footsteps seen from above),
-       [--joint NAME]            P_timeseries.png (COM and ZMP x, y against time) and, with
-                                 --joint, P_joint.png (q_target_NAME and q_NAME against time).
+  walk --csv F --out-prefix P    P_topview.png (COM, ZMP, footsteps seen from above, world
+       [--joint NAME]            frame), P_timeseries.png (COM and ZMP x, y against time) and,
+                                 with --joint, P_joint.png (q_target_NAME and q_NAME against
+                                 time). A log from a naowalk that wrote the odometry frame (no
+                                 odom_to_world_* columns) is refused: re-run the walk.
   ga   --csv F --out PNG         per generation of a "naowalk optimize" history.csv: forward
        [--fitness]               speed of the best and the median candidate (best.speed_x_mps,
                                  median.speed_x_mps), the share of walks that fell (mean.fell)
@@ -42,10 +44,13 @@ DPI = 120
 
 ESTIMATOR_COLUMNS = ("t", "truth", "measured", "estimate")
 CONTROLLER_COLUMNS = ("t", "reference", "output", "control")
+# The run log's columns (tools/loop/run_log.h), all positions in the world frame.
 WALK_COLUMNS = ("t", "phase", "pelvis_ref_x", "pelvis_ref_y", "pelvis_est_x", "pelvis_est_y",
                 "com_true_x", "com_true_y", "zmp_ref_x", "zmp_ref_y", "zmp_meas_x",
                 "zmp_meas_y", "lfoot_x", "lfoot_y", "lfoot_yaw", "rfoot_x", "rfoot_y",
-                "rfoot_yaw")
+                "rfoot_yaw", "support")
+# Written since the feet, pelvis and ZMP columns are in the world frame.
+WALK_FRAME_COLUMN = "odom_to_world_x"
 GA_COLUMNS = ("generation", "best", "mean", "worst")
 GA_SPEED_COLUMNS = ("generation", "best.speed_x_mps", "median.speed_x_mps", "mean.fell")
 
@@ -166,12 +171,18 @@ def plot_lqg(args):
     save(fig, args.out)
 
 
-def footsteps(xs, ys, yaws):
-    """The distinct consecutive (x, y, yaw) poses of one foot."""
-    steps = []
-    for pose in zip(xs, ys, yaws):
-        if not steps or any(abs(a - b) > 1e-6 for a, b in zip(pose, steps[-1])):
-            steps.append(pose)
+def footsteps(xs, ys, yaws, support, side):
+    """One (x, y, yaw) per stance of a foot: the rows where the plan has it on the ground
+    (support is `side`, or -1 for both feet) taken in runs, each drawn at its middle row. In the
+    world frame a standing foot's pose moves a little from row to row as the anchor does."""
+    steps, run = [], []
+    for i, s in enumerate(support):
+        if s in (side, -1):
+            run.append(i)
+        if run and (s not in (side, -1) or i == len(support) - 1):
+            k = run[len(run) // 2]
+            steps.append((xs[k], ys[k], yaws[k]))
+            run = []
     return steps
 
 
@@ -184,12 +195,14 @@ def foot_polygon(x, y, yaw, **style):
 
 
 def double_support_spans(t, phase):
-    """(start, end) times of the rows whose phase is "ds" (double support)."""
+    """(start, end) times of the rows in double support: phase "DoubleSupport" (walk::ToString),
+    or "ds" as older logs spelled it."""
     spans, start = [], None
     for i, p in enumerate(phase):
-        if p.lower() == "ds" and start is None:
+        double = p.lower() in ("doublesupport", "ds")
+        if double and start is None:
             start = t[i]
-        elif p.lower() != "ds" and start is not None:
+        elif not double and start is not None:
             spans.append((start, t[i]))
             start = None
     if start is not None:
@@ -199,6 +212,10 @@ def double_support_spans(t, phase):
 
 def plot_walk(args):
     log = Log(args.csv)
+    if log.has("lfoot_x") and not log.has(WALK_FRAME_COLUMN):
+        raise PlotError(f"{args.csv}: expected a run log with world-frame columns "
+                        f"({WALK_FRAME_COLUMN}, ...), got one written by an older naowalk (feet, "
+                        "pelvis and ZMP in the odometry frame): re-run the walk with --log")
     log.require(*WALK_COLUMNS)
     if args.joint:
         log.require(f"q_target_{args.joint}", f"q_{args.joint}")
@@ -212,10 +229,10 @@ def plot_walk(args):
     zmp = [("zmp_ref", "ZMP reference", "--", "darkred"),
            ("zmp_meas", "ZMP measured", "-", "tab:red")]
 
-    # Top view: footsteps under the COM and ZMP paths, equal axes.
+    # Top view: footsteps under the pelvis, COM and ZMP paths, equal axes, all in the world frame.
     fig, ax = plt.subplots(figsize=(9, 5))
-    for foot, colour in (("lfoot", "tab:cyan"), ("rfoot", "tab:orange")):
-        steps = footsteps(v[f"{foot}_x"], v[f"{foot}_y"], v[f"{foot}_yaw"])
+    for side, (foot, colour) in enumerate((("lfoot", "tab:cyan"), ("rfoot", "tab:orange"))):
+        steps = footsteps(v[f"{foot}_x"], v[f"{foot}_y"], v[f"{foot}_yaw"], v["support"], side)
         for i, (x, y, yaw) in enumerate(steps):
             ax.add_patch(foot_polygon(x, y, yaw, fill=True, alpha=0.25, facecolor=colour,
                                       edgecolor=colour, lw=1.2,

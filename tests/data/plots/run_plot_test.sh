@@ -1,9 +1,10 @@
 #!/bin/sh
 # Runs every tools/plot.py subcommand on the sample CSVs beside this script (and ga on the
 # committed docs/ga_forward_history.csv) and checks that each PNG exists, is non-empty and
-# starts with the PNG signature; plot_ga_test.py checks what the ga figures plot; then checks
-# that a missing file, a missing column and a bad value exit with status 2 and name the file
-# and the column.
+# starts with the PNG signature; plot_ga_test.py and plot_walk_test.py check what the ga figures
+# and the walk top view plot; then checks that a missing file, a missing column, a bad value
+# and a walk log from before the world-frame columns exit with status 2 and name the file and
+# the column.
 # Usage: sh tests/data/plots/run_plot_test.sh   (from anywhere; PYTHON overrides the
 # interpreter, default /usr/bin/python3)
 set -u
@@ -78,6 +79,7 @@ check_png "$out/ga_docs.png"
 grep -qF "has no columns best.speed_x_mps" "$out/stderr" || fail "ga on an old history: no note on stderr"
 # What the ga figures show, checked on the figure objects.
 "$python" "$here/plot_ga_test.py" >"$out/ga_test.txt" 2>&1 || fail "plot_ga_test.py: $(cat "$out/ga_test.txt")"
+"$python" "$here/plot_walk_test.py" >"$out/walk_test.txt" 2>&1 || fail "plot_walk_test.py: $(cat "$out/walk_test.txt")"
 
 expect_error 2 "$out/nope.csv" -- ga --csv "$out/nope.csv" --out "$out/x.png"
 expect_error 2 "$here/ga_history.csv" "generation" -- lqg --csv "$here/ga_history.csv" --out "$out/x.png"
@@ -88,7 +90,12 @@ expect_error 2 "$out/no_mean.csv" "mean" -- ga --csv "$out/no_mean.csv" --out "$
 expect_error 2 "--csv" -- ga --out "$out/x.png"
 sed '3s/^\(\([^,]*,\)\{16\}\)[^,]*/\1fast/' "$here/ga_history_speed.csv" >"$out/bad_speed.csv"
 expect_error 2 "$out/bad_speed.csv" "line 3" "best.speed_x_mps" "\"fast\"" -- ga --csv "$out/bad_speed.csv" --out "$out/x.png"
+# A walk log as naowalk wrote it before the world-frame columns: the same without odom_to_world_*.
+awk -F, -v OFS=, '{ NF -= 3; print }' "$here/walk.csv" >"$out/old_walk.csv"
+expect_error 2 "$out/old_walk.csv" "odom_to_world_x" "older naowalk" "re-run the walk" -- \
+  walk --csv "$out/old_walk.csv" --out-prefix "$out/x"
 [ -e "$out/x.png" ] && fail "a failed run wrote $out/x.png"
+[ -e "$out/x_topview.png" ] && fail "a failed walk run wrote $out/x_topview.png"
 
 if [ "$failures" -ne 0 ]; then
   echo "run_plot_test: $failures failure(s)" >&2
