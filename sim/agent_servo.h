@@ -38,6 +38,9 @@ class AgentServo {
   void Compute(const std::vector<double>& q_perceived, const std::vector<double>& q_target,
                std::vector<double>& velocity_radps);
 
+  // Velocities sent some other way (already within the limits), remembered as in flight.
+  void SetInFlight(const std::vector<double>& velocity_radps) { in_flight_ = velocity_radps; }
+
   const AgentServoSettings& settings() const { return settings_; }
   const std::vector<double>& in_flight() const { return in_flight_; }
 

@@ -51,7 +51,6 @@ Session Play(const std::string& transcript, Fault fault = Fault::kNone, size_t f
   loop::PaperWalkController controller(*robot.model, params);
   ReplayServer server(ServerMessages(LoadTranscript(transcript)), robot.joints, 0, fault, fault_at);
   AgentOptions options;
-  options.settle_servo = {params.servo_kp_per_s, params.servo_latency_compensation, 0.02};
   options.port = server.port();
   options.seconds = seconds;
   options.timeout_s = timeout_s;

@@ -403,6 +403,7 @@ TEST(ScenarioTest, NonFiniteSensorReadingsAreReportedAndHeldSafely) {
       SCOPED_TRACE(std::string(corruption.what) + (walking ? ", walking" : ", standing"));
       sim::World world(Nao(), sim::WorldConfig{});
       PaperWalkController controller(*Nao(), params);
+      ServoStage servo(*Nao(), controller.servo());
       sim::BeamPose beam;
       beam.joint_angle_rad = controller.InitialPose();
       world.Beam(beam);
@@ -419,6 +420,7 @@ TEST(ScenarioTest, NonFiniteSensorReadingsAreReportedAndHeldSafely) {
         const bool bad = k >= bad_from && k < bad_from + bad_ticks;
         if (bad) corruption.apply(readings);
         controller.Tick(readings, command, out);
+        servo.Compute(readings.joint_angle_rad, out, out.joint_velocity_radps);
         if (bad) {
           EXPECT_TRUE(out.telemetry.fault) << "tick " << k;
         }

@@ -82,7 +82,6 @@ int RunAgent(const CommandLine& a) {
   options.seconds = a.Number("seconds", scenario.seconds);
   options.timeout_s = a.Number("timeout-s", options.timeout_s);
   options.settle_s = a.Number("settle-s", options.settle_s);
-  options.settle_servo = {params.servo_kp_per_s, params.servo_latency_compensation, 0.02};
   common::Progress progress(a.Flag("quiet"));
 
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));

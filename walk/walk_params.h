@@ -107,7 +107,7 @@ struct WalkParams {
   // [0, 1]
   double heading_gain = 0.0;
 
-  // --- Agent-side joint servo (loop::AgentServo): joint targets to the velocities sent ---
+  // --- Agent-side joint servo (loop::ServoStage): joint targets to the velocities sent ---
   // Servo gain (1/s): velocity = kp (target - angle). 1/step = 50 would close an error in one
   // cycle if commands acted at once; SimSpark acts on them one cycle late, so high gains
   // without compensation oscillate. [0, 50]

@@ -6,10 +6,10 @@
 #include <memory>
 #include <stdexcept>
 
-#include "sim/agent_servo.h"
 #include "tools/agent/messages.h"
 #include "tools/agent/server_link.h"
 #include "tools/common/fnv1a.h"
+#include "tools/loop/episode.h"
 
 namespace naowalk::agent {
 namespace {
@@ -151,6 +151,161 @@ const char* ToString(AgentStatus status) {
 
 bool IsFault(AgentStatus status) { return status != AgentStatus::kOk && status != AgentStatus::kFell; }
 
+namespace {
+
+// A server connection as the episode's robot (loop::Backend): the handshake and the settle in
+// Start(), then one effector message and one perception per Step().
+class ServerBackend : public loop::Backend {
+ public:
+  ServerBackend(const sim::RobotModel& model, const std::vector<AgentJoint>& joints, const AgentOptions& options,
+                AgentResult& result)
+      : model_(model),
+        joints_(joints),
+        options_(options),
+        result_(result),
+        parser_(joints, HasToes(joints)),
+        conversion_(model, joints),
+        effectors_(joints) {
+    message_.reserve(options.max_message_bytes < 4096 ? options.max_message_bytes : 4096);
+  }
+
+  bool Start(uint64_t, const sim::BeamPose& beam, loop::ServoStage& servo) override {
+    try {
+      link_ = std::make_unique<ServerLink>(options_.host, options_.port, static_cast<int>(options_.timeout_s * 1000),
+                                           options_.max_message_bytes);
+    } catch (const AgentError& e) {
+      failed_ = AgentStatus::kNotConnected;
+      result_.error = e.what();
+      return false;
+    }
+    // Handshake: the scene (no syn: the server answers once the robot is built), init, beam.
+    if (!Send(SceneMessage(options_.scene, options_.robot_type), "the scene") || !Receive() ||
+        !Send(InitMessage(options_.unum, options_.team), "init") || !Receive() ||
+        !Send(BeamMessage(beam.x_m, beam.y_m, beam.yaw_rad * 180.0 / M_PI), "the beam") || !Receive())
+      return false;
+
+    // Settle: the servo stage ramps from the perceived joint angles to the initial pose, then
+    // holds it.
+    const std::vector<double>& stand_pose = beam.joint_angle_rad;
+    const Eigen::Isometry3d T_W_start =
+        Eigen::Translation3d(beam.x_m, beam.y_m, 0.0) * Eigen::AngleAxisd(beam.yaw_rad, Eigen::Vector3d::UnitZ());
+    estimate_ = std::make_unique<TruthEstimate>(model_, stand_pose, T_W_start);
+    conversion_.Convert(perception_, 0.0, sensors_);
+    estimate_->Observe(perception_, sensors_);
+    const std::vector<double> from = sensors_.joint_angle_rad;
+    std::vector<double> target(from.size()), velocity(from.size(), 0.0);
+    const long settle_ticks = std::lround(std::max(0.0, options_.settle_s) / kStepS);
+    const long ramp_ticks = std::max(1L, settle_ticks / 2);
+    for (long k = 0; k < settle_ticks; ++k) {
+      const double a = std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(ramp_ticks));
+      for (size_t i = 0; i < target.size(); ++i) target[i] = from[i] + a * (stand_pose[i] - from[i]);
+      servo.Compute(sensors_.joint_angle_rad, target, velocity);
+      if (!Send(effectors_.Write(velocity), "effectors") || !Receive()) return false;
+      conversion_.Convert(perception_, 0.0, sensors_);
+      estimate_->Observe(perception_, sensors_);
+    }
+    servo.Reset();  // the walk's servo starts from nothing in flight, as in naowalk's world
+
+    // The walk: time runs from the first walk perception's server time.
+    walking_ = true;
+    hash_ = common::Fnv1a64(message_, hash_);
+    now_start_ = perception_.now_s;
+    sensors_.time_s = 0.0;
+    estimate_->BeginWalk();
+    result_.ground_truth_from_server = estimate_->from_server();
+    // The server's pose is known now; odometry starts with the controller's first reply.
+    have_truth_ = estimate_->from_server();
+    if (have_truth_) estimate_->Fill(sensors_, loop::ControllerTelemetry{}, truth_);
+    return true;
+  }
+
+  const sim::SensorReadings& sensors() const override { return sensors_; }
+
+  void Send(const loop::ControllerOutput& out, const std::vector<double>& velocity_radps) override {
+    telemetry_ = &out.telemetry;
+    if (!have_truth_) {
+      estimate_->Fill(sensors_, out.telemetry, truth_);
+      have_truth_ = true;
+    }
+    velocity_ = &velocity_radps;
+  }
+  void Push(const Eigen::Vector3d&) override {}  // a server takes no pushes from its agents
+
+  sim::StepStatus Step() override {
+    if (!Send(effectors_.Write(*velocity_), "effectors") || !Receive()) return sim::StepStatus::kOk;
+    ++result_.walk_ticks;
+    conversion_.Convert(perception_, std::round((perception_.now_s - now_start_) * 100.0) / 100.0, sensors_);
+    estimate_->Observe(perception_, sensors_);
+    estimate_->Fill(sensors_, *telemetry_, truth_);
+    return fallen() ? sim::StepStatus::kFell : sim::StepStatus::kOk;
+  }
+
+  const sim::GroundTruth& truth() const override { return truth_; }
+  double heading_rad() const override { return estimate_->yaw_rad(); }
+  bool fallen() const override {
+    const bool low = estimate_->from_server() && truth_.T_WT.translation().z() < options_.fall.min_torso_height_m;
+    return low || estimate_->up_z() < options_.fall.min_torso_up_z;
+  }
+  double time_s() const override { return sensors_.time_s; }
+  uint64_t trajectory_hash() const override { return hash_; }
+  bool failed() const override { return failed_ != AgentStatus::kOk; }
+  AgentStatus failure() const { return failed_; }
+
+ private:
+  static bool HasToes(const std::vector<AgentJoint>& joints) {
+    for (const AgentJoint& j : joints)
+      if (j.perceptor == "llj7" || j.perceptor == "rlj7") return true;
+    return false;
+  }
+  // One exchange with the server; on failure failed_ and result_.error say why.
+  bool Send(std::string_view text, const char* what) {
+    const LinkStatus status = link_->Send(text);
+    if (status == LinkStatus::kOk) return true;
+    failed_ = FromLink(status);
+    result_.error = link_->peer() + ": sending " + what + ": " + link_->error();
+    return false;
+  }
+  bool Receive() {
+    const LinkStatus status = link_->Receive(message_);
+    if (status != LinkStatus::kOk) {
+      failed_ = FromLink(status);
+      result_.error = link_->peer() + ": message " + std::to_string(result_.messages_received) + ": " + link_->error();
+      return false;
+    }
+    ++result_.messages_received;
+    if (walking_) hash_ = common::Fnv1a64(message_, hash_);
+    if (!parser_.Parse(message_, perception_)) {
+      failed_ = AgentStatus::kMalformed;
+      result_.error = link_->peer() + ": message " + std::to_string(result_.messages_received - 1) +
+                      ": expected a perception, got a malformed one: " + parser_.error();
+      return false;
+    }
+    return true;
+  }
+
+  const sim::RobotModel& model_;
+  const std::vector<AgentJoint>& joints_;
+  const AgentOptions& options_;
+  AgentResult& result_;
+  std::unique_ptr<ServerLink> link_;
+  PerceptionParser parser_;
+  SensorConversion conversion_;
+  EffectorWriter effectors_;
+  Perception perception_;
+  sim::SensorReadings sensors_;
+  std::string message_;
+  uint64_t hash_ = common::kFnv1aOffset;
+  bool walking_ = false, have_truth_ = false;
+  AgentStatus failed_ = AgentStatus::kOk;
+  std::unique_ptr<TruthEstimate> estimate_;
+  double now_start_ = 0.0;
+  sim::GroundTruth truth_;
+  const loop::ControllerTelemetry* telemetry_ = nullptr;
+  const std::vector<double>* velocity_ = nullptr;
+};
+
+}  // namespace
+
 AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>& joints,
                      const loop::Scenario& scenario, loop::Controller& controller, const AgentOptions& options) {
   if (!IsValidTeamName(options.team))
@@ -158,154 +313,26 @@ AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>
                                 "\"");
   if (!(options.timeout_s > 0))
     throw std::invalid_argument("agent: --timeout-s: expected a positive number of seconds");
-  if (scenario.HasParamsSteps())
-    throw std::invalid_argument("agent: scenario " + scenario.name +
-                                ": commands: expected concrete steps, got \"params\" entries; resolve them with "
-                                "loop::ResolveParamsSteps first");
   AgentResult result;
-  loop::RunSummary& summary = result.summary;
-  summary.scenario = scenario.name;
-  const auto fault = [&](AgentStatus status, const std::string& what) {
-    result.status = status;
-    result.error = what;
+  ServerBackend server(model, joints, options, result);
+  loop::Episode episode(server, scenario, controller, model);  // refuses unresolved "params" steps
+  loop::EpisodeOptions episode_options;
+  episode_options.seconds = options.seconds;
+  episode_options.on_tick = options.on_tick;
+  if (!episode.Reset(0, episode_options)) {  // seed 0: the server owns its randomness
+    result.status = server.failure();        // no walk was played
+    result.summary.scenario = scenario.name;
     return result;
-  };
-
-  std::unique_ptr<ServerLink> link;
-  try {
-    link = std::make_unique<ServerLink>(options.host, options.port, static_cast<int>(options.timeout_s * 1000),
-                                        options.max_message_bytes);
-  } catch (const AgentError& e) {
-    return fault(AgentStatus::kNotConnected, e.what());
   }
-  bool has_toes = false;
-  for (const AgentJoint& j : joints) has_toes = has_toes || j.perceptor == "llj7" || j.perceptor == "rlj7";
-  PerceptionParser parser(joints, has_toes);
-  SensorConversion conversion(model, joints);
-  EffectorWriter effectors(joints);
-  Perception perception;
-  sim::SensorReadings sensors;
-  std::string message;
-  message.reserve(options.max_message_bytes < 4096 ? options.max_message_bytes : 4096);
-  uint64_t hash = common::kFnv1aOffset;
-  bool walking = false;
-  AgentStatus failed = AgentStatus::kOk;
-
-  // One exchange with the server; on failure `failed` and result.error say why.
-  const auto send = [&](std::string_view text, const char* what) {
-    const LinkStatus status = link->Send(text);
-    if (status == LinkStatus::kOk) return true;
-    failed = FromLink(status);
-    result.error = link->peer() + ": sending " + what + ": " + link->error();
-    return false;
-  };
-  const auto receive = [&]() {
-    const LinkStatus status = link->Receive(message);
-    if (status != LinkStatus::kOk) {
-      failed = FromLink(status);
-      result.error = link->peer() + ": message " + std::to_string(result.messages_received) + ": " + link->error();
-      return false;
-    }
-    ++result.messages_received;
-    if (walking) hash = common::Fnv1a64(message, hash);
-    if (!parser.Parse(message, perception)) {
-      failed = AgentStatus::kMalformed;
-      result.error = link->peer() + ": message " + std::to_string(result.messages_received - 1) +
-                     ": expected a perception, got a malformed one: " + parser.error();
-      return false;
-    }
-    return true;
-  };
-
-  // Handshake: the scene (no syn: the server answers once the robot is built), init, beam.
-  const std::vector<double> stand_pose = controller.InitialPose();
-  const double beam_x = scenario.start_x_m, beam_y = scenario.start_y_m;
-  if (!send(SceneMessage(options.scene, options.robot_type), "the scene") || !receive() ||
-      !send(InitMessage(options.unum, options.team), "init") || !receive() ||
-      !send(BeamMessage(beam_x, beam_y, scenario.start_yaw_rad * 180.0 / M_PI), "the beam") || !receive())
-    return fault(failed, result.error);
-
-  // Settle: ramp from the perceived joint angles to the initial pose, then hold it.
-  Eigen::Isometry3d T_W_start =
-      Eigen::Translation3d(beam_x, beam_y, 0.0) * Eigen::AngleAxisd(scenario.start_yaw_rad, Eigen::Vector3d::UnitZ());
-  TruthEstimate estimate(model, stand_pose, T_W_start);
-  sim::AgentServo servo(
-      model, sim::AgentServoSettings{options.settle_servo.kp_per_s, options.settle_servo.latency_compensation, kStepS});
-  conversion.Convert(perception, 0.0, sensors);
-  estimate.Observe(perception, sensors);
-  const std::vector<double> from = sensors.joint_angle_rad;
-  std::vector<double> target(from.size()), velocity(from.size(), 0.0);
-  const long settle_ticks = std::lround(std::max(0.0, options.settle_s) / kStepS);
-  const long ramp_ticks = std::max(1L, settle_ticks / 2);
-  for (long k = 0; k < settle_ticks; ++k) {
-    const double a = std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(ramp_ticks));
-    for (size_t i = 0; i < target.size(); ++i) target[i] = from[i] + a * (stand_pose[i] - from[i]);
-    servo.Compute(sensors.joint_angle_rad, target, velocity);
-    if (!send(effectors.Write(velocity), "effectors") || !receive()) return fault(failed, result.error);
-    conversion.Convert(perception, 0.0, sensors);
-    estimate.Observe(perception, sensors);
+  while (!episode.over() && episode.Tick()) {
   }
-
-  // The walk: time runs from the first walk perception's server time.
-  walking = true;
-  hash = common::Fnv1a64(message, hash);
-  controller.Reset();
-  const double now_start = perception.now_s;
-  sensors.time_s = 0.0;
-  loop::ControllerOutput out;
-  out.q_target = stand_pose;
-  out.joint_velocity_radps.assign(stand_pose.size(), 0.0);
-  sim::GroundTruth truth;
-  estimate.BeginWalk();
-  result.ground_truth_from_server = estimate.from_server();
-  // The server's pose is known now; odometry starts with the controller's first tick.
-  if (estimate.from_server()) estimate.Fill(sensors, out.telemetry, truth);
-  const double seconds = options.seconds >= 0 ? options.seconds : scenario.seconds;
-  const long ticks = std::lround(seconds / kStepS);
-  Eigen::Vector3d start = truth.T_WT.translation(), previous_position = start, end = start;
-  double previous_yaw = estimate.yaw_rad(), heading = 0.0;
-  bool have_start = estimate.from_server();
-  for (long k = 0; k < ticks; ++k) {
-    const loop::StepCommand command = scenario.CommandAt(sensors.time_s);
-    controller.Tick(sensors, command, out);
-    summary.controller_fault = summary.controller_fault || out.telemetry.fault;
-    summary.steps = out.telemetry.step_count;
-    if (!have_start) {
-      estimate.Fill(sensors, out.telemetry, truth);
-      start = previous_position = end = truth.T_WT.translation();
-      previous_yaw = estimate.yaw_rad();
-      have_start = true;
-    }
-    if (!send(effectors.Write(out.joint_velocity_radps), "effectors") || !receive()) break;
-    ++result.walk_ticks;
-    conversion.Convert(perception, std::round((perception.now_s - now_start) * 100.0) / 100.0, sensors);
-    estimate.Observe(perception, sensors);
-    estimate.Fill(sensors, out.telemetry, truth);
-    const double yaw = estimate.yaw_rad();
-    heading += std::remainder(yaw - previous_yaw, 2.0 * M_PI);
-    previous_yaw = yaw;
-    const Eigen::Vector3d d = truth.T_WT.translation() - previous_position;
-    summary.body_forward_m += std::cos(yaw) * d.x() + std::sin(yaw) * d.y();
-    summary.body_left_m += -std::sin(yaw) * d.x() + std::cos(yaw) * d.y();
-    previous_position = end = truth.T_WT.translation();
-    summary.sim_time_s = sensors.time_s;
-    if (options.on_tick)
-      options.on_tick(loop::TickView{static_cast<int>(k), sensors.time_s, sensors, truth, command, out, nullptr});
-    const bool low = estimate.from_server() && truth.T_WT.translation().z() < options.fall.min_torso_height_m;
-    if (low || estimate.up_z() < options.fall.min_torso_up_z) {
-      summary.fell = true;
-      summary.fall_time_s = sensors.time_s;
-      break;
-    }
+  result.summary = episode.Summary();
+  result.summary.final_status = result.summary.fell ? sim::StepStatus::kFell : sim::StepStatus::kOk;
+  if (server.failed()) {
+    result.status = server.failure();
+    return result;
   }
-  summary.distance_x_m = end.x() - start.x();
-  summary.deviation_y_m = end.y() - start.y();
-  summary.heading_change_rad = heading;
-  loop::ScoreObjective(scenario, summary);
-  summary.final_status = summary.fell ? sim::StepStatus::kFell : sim::StepStatus::kOk;
-  summary.trajectory_hash = hash;
-  if (failed != AgentStatus::kOk) return fault(failed, result.error);
-  result.status = summary.fell ? AgentStatus::kFell : AgentStatus::kOk;
+  result.status = result.summary.fell ? AgentStatus::kFell : AgentStatus::kOk;
   return result;
 }
 

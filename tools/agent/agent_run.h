@@ -23,7 +23,6 @@
 #include <string>
 #include <vector>
 
-#include "sim/agent_servo.h"
 #include "sim/robot_model.h"
 #include "sim/world_config.h"
 #include "tools/agent/perception.h"
@@ -40,11 +39,9 @@ struct AgentOptions {
   int unum = 1;
   std::string scene = "rsg/agent/nao/nao_hetero.rsg";  // sent with the model's robot type
   int robot_type = 0;
-  double settle_s = 2.0;  // after the beam: half moving to the initial pose, half holding it
-  // The agent-side servo of the settle (its step_s is SimSpark's cycle, 0.02 s, whatever is set
-  // here); the paper's controller passes its walk parameters' servo_kp_per_s and
-  // servo_latency_compensation, so that the settle holds the pose as its walk will.
-  sim::AgentServoSettings settle_servo;
+  // After the beam: half moving to the initial pose, half holding it, with the loop's servo
+  // stage at the controller's settings (so the settle holds the pose as its walk will).
+  double settle_s = 2.0;
   double seconds = -1.0;   // walk duration; < 0: the scenario's
   double timeout_s = 5.0;  // for connecting and for every message
   size_t max_message_bytes = 1u << 20;

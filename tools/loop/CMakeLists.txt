@@ -1,6 +1,9 @@
 # naowalk_loop: the one layer that couples walk/ and sim/; scenarios and scoring.
 add_library(naowalk_loop
   closed_loop.cc
+  controller_registry.cc
+  episode.cc
+  servo_stage.cc
   golden_run.cc
   paper_controller.cc
   run_log.cc

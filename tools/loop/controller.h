@@ -1,9 +1,11 @@
-// The controller interface: the one seam between a walk engine and the simulated robot.
-// A controller sees only what the robot's sensors report (sim::SensorReadings) and the
-// scenario's command (StepCommand); it returns the joint velocities to send (SimSpark's
-// effectors) and its joint targets. Ground truth never reaches it. The seam names nothing of
-// walk/: the paper's engine (paper_controller.h) is one implementation, converting the command
-// to its own; a user's engine is another (tools/example_controller/).
+// The controller interface: the one seam between a walk engine and the robot. A controller
+// sees only what the robot's sensors report (sim::SensorReadings) and the scenario's command
+// (StepCommand); it returns its joint targets, which the loop's one servo stage
+// (servo_stage.h, with the controller's servo() settings) turns into the joint velocities
+// SimSpark's effectors take, or, if it says so, the velocities themselves. Ground truth never
+// reaches it. The seam names nothing of walk/: the paper's engine (paper_controller.h) is one
+// implementation, converting the command to its own; a user's engine is another
+// (tools/example_controller/). controller_registry.h names the shipped ones.
 #pragma once
 
 #include <Eigen/Core>
@@ -15,6 +17,16 @@
 #include "walk/pose2d.h"
 
 namespace naowalk::loop {
+
+// The control period: one controller tick, one SimSpark cycle (s). The world's physics step
+// times its substeps must equal it (sim::WorldConfig checks).
+inline constexpr double kControlPeriodS = 0.02;
+
+// The loop's servo for a controller's targets (servo_stage.h).
+struct ServoSettings {
+  double kp_per_s = 40.0;            // velocity per rad of error (1/s)
+  bool latency_compensation = true;  // servo from the angle when the velocity will act
+};
 
 // What a controller may report for logs and overlays (all optional, world frame of the
 // controller's own odometry).
@@ -36,11 +48,14 @@ struct ControllerTelemetry {
 };
 
 struct ControllerOutput {
-  // Per actuated joint of the model, model order. The velocities (rad/s) are what a SimSpark
-  // agent sends and what sim::Timing::kSimSpark acts on, one cycle later; an AgentServo turns
-  // targets into them. The targets (rad) feed logs and the in-world servo of Timing::kIdeal.
-  std::vector<double> joint_velocity_radps;
+  // Per actuated joint of the model, model order. The targets (rad) go to the loop's servo
+  // stage (and feed logs and the in-world servo of Timing::kIdeal). A controller that computes
+  // its own joint velocities (rad/s, what SimSpark's effectors take, acting one cycle later)
+  // fills joint_velocity_radps and sets sends_velocities; the servo stage then passes them
+  // through within the joints' limits.
   std::vector<double> q_target;
+  std::vector<double> joint_velocity_radps;
+  bool sends_velocities = false;
   ControllerTelemetry telemetry;
 };
 
@@ -53,6 +68,8 @@ class Controller {
   virtual void Reset() = 0;
   // One 0.02 s tick. `out`'s vectors arrive sized for the model; the call must not allocate.
   virtual void Tick(const sim::SensorReadings& sensors, const StepCommand& command, ControllerOutput& out) = 0;
+  // The settings of the servo the loop runs on this controller's targets.
+  virtual ServoSettings servo() const { return {}; }
 };
 
 }  // namespace naowalk::loop

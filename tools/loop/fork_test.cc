@@ -21,13 +21,15 @@ std::shared_ptr<const sim::RobotModel> Nao() {
 }
 
 static_assert(std::is_copy_constructible_v<PaperWalkController>, "a fork copies the controller");
+static_assert(std::is_copy_constructible_v<ServoStage>, "a fork copies the servo stage");
 
-// One closed-loop tick as ClosedLoop::Run does it (without pushes); the world's hash after it.
+// One closed-loop tick as an Episode runs it (without pushes); the world's hash after it.
 // `scenario`'s params steps are resolved.
-uint64_t Tick(const Scenario& scenario, long k, sim::World& world, PaperWalkController& controller,
+uint64_t Tick(const Scenario& scenario, long k, sim::World& world, PaperWalkController& controller, ServoStage& servo,
               ControllerOutput& out) {
-  const StepCommand command = scenario.CommandAt(static_cast<double>(k) * world.config().physics.step_s);
+  const StepCommand command = scenario.CommandAt(static_cast<double>(k) * kControlPeriodS);
   controller.Tick(world.sensors(), command, out);
+  servo.Compute(world.sensors().joint_angle_rad, out, out.joint_velocity_radps);
   world.SetJointTargets(out.q_target);
   world.SetJointVelocityCommands(out.joint_velocity_radps);
   world.Step();
@@ -44,6 +46,7 @@ TEST(ForkTest, AForkedWalkRepeatsTheRestOfTheRunBitForBit) {
 
   sim::World world(Nao(), config, kSeed);
   PaperWalkController controller(*Nao(), params);
+  ServoStage servo(*Nao(), controller.servo());
   sim::BeamPose beam;
   beam.x_m = scenario.start_x_m;
   beam.y_m = scenario.start_y_m;
@@ -55,23 +58,25 @@ TEST(ForkTest, AForkedWalkRepeatsTheRestOfTheRunBitForBit) {
   out.q_target = beam.joint_angle_rad;
   out.joint_velocity_radps.assign(out.q_target.size(), 0.0);
   const double start_x = world.ground_truth().T_WT.translation().x();
-  for (long k = 0; k < kForkTick; ++k) Tick(scenario, k, world, controller, out);
+  for (long k = 0; k < kForkTick; ++k) Tick(scenario, k, world, controller, servo, out);
   ASSERT_GT(world.ground_truth().T_WT.translation().x() - start_x, 0.3) << "not walking at the fork";
 
-  // The fork: the world's state, the controller and its last output, copied.
+  // The fork: the world's state, the controller, the servo stage and the last output, copied.
   const sim::WorldState state = world.SaveState();
   PaperWalkController fork_controller = controller;
+  ServoStage fork_servo = servo;
   ControllerOutput fork_out = out;
 
   std::vector<uint64_t> original;
   for (long k = kForkTick; k < kForkTick + kRestTicks; ++k)
-    original.push_back(Tick(scenario, k, world, controller, out));
+    original.push_back(Tick(scenario, k, world, controller, servo, out));
   ASSERT_FALSE(world.fallen());
 
   sim::World fork_world(Nao(), config, kSeed + 1);
   fork_world.RestoreState(state);
   for (long k = kForkTick; k < kForkTick + kRestTicks; ++k)
-    ASSERT_EQ(Tick(scenario, k, fork_world, fork_controller, fork_out), original[k - kForkTick]) << "tick " << k;
+    ASSERT_EQ(Tick(scenario, k, fork_world, fork_controller, fork_servo, fork_out), original[k - kForkTick])
+        << "tick " << k;
   EXPECT_EQ(fork_world.ground_truth().T_WT.matrix(), world.ground_truth().T_WT.matrix());
 }
 

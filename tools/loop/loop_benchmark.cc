@@ -42,6 +42,7 @@ void BM_PhysicsOnlyWhileWalking(benchmark::State& state) {
   config.physics.auto_disable = false;
   sim::World world(Nao(), config);
   PaperWalkController controller(*Nao(), params);
+  ServoStage servo(*Nao(), controller.servo());
   sim::BeamPose beam;
   beam.joint_angle_rad = controller.InitialPose();
   world.Beam(beam);
@@ -53,6 +54,7 @@ void BM_PhysicsOnlyWhileWalking(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     controller.Tick(world.sensors(), command, out);
+    servo.Compute(world.sensors().joint_angle_rad, out, out.joint_velocity_radps);
     world.SetJointTargets(out.q_target);
     world.SetJointVelocityCommands(out.joint_velocity_radps);
     state.ResumeTiming();
@@ -63,6 +65,7 @@ void BM_PhysicsOnlyWhileWalking(benchmark::State& state) {
     if (world.fallen() || world.time_s() > 9.5) {
       world.Beam(beam);
       controller.Reset();
+      servo.Reset();
     }
     state.ResumeTiming();
   }

@@ -80,7 +80,7 @@ walk::WalkParams WithRobotType(walk::WalkParams params, int robot_type) {
 PaperWalkController::PaperWalkController(const sim::RobotModel& model, const walk::WalkParams& params)
     : geometry_(LegGeometryOfModel(model, params.robot_type)),
       engine_(WithRobotType(params, geometry_.robot_type), geometry_),
-      servo_(model, sim::AgentServoSettings{params.servo_kp_per_s, params.servo_latency_compensation, walk::kTickS}),
+      servo_{params.servo_kp_per_s, params.servo_latency_compensation},
       actuated_count_(model.actuated_joints.size()) {
   for (int j = 0; j < walk::kJointCount; ++j) {
     model_index_[j] = model.FindActuated(walk::kJointNames[j]);
@@ -108,10 +108,7 @@ bool AllFinite(const sim::SensorReadings& s) {
 }
 }  // namespace
 
-void PaperWalkController::Reset() {
-  engine_.Reset();
-  servo_.Reset();
-}
+void PaperWalkController::Reset() { engine_.Reset(); }
 
 void PaperWalkController::Tick(const sim::SensorReadings& sensors, const StepCommand& command, ControllerOutput& out) {
   walk::EngineInput in;
@@ -131,7 +128,6 @@ void PaperWalkController::Tick(const sim::SensorReadings& sensors, const StepCom
   in.sensors_valid = AllFinite(sensors);
   last_ = engine_.Tick(in);
   for (int j = 0; j < walk::kJointCount; ++j) out.q_target[model_index_[j]] = last_.q_target[j];
-  servo_.Compute(sensors.joint_angle_rad, out.q_target, out.joint_velocity_radps);
   ControllerTelemetry& t = out.telemetry;
   t.phase = walk::ToString(last_.phase);
   t.support_foot =

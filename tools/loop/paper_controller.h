@@ -1,12 +1,12 @@
 // The paper's walk engine (walk::WalkEngine) as a loop::Controller for a SimSpark Nao model:
-// maps joints by name, converts the foot sensors to the sole frame, runs the agent-side joint
-// servo (servo_kp_per_s, servo_latency_compensation) and fills telemetry. The loop's
-// StepCommand becomes the engine's walk::WalkCommand (ToWalkCommand).
+// maps joints by name, converts the foot sensors to the sole frame, fills telemetry, and asks
+// the loop's servo stage for its walk parameters' servo_kp_per_s and
+// servo_latency_compensation. The loop's StepCommand becomes the engine's walk::WalkCommand
+// (ToWalkCommand).
 #pragma once
 
 #include <array>
 
-#include "sim/agent_servo.h"
 #include "tools/loop/controller.h"
 #include "tools/loop/walk_params_file.h"  // the paper controller's users load its parameters
 #include "walk/engine.h"
@@ -32,13 +32,14 @@ class PaperWalkController : public Controller {
   std::vector<double> InitialPose() const override;
   void Reset() override;
   void Tick(const sim::SensorReadings& sensors, const StepCommand& command, ControllerOutput& out) override;
+  ServoSettings servo() const override { return servo_; }
 
   const walk::EngineOutput& last_output() const { return last_; }
 
  private:
   walk::LegGeometry geometry_;
   walk::WalkEngine engine_;
-  sim::AgentServo servo_;
+  ServoSettings servo_;
   std::array<int, walk::kJointCount> model_index_{};  // walk joint -> actuated index
   size_t actuated_count_ = 0;
   walk::EngineOutput last_;

@@ -9,6 +9,7 @@
 #include "sim/input_file.h"
 #include "sim/world.h"
 #include "tools/loop/paper_controller.h"
+#include "tools/loop/servo_stage.h"
 
 namespace naowalk::loop {
 namespace {
@@ -222,6 +223,7 @@ WalkReplay ReplayWalk(const Recording& r, std::shared_ptr<const sim::RobotModel>
   sim::World world(model, config);
   world.Beam(BeamPoseAt(r, start, joints));
   PaperWalkController controller(*model, params);
+  ServoStage servo(*model, controller.servo());
   const Scenario commands = ResolveParamsSteps(scenario, params);
   ControllerOutput out;
   out.q_target = world.sensors().joint_angle_rad;
@@ -237,11 +239,13 @@ WalkReplay ReplayWalk(const Recording& r, std::shared_ptr<const sim::RobotModel>
     if (walk_row && !walking) {
       walking = true;
       controller.Reset();
+      servo.Reset();
       x0_world = world.ground_truth().T_WT.translation().x();
       x0_recorded = Cell(r, k, torso_x);
     }
     if (walk_row) {
       controller.Tick(world.sensors(), commands.CommandAt(Cell(r, k, t_walk)), out);
+      servo.Compute(world.sensors().joint_angle_rad, out, out.joint_velocity_radps);
     } else {
       RecordedVelocities(r, k, joints, out.joint_velocity_radps);
     }

@@ -149,29 +149,29 @@ py::object SummaryDict(const loop::RunSummary& s, const sim::WorldConfig& config
 }
 
 // A Python object as a loop::Controller: tick(sensors, command) returns the joint targets (rad),
-// which naowalk's agent-side servo turns into the joint velocities sent; optional
-// initial_pose() and reset(). `command` is the loop::StepCommand as a dict (walk, step_x_m,
-// step_y_m, step_theta_rad); `params` gives the servo and the stand pose when the object has no
-// initial_pose(). Runs with the GIL taken for each call; a Python exception (or a
-// bad return) ends the run and reaches the caller of run_scenario.
+// which the loop's servo stage turns into the joint velocities sent; optional initial_pose()
+// and reset(). `command` is the loop::StepCommand as a dict (walk, step_x_m, step_y_m,
+// step_theta_rad); `params` gives the servo's settings, and the paper engine's stand pose when
+// the object has no initial_pose(). Runs with the GIL taken for each call; a Python exception
+// (or a bad return) ends the run and reaches the caller of run_scenario.
 class PythonController : public loop::Controller {
  public:
   PythonController(py::object object, const sim::RobotModel& model, const walk::WalkParams& params)
       : object_(std::move(object)),
         joint_count_(model.actuated_joints.size()),
-        paper_(model, params),
-        servo_(model, sim::AgentServoSettings{params.servo_kp_per_s, params.servo_latency_compensation, walk::kTickS}) {
+        servo_{params.servo_kp_per_s, params.servo_latency_compensation} {
     if (!py::hasattr(object_, "tick"))
       throw py::type_error("naowalk: controller: expected an object with tick(sensors, command), got " +
                            std::string(py::str(py::type::handle_of(object_).attr("__name__"))));
+    if (!py::hasattr(object_, "initial_pose")) stand_pose_ = loop::PaperWalkController(model, params).InitialPose();
   }
   std::vector<double> InitialPose() const override {
     py::gil_scoped_acquire gil;
-    if (!py::hasattr(object_, "initial_pose")) return paper_.InitialPose();
+    if (!py::hasattr(object_, "initial_pose")) return stand_pose_;
     return JointVector(object_.attr("initial_pose")(), joint_count_, "controller.initial_pose()");
   }
+  loop::ServoSettings servo() const override { return servo_; }
   void Reset() override {
-    servo_.Reset();
     py::gil_scoped_acquire gil;
     if (py::hasattr(object_, "reset")) object_.attr("reset")();
   }
@@ -194,15 +194,14 @@ class PythonController : public loop::Controller {
       const std::vector<double> q = JointVector(object_.attr("tick")(copies, cmd), joint_count_, "controller.tick()");
       std::copy(q.begin(), q.end(), out.q_target.begin());
     }
-    servo_.Compute(sensors.joint_angle_rad, out.q_target, out.joint_velocity_radps);
     out.telemetry.phase = "python";
   }
 
  private:
   py::object object_;
   size_t joint_count_;
-  loop::PaperWalkController paper_;  // its stand pose when the object has no initial_pose()
-  sim::AgentServo servo_;
+  loop::ServoSettings servo_;
+  std::vector<double> stand_pose_;  // the paper engine's, when the object has no initial_pose()
 };
 
 py::array_t<float> ToArray(const std::vector<float>& v) {

@@ -15,13 +15,6 @@ EnvSpec Resolved(EnvSpec spec) {
   return spec;
 }
 
-// Uniform in [-half_width, half_width) from a SplitMix64 stream, as the closed loop draws its
-// beam noise (so a zero residual reproduces `naowalk walk` bit for bit).
-double Uniform(uint64_t& state, double half_width) {
-  const double u = static_cast<double>(NextSeed(state) >> 11) * 0x1.0p-53;
-  return (2.0 * u - 1.0) * half_width;
-}
-
 constexpr int kSensorExtras = 3 + 3 + 2 + 2 + 2 + 1;  // gyro, accel, contacts, forces, clock, time
 constexpr int kEngineExtras = 4 + 1 + 1;              // phase one-hot, support foot, phase time
 constexpr int kStepExtras = 2;                        // the engine's planned heading and lateral offset
@@ -62,9 +55,9 @@ const char* ToString(Residual residual) {
 
 WalkEnv::WalkEnv(const EnvSpec& spec)
     : spec_(Resolved(spec)),
-      controller_(*spec.model, spec.params),
-      servo_(*spec.model, sim::AgentServoSettings{spec.params.servo_kp_per_s, spec.params.servo_latency_compensation,
-                                                  spec.world.physics.step_s}) {
+      backend_(spec_.model, spec_.world),
+      controller_(*spec_.model, spec_.params),
+      episode_(backend_, spec_.scenario, controller_, *spec_.model) {
   const TaskSettings& s = spec_.settings;
   CheckRange("episode_seconds", s.episode_seconds, 0.02, 3600.0);
   CheckRange("residual_scale_rad", s.residual_scale_rad, 0.0, 1.0);
@@ -112,7 +105,7 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   action_size_ = static_cast<int>(action_joint_.size());
   observation_size_ = 2 * n + kSensorExtras + (s.task == Task::kWalkResidual ? n + kEngineExtras : 0) +
                       (step_actions_ > 0 ? kStepExtras : 0);
-  episode_ticks_ = std::lround(s.episode_seconds / spec_.world.physics.step_s);
+  episode_ticks_ = std::lround(s.episode_seconds / loop::kControlPeriodS);
   for (int i = 0; i < n; ++i) {
     const sim::JointSpec& joint = model.joints[model.actuated_joints[i]];
     const bool limited = joint.type == sim::JointType::kRevolute;
@@ -125,13 +118,9 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
     action_high_.push_back(s.task == Task::kWalkResidual ? 1.0f : static_cast<float>(joint_upper_rad_[i]));
   }
   // A world from the start, so that world(), render and info work before the first Reset().
-  world_ = std::make_unique<sim::World>(spec_.model, spec_.world, 0);
-  world_seed_ = 0;
-  built_state_ = world_->SaveState();
+  backend_.BuildWorld(0);
   out_.q_target.assign(n, 0.0);
   out_.joint_velocity_radps.assign(n, 0.0);
-  q_target_rad_.assign(n, 0.0);
-  velocity_radps_.assign(n, 0.0);
 }
 
 std::vector<std::string> WalkEnv::ObservationNames() const {
@@ -157,34 +146,14 @@ std::vector<std::string> WalkEnv::ObservationNames() const {
 void WalkEnv::Reset(std::optional<uint64_t> seed, float* obs) {
   if (seed) seed_stream_ = *seed;
   const uint64_t episode_seed = seed ? *seed : NextSeed(seed_stream_);
-  // The world's sensor noise is seeded at construction: a new seed needs a new world, the same
-  // seed restores the world as built (so the episode repeats exactly), and a world that died
-  // is never reused.
-  if (!world_ || world_seed_ != episode_seed || world_->dead()) {
-    world_ = std::make_unique<sim::World>(spec_.model, spec_.world, episode_seed);
-    world_seed_ = episode_seed;
-    built_state_ = world_->SaveState();
-  } else {
-    world_->RestoreState(built_state_);
-  }
   episode_seed_ = episode_seed;
-  const loop::Scenario& scenario = spec_.scenario;
-  uint64_t beam_rng = episode_seed ^ 0xBEA4BEA4BEA4BEA4ull;
-  sim::BeamPose beam;
-  beam.x_m = scenario.start_x_m + Uniform(beam_rng, scenario.beam_noise_xy_m);
-  beam.y_m = scenario.start_y_m + Uniform(beam_rng, scenario.beam_noise_xy_m);
-  beam.yaw_rad = scenario.start_yaw_rad + Uniform(beam_rng, scenario.beam_noise_yaw_rad);
-  controller_.Reset();
-  servo_.Reset();
-  beam.joint_angle_rad = controller_.InitialPose();
-  world_->Beam(beam);
-  world_->SetJointTargets(beam.joint_angle_rad);
-  out_.q_target = beam.joint_angle_rad;
-  out_.telemetry = loop::ControllerTelemetry{};
-  q_target_rad_ = beam.joint_angle_rad;
-  std::fill(out_.joint_velocity_radps.begin(), out_.joint_velocity_radps.end(), 0.0);
-  std::fill(velocity_radps_.begin(), velocity_radps_.end(), 0.0);
-  x_start_m_ = x_previous_m_ = world_->ground_truth().T_WT.translation().x();
+  // The episode rebuilds the world for a new seed (restores it for the same one), draws the
+  // beam noise, resets the engine and the servo stage and beams the robot.
+  loop::EpisodeOptions options;
+  options.seconds = spec_.settings.episode_seconds;
+  episode_.Reset(episode_seed, options);
+  out_ = episode_.output();
+  x_start_m_ = x_previous_m_ = backend_.truth().T_WT.translation().x();
   distance_x_m_ = 0.0;
   episode_return_ = 0.0;
   tick_ = 0;
@@ -210,14 +179,12 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
     WriteObservation(obs);
     return result;
   }
-  sim::World& world = *world_;
-  const double step_s = spec_.world.physics.step_s;
-  const double t = static_cast<double>(tick_) * step_s;
-  const sim::SensorReadings& sensors = world.sensors();
+  const double step_s = loop::kControlPeriodS;
   double effort = 0.0;
+  std::vector<double>& q_target = episode_.output().q_target;  // what goes to the servo stage
   if (spec_.settings.task == Task::kWalkResidual) {
     const TaskSettings& s = spec_.settings;
-    loop::StepCommand command = spec_.scenario.CommandAt(t);
+    loop::StepCommand command = episode_.Command();
     if (step_actions_ > 0) {
       double a[3];
       for (int k = 0; k < 3; ++k) {
@@ -231,36 +198,34 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
         command.step_theta_rad += s.step_scale_theta_rad * a[2];
       }
     }
-    controller_.Tick(sensors, command, out_);
-    for (int i = 0; i < joint_count_; ++i) q_target_rad_[i] = out_.q_target[i];
+    episode_.Think(command);
+    const loop::ControllerOutput& engine = episode_.output();
+    for (int i = 0; i < joint_count_; ++i) out_.q_target[i] = engine.q_target[i];
+    out_.telemetry = engine.telemetry;
     for (int k = step_actions_; k < action_size_; ++k) {
       const int i = action_joint_[k];
       const double a = std::clamp(static_cast<double>(action[k]), -1.0, 1.0);
       effort += a * a;
-      q_target_rad_[i] = std::clamp(out_.q_target[i] + spec_.settings.residual_scale_rad * a, joint_lower_rad_[i],
-                                    joint_upper_rad_[i]);
+      q_target[i] = std::clamp(out_.q_target[i] + spec_.settings.residual_scale_rad * a, joint_lower_rad_[i],
+                               joint_upper_rad_[i]);
     }
     effort /= action_size_;
   } else {
     for (int i = 0; i < action_size_; ++i)
-      q_target_rad_[i] = std::clamp(static_cast<double>(action[i]), joint_lower_rad_[i], joint_upper_rad_[i]);
+      q_target[i] = std::clamp(static_cast<double>(action[i]), joint_lower_rad_[i], joint_upper_rad_[i]);
   }
-  servo_.Compute(sensors.joint_angle_rad, q_target_rad_, velocity_radps_);
+  episode_.Act();  // the servo stage, the scenario's pushes, one step
+  result.status = episode_.status();
+  ++tick_;
   if (spec_.settings.task == Task::kWalkDirect)
     for (int i = 0; i < joint_count_; ++i) {
-      const double v = velocity_radps_[i] / velocity_limit_radps_[i];
+      const double v = episode_.velocities()[i] / velocity_limit_radps_[i];
       effort += v * v / joint_count_;
     }
-  world.SetJointTargets(q_target_rad_);
-  world.SetJointVelocityCommands(velocity_radps_);
-  for (const loop::Push& push : spec_.scenario.pushes)
-    if (t + 1e-9 >= push.at_s && t + 1e-9 < push.at_s + push.duration_s) world.ApplyTorsoForce(push.force_n);
-  result.status = world.Step();
-  ++tick_;
 
-  const double x = world.ground_truth().T_WT.translation().x();
+  const double x = backend_.truth().T_WT.translation().x();
   const bool dead = result.status == sim::StepStatus::kNonFinite || result.status == sim::StepStatus::kOdeError;
-  fell_ = world.fallen() || dead;
+  fell_ = backend_.fallen() || dead;
   const double dx = dead ? 0.0 : x - x_previous_m_;
   x_previous_m_ = dead ? x_previous_m_ : x;
   distance_x_m_ += dx;
@@ -274,7 +239,7 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
 }
 
 void WalkEnv::WriteObservation(float* obs) const {
-  const sim::SensorReadings& s = world_->sensors();
+  const sim::SensorReadings& s = backend_.sensors();
   const int n = joint_count_;
   float* o = obs;
   // A dead world's perception may hold NaN: the observation stays finite (zeros there).
@@ -286,7 +251,7 @@ void WalkEnv::WriteObservation(float* obs) const {
   for (int side = 0; side < 2; ++side) put(s.feet[side].in_contact ? 1.0 : 0.0);
   for (int side = 0; side < 2; ++side) put(s.feet[side].force_F.z());
   // A clock at the gait's period (two single supports), for policies without memory.
-  const double step_s = spec_.world.physics.step_s;
+  const double step_s = loop::kControlPeriodS;
   const double period_s = 2.0 * (spec_.params.t_ss_s + spec_.params.t_ds_s);
   const double t = static_cast<double>(tick_) * step_s;
   put(std::sin(2.0 * M_PI * t / period_s));

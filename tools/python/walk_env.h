@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/agent_servo.h"
 #include "sim/world.h"
+#include "tools/loop/episode.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/scenario.h"
 
@@ -95,6 +95,8 @@ class WalkEnv {
  public:
   // Throws std::invalid_argument for bad settings or a model without the Nao joints.
   explicit WalkEnv(const EnvSpec& spec);
+  WalkEnv(const WalkEnv&) = delete;  // its episode refers to its own members
+  WalkEnv& operator=(const WalkEnv&) = delete;
 
   int observation_size() const { return observation_size_; }
   int action_size() const { return action_size_; }
@@ -129,7 +131,7 @@ class WalkEnv {
   double episode_return() const { return episode_return_; }
   // Torso x displacement since the episode's start (m), up to the fall if it fell.
   double distance_x_m() const { return distance_x_m_; }
-  const sim::World& world() const { return *world_; }
+  const sim::World& world() const { return *backend_.world(); }
   const loop::ControllerOutput& controller_output() const { return out_; }
   const EnvSpec& spec() const { return spec_; }
 
@@ -146,14 +148,10 @@ class WalkEnv {
   long episode_ticks_ = 0;
   std::vector<float> action_low_, action_high_;
   std::vector<double> joint_lower_rad_, joint_upper_rad_, velocity_limit_radps_;
-  std::unique_ptr<sim::World> world_;
-  std::optional<uint64_t> world_seed_;
-  sim::WorldState built_state_;  // world_ as constructed, for a reset with the same seed
+  loop::WorldBackend backend_;
   loop::PaperWalkController controller_;
-  sim::AgentServo servo_;
-  loop::ControllerOutput out_;          // the engine's targets (residual) before the offsets
-  std::vector<double> q_target_rad_;    // what goes to the servo
-  std::vector<double> velocity_radps_;  // what the servo sends
+  loop::Episode episode_;       // the loop: world, beam noise, servo stage, pushes
+  loop::ControllerOutput out_;  // the engine's reply, before the residual's offsets
   uint64_t seed_stream_ = 0;
   uint64_t episode_seed_ = 0;
   int tick_ = 0;

@@ -1,0 +1,65 @@
+#include "tools/loop/controller_registry.h"
+
+#include <map>
+#include <stdexcept>
+
+#include "tools/loop/paper_controller.h"
+
+namespace naowalk::loop {
+namespace {
+
+// Holds the paper engine's stand pose with the walk parameters' servo; ignores the command.
+class StandController : public Controller {
+ public:
+  StandController(const sim::RobotModel& model, const walk::WalkParams& params)
+      : pose_(PaperWalkController(model, params).InitialPose()),
+        servo_{params.servo_kp_per_s, params.servo_latency_compensation} {}
+  std::vector<double> InitialPose() const override { return pose_; }
+  void Reset() override {}
+  void Tick(const sim::SensorReadings&, const StepCommand&, ControllerOutput& out) override {
+    for (size_t i = 0; i < pose_.size(); ++i) out.q_target[i] = pose_[i];
+    out.telemetry.phase = "stand";
+  }
+  ServoSettings servo() const override { return servo_; }
+
+ private:
+  std::vector<double> pose_;
+  ServoSettings servo_;
+};
+
+std::map<std::string, ControllerFactory>& Registry() {
+  static std::map<std::string, ControllerFactory> registry = {
+      {"paper",
+       [](const sim::RobotModel& model, const walk::WalkParams& params) -> std::unique_ptr<Controller> {
+         return std::make_unique<PaperWalkController>(model, params);
+       }},
+      {"stand",
+       [](const sim::RobotModel& model, const walk::WalkParams& params) -> std::unique_ptr<Controller> {
+         return std::make_unique<StandController>(model, params);
+       }},
+  };
+  return registry;
+}
+
+}  // namespace
+
+std::vector<std::string> ControllerNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, factory] : Registry()) names.push_back(name);
+  return names;
+}
+
+std::unique_ptr<Controller> MakeController(const std::string& name, const sim::RobotModel& model,
+                                           const walk::WalkParams& params) {
+  const auto it = Registry().find(name);
+  if (it == Registry().end()) {
+    std::string known;
+    for (const std::string& n : ControllerNames()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("controller: expected one of " + known + ", got \"" + name + "\"");
+  }
+  return it->second(model, params);
+}
+
+void RegisterController(const std::string& name, ControllerFactory factory) { Registry()[name] = std::move(factory); }
+
+}  // namespace naowalk::loop
