@@ -127,6 +127,7 @@ expect_error "naowalk walk: --camera: expected one of follow, side, fixed" \
   walk --scenario forward --video "$tmp/v.mp4" --camera top
 mkdir -p "$tmp/used" && : >"$tmp/used/history.csv"
 expect_error "pass --resume to continue that run" optimize --scenario forward --out "$tmp/used" --generations 1
+expect_error "--controller: expected one of paper, stand, got \"moonwalk\"" walk --scenario forward --controller moonwalk
 # An unknown key names the nearest key first.
 printf 'stp_x_m: 0.05\n' > "$tmp/typo.yaml"
 expect_error "stp_x_m: expected a known key, got unknown key \"stp_x_m\"; did you mean step_x_m? (the other keys:" \

@@ -45,7 +45,8 @@ void WriteAgentConfig(const std::string& log_path, const agent::AgentOptions& o,
 
 CommandLine AgentCommandLine() {
   CommandLine c("agent", "--scenario NAME [options]",
-                "Plays one robot on an rcssserver3d 0.7.x with the paper's controller (sync mode; see docs/agent.md).");
+                "Plays one robot on an rcssserver3d 0.7.x with a controller (sync mode; see docs/agent.md in the data "
+                "directory).");
   c.AddText("scenario", "NAME", ScenarioHelp("the scenario to walk (its start is the beam, its commands the walk):"))
       .Required("a scenario name (forward, omni, ...)")
       .AddText("params", "F", "walk parameters YAML (default: the scenario's params:)")
@@ -57,6 +58,7 @@ CommandLine AgentCommandLine() {
       .AddNumber("seconds", "S", "walking time in s (default: the scenario's)", 0.02, 3600.0)
       .AddNumber("settle-s", "S", "time to reach and hold the initial pose after the beam (default 2)", 0.0, 60.0)
       .AddNumber("timeout-s", "S", "longest wait for a server message (default 5)", 0.01, 3600.0);
+  AddControllerOption(c);
   AddWalkOutputOptions(c, /*agent=*/true);
   c.AddText("json", "OUT", "the summary as JSON (- for standard output)")
       .AddFlag("quiet", "no progress on standard error");
@@ -87,7 +89,7 @@ int RunAgent(const CommandLine& a) {
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
   const std::string map_path = DataPath("models/nao_joint_map.csv");
   const std::vector<agent::AgentJoint> joints = agent::MapJoints(*model, loop::LoadJointMap(map_path), map_path);
-  loop::PaperWalkController controller(*model, params);
+  const std::unique_ptr<loop::Controller> controller = ControllerOption(a, *model, params);
 
   WalkOutputs outputs(a, *model, options.seconds);  // --log, checked before connecting
   WriteAgentConfig(a.String("log", ""), options, scenario, params, options.seconds);
@@ -105,7 +107,7 @@ int RunAgent(const CommandLine& a) {
   };
   const auto start = std::chrono::steady_clock::now();
   const agent::AgentResult result =
-      agent::RunAgent(*model, joints, loop::ResolveParamsSteps(scenario, params), controller, options);
+      agent::RunAgent(*model, joints, loop::ResolveParamsSteps(scenario, params), *controller, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();
 

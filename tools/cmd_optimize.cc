@@ -68,6 +68,7 @@ CommandLine OptimizeCommandLine() {
       .AddText("params", "F", "base walk parameters YAML (default: the scenario's)")
       .AddText("noise", "F", "noise of every evaluation (default configs/noise_ga.yaml)")
       .AddNumber("seconds", "S", "simulated time per evaluation in s (default: the scenario's)", 0.02, 3600.0);
+  AddControllerOption(c);
   AddTimingOption(c);
   c.AddFlag("resume", "continue the run in DIR from its checkpoint")
       .AddFlag("mpi", "split every generation over MPI ranks (builds with MPI)")
@@ -126,6 +127,8 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
   problem.base_params = base_params;
   problem.gene_names = tuning::GeneNames(config);
   problem.seconds = seconds;
+  problem.controller = a.String("controller", "paper");
+  ControllerOption(a, *problem.model, base_params);  // a controller that refuses the start set fails here, not silently
   const optimize::EvaluatorFactory factory = tuning::MakeWalkEvaluatorFactory(problem);
 
   // The MPI session is declared first so that it finalises after the evaluator is gone.

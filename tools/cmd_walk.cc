@@ -28,6 +28,7 @@ CommandLine WalkCommandLine() {
       .AddText("noise", "F", "sensor and start-pose noise YAML, a path or a name in configs/ (e.g. noise_ga.yaml)")
       .AddText("config", "F",
                "world YAML, a path or a name in configs/: physics, servos, sensors (default: world.yaml's values)");
+  AddControllerOption(c);
   AddTimingOption(c);
   AddWalkOutputOptions(c, /*agent=*/false);
   c.AddFlag("quiet", "no progress on standard error");
@@ -56,7 +57,7 @@ int RunWalk(const CommandLine& a) {
   common::Progress progress(a.Flag("quiet"));
 
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
-  loop::PaperWalkController controller(*model, params);
+  const std::unique_ptr<loop::Controller> controller = ControllerOption(a, *model, params);
   loop::ClosedLoop closed_loop(model, world_config);
 
   WalkOutputs outputs(a, *model, options.seconds);  // log, golden/check, video, frame
@@ -74,7 +75,7 @@ int RunWalk(const CommandLine& a) {
     }
   };
   const auto start = std::chrono::steady_clock::now();
-  const loop::RunSummary r = closed_loop.Run(loop::ResolveParamsSteps(run_scenario, params), controller, options);
+  const loop::RunSummary r = closed_loop.Run(loop::ResolveParamsSteps(run_scenario, params), *controller, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();
 

@@ -5,6 +5,7 @@
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/data_dir.h"
+#include "tools/loop/controller_registry.h"
 #include "tools/loop/scenario.h"
 
 namespace naowalk::cli {
@@ -68,6 +69,18 @@ std::string ScenarioHelp(const std::string& lead) {
   } catch (const std::exception&) {  // no data directory: the help still prints
   }
   return lead + " " + names + "or a scenario YAML file";
+}
+
+void AddControllerOption(CommandLine& c) {
+  std::string names;
+  for (const std::string& name : loop::ControllerNames()) names += (names.empty() ? "" : ", ") + name;
+  c.AddChoice("controller", "NAME", "the controller that walks: " + names + " (default paper, the paper's engine)",
+              loop::ControllerNames());
+}
+
+std::unique_ptr<loop::Controller> ControllerOption(const CommandLine& a, const sim::RobotModel& model,
+                                                   const walk::WalkParams& params) {
+  return loop::MakeController(a.String("controller", "paper"), model, params);
 }
 
 void AddTimingOption(CommandLine& c) {

@@ -6,11 +6,14 @@
 
 #include <cstdio>
 #include <initializer_list>
+#include <memory>
 #include <string>
 
 #include "sim/world_config.h"
 #include "tools/common/command_line.h"
 #include "tools/common/summary.h"
+#include "tools/loop/controller.h"
+#include "walk/walk_params.h"
 
 namespace naowalk::cli {
 
@@ -40,6 +43,12 @@ std::string DataPath(const std::string& relative);
 std::string ConfigOption(const CommandLine& a, const std::string& option, const std::string& fallback = "");
 // The help of --scenario: `lead`, the shipped scenario names, then "or a scenario YAML file".
 std::string ScenarioHelp(const std::string& lead);
+// Declares --controller NAME (loop::ControllerNames(), default paper).
+void AddControllerOption(CommandLine& c);
+// The --controller's controller for the model and walk parameters; an unknown name is a
+// UsageError naming the option.
+std::unique_ptr<loop::Controller> ControllerOption(const CommandLine& a, const sim::RobotModel& model,
+                                                   const walk::WalkParams& params);
 // Declares --timing simspark|ideal, with its help.
 void AddTimingOption(CommandLine& c);
 // --timing, when given, overrides the world's agent timing (sim::Timing).

@@ -105,6 +105,18 @@ def test_run_scenario_returns_the_cli_json_key_for_key_and_digit_for_digit():
     assert got["status"] == "ok" and isinstance(got["progress"], float) and len(got["trajectory_hash"]) == 16
 
 
+def test_run_scenario_takes_a_controller_by_name_as_the_cli_does():
+    assert {"paper", "stand"} <= set(naowalk.controller_names())
+    cli = subprocess.run([os.environ["NAOWALK_CLI"], "walk", "--scenario", "stand", "--seconds", "1",
+                          "--controller", "stand", "--quiet", "--json", "-"], check=True, capture_output=True,
+                         text=True)
+    got = naowalk.run_scenario("stand", controller="stand", seconds=1.0)
+    assert got["trajectory_hash"] == json.loads(cli.stdout)["trajectory_hash"]
+    assert got["trajectory_hash"] != naowalk.run_scenario("stand", seconds=1.0)["trajectory_hash"]
+    with pytest.raises(ValueError, match='controller: expected one of .*paper.*, got "moonwalk"'):
+        naowalk.run_scenario("stand", controller="moonwalk", seconds=0.1)
+
+
 def test_version_is_the_cli_version():
     cli = subprocess.run([os.environ["NAOWALK_CLI"], "--version"], check=True, capture_output=True, text=True)
     assert cli.stdout == "naowalk %s\n" % naowalk.__version__

@@ -32,6 +32,7 @@ target_compile_definitions(push_recovery PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_S
 naowalk_add_test(loop_golden_run_test SOURCES golden_run_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_robot_description_test SOURCES robot_description_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_fork_test SOURCES fork_test.cc LIBS naowalk_loop)
+naowalk_add_test(loop_episode_test SOURCES episode_test.cc LIBS naowalk_loop)
 # The run log written, read back and drawn the same both ways (with the renderer: the HUD text too).
 naowalk_add_test(loop_run_log_test SOURCES run_log_test.cc LIBS naowalk_loop naowalk_common)
 if(TARGET loop_run_log_test AND TARGET naowalk_render)

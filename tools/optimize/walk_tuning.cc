@@ -4,7 +4,8 @@
 #include <stdexcept>
 
 #include "tools/common/summary.h"
-#include "tools/loop/paper_controller.h"
+#include "tools/loop/controller_registry.h"
+#include "tools/loop/walk_params_file.h"
 
 namespace naowalk::tuning {
 
@@ -53,10 +54,10 @@ optimize::EvaluationResult EvaluateWalk(const WalkProblem& problem, loop::Closed
                                         const std::vector<double>& genome, uint64_t evaluation_seed) {
   // A controller per candidate: its constructor validates the parameters too.
   const walk::WalkParams params = WithGenome(problem.base_params, problem.gene_names, genome);
-  std::unique_ptr<loop::PaperWalkController> controller;
+  std::unique_ptr<loop::Controller> controller;
   try {
     params.Validate();
-    controller = std::make_unique<loop::PaperWalkController>(*problem.model, params);
+    controller = loop::MakeController(problem.controller, *problem.model, params);
   } catch (const std::exception&) {
     return optimize::EvaluationResult{kInvalidFitness, std::vector<double>(MetricNames().size(), 0.0)};
   }

@@ -64,6 +64,8 @@ struct WalkProblem {
   walk::WalkParams base_params;
   std::vector<std::string> gene_names;
   double seconds = 0.0;  // simulated time per evaluation (s); a fall ends it earlier
+  // The controller that walks each candidate's parameters, by name (loop::MakeController).
+  std::string controller = "paper";
 };
 
 // Evaluates one genome on `closed_loop` (a world built for problem.model and problem.world),

@@ -23,6 +23,7 @@
 #include "sim/agent_servo.h"
 #include "sim/world.h"
 #include "tools/loop/closed_loop.h"
+#include "tools/loop/controller_registry.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/run_report.h"
 #include "tools/loop/scenario.h"
@@ -427,10 +428,11 @@ PYBIND11_MODULE(_core, m) {
         const loop::Scenario resolved = loop::ResolveParamsSteps(scenario, params);
         loop::RunSummary summary;
         const auto start = std::chrono::steady_clock::now();
-        if (controller.is_none()) {
-          loop::PaperWalkController paper(*model, params);
+        if (controller.is_none() || py::isinstance<py::str>(controller)) {
+          const std::string name = controller.is_none() ? "paper" : controller.cast<std::string>();
+          const std::unique_ptr<loop::Controller> named = loop::MakeController(name, *model, params);
           py::gil_scoped_release release;
-          summary = closed_loop.Run(resolved, paper, options);
+          summary = closed_loop.Run(resolved, *named, options);
         } else {
           PythonController python(controller, *model, params);
           py::gil_scoped_release release;
@@ -441,9 +443,10 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("model"), py::arg("config"), py::arg("scenario"), py::arg("params"), py::arg("controller") = py::none(),
       py::arg("seed") = 1, py::arg("seconds") = -1.0,
-      "Runs a scenario closed loop (tools/loop/closed_loop.h) with the paper's controller (controller=None)\n"
-      "or a Python object with tick(sensors, command) -> joint targets; returns the summary dict. Releases\n"
-      "the GIL (the Python controller takes it for each tick).");
+      "Runs a scenario closed loop (tools/loop/closed_loop.h) with a named controller (None: \"paper\";\n"
+      "naowalk.controller_names()) or a Python object with tick(sensors, command) -> joint targets; returns\n"
+      "the summary dict. Releases the GIL (the Python controller takes it for each tick).");
+  m.def("controller_names", &loop::ControllerNames, "The controllers run_scenario takes by name.");
 
   py::class_<envs::TaskSettings>(m, "TaskSettings")
       .def(py::init<>())

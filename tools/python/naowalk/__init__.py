@@ -18,11 +18,11 @@ import os as _os
 
 from . import _core
 from ._core import (AgentServo, ConfigError, ModelError, RobotModel, WalkParams, WorldConfig,  # noqa: F401
-                    WorldState, __version__, has_renderer)
+                    WorldState, __version__, controller_names, has_renderer)
 
 __all__ = ["World", "Env", "VectorEnv", "run_scenario", "load_robot", "load_world_config", "load_walk_params",
            "load_scenario", "data_dir", "ConfigError", "ModelError", "AgentServo", "WorldState",
-           "has_renderer"]
+           "controller_names", "has_renderer"]
 
 
 def _find_data_dir():
@@ -121,9 +121,9 @@ def run_scenario(scenario="forward", controller=None, params=None, robot=None, c
                  seconds=-1.0, timing=None):
     """Runs a scenario closed loop in C++ and returns its summary dict (as `naowalk walk --json`).
 
-    controller: None for the paper's engine, or an object with tick(sensors, command) -> joint
-    targets (rad, model order) and optional initial_pose() and reset(); its targets go through the
-    agent-side servo. command is the loop's StepCommand as a dict: walk (bool), step_x_m, step_y_m,
+    controller: a name of naowalk.controller_names() ("paper", the default with None, or "stand"),
+    or an object with tick(sensors, command) -> joint targets (rad, model order) and optional
+    initial_pose() and reset(); its targets go through the loop's servo stage, as the paper's do. command is the loop's StepCommand as a dict: walk (bool), step_x_m, step_y_m,
     step_theta_rad (the body displacement per step, m, m, rad), a scenario's `params` steps taken
     from params. params: walk parameters (default: the scenario's `params:`). robot: defaults to
     the params' robot_type. noise: e.g. "noise_ga.yaml". Releases the GIL while it runs.
