@@ -94,6 +94,9 @@ if (cd "$tmp/elsewhere" && "$naowalk" walk --scenario forward --params walk_forw
       --config world.yaml --seconds 0.1 --quiet --log l.csv >/dev/null 2>"$tmp/err"); then
   grep -q "noise_ga" "$tmp/err" && fail "bare names: $(cat "$tmp/err")"
   pass "walk --params walk_forward_ga.yaml --noise noise_ga --config world.yaml from another directory"
+  # The effective configuration records the run as it ran: --seconds, not the scenario's 10 s.
+  grep -qx "seconds: 0.1" "$tmp/elsewhere/l.csv.config.yaml" && grep -qx "controller: paper" "$tmp/elsewhere/l.csv.config.yaml" ||
+    fail "the effective configuration does not record seconds: 0.1 and the controller"
 else
   fail "bare config names from another directory: $(cat "$tmp/err")"
 fi

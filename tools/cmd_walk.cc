@@ -61,7 +61,8 @@ int RunWalk(const CommandLine& a) {
   loop::ClosedLoop closed_loop(model, world_config);
 
   WalkOutputs outputs(a, *model, options.seconds);  // log, golden/check, video, frame
-  outputs.WriteEffectiveConfig(run_scenario, params, world_config, noise, options.seed);
+  outputs.WriteEffectiveConfig(run_scenario, options.seconds, a.String("controller", "paper"), params, world_config,
+                               noise, options.seed);
   // Progress: ten updates of the line on a terminal, one line per simulated second in a log.
   const double progress_every_s = progress.terminal() ? options.seconds / 10.0 : 1.0;
   double next_progress_s = progress_every_s;

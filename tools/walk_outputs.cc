@@ -103,14 +103,18 @@ WalkOutputs::WalkOutputs(const common::CommandLine& a, const sim::RobotModel& mo
 
 WalkOutputs::~WalkOutputs() = default;
 
-void WalkOutputs::WriteEffectiveConfig(const loop::Scenario& scenario, const walk::WalkParams& params,
-                                       const sim::WorldConfig& world, const loop::NoiseConfig& noise, uint64_t seed) {
+void WalkOutputs::WriteEffectiveConfig(const loop::Scenario& scenario, double seconds, const std::string& controller,
+                                       const walk::WalkParams& params, const sim::WorldConfig& world,
+                                       const loop::NoiseConfig& noise, uint64_t seed) {
   std::string first;
   for (const std::string* p : {&log_path_, &golden_path_, &video_path_, &frame_path_})
     if (first.empty() && !p->empty()) first = *p;
   if (first.empty()) return;
   sim::YamlWriter w;
-  w.Key("seed", static_cast<unsigned long long>(seed)).Key("scenario", scenario.name).Key("seconds", scenario.seconds);
+  w.Key("seed", static_cast<unsigned long long>(seed))
+      .Key("scenario", scenario.name)
+      .Key("seconds", seconds)
+      .Key("controller", controller);
   w.BeginMap("start")
       .Key("x_m", scenario.start_x_m)
       .Key("y_m", scenario.start_y_m)

@@ -29,9 +29,11 @@ class WalkOutputs {
   WalkOutputs(const common::CommandLine& args, const sim::RobotModel& model, double seconds);
   ~WalkOutputs();
 
-  // Writes <first output>.config.yaml: scenario, walk params, world, noise and seed.
-  void WriteEffectiveConfig(const loop::Scenario& scenario, const walk::WalkParams& params,
-                            const sim::WorldConfig& world, const loop::NoiseConfig& noise, uint64_t seed);
+  // Writes <first output>.config.yaml: seed, scenario, the seconds run, the controller, walk
+  // params, world and noise.
+  void WriteEffectiveConfig(const loop::Scenario& scenario, double seconds, const std::string& controller,
+                            const walk::WalkParams& params, const sim::WorldConfig& world,
+                            const loop::NoiseConfig& noise, uint64_t seed);
   void OnTick(const loop::TickView& view);
   // Writes the files and says so on `text_out`; returns the exit status (3 if --check found a
   // difference).
