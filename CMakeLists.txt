@@ -43,7 +43,7 @@ if(NAOWALK_BUILD_TESTS)
   include(GoogleTest)
   # House style: every C++ file as the root .clang-format lays it out (skipped, not failed, with
   # a clang-format other than Debian 12's 14).
-  add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
+  add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/scripts/check_format.sh)
   set_tests_properties(format_check PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 if(NAOWALK_BUILD_BENCHMARKS)
@@ -77,8 +77,8 @@ if(NOT DEFINED NAOWALK_OPTIMIZE_HAVE_MPI)
   set(NAOWALK_OPTIMIZE_HAVE_MPI OFF)
 endif()
 include(GNUInstallDirs)
-set(naowalk_installed_scripts tools/plot.py tools/validate_walk.sh tools/pick_robust_genome.py
-    tools/joint_saturation.py tools/sample_efficiency.py)
+set(naowalk_installed_scripts tools/scripts/plot.py tools/scripts/validate_walk.sh tools/scripts/pick_robust_genome.py
+    tools/scripts/joint_saturation.py tools/scripts/sample_efficiency.py)
 list(TRANSFORM naowalk_installed_scripts PREPEND ${PROJECT_SOURCE_DIR}/)
 include(CMakePackageConfigHelpers)
 set(naowalk_installed_libraries naowalk_config naowalk_geometry naowalk_sensor_model naowalk_sim naowalk_walk
@@ -101,9 +101,9 @@ foreach(dir ${naowalk_installed_headers})
 endforeach()
 install(DIRECTORY models configs DESTINATION ${CMAKE_INSTALL_DATADIR}/naowalk)
 # The documents the help names (docs/agent.md, ...) and the scripts that work on naowalk's
-# outputs, beside the data: <prefix>/share/naowalk/{docs,tools}.
+# outputs, beside the data: <prefix>/share/naowalk/{docs,tools/scripts}.
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DATADIR}/naowalk FILES_MATCHING PATTERN "*.md")
-install(PROGRAMS ${naowalk_installed_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/naowalk/tools)
+install(PROGRAMS ${naowalk_installed_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/naowalk/tools/scripts)
 install(EXPORT naowalkTargets NAMESPACE naowalk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/naowalk)
 configure_package_config_file(cmake/naowalkConfig.cmake.in ${PROJECT_BINARY_DIR}/naowalkConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/naowalk)

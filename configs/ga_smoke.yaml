@@ -1,5 +1,5 @@
 # Smoke-test size of configs/ga_forward.yaml (same bounds): 6 candidates x 3 generations x 3
-# evaluations, for the CLI tests (tools/optimize_cli_test.sh) and quick checks.
+# evaluations, for the CLI tests (tools/scripts/optimize_cli_test.sh) and quick checks.
 algorithm: ga
 population: 6
 generations: 3

@@ -1,6 +1,6 @@
-# Omnidirectional speed map, backward: tools/speed_map.sh tune (configs/map/ga_backward.yaml, then the
-# most robust per-generation best, tools/pick_robust_genome.py), in SimSpark's timing;
-# validated by tools/speed_map.sh validate.
+# Omnidirectional speed map, backward: tools/scripts/speed_map.sh tune (configs/map/ga_backward.yaml, then the
+# most robust per-generation best, tools/scripts/pick_robust_genome.py), in SimSpark's timing;
+# validated by tools/scripts/speed_map.sh validate.
 t_ds_s: 0
 z0_torso_m: 0.355
 foot_separation_m: 0.11

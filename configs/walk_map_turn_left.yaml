@@ -1,5 +1,5 @@
-# Omnidirectional speed map, turn left: tools/speed_map.sh tune (configs/map/ga_turn_left.yaml), generation 16's
-# best: of the per-generation bests without a fall on seeds 3001-3020 (tools/pick_robust_genome.py),
+# Omnidirectional speed map, turn left: tools/scripts/speed_map.sh tune (configs/map/ga_turn_left.yaml), generation 16's
+# best: of the per-generation bests without a fall on seeds 3001-3020 (tools/scripts/pick_robust_genome.py),
 # the fastest without a fall on seeds 5001-5020 (the first pick fell in validation; README).
 t_ds_s: 0
 z0_torso_m: 0.355

@@ -47,7 +47,7 @@ if(NAOWALK_BUILD_TESTS)
   find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(CHECK_URDF AND PYTHON3)
     add_test(NAME sim_models_check_urdf_and_generator
-             COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_models.sh
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tools/scripts/check_models.sh
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endif()
 endif()

@@ -60,7 +60,7 @@ whole_csv "$dir/forward.csv" || fail "forward: ragged log"
 timeout 60 "$naowalk" walk --scenario forward --seconds 0.1 --quiet --log "$dir/walk.csv" >/dev/null ||
   fail "naowalk walk failed"
 [ "$(head -1 "$dir/walk.csv")" = "$(head -1 "$dir/forward.csv")" ] || fail "forward: log header differs from naowalk walk's"
-# naowalk render draws it (when built with the renderer) and tools/plot.py plots it (with matplotlib).
+# naowalk render draws it (when built with the renderer) and tools/scripts/plot.py plots it (with matplotlib).
 render_out=$(timeout 120 "$naowalk" render --log "$dir/forward.csv" --frame 5 "$dir/frame.png" --quiet 2>&1)
 if [ $? -eq 0 ]; then
   [ -s "$dir/frame.png" ] || fail "render: no frame"
@@ -68,7 +68,7 @@ elif ! grep -q "without the renderer" <<<"$render_out"; then
   fail "render --log of an agent run: $render_out"
 fi
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
-  /usr/bin/python3 "$root/tools/plot.py" walk --csv "$dir/forward.csv" --out-prefix "$dir/plot" >/dev/null 2>"$dir/plot.err" ||
+  /usr/bin/python3 "$root/tools/scripts/plot.py" walk --csv "$dir/forward.csv" --out-prefix "$dir/plot" >/dev/null 2>"$dir/plot.err" ||
     fail "plot.py walk on an agent log: $(cat "$dir/plot.err")"
 fi
 

@@ -41,10 +41,10 @@ grep -q '"fell": false' walk.json
 # installed naowalk and its configs (a bare name resolves in configs/).
 share=$prefix/share/naowalk
 test -f "$share/docs/agent.md" && test -f "$share/docs/architecture.md"
-run_isolated "$share/tools/validate_walk.sh" walk_forward_ga.yaml forward 1 >validate.txt
+run_isolated "$share/tools/scripts/validate_walk.sh" walk_forward_ga.yaml forward 1 >validate.txt
 grep -q "^falls: 0" validate.txt && grep -q "^seeds: 1" validate.txt
 "$prefix/bin/naowalk" walk --scenario forward --seconds 1 --quiet --log walk.csv >/dev/null
-run_isolated /usr/bin/python3 "$share/tools/plot.py" walk --csv walk.csv --out-prefix walk
+run_isolated /usr/bin/python3 "$share/tools/scripts/plot.py" walk --csv walk.csv --out-prefix walk
 test -s walk_topview.png
 grep -q "$share" <<<"$("$prefix/bin/naowalk" --help)"
 python_dir=$(find "$prefix/lib" -path '*/dist-packages/naowalk' -type d | head -1)

@@ -68,7 +68,7 @@ TEST(ScenarioTest, ForwardIsFastAndStraight) {
 
 // configs/walk_forward_ga.yaml, the GA's result in SimSpark's timing (README): without noise,
 // and on three noise seeds of the GA's noise, it walks without falling, faster than the
-// hand-tuned set; the README's figures come from 20 fresh seeds (tools/validate_walk.sh).
+// hand-tuned set; the README's figures come from 20 fresh seeds (tools/scripts/validate_walk.sh).
 TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
   LoadedScenario r = Load("forward");
   r.params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");
@@ -88,7 +88,7 @@ TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
   }
 }
 
-// The omnidirectional speed map's sets (README, tools/speed_map.sh validate: 20 fresh seeds
+// The omnidirectional speed map's sets (README, tools/scripts/speed_map.sh validate: 20 fresh seeds
 // each, no fall) walk their direction on two of those noise seeds without falling, at 85% or
 // more of the README's mean speed along the objective (m/s, rad/s for the turn).
 TEST(ScenarioTest, SpeedMapSetsWalkTheirDirection) {

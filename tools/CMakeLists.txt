@@ -3,7 +3,7 @@
 find_package(CLI11 2.1 CONFIG QUIET)
 if(NOT CLI11_FOUND)
   message(FATAL_ERROR "naowalk needs CLI11 2.1 or later for its command line (CLI/CLI.hpp): on Debian 12 "
-                      "run tools/install_deps.sh or apt-get install libcli11-dev")
+                      "run tools/scripts/install_deps.sh or apt-get install libcli11-dev")
 endif()
 add_library(naowalk_common
   common/atomic_file.cc
@@ -21,16 +21,18 @@ naowalk_add_test(common_summary_test SOURCES common/summary_test.cc LIBS naowalk
 naowalk_add_test(common_data_dir_test SOURCES common/data_dir_test.cc LIBS naowalk_common)
 naowalk_add_test(common_command_line_test SOURCES common/command_line_test.cc LIBS naowalk_common)
 
+# The CLI's sources are in cli/: one cmd_<command>.cc per command, what they share
+# (command_support.cc, walk_outputs.cc) and main (naowalk.cc).
 add_executable(naowalk
-  naowalk.cc
-  cmd_model_stand.cc
-  cmd_render.cc
-  cmd_walk.cc
-  cmd_lqg.cc
-  cmd_optimize.cc
-  cmd_agent.cc
-  command_support.cc
-  walk_outputs.cc
+  cli/naowalk.cc
+  cli/cmd_model_stand.cc
+  cli/cmd_render.cc
+  cli/cmd_walk.cc
+  cli/cmd_lqg.cc
+  cli/cmd_optimize.cc
+  cli/cmd_agent.cc
+  cli/command_support.cc
+  cli/walk_outputs.cc
 )
 # The CLI finds its data at <exe>/../share/naowalk (tools/common/data_dir.h): installed, that is
 # <prefix>/share/naowalk; in the build tree, build/share/naowalk linking to the source tree.
@@ -58,7 +60,7 @@ if(NAOWALK_BUILD_TESTS)
       set(name naowalk_optimize_cli_${case}_test)
     endif()
     add_test(NAME ${name}
-      COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_cli_test.sh $<TARGET_FILE:naowalk>
+      COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/optimize_cli_test.sh $<TARGET_FILE:naowalk>
         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test_${case} ${case})
     set_tests_properties(${name} PROPERTIES TIMEOUT 600)
   endforeach()

@@ -5,8 +5,8 @@
 # (tools/test.sh installs and builds the rest: tests, benchmarks, the Python module.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/install_deps.sh demo
-tools/build.sh --demo
+tools/scripts/install_deps.sh demo
+tools/scripts/build.sh --demo
 SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 $SUDO cmake --install build >build/install.log 2>&1 || { cat build/install.log >&2; exit 1; }
 echo "naowalk: installed to $(sed -n 's/^CMAKE_INSTALL_PREFIX:PATH=//p' build/CMakeCache.txt) (log: build/install.log)" >&2

@@ -1,4 +1,4 @@
-# Omnidirectional speed map (README, tools/speed_map.sh): GA for the fastest stable walk
+# Omnidirectional speed map (README, tools/scripts/speed_map.sh): GA for the fastest stable walk
 # backward in SimSpark's timing. 3 noisy walks per candidate, elites re-evaluated with fresh
 # seeds every generation. Genes: the paper's eight, the heading hold and the servo gain.
 algorithm: ga

@@ -1,5 +1,5 @@
 // The per-tick run log: what "naowalk walk --log" and "naowalk agent --log" write, what
-// "naowalk render --log" draws and tools/plot.py walk plots. One schema, its writer, its reader
+// "naowalk render --log" draws and tools/scripts/plot.py walk plots. One schema, its writer, its reader
 // and the overlays drawn from it, so that "walk --video" (live) and "render --log" (afterwards)
 // draw the same overlay for the same tick.
 //

@@ -56,7 +56,7 @@ if(NAOWALK_BUILD_TESTS)
     if(TARGET naowalk)
       add_test(NAME naowalk_optimize_cli_mpi_test
         COMMAND ${CMAKE_COMMAND} -E env MPIEXEC=${MPIEXEC_EXECUTABLE}
-          /bin/bash ${PROJECT_SOURCE_DIR}/tools/optimize_cli_test.sh $<TARGET_FILE:naowalk>
+          /bin/bash ${PROJECT_SOURCE_DIR}/tools/scripts/optimize_cli_test.sh $<TARGET_FILE:naowalk>
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test_mpi mpi)
       set_tests_properties(naowalk_optimize_cli_mpi_test PROPERTIES TIMEOUT 600)
     endif()

@@ -22,7 +22,7 @@ if(Python3_FOUND)
   endif()
 endif()
 if(NOT Python3_FOUND OR NOT pybind11_FOUND OR NOT _numpy_found)
-  message(STATUS "naowalk Python module: skipped (needs python3 with numpy, pybind11-dev: tools/install_deps.sh)")
+  message(STATUS "naowalk Python module: skipped (needs python3 with numpy, pybind11-dev: tools/scripts/install_deps.sh)")
   return()
 endif()
 message(STATUS "naowalk Python module: ${Python3_EXECUTABLE} ${Python3_VERSION}, pybind11 ${pybind11_VERSION}")
@@ -55,7 +55,7 @@ endforeach()
 add_custom_target(naowalk_python_package ALL DEPENDS ${_package_outputs})
 add_dependencies(naowalk_python naowalk_python_package)
 
-# The package, only once its module is built: after building the CLI alone (tools/build.sh
+# The package, only once its module is built: after building the CLI alone (tools/scripts/build.sh
 # --demo), cmake --install installs what was built and no half package or empty folder.
 string(JOIN "\" \"" _package_files ${_package_sources})
 install(CODE "
@@ -65,7 +65,7 @@ install(CODE "
     file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${NAOWALK_PYTHON_INSTALL_DIR}/naowalk\" TYPE FILE
          FILES \"${_package_files}\")
   else()
-    message(STATUS \"naowalk Python module: not built, not installed (tools/build.sh builds it)\")
+    message(STATUS \"naowalk Python module: not built, not installed (tools/scripts/build.sh builds it)\")
   endif()")
 
 set(NAOWALK_PYTHON_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks what `tools/plot.py ga` draws, on the figure itself (save() is intercepted):
+"""Checks what `tools/scripts/plot.py ga` draws, on the figure itself (save() is intercepted):
 the speed view plots the history's best.speed_x_mps, median.speed_x_mps and mean.fell (as %),
 never the fitness with its fall penalty; --fitness and an old history (no speed columns)
 plot best, mean and worst fitness. Usage: python3 plot_ga_test.py (exit 1 on a failure)."""
@@ -15,7 +15,7 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+sys.path.insert(0, os.path.join(ROOT, "tools", "scripts"))
 import plot  # noqa: E402
 
 SPEED = os.path.join(HERE, "ga_history_speed.csv")

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks what `tools/plot.py walk` draws in its top view, on the figure itself (save() is
+"""Checks what `tools/scripts/plot.py walk` draws in its top view, on the figure itself (save() is
 intercepted), for the sample log walk.csv (a real "naowalk walk --log" run, world frame): the
 paths are the log's world-frame columns, each foot is drawn once per stance (not once per row),
 every footprint lies beside the true COM path, and the title says "world frame". Usage:
@@ -13,7 +13,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+sys.path.insert(0, os.path.join(ROOT, "tools", "scripts"))
 import plot  # noqa: E402
 
 WALK = os.path.join(HERE, "walk.csv")

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Runs every tools/plot.py subcommand on the sample CSVs beside this script (and ga on the
+# Runs every tools/scripts/plot.py subcommand on the sample CSVs beside this script (and ga on the
 # committed docs/ga_forward_history.csv) and checks that each PNG exists, is non-empty and
 # starts with the PNG signature; plot_ga_test.py and plot_walk_test.py check what the ga figures
 # and the walk top view plot; then checks that a missing file, a missing column, a bad value
@@ -11,7 +11,7 @@ set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 python=${PYTHON:-/usr/bin/python3}
-plot="$root/tools/plot.py"
+plot="$root/tools/scripts/plot.py"
 out=$(mktemp -d "${TMPDIR:-/tmp}/naowalk_plot_test.XXXXXX")
 trap 'rm -rf "$out"' EXIT INT TERM
 failures=0

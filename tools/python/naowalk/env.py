@@ -126,7 +126,7 @@ class Env(_EnvBase):
                              % (self.render_mode,))
         if not _core.has_renderer:
             raise RuntimeError("naowalk: Env.render: this naowalk was built without the renderer "
-                               "(install OSMesa and libpng: tools/install_deps.sh, then rebuild)")
+                               "(install OSMesa and libpng: tools/scripts/install_deps.sh, then rebuild)")
         if self._renderer is None:
             self._renderer = _core.Renderer(self._render_size[0], self._render_size[1], self._camera)
         info = self._core.info()

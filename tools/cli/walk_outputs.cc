@@ -1,4 +1,4 @@
-#include "tools/walk_outputs.h"
+#include "tools/cli/walk_outputs.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include "sim/input_file.h"
 #include "sim/scene_from_pose.h"
 #include "sim/strict_yaml.h"
-#include "tools/commands.h"
+#include "tools/cli/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/summary.h"
 #ifdef NAOWALK_HAVE_RENDER
@@ -31,9 +31,9 @@ struct WalkOutputs::Video {
 };
 
 void AddWalkOutputOptions(common::CommandLine& c, bool agent) {
-  c.AddText(
-      "log", "OUT.csv",
-      agent ? "per-tick log, as naowalk walk writes it" : "per-tick log for tools/plot.py walk and naowalk render");
+  c.AddText("log", "OUT.csv",
+            agent ? "per-tick log, as naowalk walk writes it"
+                  : "per-tick log for tools/scripts/plot.py walk and naowalk render");
   if (agent) return;  // the agent adds --json after its own options
   c.AddText("json", "OUT", "the summary as JSON (- for standard output)")
       .AddText("golden", "F", "record the trajectory as a golden run")

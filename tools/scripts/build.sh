@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Configures and builds naowalk in ./build (Release).
-#   tools/build.sh [cmake -D options]            everything: the CLI, libraries, tests, benchmarks, Python
-#   tools/build.sh --demo [cmake -D options]     the CLI alone (what tools/demo.sh runs)
+#   tools/scripts/build.sh [cmake -D options]            everything: the CLI, libraries, tests, benchmarks, Python
+#   tools/scripts/build.sh --demo [cmake -D options]     the CLI alone (what tools/demo.sh runs)
 # The compiler's output goes to build/build.log; one progress line is shown (rewritten in place
 # on a terminal), and the log's end if the build fails. NAOWALK_JOBS sets the parallelism (2).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 target=()
 options=(-DNAOWALK_BUILD_TESTS=ON -DNAOWALK_BUILD_BENCHMARKS=ON)
 if [ "${1:-}" = "--demo" ]; then

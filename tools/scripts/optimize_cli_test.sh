@@ -10,7 +10,7 @@
 #                 uninterrupted run's
 #        mpi      (builds with MPI) mpirun -np 2 and -np 3 give the history.csv and best.yaml
 #                 of a 2-thread run byte for byte; MPIEXEC names the launcher
-#        lqg      both experiments: CSV header for tools/plot.py, RMS matches the CSV, plots
+#        lqg      both experiments: CSV header for tools/scripts/plot.py, RMS matches the CSV, plots
 set -u
 NAOWALK=$1
 SRC=$2
@@ -72,7 +72,7 @@ for name, value in s["best_genome"].items():
 rows = list(csv.DictReader(open(f"{d}/history.csv")))
 assert min(float(r["best"]) for r in rows) == s["best_fitness"], s["best_fitness"]
 # Per generation the metrics of the best candidate and the median and mean over all of them
-# (tools/plot.py ga draws best.speed_x_mps, median.speed_x_mps and mean.fell).
+# (tools/scripts/plot.py ga draws best.speed_x_mps, median.speed_x_mps and mean.fell).
 best_row = min(rows, key=lambda r: float(r["best"]))
 assert float(best_row["best.speed_x_mps"]) == s["best_mean_speed_x_mps"], best_row
 for r in rows:
@@ -228,7 +228,7 @@ if exp == "kalman":
 else:
     assert close(rms("output", "reference"), s["rms_tracking_error_x_m"])
 EOF
-    expect_status 0 plot_$exp $PY "$SRC/tools/plot.py" lqg --csv $exp.csv --out $exp.png
+    expect_status 0 plot_$exp $PY "$SRC/tools/scripts/plot.py" lqg --csv $exp.csv --out $exp.png
     [ -s $exp.png ] && pass "$exp.png written" || fail "$exp.png missing"
   done
   expect_status 2 lqg_unknown "$NAOWALK" lqg --experiment nope

@@ -2,18 +2,18 @@
 # The omnidirectional speed map (README): the fastest stable walk in 8 directions and the
 # fastest turn in place, in SimSpark's timing.
 #
-#   tools/speed_map.sh tune [DIR...]  a GA per direction (all five, or those named:
+#   tools/scripts/speed_map.sh tune [DIR...]  a GA per direction (all five, or those named:
 #                     forward_left left back_left backward turn_left), configs/map/ga_<dir>.yaml
 #                     from configs/walk_map_<dir>.yaml, into runs/map/<dir>; the best set
 #                     replaces configs/walk_map_<dir>.yaml. The right-hand directions are the
 #                     mirrored left sets. Where the pick falls in validation, README says what
 #                     was done (a second selection set).
-#   tools/speed_map.sh validate   every set over 20 fresh noise seeds: out/speed_map.csv, a
-#                     markdown table, and docs/speed_map.png (tools/plot.py speed-map).
-#   tools/speed_map.sh            both.
+#   tools/scripts/speed_map.sh validate   every set over 20 fresh noise seeds: out/speed_map.csv, a
+#                     markdown table, and docs/speed_map.png (tools/scripts/plot.py speed-map).
+#   tools/scripts/speed_map.sh            both.
 # Forward is configs/walk_forward_ga.yaml on the paper's forward scenario (tuned on its own).
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
 naowalk=${NAOWALK:-$root/build/tools/naowalk}
 what=${1:-all}
@@ -42,11 +42,11 @@ tune() {
       --params "configs/walk_map_$d.yaml" --out "runs/map/$d" > "runs/map/$d.log"
     # The GA's best of 3 walks may be lucky: keep the per-generation best that falls least, then
     # walks fastest, over 20 seeds it never saw (3001-3020; the validation uses 1001-1020).
-    /usr/bin/python3 tools/pick_robust_genome.py "runs/map/$d/history.csv" "configs/walk_map_$d.yaml" \
+    /usr/bin/python3 tools/scripts/pick_robust_genome.py "runs/map/$d/history.csv" "configs/walk_map_$d.yaml" \
       "runs/map/$d/robust.yaml" --scenario "map-${d//_/-}" --seeds 20 --first-seed 3001 > "runs/map/$d.pick.log"
-    { echo "# Omnidirectional speed map, ${d//_/ }: tools/speed_map.sh tune (configs/map/ga_$d.yaml, then the"
-      echo "# most robust per-generation best, tools/pick_robust_genome.py), in SimSpark's timing;"
-      echo "# validated by tools/speed_map.sh validate."
+    { echo "# Omnidirectional speed map, ${d//_/ }: tools/scripts/speed_map.sh tune (configs/map/ga_$d.yaml, then the"
+      echo "# most robust per-generation best, tools/scripts/pick_robust_genome.py), in SimSpark's timing;"
+      echo "# validated by tools/scripts/speed_map.sh validate."
       grep -v '^#' "runs/map/$d/robust.yaml"; } > "configs/walk_map_$d.yaml.new"
     mv "configs/walk_map_$d.yaml.new" "configs/walk_map_$d.yaml"
   done
@@ -64,7 +64,7 @@ validate() {
     set -- $row
     local d=$1 deg=$2 scenario=${3:-map-${1//_/-}} params=${4:-configs/walk_map_$1.yaml}
     local out
-    out=$(tools/validate_walk.sh "$params" "$scenario" 20 1001)
+    out=$(tools/scripts/validate_walk.sh "$params" "$scenario" 20 1001)
     local mean low falls
     mean=$(awk '/^mean_progress_rate:/ {print $2}' <<< "$out")
     low=$(awk '/^min_progress_rate:/ {print $2}' <<< "$out")
@@ -75,7 +75,7 @@ validate() {
   echo "|---|---|---|---|---|"
   awk -F, 'NR > 1 {unit = ($2 == "turn") ? "rad/s" : "m/s"; name = $1; gsub("_", " ", name);
                    printf "| %s | `%s` | %.3f %s | %.3f | %d/20 |\n", name, $4, $5, unit, $6, $7}' "$csv"
-  /usr/bin/python3 tools/plot.py speed-map "$csv" docs/speed_map.png
+  /usr/bin/python3 tools/scripts/plot.py speed-map "$csv" docs/speed_map.png
 }
 
 case $what in

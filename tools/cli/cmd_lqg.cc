@@ -1,10 +1,10 @@
 // naowalk lqg: the paper's two low-level-controller experiments (walk/lqg_experiment.h), with
-// their RMS errors as a summary and a CSV that tools/plot.py lqg draws.
+// their RMS errors as a summary and a CSV that tools/scripts/plot.py lqg draws.
 #include <cstdio>
 #include <sstream>
 #include <string>
 
-#include "tools/commands.h"
+#include "tools/cli/commands.h"
 #include "tools/common/summary.h"
 #include "walk/lqg_experiment.h"
 
@@ -14,7 +14,7 @@ namespace {
 // Ratio of two RMS values, 0 when the denominator is 0 (no noise at all).
 double Ratio(double num, double den) { return den > 0 ? num / den : 0.0; }
 
-// The columns tools/plot.py lqg recognises come first (ESTIMATOR_COLUMNS for kalman,
+// The columns tools/scripts/plot.py lqg recognises come first (ESTIMATOR_COLUMNS for kalman,
 // CONTROLLER_COLUMNS for tracking), in the sagittal COM position x_c (m); the torso angle and
 // the other series follow as extra columns.
 std::string ToCsv(const walk::LqgExperimentResult& r) {
@@ -51,7 +51,7 @@ CommandLine LqgCommandLine() {
       .Required("one of kalman, tracking")
       .AddInteger("seed", "N", "seed of the noise (default 1)", 0, 1LL << 62)
       .AddNumber("seconds", "S", "simulated time in s (default 10)", 0.02, 3600.0)
-      .AddText("csv", "OUT", "the time series for tools/plot.py lqg (- for standard output)")
+      .AddText("csv", "OUT", "the time series for tools/scripts/plot.py lqg (- for standard output)")
       .AddText("json", "OUT", "the summary as JSON (- for standard output)");
   return c;
 }

@@ -5,7 +5,7 @@
 #include <exception>
 #include <string>
 
-#include "tools/commands.h"
+#include "tools/cli/commands.h"
 #include "tools/common/data_dir.h"
 #include "tools/common/summary.h"
 

@@ -4,17 +4,17 @@
 # <out>/rss.csv, then stops it and reports the baseline RSS (the minimum over the first and
 # the last tenth of the run) and the peak. A leak raises the baseline; flat memory does not.
 #
-#   tools/soak.sh [SECONDS=3600] [THREADS=1] [OUT=/tmp/naowalk-soak] [INTERVAL=10]
+#   tools/scripts/soak.sh [SECONDS=3600] [THREADS=1] [OUT=/tmp/naowalk-soak] [INTERVAL=10]
 #   NAOWALK=<binary> (default build/tools/naowalk)
 # Exit status 1 if the process died on its own or the baseline grew by more than 1 MB.
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 seconds=${1:-3600}
 threads=${2:-1}
 out=${3:-/tmp/naowalk-soak}
 interval=${4:-10}
 naowalk=${NAOWALK:-$root/build/tools/naowalk}
-[[ -x $naowalk ]] || { echo "soak.sh: $naowalk: expected a built naowalk (tools/build.sh), got none"; exit 2; }
+[[ -x $naowalk ]] || { echo "soak.sh: $naowalk: expected a built naowalk (tools/scripts/build.sh), got none"; exit 2; }
 rm -rf "$out" && mkdir -p "$out"
 
 "$naowalk" optimize --scenario forward --config "$root/configs/ga_forward.yaml" --threads "$threads" \

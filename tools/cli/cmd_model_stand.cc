@@ -5,7 +5,7 @@
 
 #include "sim/agent_servo.h"
 #include "sim/world.h"
-#include "tools/commands.h"
+#include "tools/cli/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/data_dir.h"
 #include "tools/common/summary.h"

@@ -3,7 +3,7 @@
 log's joint targets and perceived angles with the servo law of sim/agent_servo.h, the share of
 ticks at SimSpark's joint-speed limit, and the tracking error.
 
-usage: tools/joint_saturation.py RUN.csv [--kp 40] [--no-compensation] [--limit 6.1395] [--skip-s 1]
+usage: tools/scripts/joint_saturation.py RUN.csv [--kp 40] [--no-compensation] [--limit 6.1395] [--skip-s 1]
   RUN.csv is a `naowalk walk --log` file; prints one row per leg joint.
 """
 import argparse

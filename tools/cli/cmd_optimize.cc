@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "sim/strict_yaml.h"
-#include "tools/commands.h"
+#include "tools/cli/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/summary.h"
 #include "tools/loop/walk_params_file.h"

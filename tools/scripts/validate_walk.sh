@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Re-validates a walk parameter set over fresh noise seeds: mean and minimum forward speed,
 # progress along the scenario's objective (m/s, or rad/s for a turn), and falls.
-#   usage: tools/validate_walk.sh PARAMS.yaml [SCENARIO=forward] [SEEDS=20] [FIRST_SEED=1001]
+#   usage: tools/scripts/validate_walk.sh PARAMS.yaml [SCENARIO=forward] [SEEDS=20] [FIRST_SEED=1001]
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)  # the source tree, or <prefix>/share/naowalk installed
+root=$(cd "$(dirname "$0")/../.." && pwd)  # the source tree, or <prefix>/share/naowalk installed
 params=$1; scenario=${2:-forward}; seeds=${3:-20}; first=${4:-1001}
 if [ -n "${NAOWALK:-}" ]; then naowalk=$NAOWALK
 elif [ -x "$root/build/tools/naowalk" ]; then naowalk=$root/build/tools/naowalk

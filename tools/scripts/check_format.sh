@@ -2,7 +2,7 @@
 # Fails, listing the files, if any C++ file in the repository differs from what clang-format
 # (the root .clang-format) makes of it. Fix with: git ls-files '*.cc' '*.h' | xargs clang-format -i
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 command -v clang-format >/dev/null || { echo "check_format: expected clang-format (apt-get install -y clang-format), got none" >&2; exit 2; }
 # Other versions lay code out differently: exit 77, which ctest reports as skipped.
 version=$(clang-format --version | grep -o 'version [0-9]*' | grep -o '[0-9]*$')

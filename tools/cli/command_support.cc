@@ -1,8 +1,8 @@
-// What every naowalk subcommand shares (tools/commands.h): the data directory, configuration
+// What every naowalk subcommand shares (tools/cli/commands.h): the data directory, configuration
 // names, output checks made before any work, the summary's output and the --timing option.
 #include <filesystem>
 
-#include "tools/commands.h"
+#include "tools/cli/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/data_dir.h"
 #include "tools/loop/controller_registry.h"

@@ -17,7 +17,7 @@ import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def run(naowalk, scenario, params, seed):
@@ -68,7 +68,7 @@ def main():
     with open(a.out, "w") as f:
         f.write(f"# GA ({a.history}) best of generation {best[3]}, the most robust of the run's distinct\n"
                 f"# per-generation bests on {a.scenario} over {a.seeds} fresh noise seeds from {a.first_seed}"
-                f" (tools/pick_robust_genome.py)\n")
+                f" (tools/scripts/pick_robust_genome.py)\n")
         f.write("\n".join(best[5]) + "\n")
     print(f"picked generation {best[3]}: falls {best[0]}/{a.seeds}, mean {-best[1]:.4f} -> {a.out}")
     return 0

@@ -1,8 +1,8 @@
 #!/bin/bash
 # Validate the committed Nao models: check_urdf on every URDF, and make sure the files in
-# models/ are exactly what tools/gen_nao_urdf.py generates. Exits non-zero on any failure.
+# models/ are exactly what tools/scripts/gen_nao_urdf.py generates. Exits non-zero on any failure.
 set -u
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
 status=0
@@ -26,10 +26,10 @@ else
     fi
   done
 fi
-if "$py" "$root/tools/gen_nao_urdf.py" --check "$root/models"; then
-  echo "ok: models/ up to date with tools/gen_nao_urdf.py"
+if "$py" "$root/tools/scripts/gen_nao_urdf.py" --check "$root/models"; then
+  echo "ok: models/ up to date with tools/scripts/gen_nao_urdf.py"
 else
-  echo "FAIL: models/ differ from tools/gen_nao_urdf.py output"
+  echo "FAIL: models/ differ from tools/scripts/gen_nao_urdf.py output"
   status=1
 fi
 exit $status

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages naowalk needs, skipping those already present.
-#   tools/install_deps.sh         everything: the build, the tests, benchmarks, MPI, Python, learning
-#   tools/install_deps.sh demo    only what tools/demo.sh builds and runs (the CLI, its renderer, ffmpeg)
+#   tools/scripts/install_deps.sh         everything: the build, the tests, benchmarks, MPI, Python, learning
+#   tools/scripts/install_deps.sh demo    only what tools/demo.sh builds and runs (the CLI, its renderer, ffmpeg)
 # apt's output goes to build/apt.log; one line says what is installed.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 demo=(build-essential cmake pkg-config libode-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev
       libosmesa6-dev libpng-dev ffmpeg)
 rest=(python3 python3-matplotlib python3-yaml liburdfdom-tools libgtest-dev libgmock-dev libbenchmark-dev

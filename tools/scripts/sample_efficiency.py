@@ -7,7 +7,7 @@ the run's base parameters, walks the run's scenario over fresh noise seeds (not 
 optimiser saw). The first generation whose validated mean reaches the target with no fall is
 the run's cost: its evaluations, and the wall time they took at the run's measured throughput.
 
-usage: tools/sample_efficiency.py RUN_DIR... [--target 0.805] [--seeds 20] [--first-seed 1001]
+usage: tools/scripts/sample_efficiency.py RUN_DIR... [--target 0.805] [--seeds 20] [--first-seed 1001]
                                   [--every 10] [--naowalk build/tools/naowalk] [--csv OUT.csv]
   RUN_DIR is a `naowalk optimize --out` directory (history.csv, effective.yaml, summary.json).
   Prints a markdown table; --csv also writes every validated generation.
@@ -27,7 +27,7 @@ except ModuleNotFoundError as missing:  # another python3 first on PATH (pyenv, 
           f"{sys.executable}; run /usr/bin/python3 {sys.argv[0]} ...", file=sys.stderr)
     sys.exit(2)
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # source tree or <prefix>/share/naowalk
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # source tree or <prefix>/share/naowalk
 
 
 def default_naowalk():

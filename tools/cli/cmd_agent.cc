@@ -8,14 +8,14 @@
 
 #include "tools/agent/agent_run.h"
 #include "tools/agent/messages.h"
-#include "tools/commands.h"
+#include "tools/cli/commands.h"
+#include "tools/cli/walk_outputs.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/run_report.h"
 #include "tools/loop/simspark_recording.h"
-#include "tools/walk_outputs.h"
 
 namespace naowalk::cli {
 namespace {

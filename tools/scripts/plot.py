@@ -422,7 +422,7 @@ def main(argv=None):
     ga.add_argument("--fitness-unit", default="-", help="unit of the fitness (default -)")
     ga.set_defaults(func=plot_ga)
 
-    speed_map = sub.add_parser("speed-map", help="polar plot of tools/speed_map.sh's out/speed_map.csv")
+    speed_map = sub.add_parser("speed-map", help="polar plot of tools/scripts/speed_map.sh's out/speed_map.csv")
     speed_map.add_argument("csv", help="out/speed_map.csv")
     speed_map.add_argument("out", help="output PNG")
     speed_map.set_defaults(func=plot_speed_map)

@@ -11,7 +11,7 @@
 
 #include "sim/robot_model.h"
 #include "sim/scene_from_pose.h"
-#include "tools/commands.h"
+#include "tools/cli/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/progress.h"
 #include "tools/common/summary.h"

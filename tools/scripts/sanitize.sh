@@ -4,7 +4,7 @@
 # fails if a test fails or if any sanitizer wrote a report (also from a child process whose
 # exit status a test script swallows: reports go to files under build-asan/sanitizer-logs/).
 #
-#   tools/sanitize.sh [extra cmake -D options]
+#   tools/scripts/sanitize.sh [extra cmake -D options]
 #   JOBS=2 (build and ctest parallelism), BUILD_DIR=<dir> (default <root>/build-asan),
 #   CTEST_ARGS="-R sim_" (extra ctest arguments, e.g. a subset).
 #
@@ -12,7 +12,7 @@
 # Prints the build and test wall times; exit status 0 only for a clean run.
 set -euo pipefail
 
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${BUILD_DIR:-$root/build-asan}
 jobs=${JOBS:-2}
 supp=$root/tests/fuzz/lsan.supp
