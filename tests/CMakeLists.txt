@@ -1,5 +1,7 @@
 # Cross-layer integration tests: the walk engine on the simulated Nao, and the CLI.
 naowalk_add_test(loop_scenarios_test SOURCES scenarios_test.cc LIBS naowalk_loop)
+# Every shipped YAML file reads back as recorded in golden/shipped_configs.txt, by each loader.
+naowalk_add_test(shipped_configs_test SOURCES shipped_configs_test.cc LIBS naowalk_walk_tuning naowalk_common)
 
 if(NAOWALK_BUILD_TESTS)
   # Golden runs: each scenario replayed against its recorded trajectory, bit for bit.
