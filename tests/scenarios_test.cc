@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "tools/loop/closed_loop.h"
+#include "tools/loop/noise_file.h"
 #include "tools/loop/paper_controller.h"
 
 namespace naowalk::loop {

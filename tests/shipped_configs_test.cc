@@ -6,6 +6,7 @@
 // refuse to resume a run. A loader also gives what its text parser gives on the file's text.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "sim/world_config.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/fnv1a.h"
+#include "tools/loop/noise_file.h"
 #include "tools/loop/scenario.h"
 #include "tools/loop/walk_params_file.h"
 #include "tools/optimize/optimizer_config.h"

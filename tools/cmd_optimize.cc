@@ -22,6 +22,7 @@
 #include "tools/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/summary.h"
+#include "tools/loop/noise_file.h"
 #include "tools/loop/walk_params_file.h"
 #include "tools/optimize/batch_evaluator.h"
 #include "tools/optimize/optimizer.h"

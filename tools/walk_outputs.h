@@ -13,6 +13,7 @@
 #include "tools/common/summary.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/golden_run.h"
+#include "tools/loop/noise_file.h"
 #include "tools/loop/run_log.h"
 #include "tools/loop/walk_params_file.h"
 

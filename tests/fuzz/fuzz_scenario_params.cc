@@ -3,6 +3,7 @@
 
 #include "sim/world_config.h"
 #include "tests/fuzz/fuzz_targets.h"
+#include "tools/loop/noise_file.h"
 #include "tools/loop/scenario.h"
 #include "tools/loop/walk_params_file.h"
 #include "walk/walk_params.h"

@@ -2,11 +2,13 @@
 add_library(naowalk_loop
   closed_loop.cc
   golden_run.cc
+  noise_file.cc
   paper_controller.cc
   run_log.cc
   run_report.cc
   scenario.cc
   simspark_recording.cc
+  walk_params_file.cc
 )
 target_include_directories(naowalk_loop PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(naowalk_loop PUBLIC naowalk_geometry naowalk_sim naowalk_walk naowalk_common

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "tools/loop/closed_loop.h"
+#include "tools/loop/noise_file.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/scenario.h"
 

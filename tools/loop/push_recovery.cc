@@ -12,6 +12,7 @@
 #include <string>
 
 #include "tools/loop/closed_loop.h"
+#include "tools/loop/noise_file.h"
 #include "tools/loop/paper_controller.h"
 
 namespace {

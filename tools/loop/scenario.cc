@@ -1,5 +1,4 @@
 #include "tools/loop/scenario.h"
-#include "tools/loop/walk_params_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +6,6 @@
 #include <sstream>
 
 #include "sim/strict_yaml.h"
-#include "sim/world_config.h"
 #include "tools/common/summary.h"
 
 namespace naowalk::loop {
@@ -43,10 +41,6 @@ Scenario ResolveParamsSteps(const Scenario& scenario, double step_x_m, double st
     c.x_from_params = c.y_from_params = c.theta_from_params = false;
   }
   return resolved;
-}
-
-Scenario ResolveParamsSteps(const Scenario& scenario, const walk::WalkParams& params) {
-  return ResolveParamsSteps(scenario, params.step_x_m, params.step_y_m, params.step_theta_rad);
 }
 
 namespace {
@@ -209,95 +203,6 @@ std::string ScenarioPath(const std::string& configs_dir, const std::string& name
   std::string known;
   for (const auto& n : ShippedScenarioNames(configs_dir)) known += (known.empty() ? "" : ", ") + n;
   throw ConfigError("--scenario: expected one of {" + known + "} or a scenario file, got " + sim::QuoteInput(name));
-}
-
-walk::WalkParams ParseWalkParams(const std::string& yaml_text, const std::string& source) {
-  const YAML::Node root = sim::ParseYamlText(yaml_text, source);
-  walk::WalkParams params;
-  YamlReader r(root, source, "");
-  for (const walk::ParamField& field : walk::WalkParamFields()) {
-    double value = field.Get(params);
-    if (field.bool_member) {
-      bool v = value != 0.0;
-      r.Read(field.name, v);
-      value = v ? 1.0 : 0.0;
-    } else if (field.int_member) {
-      int v = static_cast<int>(value);
-      r.Read(field.name, v, static_cast<int>(field.min), static_cast<int>(field.max));
-      value = v;
-    } else {
-      r.Read(field.name, value, field.min, field.max, field.unit);
-    }
-    field.Set(params, value);
-  }
-  r.RejectUnknownKeys();
-  try {
-    params.Validate();
-  } catch (const std::exception& e) {
-    throw ConfigError(source + ": " + e.what());
-  }
-  return params;
-}
-
-walk::WalkParams LoadWalkParams(const std::string& path) {
-  const YAML::Node root = sim::LoadYamlFile(path);
-  return ParseWalkParams(YAML::Dump(root), path);
-}
-
-std::string WalkParamsToYaml(const walk::WalkParams& params) {
-  sim::YamlWriter w;
-  for (const walk::ParamField& field : walk::WalkParamFields()) {
-    if (field.bool_member)
-      w.Key(field.name, field.Get(params) != 0.0);
-    else if (field.int_member)
-      w.Key(field.name, static_cast<int>(field.Get(params)));
-    else
-      w.Key(field.name, field.Get(params));
-  }
-  return w.Finish();
-}
-
-NoiseConfig LoadNoiseConfig(const std::string& path) {
-  const YAML::Node root = sim::LoadYamlFile(path);
-  return ParseNoiseConfig(YAML::Dump(root), path);
-}
-
-NoiseConfig ParseNoiseConfig(const std::string& yaml_text, const std::string& source_name) {
-  const YAML::Node root = sim::ParseYamlText(yaml_text, source_name);
-  NoiseConfig n;
-  YamlReader r(root, source_name, "");
-  r.Section("sensors", [&](YamlReader& s) {
-    s.Read("joint_angle_rad", n.joint_angle_rad, 0, 1, "rad");
-    s.Read("joint_rate_radps", n.joint_rate_radps, 0, 10, "rad/s");
-    s.Read("gyro_radps", n.gyro_radps, 0, 10, "rad/s");
-    s.Read("accel_mps2", n.accel_mps2, 0, 50, "m/s^2");
-    s.Read("foot_force_n", n.foot_force_n, 0, 100, "N");
-  });
-  r.Section("beam", [&](YamlReader& b) {
-    b.Read("xy_m", n.beam_xy_m, 0, 0.5, "m");
-    b.Read("yaw_rad", n.beam_yaw_rad, 0, 1, "rad");
-  });
-  r.RejectUnknownKeys();
-  return n;
-}
-
-void ApplyNoise(const NoiseConfig& n, sim::WorldConfig& world, Scenario& scenario) {
-  world.sensors.noise = {n.joint_angle_rad, n.joint_rate_radps, n.gyro_radps, n.accel_mps2, n.foot_force_n};
-  scenario.beam_noise_xy_m = n.beam_xy_m;
-  scenario.beam_noise_yaw_rad = n.beam_yaw_rad;
-}
-
-std::string NoiseConfigToYaml(const NoiseConfig& n) {
-  sim::YamlWriter w;
-  w.BeginMap("sensors")
-      .Key("joint_angle_rad", n.joint_angle_rad)
-      .Key("joint_rate_radps", n.joint_rate_radps)
-      .Key("gyro_radps", n.gyro_radps)
-      .Key("accel_mps2", n.accel_mps2)
-      .Key("foot_force_n", n.foot_force_n)
-      .EndMap();
-  w.BeginMap("beam").Key("xy_m", n.beam_xy_m).Key("yaw_rad", n.beam_yaw_rad).EndMap();
-  return w.Finish();
 }
 
 }  // namespace naowalk::loop

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "sim/world_config.h"
 #include "tools/loop/step_command.h"
 
 namespace naowalk::loop {
@@ -86,15 +85,6 @@ std::string ParamsPath(const Scenario& scenario, const std::string& configs_dir)
 // scenario's params: resolves; else the name as given, for the reader's "no such file".
 std::string ConfigFilePath(const std::string& configs_dir, const std::string& name);
 
-// Sensor and beam noise for --noise: sensors.{joint_angle_rad, ...}, beam.{xy_m, yaw_rad}.
-struct NoiseConfig {
-  double joint_angle_rad = 0, joint_rate_radps = 0, gyro_radps = 0, accel_mps2 = 0, foot_force_n = 0;
-  double beam_xy_m = 0, beam_yaw_rad = 0;
-};
-NoiseConfig LoadNoiseConfig(const std::string& path);
-NoiseConfig ParseNoiseConfig(const std::string& yaml_text, const std::string& source_name);
-// Puts the sensor noise into the world configuration and the beam noise into the scenario.
-void ApplyNoise(const NoiseConfig& noise, sim::WorldConfig& world, Scenario& scenario);
-std::string NoiseConfigToYaml(const NoiseConfig& noise);
+// (Noise files, naowalk walk --noise: tools/loop/noise_file.h.)
 
 }  // namespace naowalk::loop

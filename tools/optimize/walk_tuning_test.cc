@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/loop/noise_file.h"
 #include "tools/loop/paper_controller.h"
 
 namespace naowalk::tuning {

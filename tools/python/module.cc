@@ -23,6 +23,7 @@
 #include "sim/agent_servo.h"
 #include "sim/world.h"
 #include "tools/loop/closed_loop.h"
+#include "tools/loop/noise_file.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/run_report.h"
 #include "tools/loop/scenario.h"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tools/loop/closed_loop.h"
+#include "tools/loop/noise_file.h"
 #include "tools/python/vector_env.h"
 
 namespace naowalk::envs {
