@@ -45,6 +45,8 @@ if(NAOWALK_BUILD_TESTS)
   # a clang-format other than Debian 12's 14).
   add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
   set_tests_properties(format_check PROPERTIES SKIP_RETURN_CODE 77)
+  # Layers: yaml-cpp only inside naowalk_config (sim/strict_yaml.*), which links it PRIVATE.
+  add_test(NAME layers_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh)
 endif()
 if(NAOWALK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

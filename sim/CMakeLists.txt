@@ -5,10 +5,12 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 # naowalk_config: the strict YAML reader and writer every configuration file goes through; the
-# only target that links yaml-cpp. No ODE, no urdfdom.
+# only target that links yaml-cpp, and PRIVATE: strict_yaml.h shows none of it, so no other
+# target gets yaml-cpp's headers (the layers_check test holds every other file to that). No ODE,
+# no urdfdom.
 add_library(naowalk_config strict_yaml.cc)
 target_include_directories(naowalk_config PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(naowalk_config PUBLIC yaml-cpp PRIVATE naowalk_warnings)
+target_link_libraries(naowalk_config PRIVATE yaml-cpp naowalk_warnings)
 
 # The sensor model alone: plain values in, SensorReadings out; no ODE (sensor_model.h).
 add_library(naowalk_sensor_model sensor_model.cc)

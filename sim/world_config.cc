@@ -88,10 +88,12 @@ void ValidateWorldConfig(const WorldConfig& c, const std::string& source) {
     throw ConfigError(source + ": physics.step_s/substeps: expected a positive step and >= 1 substep");
 }
 
-WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& source_name) {
-  const YAML::Node root = ParseYamlText(yaml_text, source_name);
+namespace {
+
+// The one reader of a world configuration, for a file and for text alike.
+WorldConfig ReadWorldConfig(const YamlDocument& document) {
   WorldConfig c;
-  YamlReader r(root, source_name, "");
+  YamlReader r(document);
   std::string timing = ToString(c.timing);
   r.Read("timing", timing, {"simspark", "ideal"});
   c.timing = timing == "simspark" ? Timing::kSimSpark : Timing::kIdeal;
@@ -100,14 +102,17 @@ WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& so
   r.Section("sensors", [&](YamlReader& s) { ReadSensors(s, c.sensors); });
   r.Section("fall", [&](YamlReader& s) { ReadFall(s, c.fall); });
   r.RejectUnknownKeys();
-  ValidateWorldConfig(c, source_name);
+  ValidateWorldConfig(c, document.source());
   return c;
 }
 
-WorldConfig LoadWorldConfig(const std::string& yaml_path) {
-  const YAML::Node root = LoadYamlFile(yaml_path);
-  return ParseWorldConfig(YAML::Dump(root), yaml_path);
+}  // namespace
+
+WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& source_name) {
+  return ReadWorldConfig(ParseYamlText(yaml_text, source_name));
 }
+
+WorldConfig LoadWorldConfig(const std::string& yaml_path) { return ReadWorldConfig(LoadYamlFile(yaml_path)); }
 
 std::string WorldConfigToYaml(const WorldConfig& c) {
   YamlWriter w;

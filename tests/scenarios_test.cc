@@ -199,7 +199,7 @@ TEST(ScenarioBadInputTest, BadScenarioAndParamFiles) {
   ExpectConfigError([] { ParseScenario("secs: 10\ncommands:\n  - {at_s: 0, walk: true}\n", "s.yaml"); },
                     "s.yaml: secs: expected one of the keys");
   ExpectConfigError([] { ParseScenario("commands:\n  - {at_s: 0, walk: true, step_x_m: fast}\n", "s.yaml"); },
-                    "s.yaml: commands[0].step_x_m: expected one of params, got \"fast\"");
+                    "s.yaml: commands[0].step_x_m: expected a number in [-0.2, 0.2] m or params, got \"fast\"");
   ExpectConfigError(
       [] { ParseScenario("commands:\n  - {at_s: 2, walk: true}\n  - {at_s: 1, walk: false}\n", "s.yaml"); },
       "commands[1].at_s: expected times in increasing order");
@@ -213,6 +213,43 @@ TEST(ScenarioBadInputTest, BadScenarioAndParamFiles) {
   EXPECT_EQ(ParseWalkParams(WalkParamsToYaml(walk::WalkParams{}), "round trip").servo_kp_per_s, 40.0);
   ExpectConfigError([] { ScenarioPath(kConfigs, "moonwalk"); },
                     "--scenario: expected one of {backward, forward, lateral");
+}
+
+// A step component is a number in its range or the word "params": a number out of range is
+// reported as a range error, with the word as the other choice.
+TEST(ScenarioBadInputTest, AStepOutOfRangeIsARangeError) {
+  auto message = [](const std::string& command) {
+    try {
+      ParseScenario("commands:\n  - {at_s: 0, walk: true}\n  - " + command + "\n", "s.yaml");
+    } catch (const sim::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no ConfigError");
+  };
+  EXPECT_EQ(message("{at_s: 1, step_x_m: 0.5}"),
+            "s.yaml: commands[1].step_x_m: expected a number in [-0.2, 0.2] m or params, got \"0.5\"");
+  EXPECT_EQ(message("{at_s: 1, step_y_m: -0.21}"),
+            "s.yaml: commands[1].step_y_m: expected a number in [-0.2, 0.2] m or params, got \"-0.21\"");
+  EXPECT_EQ(message("{at_s: 1, step_theta_rad: -2}"),
+            "s.yaml: commands[1].step_theta_rad: expected a number in [-1, 1] rad or params, got \"-2\"");
+  EXPECT_EQ(message("{at_s: 1, step_x_m: param}"),
+            "s.yaml: commands[1].step_x_m: expected a number in [-0.2, 0.2] m or params, got \"param\"");
+  EXPECT_EQ(message("{at_s: 1, step_x_m: [0.1]}"),
+            "s.yaml: commands[1].step_x_m: expected a number in [-0.2, 0.2] m or params, got a sequence");
+  EXPECT_EQ(message("{at_s: 1, step_x_m: }"),
+            "s.yaml: commands[1].step_x_m: expected a number in [-0.2, 0.2] m or params, got nothing");
+  // A step key not given is still a known key, the nearest to a slip.
+  EXPECT_EQ(message("{at_s: 1, step_y: 0.1}"),
+            "s.yaml: commands[1].step_y: expected a known key, got unknown key \"step_y\"; did you mean step_y_m? "
+            "(the other keys: at_s, step_theta_rad, step_x_m, walk)");
+  // The ends and the word are accepted.
+  const Scenario s = ParseScenario(
+      "commands:\n  - {at_s: 0, walk: true, step_x_m: -0.2, step_y_m: 0.2, step_theta_rad: params}\n", "s.yaml");
+  ASSERT_EQ(s.commands.size(), 1u);
+  EXPECT_EQ(s.commands[0].step_x_m, -0.2);
+  EXPECT_EQ(s.commands[0].step_y_m, 0.2);
+  EXPECT_FALSE(s.commands[0].x_from_params || s.commands[0].y_from_params);
+  EXPECT_TRUE(s.commands[0].theta_from_params);
 }
 
 TEST(ScenarioBadInputTest, ObjectiveNeedsOneDirectionOrTurn) {

@@ -3,18 +3,14 @@
 #include "sim/strict_yaml.h"
 
 namespace naowalk::loop {
+namespace {
 
 using sim::YamlReader;
 
-NoiseConfig LoadNoiseConfig(const std::string& path) {
-  const YAML::Node root = sim::LoadYamlFile(path);
-  return ParseNoiseConfig(YAML::Dump(root), path);
-}
-
-NoiseConfig ParseNoiseConfig(const std::string& yaml_text, const std::string& source_name) {
-  const YAML::Node root = sim::ParseYamlText(yaml_text, source_name);
+// The one reader of a noise file, for a file and for text alike.
+NoiseConfig ReadNoiseConfig(const sim::YamlDocument& document) {
   NoiseConfig n;
-  YamlReader r(root, source_name, "");
+  YamlReader r(document);
   r.Section("sensors", [&](YamlReader& s) {
     s.Read("joint_angle_rad", n.joint_angle_rad, 0, 1, "rad");
     s.Read("joint_rate_radps", n.joint_rate_radps, 0, 10, "rad/s");
@@ -28,6 +24,14 @@ NoiseConfig ParseNoiseConfig(const std::string& yaml_text, const std::string& so
   });
   r.RejectUnknownKeys();
   return n;
+}
+
+}  // namespace
+
+NoiseConfig LoadNoiseConfig(const std::string& path) { return ReadNoiseConfig(sim::LoadYamlFile(path)); }
+
+NoiseConfig ParseNoiseConfig(const std::string& yaml_text, const std::string& source_name) {
+  return ReadNoiseConfig(sim::ParseYamlText(yaml_text, source_name));
 }
 
 void ApplyNoise(const NoiseConfig& n, sim::WorldConfig& world, Scenario& scenario) {

@@ -45,23 +45,10 @@ Scenario ResolveParamsSteps(const Scenario& scenario, double step_x_m, double st
 
 namespace {
 
-void ReadStep(YamlReader& r, const std::string& key, double& value, bool& from_params, double limit) {
-  if (!r.Has(key)) return;
-  std::string s;
-  try {
-    r.Read(key, value, -limit, limit, key.find("theta") != std::string::npos ? "rad" : "m");
-  } catch (const ConfigError&) {
-    r.Read(key, s, {"params"});  // not a number: only the word "params" is allowed
-    from_params = true;
-  }
-}
-
-}  // namespace
-
-Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {
-  const YAML::Node root = sim::ParseYamlText(yaml_text, source);
+// The one reader of a scenario file, for a file and for text alike.
+Scenario ReadScenario(const sim::YamlDocument& document) {
   Scenario s;
-  YamlReader r(root, source, "");
+  YamlReader r(document);
   r.Read("name", s.name);
   r.Read("description", s.description);
   r.Read("seconds", s.seconds, 0.02, 3600.0, "s");
@@ -75,82 +62,62 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
     b.Read("xy_m", s.beam_noise_xy_m, 0, 0.5, "m");
     b.Read("yaw_rad", s.beam_noise_yaw_rad, 0, 1, "rad");
   });
-  if (r.Has("objective"))
-    r.Section("objective", [&](YamlReader& o) {
-      if (o.Has("direction_deg") == o.Has("turn"))
-        throw ConfigError(o.Where("direction_deg") +
-                          ": expected exactly one of direction_deg (a walking direction) or turn (left or "
-                          "right) in objective, got " +
-                          (o.Has("turn") ? "both" : "neither"));
-      double deg = 0.0;
-      std::string turn;
-      o.Read("direction_deg", deg, -180, 180, "deg");
-      o.Read("turn", turn, {"left", "right"});
-      if (turn.empty()) {
-        s.objective.kind = Objective::Kind::kDirection;
-        s.objective.direction_rad = deg * M_PI / 180.0;
-      } else {
-        s.objective.kind = Objective::Kind::kTurn;
-        s.objective.turn_sign = turn == "left" ? 1.0 : -1.0;
-      }
-    });
-  const YAML::Node commands = root.IsMap() ? root["commands"] : YAML::Node();
-  if (commands.IsDefined() && !commands.IsNull()) {
-    if (!commands.IsSequence())
-      throw ConfigError(source + ": commands: expected a sequence of {at_s, walk, step_x_m, ...}, got " +
-                        sim::DescribeYaml(commands));
-    for (size_t i = 0; i < commands.size(); ++i) {
-      YamlReader c(commands[i], source, "commands[" + std::to_string(i) + "]");
-      CommandSegment seg;
-      c.Read("at_s", seg.at_s, 0, 3600, "s");
-      c.Read("walk", seg.walk);
-      ReadStep(c, "step_x_m", seg.step_x_m, seg.x_from_params, 0.2);
-      ReadStep(c, "step_y_m", seg.step_y_m, seg.y_from_params, 0.2);
-      ReadStep(c, "step_theta_rad", seg.step_theta_rad, seg.theta_from_params, 1.0);
-      c.RejectUnknownKeys();
-      if (!s.commands.empty() && seg.at_s <= s.commands.back().at_s)
-        throw ConfigError(c.Where("at_s") + ": expected times in increasing order, got " +
-                          common::FormatDouble(seg.at_s) + " after " + common::FormatDouble(s.commands.back().at_s));
-      s.commands.push_back(seg);
+  const bool has_objective = r.Has("objective");
+  r.Section("objective", [&](YamlReader& o) {
+    if (!has_objective) return;  // the paper's objective
+    if (o.Has("direction_deg") == o.Has("turn"))
+      throw ConfigError(o.Where("direction_deg") +
+                        ": expected exactly one of direction_deg (a walking direction) or turn (left or "
+                        "right) in objective, got " +
+                        (o.Has("turn") ? "both" : "neither"));
+    double deg = 0.0;
+    std::string turn;
+    o.Read("direction_deg", deg, -180, 180, "deg");
+    o.Read("turn", turn, {"left", "right"});
+    if (turn.empty()) {
+      s.objective.kind = Objective::Kind::kDirection;
+      s.objective.direction_rad = deg * M_PI / 180.0;
+    } else {
+      s.objective.kind = Objective::Kind::kTurn;
+      s.objective.turn_sign = turn == "left" ? 1.0 : -1.0;
     }
-  }
-  const YAML::Node pushes = root.IsMap() ? root["pushes"] : YAML::Node();
-  if (pushes.IsDefined() && !pushes.IsNull()) {
-    if (!pushes.IsSequence())
-      throw ConfigError(source + ": pushes: expected a sequence of {at_s, force_n, duration_s}, got " +
-                        sim::DescribeYaml(pushes));
-    for (size_t i = 0; i < pushes.size(); ++i) {
-      YamlReader p(pushes[i], source, "pushes[" + std::to_string(i) + "]");
-      Push push;
-      std::vector<double> force{0, 0, 0};
-      p.Read("at_s", push.at_s, 0, 3600, "s");
-      p.Read("force_n", force, 3, -1e4, 1e4);
-      p.Read("duration_s", push.duration_s, 0.02, 10, "s");
-      p.RejectUnknownKeys();
-      push.force_n = Eigen::Vector3d(force[0], force[1], force[2]);
-      s.pushes.push_back(push);
-    }
-  }
-  // "commands" and "pushes" are sequences read above, so unknown keys are checked by hand.
-  if (root.IsMap()) {
-    for (const auto& item : root) {
-      if (!item.first.IsScalar())
-        throw ConfigError(source + ": top level: expected string keys, got a key that is " +
-                          sim::DescribeYaml(item.first));
-      const std::string key = item.first.Scalar();
-      static const std::vector<std::string> kKeys = {"name",       "description", "seconds",  "params", "start",
-                                                     "beam_noise", "objective",   "commands", "pushes"};
-      if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
-        throw ConfigError(sim::UnknownKeyMessage(source + ": " + key, key, kKeys));
-    }
-  }
-  if (s.commands.empty()) throw ConfigError(source + ": commands: expected at least one command, got none");
+  });
+  // A step component is a number or "params", the walk parameters' step (CommandSegment).
+  r.ReadSequence("commands", "a sequence of {at_s, walk, step_x_m, ...}", [&](YamlReader& c, size_t) {
+    CommandSegment seg;
+    c.Read("at_s", seg.at_s, 0, 3600, "s");
+    c.Read("walk", seg.walk);
+    seg.x_from_params = c.ReadNumberOr("step_x_m", "params", seg.step_x_m, -0.2, 0.2, "m");
+    seg.y_from_params = c.ReadNumberOr("step_y_m", "params", seg.step_y_m, -0.2, 0.2, "m");
+    seg.theta_from_params = c.ReadNumberOr("step_theta_rad", "params", seg.step_theta_rad, -1.0, 1.0, "rad");
+    c.RejectUnknownKeys();
+    if (!s.commands.empty() && seg.at_s <= s.commands.back().at_s)
+      throw ConfigError(c.Where("at_s") + ": expected times in increasing order, got " +
+                        common::FormatDouble(seg.at_s) + " after " + common::FormatDouble(s.commands.back().at_s));
+    s.commands.push_back(seg);
+  });
+  r.ReadSequence("pushes", "a sequence of {at_s, force_n, duration_s}", [&](YamlReader& p, size_t) {
+    Push push;
+    std::vector<double> force{0, 0, 0};
+    p.Read("at_s", push.at_s, 0, 3600, "s");
+    p.Read("force_n", force, 3, -1e4, 1e4);
+    p.Read("duration_s", push.duration_s, 0.02, 10, "s");
+    push.force_n = Eigen::Vector3d(force[0], force[1], force[2]);
+    s.pushes.push_back(push);
+  });
+  r.RejectUnknownKeys();
+  if (s.commands.empty()) throw ConfigError(r.Where("commands") + ": expected at least one command, got none");
   return s;
 }
 
+}  // namespace
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name) {
+  return ReadScenario(sim::ParseYamlText(yaml_text, source_name));
+}
+
 Scenario LoadScenario(const std::string& path) {
-  const YAML::Node root = sim::LoadYamlFile(path);
-  Scenario s = ParseScenario(YAML::Dump(root), path);
+  Scenario s = ReadScenario(sim::LoadYamlFile(path));
   if (s.name.empty()) s.name = std::filesystem::path(path).stem().string();
   s.source_path = path;
   return s;

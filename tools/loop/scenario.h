@@ -67,8 +67,13 @@ struct Scenario {
 Scenario ResolveParamsSteps(const Scenario& scenario, double step_x_m, double step_y_m, double step_theta_rad);
 // (With the walk parameters' step: tools/loop/walk_params_file.h.)
 
-// Loads and validates a scenario file; ConfigError names the file and key.
+// Loads and validates a scenario file (the file is read and parsed once); unknown keys, wrong
+// types, out-of-range values and command times out of order throw sim::ConfigError naming the
+// file and the key, e.g. "s.yaml: commands[0].step_x_m: expected a number in [-0.2, 0.2] m or
+// params, got \"0.5\"". Without a `name:` the name is the file's stem.
 Scenario LoadScenario(const std::string& path);
+// The same from YAML text; `source_name` stands for the file in messages. No name is made up
+// and source_path stays empty.
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name);
 // The names of configs/scenarios/*.yaml, sorted; none if the folder cannot be read.
 std::vector<std::string> ShippedScenarioNames(const std::string& configs_dir);

@@ -5,18 +5,16 @@
 #include "sim/strict_yaml.h"
 
 namespace naowalk::loop {
+namespace {
 
 using sim::ConfigError;
 using sim::YamlReader;
 
-Scenario ResolveParamsSteps(const Scenario& scenario, const walk::WalkParams& params) {
-  return ResolveParamsSteps(scenario, params.step_x_m, params.step_y_m, params.step_theta_rad);
-}
-
-walk::WalkParams ParseWalkParams(const std::string& yaml_text, const std::string& source) {
-  const YAML::Node root = sim::ParseYamlText(yaml_text, source);
+// The one reader of a walk parameter file, for a file and for text alike: every field of
+// walk::WalkParamFields() with its range, then WalkParams::Validate's cross-field checks.
+walk::WalkParams ReadWalkParams(const sim::YamlDocument& document) {
   walk::WalkParams params;
-  YamlReader r(root, source, "");
+  YamlReader r(document);
   for (const walk::ParamField& field : walk::WalkParamFields()) {
     double value = field.Get(params);
     if (field.bool_member) {
@@ -36,14 +34,21 @@ walk::WalkParams ParseWalkParams(const std::string& yaml_text, const std::string
   try {
     params.Validate();
   } catch (const std::exception& e) {
-    throw ConfigError(source + ": " + e.what());
+    throw ConfigError(document.source() + ": " + e.what());
   }
   return params;
 }
 
-walk::WalkParams LoadWalkParams(const std::string& path) {
-  const YAML::Node root = sim::LoadYamlFile(path);
-  return ParseWalkParams(YAML::Dump(root), path);
+}  // namespace
+
+Scenario ResolveParamsSteps(const Scenario& scenario, const walk::WalkParams& params) {
+  return ResolveParamsSteps(scenario, params.step_x_m, params.step_y_m, params.step_theta_rad);
+}
+
+walk::WalkParams LoadWalkParams(const std::string& path) { return ReadWalkParams(sim::LoadYamlFile(path)); }
+
+walk::WalkParams ParseWalkParams(const std::string& yaml_text, const std::string& source_name) {
+  return ReadWalkParams(sim::ParseYamlText(yaml_text, source_name));
 }
 
 std::string WalkParamsToYaml(const walk::WalkParams& params) {

@@ -107,12 +107,14 @@ void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::st
   }
 }
 
-OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::string& where,
-                                     const std::vector<std::string>& allowed) {
+namespace {
+
+// The one reader of an optimiser configuration, for a file and for text alike.
+OptimizerConfig ReadOptimizerConfig(const sim::YamlDocument& document, const std::vector<std::string>& allowed) {
   using sim::YamlReader;
-  const YAML::Node root = sim::ParseYamlText(yaml_text, where);
+  const std::string& where = document.source();
   OptimizerConfig c;
-  YamlReader top(root, where, "");
+  YamlReader top(document);
   std::string algorithm = AlgorithmName(c.algorithm);
   top.Read("algorithm", algorithm, {"ga", "cma_es"});
   c.algorithm = algorithm == "ga" ? Algorithm::kGa : Algorithm::kCmaEs;
@@ -144,14 +146,9 @@ OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::st
       nh.Read("max_evaluations_per_candidate", h.max_evaluations_per_candidate, 1, 1000);
     });
   });
-  const YAML::Node bounds = top.Node("bounds");
-  top.RejectUnknownKeys();
-  if (!bounds.IsSequence() || bounds.size() == 0)
-    Fail(where, "bounds", "a non-empty sequence of bounds", sim::DescribeYaml(bounds));
   size_t with_initial = 0;
-  for (size_t i = 0; i < bounds.size(); ++i) {
+  top.ReadSequence("bounds", "a non-empty sequence of bounds", [&](YamlReader& b, size_t i) {
     const std::string key = "bounds[" + std::to_string(i) + "]";
-    YamlReader b(bounds[i], where, key);
     ParameterBound bound;
     b.Read("name", bound.name);
     if (bound.name.empty()) Fail(where, key + ".name", "a parameter name", "nothing");
@@ -161,16 +158,18 @@ OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::st
     b.Read("min", bound.min, -inf, inf);
     b.Read("max", bound.max, -inf, inf);
     c.bounds.push_back(bound);
-    if (b.Has("initial")) {
-      double v = 0.0;
-      b.Read("initial", v, -inf, inf);
+    const bool has_initial = b.Has("initial");
+    double v = 0.0;
+    b.Read("initial", v, -inf, inf);  // also when missing: an unknown key's message lists it
+    if (has_initial) {
       c.initial_guess.push_back(v);
       ++with_initial;
     } else if (with_initial > 0) {
       Fail(where, key + ".initial", "an initial value (all bounds or none have one)", "nothing");
     }
-    b.RejectUnknownKeys();
-  }
+  });
+  top.RejectUnknownKeys();
+  if (c.bounds.empty()) Fail(where, "bounds", "a non-empty sequence of bounds", "nothing");
   if (with_initial > 0 && with_initial != c.bounds.size())
     Fail(where, "bounds[0].initial", "no initial value (all bounds or none have one)",
          FormatDouble(c.initial_guess[0]));
@@ -178,8 +177,15 @@ OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::st
   return c;
 }
 
+}  // namespace
+
+OptimizerConfig ParseOptimizerConfig(const std::string& yaml_text, const std::string& where,
+                                     const std::vector<std::string>& allowed) {
+  return ReadOptimizerConfig(sim::ParseYamlText(yaml_text, where), allowed);
+}
+
 OptimizerConfig LoadOptimizerConfig(const std::string& yaml_path, const std::vector<std::string>& allowed) {
-  return ParseOptimizerConfig(YAML::Dump(sim::LoadYamlFile(yaml_path)), yaml_path, allowed);
+  return ReadOptimizerConfig(sim::LoadYamlFile(yaml_path), allowed);
 }
 
 namespace {

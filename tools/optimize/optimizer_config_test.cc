@@ -138,6 +138,9 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
       {"bounds: [{name: step_x, min: 0, max: wide}]\n",
        "ga.yaml: bounds[0].max: expected a number in [-inf, inf], got \"wide\""},
       {"bounds: [{name: step_x, min: 0}]\n", "ga.yaml: bounds[0].max: expected a number, got nothing"},
+      {"bounds: [{name: step_x, min: 0, max: 1, inital: 0.5}]\n",
+       "ga.yaml: bounds[0].inital: expected a known key, got unknown key \"inital\"; did you mean initial? (the other "
+       "keys: max, min, name)"},
       {"bounds: [{name: step_x, min: 0, max: 1, initial: 2}]\n",
        "ga.yaml: bounds[0].initial: expected a number in [0, 1], got 2"},
       {"bounds: [{name: step_x, min: 0, max: 1, initial: 0.5}, {name: step_y, min: 0, max: 1}]\n",
