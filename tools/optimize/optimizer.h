@@ -75,7 +75,8 @@ struct RunResult {
 // config.evaluation_budget evaluator calls are done.
 class Optimizer {
  public:
-  // Throws std::runtime_error if the config is invalid (see ValidateOptimizerConfig).
+  // Throws sim::ConfigError (a std::runtime_error) if the config is invalid (see
+  // ValidateOptimizerConfig).
   // `evaluator` is borrowed and must outlive the optimizer.
   Optimizer(OptimizerConfig config, BatchEvaluator& evaluator);
   ~Optimizer();

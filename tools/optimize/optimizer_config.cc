@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 #include "sim/format_double.h"
 #include "sim/strict_yaml.h"
@@ -29,50 +31,123 @@ void CheckRange(bool ok, const std::string& where, const std::string& key, const
   if (!ok) Fail(where, key, what, got);
 }
 
+// What one numeric key accepts: a number (an integer with `integer`) in [min, max], or in
+// (min, max] with `min_excluded`, or 0 as well with `zero_too`. An end that follows another key
+// names it (`max_name` "population - 1"), so that a message shows where the number comes from.
+struct Rule {
+  bool integer = false;
+  double min = 0.0, max = 0.0;
+  bool min_excluded = false;
+  bool zero_too = false;
+  std::string min_name, max_name;
+
+  bool Accepts(double v) const {
+    if (zero_too && v == 0.0) return true;
+    if (integer && v != std::floor(v)) return false;
+    return (min_excluded ? v > min : v >= min) && v <= max;
+  }
+  // The same for a 64-bit member, compared exactly (an integer rule, whose ends are whole
+  // doubles of at most 2^53, no excluded end and no zero_too).
+  bool Accepts(int64_t v) const { return v >= static_cast<int64_t>(min) && v <= static_cast<int64_t>(max); }
+  bool Accepts(int v) const { return Accepts(static_cast<double>(v)); }
+  // "an integer in [0, population - 1 = 39]", "a number in (0, 1]", "0 (automatic) or a number in [1, 2]".
+  std::string Expected() const {
+    auto end = [&](double v, const std::string& name) {
+      const std::string number = integer ? std::to_string(static_cast<long long>(v)) : FormatDouble(v);
+      return name.empty() ? number : name + " = " + number;
+    };
+    return std::string(zero_too ? "0 (automatic) or " : "") + (integer ? "an integer in " : "a number in ") +
+           (min_excluded ? "(" : "[") + end(min, min_name) + ", " + end(max, max_name) + "]";
+  }
+};
+
+Rule Integer(double min, double max, const std::string& min_name = "", const std::string& max_name = "") {
+  return {true, min, max, false, false, min_name, max_name};
+}
+Rule Number(double min, double max) { return {false, min, max, false, false, "", ""}; }
+Rule Above(double min, double max) { return {false, min, max, true, false, "", ""}; }
+Rule ZeroOr(Rule rule) {
+  rule.zero_too = true;
+  return rule;
+}
+
+// One range-checked key: where it is, the member it sets and its rule.
+struct RangedKey {
+  std::string section;  // "" (top level), "ga", "cma_es" or "cma_es.noise_handling"
+  std::string key;
+  std::variant<int*, int64_t*, double*> member;
+  Rule rule;
+
+  std::string Path() const { return section.empty() ? key : section + "." + key; }
+};
+
+// Every numeric key of `c` with the rule it must meet: the one place the ranges are written,
+// for the reader (section by section, in this order) and for ValidateOptimizerConfig. A rule
+// that follows another key (ga.elite_count follows population) takes its value from `c`, so
+// the reader builds the table again for each section, after the keys before it are read.
+std::vector<RangedKey> RangedKeys(OptimizerConfig& c) {
+  CmaNoiseHandling& h = c.cma_noise;
+  const std::string nh = "cma_es.noise_handling";
+  return {
+      {"", "population", &c.population, Integer(2, 1000000)},
+      {"", "generations", &c.generations, Integer(1, 100000000)},
+      {"", "threads", &c.threads, Integer(0, 1024)},
+      {"", "evaluations_per_candidate", &c.evaluations_per_candidate, Integer(1, 1000)},
+      {"", "evaluation_budget", &c.evaluation_budget, Integer(0, 9007199254740992.0)},  // 2^53
+      {"ga", "elite_count", &c.elite_count, Integer(0, c.population - 1, "", "population - 1")},
+      {"ga", "tournament_size", &c.tournament_size, Integer(1, c.population, "", "population")},
+      {"ga", "crossover_rate", &c.crossover_rate, Number(0, 1)},
+      {"ga", "blend_alpha", &c.blend_alpha, Number(0, 2)},
+      {"ga", "mutation_rate", &c.mutation_rate, Number(0, 1)},
+      {"ga", "mutation_sigma_fraction", &c.mutation_sigma_fraction, Above(0, 1)},
+      {"cma_es", "initial_sigma_fraction", &c.initial_sigma_fraction, Above(0, 1)},
+      {nh, "reevaluation_rate", &h.reevaluation_rate, Above(0, 1)},
+      {nh, "theta", &h.theta, Above(0, 2)},
+      {nh, "cumulation", &h.cumulation, Above(0, 1)},
+      {nh, "sigma_factor", &h.sigma_factor, ZeroOr(Number(1, 2))},
+      {nh, "evaluation_factor", &h.evaluation_factor, Number(1, 4)},
+      {nh, "max_evaluations_per_candidate", &h.max_evaluations_per_candidate,
+       Integer(c.evaluations_per_candidate, 1000, "evaluations_per_candidate")},
+  };
+}
+
+// Reads the table's keys of one section (each with its rule's message on a bad value).
+void ReadRangedKeys(sim::YamlReader& r, const std::string& section, OptimizerConfig& c) {
+  for (const RangedKey& k : RangedKeys(c)) {
+    if (k.section != section) continue;
+    const auto accepts = [&k](auto v) { return k.rule.Accepts(v); };
+    if (int64_t* const* p = std::get_if<int64_t*>(&k.member)) {
+      r.Read(k.key, **p, k.rule.Expected(), std::function<bool(int64_t)>(accepts));
+    } else if (int* const* q = std::get_if<int*>(&k.member)) {
+      double v = **q;
+      r.Read(k.key, v, k.rule.Expected(), std::function<bool(double)>(accepts));
+      **q = static_cast<int>(v);
+    } else {
+      r.Read(k.key, *std::get<double*>(k.member), k.rule.Expected(), std::function<bool(double)>(accepts));
+    }
+  }
+}
+
+// A value as a file would give it, quoted as the reader quotes input, so that a value set in
+// code is reported as the same value read from a file is.
+std::string Quoted(int v) { return common::QuoteInput(std::to_string(v)); }
+std::string Quoted(int64_t v) { return common::QuoteInput(std::to_string(v)); }
+std::string Quoted(double v) { return common::QuoteInput(FormatDouble(v)); }
+
 }  // namespace
 
 std::string AlgorithmName(Algorithm algorithm) { return algorithm == Algorithm::kGa ? "ga" : "cma_es"; }
 
-void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::string>& allowed,
+void ValidateOptimizerConfig(const OptimizerConfig& config, const std::vector<std::string>& allowed,
                              const std::string& where) {
-  auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
-  CheckRange(c.population >= 2, where, "population", "an integer >= 2", std::to_string(c.population));
-  CheckRange(c.generations >= 1, where, "generations", "an integer >= 1", std::to_string(c.generations));
-  CheckRange(c.threads >= 0 && c.threads <= 1024, where, "threads", "an integer in [0, 1024]",
-             std::to_string(c.threads));
-  CheckRange(c.evaluations_per_candidate >= 1 && c.evaluations_per_candidate <= 1000, where,
-             "evaluations_per_candidate", "an integer in [1, 1000]", std::to_string(c.evaluations_per_candidate));
-  CheckRange(c.elite_count >= 0 && c.elite_count <= c.population - 1, where, "ga.elite_count",
-             "an integer in [0, population - 1 = " + std::to_string(c.population - 1) + "]",
-             std::to_string(c.elite_count));
-  CheckRange(c.tournament_size >= 1 && c.tournament_size <= c.population, where, "ga.tournament_size",
-             "an integer in [1, population = " + std::to_string(c.population) + "]", std::to_string(c.tournament_size));
-  CheckRange(in(c.crossover_rate, 0, 1), where, "ga.crossover_rate", "a number in [0, 1]",
-             FormatDouble(c.crossover_rate));
-  CheckRange(in(c.blend_alpha, 0, 2), where, "ga.blend_alpha", "a number in [0, 2]", FormatDouble(c.blend_alpha));
-  CheckRange(in(c.mutation_rate, 0, 1), where, "ga.mutation_rate", "a number in [0, 1]", FormatDouble(c.mutation_rate));
-  CheckRange(c.mutation_sigma_fraction > 0 && c.mutation_sigma_fraction <= 1, where, "ga.mutation_sigma_fraction",
-             "a number in (0, 1]", FormatDouble(c.mutation_sigma_fraction));
-  CheckRange(c.initial_sigma_fraction > 0 && c.initial_sigma_fraction <= 1, where, "cma_es.initial_sigma_fraction",
-             "a number in (0, 1]", FormatDouble(c.initial_sigma_fraction));
-  const CmaNoiseHandling& h = c.cma_noise;
-  CheckRange(h.reevaluation_rate > 0 && h.reevaluation_rate <= 1, where, "cma_es.noise_handling.reevaluation_rate",
-             "a number in (0, 1]", FormatDouble(h.reevaluation_rate));
-  CheckRange(h.theta > 0 && h.theta <= 2, where, "cma_es.noise_handling.theta", "a number in (0, 2]",
-             FormatDouble(h.theta));
-  CheckRange(h.cumulation > 0 && h.cumulation <= 1, where, "cma_es.noise_handling.cumulation", "a number in (0, 1]",
-             FormatDouble(h.cumulation));
-  CheckRange(h.sigma_factor == 0 || in(h.sigma_factor, 1, 2), where, "cma_es.noise_handling.sigma_factor",
-             "0 (automatic) or a number in [1, 2]", FormatDouble(h.sigma_factor));
-  CheckRange(in(h.evaluation_factor, 1, 4), where, "cma_es.noise_handling.evaluation_factor", "a number in [1, 4]",
-             FormatDouble(h.evaluation_factor));
-  CheckRange(h.max_evaluations_per_candidate >= c.evaluations_per_candidate && h.max_evaluations_per_candidate <= 1000,
-             where, "cma_es.noise_handling.max_evaluations_per_candidate",
-             "an integer in [evaluations_per_candidate = " + std::to_string(c.evaluations_per_candidate) + ", 1000]",
-             std::to_string(h.max_evaluations_per_candidate));
-  CheckRange(c.evaluation_budget >= 0, where, "evaluation_budget", "an integer >= 0",
-             std::to_string(c.evaluation_budget));
-  CheckRange(!c.bounds.empty(), where, "bounds", "a non-empty sequence of bounds", "none");
+  OptimizerConfig c = config;  // RangedKeys points into the configuration it describes
+  for (const RangedKey& k : RangedKeys(c))
+    std::visit(
+        [&](auto* value) {
+          if (!k.rule.Accepts(*value)) Fail(where, k.Path(), k.rule.Expected(), Quoted(*value));
+        },
+        k.member);
+  CheckRange(!c.bounds.empty(), where, "bounds", "a non-empty sequence of bounds", "nothing");
   const std::set<std::string> allowed_set(allowed.begin(), allowed.end());
   std::set<std::string> seen;
   for (size_t i = 0; i < c.bounds.size(); ++i) {
@@ -92,7 +167,7 @@ void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::st
                "duplicate \"" + b.name + "\"");
     CheckRange(std::isfinite(b.min) && std::isfinite(b.max), where, key, "finite min and max",
                FormatDouble(b.min) + ", " + FormatDouble(b.max));
-    CheckRange(b.min <= b.max, where, key + ".max", "a number >= min = " + FormatDouble(b.min), FormatDouble(b.max));
+    CheckRange(b.min <= b.max, where, key + ".max", "a number >= min = " + FormatDouble(b.min), Quoted(b.max));
   }
   if (!c.initial_guess.empty()) {
     CheckRange(c.initial_guess.size() == c.bounds.size(), where, "initial_guess",
@@ -100,9 +175,9 @@ void ValidateOptimizerConfig(const OptimizerConfig& c, const std::vector<std::st
                std::to_string(c.initial_guess.size()) + " values");
     for (size_t i = 0; i < c.bounds.size(); ++i) {
       const ParameterBound& b = c.bounds[i];
-      CheckRange(in(c.initial_guess[i], b.min, b.max), where, "bounds[" + std::to_string(i) + "].initial",
-                 "a number in [" + FormatDouble(b.min) + ", " + FormatDouble(b.max) + "]",
-                 FormatDouble(c.initial_guess[i]));
+      CheckRange(c.initial_guess[i] >= b.min && c.initial_guess[i] <= b.max, where,
+                 "bounds[" + std::to_string(i) + "].initial",
+                 "a number in [" + FormatDouble(b.min) + ", " + FormatDouble(b.max) + "]", Quoted(c.initial_guess[i]));
     }
   }
 }
@@ -118,33 +193,16 @@ OptimizerConfig ReadOptimizerConfig(const sim::YamlDocument& document, const std
   std::string algorithm = AlgorithmName(c.algorithm);
   top.Read("algorithm", algorithm, {"ga", "cma_es"});
   c.algorithm = algorithm == "ga" ? Algorithm::kGa : Algorithm::kCmaEs;
-  top.Read("population", c.population, 2, 1000000);
-  top.Read("generations", c.generations, 1, 100000000);
+  ReadRangedKeys(top, "", c);
   top.Read("seed", c.seed);
-  top.Read("threads", c.threads, 0, 1024);
-  top.Read("evaluations_per_candidate", c.evaluations_per_candidate, 1, 1000);
-  top.Read("evaluation_budget", c.evaluation_budget, 0, int64_t{1} << 53);
   top.Section("ga", [&](YamlReader& ga) {
-    ga.Read("elite_count", c.elite_count, 0, c.population - 1);
+    ReadRangedKeys(ga, "ga", c);
     ga.Read("reevaluate_elites", c.reevaluate_elites);
-    ga.Read("tournament_size", c.tournament_size, 1, c.population);
-    ga.Read("crossover_rate", c.crossover_rate, 0, 1);
-    ga.Read("blend_alpha", c.blend_alpha, 0, 2);
-    ga.Read("mutation_rate", c.mutation_rate, 0, 1);
-    ga.ReadAbove("mutation_sigma_fraction", c.mutation_sigma_fraction, 0, 1);
   });
   top.Section("cma_es", [&](YamlReader& cma) {
-    cma.ReadAbove("initial_sigma_fraction", c.initial_sigma_fraction, 0, 1);
-    CmaNoiseHandling& h = c.cma_noise;
-    h.enabled = cma.Has("noise_handling");
-    cma.Section("noise_handling", [&](YamlReader& nh) {
-      nh.ReadAbove("reevaluation_rate", h.reevaluation_rate, 0, 1);
-      nh.ReadAbove("theta", h.theta, 0, 2);
-      nh.ReadAbove("cumulation", h.cumulation, 0, 1);
-      nh.Read("sigma_factor", h.sigma_factor, 0, 2);
-      nh.Read("evaluation_factor", h.evaluation_factor, 1, 4);
-      nh.Read("max_evaluations_per_candidate", h.max_evaluations_per_candidate, 1, 1000);
-    });
+    ReadRangedKeys(cma, "cma_es", c);
+    c.cma_noise.enabled = cma.Has("noise_handling");
+    cma.Section("noise_handling", [&](YamlReader& nh) { ReadRangedKeys(nh, "cma_es.noise_handling", c); });
   });
   size_t with_initial = 0;
   top.ReadSequence("bounds", "a non-empty sequence of bounds", [&](YamlReader& b, size_t i) {

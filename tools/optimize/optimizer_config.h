@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/config_error.h"
+
 namespace naowalk::optimize {
 
 enum class Algorithm { kGa, kCmaEs };
@@ -93,18 +95,21 @@ struct OptimizerConfig {
   std::vector<double> initial_guess;
 };
 
-// Checks the invariants LoadOptimizerConfig enforces, for configurations built in code.
-// `where` prefixes the message. Throws std::runtime_error
-// "<where>: <key path>: expected <what>, got <what>".
+// Checks the invariants LoadOptimizerConfig enforces, for configurations built in code or
+// changed after loading (naowalk optimize's command-line overrides): the same ranges, written
+// once, so a value out of range is reported as the same value in a file would be. `where`
+// prefixes the message. Throws sim::ConfigError (a std::runtime_error)
+// "<where>: <key path>: expected <what>, got <what>", a value quoted as a file's would be
+// (got "0.5").
 void ValidateOptimizerConfig(const OptimizerConfig& config, const std::vector<std::string>& allowed_parameter_names,
                              const std::string& where = "optimizer config");
 
 // Loads ga.yaml. Schema (every key optional except bounds; defaults as in OptimizerConfig):
 //   algorithm: ga | cma_es
-//   population: int >= 2         generations: int >= 1
-//   seed: unsigned 64-bit int    threads: int in [0, 1024]
+//   population: int in [2, 1000000]     generations: int in [1, 100000000]
+//   seed: unsigned 64-bit int           threads: int in [0, 1024]
 //   evaluations_per_candidate: int in [1, 1000]
-//   evaluation_budget: int >= 0
+//   evaluation_budget: int in [0, 2^53]
 //   ga:     {elite_count: int in [0, population-1], reevaluate_elites: bool,
 //            tournament_size: int in [1, population],
 //            crossover_rate: [0,1], blend_alpha: [0,2], mutation_rate: [0,1],
@@ -112,13 +117,15 @@ void ValidateOptimizerConfig(const OptimizerConfig& config, const std::vector<st
 //   cma_es: {initial_sigma_fraction: (0,1],
 //            noise_handling: {reevaluation_rate: (0,1], theta: (0,2], cumulation: (0,1],
 //                             sigma_factor: 0 or [1,2], evaluation_factor: [1,4],
-//                             max_evaluations_per_candidate: int in [1, 1000]}}
+//                             max_evaluations_per_candidate: int in
+//                                 [evaluations_per_candidate, 1000]}}
 //           (noise_handling present = enabled; its keys default as in CmaNoiseHandling)
 //   bounds: sequence of {name: string, min: number, max: number, initial: number (optional;
 //           all or none)}
-// Names must be unique and, if allowed_parameter_names is non-empty, belong to it.
-// Throws std::runtime_error with one line "<file>: <key path>: expected <what>, got <what>"
-// on an unreadable file, bad YAML, unknown key, wrong type or out-of-range value.
+// Names must be unique and, if allowed_parameter_names is non-empty, belong to it. The file is
+// read and parsed once. Throws sim::ConfigError (a std::runtime_error) with one line
+// "<file>: <key path>: expected <what>, got <what>" on an unreadable file, bad YAML, unknown
+// key, wrong type or out-of-range value.
 OptimizerConfig LoadOptimizerConfig(const std::string& yaml_path,
                                     const std::vector<std::string>& allowed_parameter_names);
 

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <stdexcept>
 #include <string>
+
+#include "sim/config_error.h"
 
 namespace naowalk::optimize {
 namespace {
@@ -129,7 +132,7 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
       {b + "ga: [1, 2]\n", "ga.yaml: ga: expected a mapping of keys, got a sequence"},
       {"population: 4\n", "ga.yaml: bounds: expected a non-empty sequence of bounds, got nothing"},
       {"bounds: [{name: step_x, min: 0.2, max: 0.1}]\n",
-       "ga.yaml: bounds[0].max: expected a number >= min = 0.2, got 0.1"},
+       "ga.yaml: bounds[0].max: expected a number >= min = 0.2, got \"0.1\""},
       {"bounds: [{name: step_x, min: 0, max: 1}, {name: knee, min: 0, max: 1}]\n",
        "ga.yaml: bounds[1].name: expected one of {step_x, step_y, step_theta, z_swing}, got "
        "\"knee\""},
@@ -142,12 +145,13 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
        "ga.yaml: bounds[0].inital: expected a known key, got unknown key \"inital\"; did you mean initial? (the other "
        "keys: max, min, name)"},
       {"bounds: [{name: step_x, min: 0, max: 1, initial: 2}]\n",
-       "ga.yaml: bounds[0].initial: expected a number in [0, 1], got 2"},
+       "ga.yaml: bounds[0].initial: expected a number in [0, 1], got \"2\""},
       {"bounds: [{name: step_x, min: 0, max: 1, initial: 0.5}, {name: step_y, min: 0, max: 1}]\n",
        "ga.yaml: bounds[1].initial: expected an initial value (all bounds or none have one), got "
        "nothing"},
       {b + "population: 4\npopulation: 5\n", "ga.yaml: population: expected each key once, got a duplicate key"},
-      {b + "ga: {elite_count: 40}\n", "ga.yaml: ga.elite_count: expected an integer in [0, 39], got \"40\""},
+      {b + "ga: {elite_count: 40}\n",
+       "ga.yaml: ga.elite_count: expected an integer in [0, population - 1 = 39], got \"40\""},
       {b + "evaluation_budget: -5\n",
        "ga.yaml: evaluation_budget: expected an integer in [0, 9007199254740992], got \"-5\""},
       {b + "cma_es: {noise_handling: {theta: 0}}\n",
@@ -156,13 +160,101 @@ TEST(OptimizerConfig, RejectsBadInputWithOneLineMessages) {
        "ga.yaml: cma_es.noise_handling.rate: expected one of the keys {cumulation, evaluation_factor, "
        "max_evaluations_per_candidate, reevaluation_rate, sigma_factor, theta}, got unknown key \"rate\""},
       {b + "cma_es: {noise_handling: {sigma_factor: 0.5}}\n",
-       "ga.yaml: cma_es.noise_handling.sigma_factor: expected 0 (automatic) or a number in [1, 2], got 0.5"},
+       "ga.yaml: cma_es.noise_handling.sigma_factor: expected 0 (automatic) or a number in [1, 2], got \"0.5\""},
       {b + "evaluations_per_candidate: 4\ncma_es: {noise_handling: {max_evaluations_per_candidate: 3}}\n",
        "ga.yaml: cma_es.noise_handling.max_evaluations_per_candidate: expected an integer in "
-       "[evaluations_per_candidate = 4, 1000], got 3"},
+       "[evaluations_per_candidate = 4, 1000], got \"3\""},
       {b + "cma_es: {noise_handling: on}\n", "ga.yaml: cma_es.noise_handling: expected a mapping of keys, got \"on\""},
   };
   for (const Case& c : cases) EXPECT_EQ(ErrorOf(c.yaml), c.message) << c.yaml;
+}
+
+// Each range is written once, so a value out of range reads the same from a file as from a
+// command-line override or a config built in code (ValidateOptimizerConfig): every ranged key,
+// and the ranges that follow another key (elite_count and tournament_size follow population,
+// which naowalk optimize --population overrides).
+TEST(OptimizerConfig, AValueOutOfRangeIsReportedTheSameFromTheFileAndFromAnOverride) {
+  const std::string b = "bounds: [{name: step_x, min: 0, max: 1}]\n";
+  struct Case {
+    std::string yaml;                           // the value in a file, after `b`
+    std::function<void(OptimizerConfig&)> set;  // the same value set in code
+    std::string message;                        // either way, "ga.yaml" standing for the file
+  };
+  const std::vector<Case> cases = {
+      {"population: 1\n", [](OptimizerConfig& c) { c.population = 1; },
+       "population: expected an integer in [2, 1000000], got \"1\""},
+      {"generations: 0\n", [](OptimizerConfig& c) { c.generations = 0; },
+       "generations: expected an integer in [1, 100000000], got \"0\""},
+      {"threads: 1025\n", [](OptimizerConfig& c) { c.threads = 1025; },
+       "threads: expected an integer in [0, 1024], got \"1025\""},
+      {"evaluations_per_candidate: 1001\n", [](OptimizerConfig& c) { c.evaluations_per_candidate = 1001; },
+       "evaluations_per_candidate: expected an integer in [1, 1000], got \"1001\""},
+      {"evaluation_budget: -5\n", [](OptimizerConfig& c) { c.evaluation_budget = -5; },
+       "evaluation_budget: expected an integer in [0, 9007199254740992], got \"-5\""},
+      {"population: 2\nga: {elite_count: 2}\n",
+       [](OptimizerConfig& c) {
+         c.elite_count = 2;
+         c.population = 2;  // --population 2
+       },
+       "ga.elite_count: expected an integer in [0, population - 1 = 1], got \"2\""},
+      {"population: 3\nga: {tournament_size: 4}\n",
+       [](OptimizerConfig& c) {
+         c.tournament_size = 4;
+         c.population = 3;
+       },
+       "ga.tournament_size: expected an integer in [1, population = 3], got \"4\""},
+      {"ga: {crossover_rate: 1.5}\n", [](OptimizerConfig& c) { c.crossover_rate = 1.5; },
+       "ga.crossover_rate: expected a number in [0, 1], got \"1.5\""},
+      {"ga: {blend_alpha: 2.5}\n", [](OptimizerConfig& c) { c.blend_alpha = 2.5; },
+       "ga.blend_alpha: expected a number in [0, 2], got \"2.5\""},
+      {"ga: {mutation_rate: -0.1}\n", [](OptimizerConfig& c) { c.mutation_rate = -0.1; },
+       "ga.mutation_rate: expected a number in [0, 1], got \"-0.1\""},
+      {"ga: {mutation_sigma_fraction: 0}\n", [](OptimizerConfig& c) { c.mutation_sigma_fraction = 0; },
+       "ga.mutation_sigma_fraction: expected a number in (0, 1], got \"0\""},
+      {"cma_es: {initial_sigma_fraction: 1.5}\n", [](OptimizerConfig& c) { c.initial_sigma_fraction = 1.5; },
+       "cma_es.initial_sigma_fraction: expected a number in (0, 1], got \"1.5\""},
+      {"cma_es: {noise_handling: {reevaluation_rate: 0}}\n",
+       [](OptimizerConfig& c) { c.cma_noise.reevaluation_rate = 0; },
+       "cma_es.noise_handling.reevaluation_rate: expected a number in (0, 1], got \"0\""},
+      {"cma_es: {noise_handling: {theta: 3}}\n", [](OptimizerConfig& c) { c.cma_noise.theta = 3; },
+       "cma_es.noise_handling.theta: expected a number in (0, 2], got \"3\""},
+      {"cma_es: {noise_handling: {cumulation: 1.5}}\n", [](OptimizerConfig& c) { c.cma_noise.cumulation = 1.5; },
+       "cma_es.noise_handling.cumulation: expected a number in (0, 1], got \"1.5\""},
+      {"cma_es: {noise_handling: {sigma_factor: 0.5}}\n", [](OptimizerConfig& c) { c.cma_noise.sigma_factor = 0.5; },
+       "cma_es.noise_handling.sigma_factor: expected 0 (automatic) or a number in [1, 2], got \"0.5\""},
+      {"cma_es: {noise_handling: {evaluation_factor: 5}}\n",
+       [](OptimizerConfig& c) { c.cma_noise.evaluation_factor = 5; },
+       "cma_es.noise_handling.evaluation_factor: expected a number in [1, 4], got \"5\""},
+      {"evaluations_per_candidate: 4\ncma_es: {noise_handling: {max_evaluations_per_candidate: 3}}\n",
+       [](OptimizerConfig& c) {
+         c.evaluations_per_candidate = 4;
+         c.cma_noise.max_evaluations_per_candidate = 3;
+       },
+       "cma_es.noise_handling.max_evaluations_per_candidate: expected an integer in [evaluations_per_candidate = 4, "
+       "1000], got \"3\""},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.yaml);
+    EXPECT_EQ(ErrorOf(b + c.yaml), "ga.yaml: " + c.message);
+    OptimizerConfig config = ParseOptimizerConfig(b, "ga.yaml", kNames);
+    c.set(config);
+    try {
+      ValidateOptimizerConfig(config, kNames, "ga.yaml");
+      ADD_FAILURE() << "no ConfigError";
+    } catch (const sim::ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()), "ga.yaml: " + c.message);
+    }
+  }
+  // The ends themselves are inside: the same table reads and validates them.
+  const OptimizerConfig ends = ParseOptimizerConfig(
+      b + "population: 2\ngenerations: 1\nevaluation_budget: 9007199254740992\n"
+          "ga: {elite_count: 1, tournament_size: 2, mutation_sigma_fraction: 1}\n"
+          "cma_es: {noise_handling: {sigma_factor: 0, theta: 2, max_evaluations_per_candidate: 3}}\n",
+      "ga.yaml", kNames);
+  EXPECT_NO_THROW(ValidateOptimizerConfig(ends, kNames, "ga.yaml"));
+  EXPECT_EQ(ends.evaluation_budget, int64_t{1} << 53);
+  EXPECT_EQ(ErrorOf(b + "evaluation_budget: 9007199254740993\n"),
+            "ga.yaml: evaluation_budget: expected an integer in [0, 9007199254740992], got \"9007199254740993\"");
 }
 
 TEST(OptimizerConfig, BadYamlAndMissingFileNameTheFile) {

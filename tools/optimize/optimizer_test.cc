@@ -371,14 +371,14 @@ TEST_F(OptimizerBadInput, PopulationOfOneIsRejected) {
   c.population = 1;
   c.elite_count = 0;
   c.tournament_size = 1;
-  EXPECT_EQ(Resume(c), "optimizer config: population: expected an integer >= 2, got 1");
+  EXPECT_EQ(Resume(c), "optimizer config: population: expected an integer in [2, 1000000], got \"1\"");
   EXPECT_EQ(Snapshot(dir_), before_);
 }
 
 TEST_F(OptimizerBadInput, BoundsWithMinAboveMaxAreRejected) {
   OptimizerConfig c = config_;
   c.bounds[1] = {"p1", 1.0, -1.0};
-  EXPECT_EQ(Resume(c), "optimizer config: bounds[1].max: expected a number >= min = 1, got -1");
+  EXPECT_EQ(Resume(c), "optimizer config: bounds[1].max: expected a number >= min = 1, got \"-1\"");
   EXPECT_EQ(Snapshot(dir_), before_);
 }
 
