@@ -1,5 +1,4 @@
 #include "tools/loop/scenario.h"
-#include "tools/loop/walk_params_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +6,6 @@
 #include <sstream>
 
 #include "sim/strict_yaml.h"
-#include "sim/world_config.h"
 #include "tools/common/summary.h"
 
 namespace naowalk::loop {
@@ -45,29 +43,12 @@ Scenario ResolveParamsSteps(const Scenario& scenario, double step_x_m, double st
   return resolved;
 }
 
-Scenario ResolveParamsSteps(const Scenario& scenario, const walk::WalkParams& params) {
-  return ResolveParamsSteps(scenario, params.step_x_m, params.step_y_m, params.step_theta_rad);
-}
-
 namespace {
 
-void ReadStep(YamlReader& r, const std::string& key, double& value, bool& from_params, double limit) {
-  if (!r.Has(key)) return;
-  std::string s;
-  try {
-    r.Read(key, value, -limit, limit, key.find("theta") != std::string::npos ? "rad" : "m");
-  } catch (const ConfigError&) {
-    r.Read(key, s, {"params"});  // not a number: only the word "params" is allowed
-    from_params = true;
-  }
-}
-
-}  // namespace
-
-Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {
-  const YAML::Node root = sim::ParseYamlText(yaml_text, source);
+// The one reader of a scenario file, for a file and for text alike.
+Scenario ReadScenario(const sim::YamlDocument& document) {
   Scenario s;
-  YamlReader r(root, source, "");
+  YamlReader r(document);
   r.Read("name", s.name);
   r.Read("description", s.description);
   r.Read("seconds", s.seconds, 0.02, 3600.0, "s");
@@ -81,82 +62,62 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
     b.Read("xy_m", s.beam_noise_xy_m, 0, 0.5, "m");
     b.Read("yaw_rad", s.beam_noise_yaw_rad, 0, 1, "rad");
   });
-  if (r.Has("objective"))
-    r.Section("objective", [&](YamlReader& o) {
-      if (o.Has("direction_deg") == o.Has("turn"))
-        throw ConfigError(o.Where("direction_deg") +
-                          ": expected exactly one of direction_deg (a walking direction) or turn (left or "
-                          "right) in objective, got " +
-                          (o.Has("turn") ? "both" : "neither"));
-      double deg = 0.0;
-      std::string turn;
-      o.Read("direction_deg", deg, -180, 180, "deg");
-      o.Read("turn", turn, {"left", "right"});
-      if (turn.empty()) {
-        s.objective.kind = Objective::Kind::kDirection;
-        s.objective.direction_rad = deg * M_PI / 180.0;
-      } else {
-        s.objective.kind = Objective::Kind::kTurn;
-        s.objective.turn_sign = turn == "left" ? 1.0 : -1.0;
-      }
-    });
-  const YAML::Node commands = root.IsMap() ? root["commands"] : YAML::Node();
-  if (commands.IsDefined() && !commands.IsNull()) {
-    if (!commands.IsSequence())
-      throw ConfigError(source + ": commands: expected a sequence of {at_s, walk, step_x_m, ...}, got " +
-                        sim::DescribeYaml(commands));
-    for (size_t i = 0; i < commands.size(); ++i) {
-      YamlReader c(commands[i], source, "commands[" + std::to_string(i) + "]");
-      CommandSegment seg;
-      c.Read("at_s", seg.at_s, 0, 3600, "s");
-      c.Read("walk", seg.walk);
-      ReadStep(c, "step_x_m", seg.step_x_m, seg.x_from_params, 0.2);
-      ReadStep(c, "step_y_m", seg.step_y_m, seg.y_from_params, 0.2);
-      ReadStep(c, "step_theta_rad", seg.step_theta_rad, seg.theta_from_params, 1.0);
-      c.RejectUnknownKeys();
-      if (!s.commands.empty() && seg.at_s <= s.commands.back().at_s)
-        throw ConfigError(c.Where("at_s") + ": expected times in increasing order, got " +
-                          common::FormatDouble(seg.at_s) + " after " + common::FormatDouble(s.commands.back().at_s));
-      s.commands.push_back(seg);
+  const bool has_objective = r.Has("objective");
+  r.Section("objective", [&](YamlReader& o) {
+    if (!has_objective) return;  // the paper's objective
+    if (o.Has("direction_deg") == o.Has("turn"))
+      throw ConfigError(o.Where("direction_deg") +
+                        ": expected exactly one of direction_deg (a walking direction) or turn (left or "
+                        "right) in objective, got " +
+                        (o.Has("turn") ? "both" : "neither"));
+    double deg = 0.0;
+    std::string turn;
+    o.Read("direction_deg", deg, -180, 180, "deg");
+    o.Read("turn", turn, {"left", "right"});
+    if (turn.empty()) {
+      s.objective.kind = Objective::Kind::kDirection;
+      s.objective.direction_rad = deg * M_PI / 180.0;
+    } else {
+      s.objective.kind = Objective::Kind::kTurn;
+      s.objective.turn_sign = turn == "left" ? 1.0 : -1.0;
     }
-  }
-  const YAML::Node pushes = root.IsMap() ? root["pushes"] : YAML::Node();
-  if (pushes.IsDefined() && !pushes.IsNull()) {
-    if (!pushes.IsSequence())
-      throw ConfigError(source + ": pushes: expected a sequence of {at_s, force_n, duration_s}, got " +
-                        sim::DescribeYaml(pushes));
-    for (size_t i = 0; i < pushes.size(); ++i) {
-      YamlReader p(pushes[i], source, "pushes[" + std::to_string(i) + "]");
-      Push push;
-      std::vector<double> force{0, 0, 0};
-      p.Read("at_s", push.at_s, 0, 3600, "s");
-      p.Read("force_n", force, 3, -1e4, 1e4);
-      p.Read("duration_s", push.duration_s, 0.02, 10, "s");
-      p.RejectUnknownKeys();
-      push.force_n = Eigen::Vector3d(force[0], force[1], force[2]);
-      s.pushes.push_back(push);
-    }
-  }
-  // "commands" and "pushes" are sequences read above, so unknown keys are checked by hand.
-  if (root.IsMap()) {
-    for (const auto& item : root) {
-      if (!item.first.IsScalar())
-        throw ConfigError(source + ": top level: expected string keys, got a key that is " +
-                          sim::DescribeYaml(item.first));
-      const std::string key = item.first.Scalar();
-      static const std::vector<std::string> kKeys = {"name",       "description", "seconds",  "params", "start",
-                                                     "beam_noise", "objective",   "commands", "pushes"};
-      if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
-        throw ConfigError(sim::UnknownKeyMessage(source + ": " + key, key, kKeys));
-    }
-  }
-  if (s.commands.empty()) throw ConfigError(source + ": commands: expected at least one command, got none");
+  });
+  // A step component is a number or "params", the walk parameters' step (CommandSegment).
+  r.ReadSequence("commands", "a sequence of {at_s, walk, step_x_m, ...}", [&](YamlReader& c, size_t) {
+    CommandSegment seg;
+    c.Read("at_s", seg.at_s, 0, 3600, "s");
+    c.Read("walk", seg.walk);
+    seg.x_from_params = c.ReadNumberOr("step_x_m", "params", seg.step_x_m, -0.2, 0.2, "m");
+    seg.y_from_params = c.ReadNumberOr("step_y_m", "params", seg.step_y_m, -0.2, 0.2, "m");
+    seg.theta_from_params = c.ReadNumberOr("step_theta_rad", "params", seg.step_theta_rad, -1.0, 1.0, "rad");
+    c.RejectUnknownKeys();
+    if (!s.commands.empty() && seg.at_s <= s.commands.back().at_s)
+      throw ConfigError(c.Where("at_s") + ": expected times in increasing order, got " +
+                        common::FormatDouble(seg.at_s) + " after " + common::FormatDouble(s.commands.back().at_s));
+    s.commands.push_back(seg);
+  });
+  r.ReadSequence("pushes", "a sequence of {at_s, force_n, duration_s}", [&](YamlReader& p, size_t) {
+    Push push;
+    std::vector<double> force{0, 0, 0};
+    p.Read("at_s", push.at_s, 0, 3600, "s");
+    p.Read("force_n", force, 3, -1e4, 1e4);
+    p.Read("duration_s", push.duration_s, 0.02, 10, "s");
+    push.force_n = Eigen::Vector3d(force[0], force[1], force[2]);
+    s.pushes.push_back(push);
+  });
+  r.RejectUnknownKeys();
+  if (s.commands.empty()) throw ConfigError(r.Where("commands") + ": expected at least one command, got none");
   return s;
 }
 
+}  // namespace
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name) {
+  return ReadScenario(sim::ParseYamlText(yaml_text, source_name));
+}
+
 Scenario LoadScenario(const std::string& path) {
-  const YAML::Node root = sim::LoadYamlFile(path);
-  Scenario s = ParseScenario(YAML::Dump(root), path);
+  Scenario s = ReadScenario(sim::LoadYamlFile(path));
   if (s.name.empty()) s.name = std::filesystem::path(path).stem().string();
   s.source_path = path;
   return s;
@@ -209,95 +170,6 @@ std::string ScenarioPath(const std::string& configs_dir, const std::string& name
   std::string known;
   for (const auto& n : ShippedScenarioNames(configs_dir)) known += (known.empty() ? "" : ", ") + n;
   throw ConfigError("--scenario: expected one of {" + known + "} or a scenario file, got " + sim::QuoteInput(name));
-}
-
-walk::WalkParams ParseWalkParams(const std::string& yaml_text, const std::string& source) {
-  const YAML::Node root = sim::ParseYamlText(yaml_text, source);
-  walk::WalkParams params;
-  YamlReader r(root, source, "");
-  for (const walk::ParamField& field : walk::WalkParamFields()) {
-    double value = field.Get(params);
-    if (field.bool_member) {
-      bool v = value != 0.0;
-      r.Read(field.name, v);
-      value = v ? 1.0 : 0.0;
-    } else if (field.int_member) {
-      int v = static_cast<int>(value);
-      r.Read(field.name, v, static_cast<int>(field.min), static_cast<int>(field.max));
-      value = v;
-    } else {
-      r.Read(field.name, value, field.min, field.max, field.unit);
-    }
-    field.Set(params, value);
-  }
-  r.RejectUnknownKeys();
-  try {
-    params.Validate();
-  } catch (const std::exception& e) {
-    throw ConfigError(source + ": " + e.what());
-  }
-  return params;
-}
-
-walk::WalkParams LoadWalkParams(const std::string& path) {
-  const YAML::Node root = sim::LoadYamlFile(path);
-  return ParseWalkParams(YAML::Dump(root), path);
-}
-
-std::string WalkParamsToYaml(const walk::WalkParams& params) {
-  sim::YamlWriter w;
-  for (const walk::ParamField& field : walk::WalkParamFields()) {
-    if (field.bool_member)
-      w.Key(field.name, field.Get(params) != 0.0);
-    else if (field.int_member)
-      w.Key(field.name, static_cast<int>(field.Get(params)));
-    else
-      w.Key(field.name, field.Get(params));
-  }
-  return w.Finish();
-}
-
-NoiseConfig LoadNoiseConfig(const std::string& path) {
-  const YAML::Node root = sim::LoadYamlFile(path);
-  return ParseNoiseConfig(YAML::Dump(root), path);
-}
-
-NoiseConfig ParseNoiseConfig(const std::string& yaml_text, const std::string& source_name) {
-  const YAML::Node root = sim::ParseYamlText(yaml_text, source_name);
-  NoiseConfig n;
-  YamlReader r(root, source_name, "");
-  r.Section("sensors", [&](YamlReader& s) {
-    s.Read("joint_angle_rad", n.joint_angle_rad, 0, 1, "rad");
-    s.Read("joint_rate_radps", n.joint_rate_radps, 0, 10, "rad/s");
-    s.Read("gyro_radps", n.gyro_radps, 0, 10, "rad/s");
-    s.Read("accel_mps2", n.accel_mps2, 0, 50, "m/s^2");
-    s.Read("foot_force_n", n.foot_force_n, 0, 100, "N");
-  });
-  r.Section("beam", [&](YamlReader& b) {
-    b.Read("xy_m", n.beam_xy_m, 0, 0.5, "m");
-    b.Read("yaw_rad", n.beam_yaw_rad, 0, 1, "rad");
-  });
-  r.RejectUnknownKeys();
-  return n;
-}
-
-void ApplyNoise(const NoiseConfig& n, sim::WorldConfig& world, Scenario& scenario) {
-  world.sensors.noise = {n.joint_angle_rad, n.joint_rate_radps, n.gyro_radps, n.accel_mps2, n.foot_force_n};
-  scenario.beam_noise_xy_m = n.beam_xy_m;
-  scenario.beam_noise_yaw_rad = n.beam_yaw_rad;
-}
-
-std::string NoiseConfigToYaml(const NoiseConfig& n) {
-  sim::YamlWriter w;
-  w.BeginMap("sensors")
-      .Key("joint_angle_rad", n.joint_angle_rad)
-      .Key("joint_rate_radps", n.joint_rate_radps)
-      .Key("gyro_radps", n.gyro_radps)
-      .Key("accel_mps2", n.accel_mps2)
-      .Key("foot_force_n", n.foot_force_n)
-      .EndMap();
-  w.BeginMap("beam").Key("xy_m", n.beam_xy_m).Key("yaw_rad", n.beam_yaw_rad).EndMap();
-  return w.Finish();
 }
 
 }  // namespace naowalk::loop

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "sim/world_config.h"
 #include "tools/loop/step_command.h"
 
 namespace naowalk::loop {
@@ -68,8 +67,13 @@ struct Scenario {
 Scenario ResolveParamsSteps(const Scenario& scenario, double step_x_m, double step_y_m, double step_theta_rad);
 // (With the walk parameters' step: tools/loop/walk_params_file.h.)
 
-// Loads and validates a scenario file; ConfigError names the file and key.
+// Loads and validates a scenario file (the file is read and parsed once); unknown keys, wrong
+// types, out-of-range values and command times out of order throw sim::ConfigError naming the
+// file and the key, e.g. "s.yaml: commands[0].step_x_m: expected a number in [-0.2, 0.2] m or
+// params, got \"0.5\"". Without a `name:` the name is the file's stem.
 Scenario LoadScenario(const std::string& path);
+// The same from YAML text; `source_name` stands for the file in messages. No name is made up
+// and source_path stays empty.
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name);
 // The names of configs/scenarios/*.yaml, sorted; none if the folder cannot be read.
 std::vector<std::string> ShippedScenarioNames(const std::string& configs_dir);
@@ -86,15 +90,6 @@ std::string ParamsPath(const Scenario& scenario, const std::string& configs_dir)
 // scenario's params: resolves; else the name as given, for the reader's "no such file".
 std::string ConfigFilePath(const std::string& configs_dir, const std::string& name);
 
-// Sensor and beam noise for --noise: sensors.{joint_angle_rad, ...}, beam.{xy_m, yaw_rad}.
-struct NoiseConfig {
-  double joint_angle_rad = 0, joint_rate_radps = 0, gyro_radps = 0, accel_mps2 = 0, foot_force_n = 0;
-  double beam_xy_m = 0, beam_yaw_rad = 0;
-};
-NoiseConfig LoadNoiseConfig(const std::string& path);
-NoiseConfig ParseNoiseConfig(const std::string& yaml_text, const std::string& source_name);
-// Puts the sensor noise into the world configuration and the beam noise into the scenario.
-void ApplyNoise(const NoiseConfig& noise, sim::WorldConfig& world, Scenario& scenario);
-std::string NoiseConfigToYaml(const NoiseConfig& noise);
+// (Noise files, naowalk walk --noise: tools/loop/noise_file.h.)
 
 }  // namespace naowalk::loop

@@ -24,6 +24,7 @@
 #include "sim/world.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/controller_registry.h"
+#include "tools/loop/noise_file.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/run_report.h"
 #include "tools/loop/scenario.h"
