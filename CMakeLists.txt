@@ -96,8 +96,9 @@ if(TARGET naowalk)
   install(TARGETS naowalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 foreach(dir ${naowalk_installed_headers})
+  # *_internal.h headers are private to their library's .cc files (sim/world_internal.h).
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} FILES_MATCHING PATTERN "*.h"
-          PATTERN "render" EXCLUDE)
+          PATTERN "render" EXCLUDE PATTERN "*_internal.h" EXCLUDE)
 endforeach()
 install(DIRECTORY models configs DESTINATION ${CMAKE_INSTALL_DATADIR}/naowalk)
 # The documents the help names (docs/agent.md, ...) and the scripts that work on naowalk's

@@ -15,13 +15,19 @@ add_library(naowalk_sensor_model sensor_model.cc)
 target_include_directories(naowalk_sensor_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(naowalk_sensor_model PUBLIC Eigen3::Eigen PRIVATE naowalk_warnings)
 
+# The world (sim/world.h) is split by stage, MuJoCo-like: world_build.cc, world_step.cc,
+# world_state.cc, world_hash.cc and ode_errors.cc share the private sim/world_internal.h.
 add_library(naowalk_sim
   agent_servo.cc
   beam.cc
+  ode_errors.cc
   robot_model.cc
   scene_from_pose.cc
-  world.cc
+  world_build.cc
   world_config.cc
+  world_hash.cc
+  world_state.cc
+  world_step.cc
 )
 target_include_directories(naowalk_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(naowalk_sim

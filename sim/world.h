@@ -3,9 +3,10 @@
 // threads at once; each owns its ODE world, space and threading implementation, so their
 // trajectories do not depend on what else runs.
 //
-// ODE types stay inside world.cc; the sensor model is sim/sensor_model.h, the beam's geometry
-// sim/beam.h. Step() never throws or allocates: divergence, ODE's internal errors, non-finite
-// state and falls come back as a StepStatus.
+// ODE types stay inside the world's stages (sim/world_build.cc, world_step.cc, world_state.cc,
+// world_hash.cc, ode_errors.cc; their private header sim/world_internal.h); the sensor model is
+// sim/sensor_model.h, the beam's geometry sim/beam.h. Step() never throws or allocates: divergence, ODE's internal
+// errors, non-finite state and falls come back as a StepStatus.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -87,14 +88,15 @@ class World {
   double time_s() const { return time_s_; }
   bool fallen() const { return fallen_; }
   bool dead() const { return dead_; }
-  // FNV-style hash over every body's pose and velocity after each step since construction or
-  // the last Beam(): equal hashes mean equal trajectories (bit for bit).
+  // FNV-style hash (sim/trajectory_hash.h) over every body's pose and velocity after each step
+  // since construction or the last Beam(): equal hashes mean equal trajectories (bit for bit).
   uint64_t trajectory_hash() const { return hash_; }
 
  private:
-  struct Impl;
+  struct Impl;  // sim/world_internal.h
+  // Step()'s ODE steps, then the sensors; false if ODE reported an error (world_step.cc).
+  bool StepPhysics();
   void ReadSensors(double time_s, bool after_beam);
-  void EnableBody(size_t link);
   std::shared_ptr<const RobotModel> model_;
   WorldConfig config_;
   std::unique_ptr<Impl> impl_;

@@ -33,7 +33,7 @@ struct BodyState {
   std::array<double, 3> v_W{}, w_W{};           // linear and angular velocity
   std::array<double, 3> force_W{}, torque_W{};  // ODE's accumulators (kept by disabled bodies)
   bool enabled = true;
-  int auto_disable_steps_left = 0;  // SimSpark's auto-disable countdown (world.cc)
+  int auto_disable_steps_left = 0;  // SimSpark's auto-disable countdown (world_step.cc)
   double auto_disable_time_left_s = 0.0;
 };
 

@@ -17,7 +17,6 @@
 namespace naowalk::sim {
 namespace {
 
-using testing::MixBits;
 using testing::Nao;
 
 WorldConfig Noisy(Timing timing = Timing::kSimSpark) {
@@ -30,7 +29,7 @@ WorldConfig Noisy(Timing timing = Timing::kSimSpark) {
 // Every body's trajectory so far (the world's hash) and every sensor reading of this tick.
 uint64_t TickHash(const World& world) {
   const uint64_t h = testing::SensorHash(world.trajectory_hash(), world.sensors());
-  return MixBits(MixBits(h, world.time_s()), world.fallen());
+  return HashBits(HashBits(h, world.time_s()), world.fallen());
 }
 
 // An agent that swings its legs, arms and head (targets through its servo), stops sending

@@ -17,7 +17,6 @@ namespace {
 
 constexpr double kWeight = 4.6071 * 9.81;  // 45.196 N
 
-using testing::MixBits;
 using testing::Nao;
 using testing::SensorHash;
 
@@ -343,7 +342,7 @@ TEST(WorldDeterminismTest, SensorsAndSleepRepeatTheRunsRecordedBeforeTheSensorMo
       }
       if (k == 300) world.ApplyTorsoForce(Eigen::Vector3d(20, 0, 0));
       world.Step();
-      h = SensorHash(MixBits(h, static_cast<double>(world.trajectory_hash())), world.sensors());
+      h = SensorHash(HashBits(h, static_cast<double>(world.trajectory_hash())), world.sensors());
       still += world.ground_truth().v_WT.squaredNorm() == 0.0;
     }
     EXPECT_EQ(h, recorded[c].hash);

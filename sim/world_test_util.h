@@ -3,11 +3,11 @@
 #pragma once
 
 #include <cstdint>
-#include <cstring>
 #include <memory>
 #include <string>
 
 #include "sim/robot_model.h"
+#include "sim/trajectory_hash.h"
 #include "sim/world.h"
 
 namespace naowalk::sim::testing {
@@ -21,24 +21,17 @@ inline std::shared_ptr<const RobotModel> Nao(int type = 0) {
   return models[type];
 }
 
-// Folds the bits of v into h (the mixing of the world's trajectory hash).
-inline uint64_t MixBits(uint64_t h, double v) {
-  uint64_t bits;
-  std::memcpy(&bits, &v, sizeof(bits));
-  h = (h ^ bits) * 0x100000001b3ull;
-  return h ^ (h >> 29);
-}
-
-// h folded over every field of the readings, in declaration order.
+// h folded (HashBits, the fold of the world's trajectory hash) over every field of the
+// readings, in declaration order.
 inline uint64_t SensorHash(uint64_t h, const SensorReadings& s) {
-  h = MixBits(h, s.time_s);
-  for (double v : s.joint_angle_rad) h = MixBits(h, v);
-  for (double v : s.joint_rate_radps) h = MixBits(h, v);
-  for (int k = 0; k < 3; ++k) h = MixBits(MixBits(h, s.gyro_T[k]), s.accel_T[k]);
+  h = HashBits(h, s.time_s);
+  for (double v : s.joint_angle_rad) h = HashBits(h, v);
+  for (double v : s.joint_rate_radps) h = HashBits(h, v);
+  for (int k = 0; k < 3; ++k) h = HashBits(HashBits(h, s.gyro_T[k]), s.accel_T[k]);
   for (const FootSensor& f : s.feet) {
-    h = MixBits(h, f.in_contact ? 1.0 : 0.0);
+    h = HashBits(h, f.in_contact ? 1.0 : 0.0);
     for (int k = 0; k < 3; ++k)
-      h = MixBits(MixBits(MixBits(MixBits(h, f.force_F[k]), f.cop_F[k]), f.force_W[k]), f.cop_W[k]);
+      h = HashBits(HashBits(HashBits(HashBits(h, f.force_F[k]), f.cop_F[k]), f.force_W[k]), f.cop_W[k]);
   }
   return h;
 }
