@@ -45,9 +45,12 @@ struct GroundTruth {
 
 class World {
  public:
-  // Builds the bodies, joints and geoms at the model's zero pose, torso at (0, 0) on the ground.
-  // `seed` drives the sensor noise. Throws ConfigError or ModelError on bad input (for example
-  // missing foot or torso links) and std::runtime_error if ODE reports an error.
+  // Builds the bodies, joints and geoms at the model's zero pose, then beams the robot to the
+  // default BeamPose (torso at (0, 0), all joints at 0). `seed` drives the sensor noise. Throws
+  // ModelError without a model, or when the model lacks the link config.sensors.torso_link or
+  // either of config.sensors.foot_links (the message names the link, the key and the model
+  // file); ConfigError when ValidateWorldConfig rejects `config`; std::runtime_error if ODE
+  // reports an error.
   World(std::shared_ptr<const RobotModel> model, const WorldConfig& config, uint64_t seed = 0);
   ~World();
   World(const World&) = delete;

@@ -18,7 +18,7 @@ World::World(std::shared_ptr<const RobotModel> model, const WorldConfig& config,
   ValidateWorldConfig(config_, "world config");
   const RobotModel& robot = *model_;
   Impl& m = *impl_;
-  m.FindTorsoAndFeet(robot, config_.sensors);
+  m.FindTorsoAndFeet(robot, config_.sensors);  // before any ODE object exists: nothing to free
   internal::InitOdeOnce();
   m.physics = &config_.physics;
   sensor_settings_ = SensorModelSettingsOf(config_);
@@ -51,13 +51,18 @@ World::~World() {
 // The torso and the feet the sensors read (a foot is its link plus every link below it, e.g. a
 // toe).
 void World::Impl::FindTorsoAndFeet(const RobotModel& robot, const SensorConfig& sensors) {
-  const int torso = robot.FindLink(sensors.torso_link);
-  torso_link = torso >= 0 ? torso : 0;
+  auto find = [&](const std::string& name, const std::string& key) {
+    const int link = robot.FindLink(name);
+    if (link < 0)
+      throw ModelError(robot.source + ": expected a link \"" + name + "\" (the world configuration's " + key +
+                       "), got no link of that name");
+    return link;
+  };
+  torso_link = find(sensors.torso_link, "sensors.torso_link");
   foot_of_link.assign(robot.links.size(), -1);
   for (int side = 0; side < 2; ++side) {
-    const int foot = robot.FindLink(sensors.foot_links[side]);
+    const int foot = find(sensors.foot_links[side], "sensors.foot_links[" + std::to_string(side) + "]");
     foot_link[side] = foot;
-    if (foot < 0) continue;
     foot_of_link[foot] = side;
     for (const JointSpec& joint : robot.joints)  // tree order: parents come first
       if (foot_of_link[joint.parent_link] == side) foot_of_link[joint.child_link] = side;
@@ -181,7 +186,7 @@ void World::Impl::AllocateStepBuffers(const RobotModel& robot, const PhysicsConf
   sensed.joint_angle_rad.assign(n, 0.0);
   sensed.joint_rate_radps.assign(n, 0.0);
   sensed.contacts.reserve(max_contacts);
-  for (int side = 0; side < 2; ++side) sensed.has_foot[side] = foot_link[side] >= 0;
+  sensed.has_foot = {true, true};  // FindTorsoAndFeet found both
 }
 
 }  // namespace naowalk::sim

@@ -50,7 +50,7 @@ struct PhysicsConfig {
 // accelerometer is computed before the physics step, so it is one cycle older than the other
 // perceptors. SimSpark sends no joint rates: the world reports the change of the last two
 // perceived angles over the step, which any agent can compute. Any servo law lives on the
-// controller's side (loop::AgentServo).
+// controller's side (sim::AgentServo, sim/agent_servo.h).
 //
 // kIdeal is not SimSpark: an in-world position servo (ServoConfig) acts on the true joint
 // angle in the same step, the accelerometer is fresh and joint rates are the true ones. No
@@ -83,7 +83,8 @@ struct SensorConfig {
   bool quantize_like_simspark = true;
   SensorNoise noise;
   // Links whose contacts make up each foot's force and centre of pressure: [left, right].
-  // A link named "<foot>"'s toe ("ltoe"/"rtoe") is added when the model has one.
+  // Each foot is its link and every link below it (type 4's toes ltoe/rtoe). A World throws
+  // ModelError when its model lacks one of these links or the torso link.
   std::vector<std::string> foot_links{"lfoot", "rfoot"};
   std::string torso_link = "torso";
 };

@@ -122,7 +122,8 @@ struct World::Impl {
   const PhysicsConfig* physics = nullptr;
   dSurfaceParameters surface{};
 
-  // world_build.cc, in the constructor's order. The Create stages throw OdeFailure.
+  // world_build.cc, in the constructor's order. FindTorsoAndFeet throws ModelError; the Create
+  // stages throw OdeFailure.
   void FindTorsoAndFeet(const RobotModel& robot, const SensorConfig& sensors);
   void CreateWorldAndSpaces(const PhysicsConfig& p);
   // Link frames at the zero pose in the root frame: RobotModel::LinkPosesInRoot({}).

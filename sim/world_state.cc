@@ -148,8 +148,7 @@ GroundTruth World::ground_truth() const {
   for (size_t i = 0; i < robot.links.size(); ++i)
     weighted += robot.links[i].mass_kg * Vec(dBodyGetPosition(m.bodies[i]));
   g.p_WCom = weighted / robot.total_mass_kg;
-  for (int side = 0; side < 2; ++side)
-    if (m.foot_link[side] >= 0) g.T_WF[side] = link_pose(m.foot_link[side]);
+  for (int side = 0; side < 2; ++side) g.T_WF[side] = link_pose(m.foot_link[side]);
   return g;
 }
 

@@ -120,7 +120,6 @@ void World::ReadSensors(double time_s, bool after_beam) {
   sensed.v_WT = Vec(dBodyGetLinearVel(torso));
   for (int side = 0; side < 2; ++side) {
     const int link = m.foot_link[side];
-    if (link < 0) continue;
     dBodyID foot = m.bodies[link];
     sensed.R_WF[side] = internal::FromOde(dBodyGetRotation(foot));
     sensed.p_WF[side] = Vec(dBodyGetPosition(foot)) - sensed.R_WF[side] * robot.links[link].p_LC;

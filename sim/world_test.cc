@@ -249,6 +249,34 @@ TEST(WorldTest, NonFiniteCommandsAreRejected) {
   EXPECT_FALSE(ideal_world.dead());
 }
 
+// The links the sensors read must exist: a model without one is a ModelError naming the link,
+// its configuration key and the model file, never a world that reads some other link.
+TEST(WorldTest, AMissingTorsoOrFootLinkIsAModelError) {
+  auto message = [](const WorldConfig& config) {
+    try {
+      World world(Nao(), config);
+    } catch (const ModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no ModelError");
+  };
+  const std::string source = Nao()->source;
+  WorldConfig no_torso;
+  no_torso.sensors.torso_link = "chest";
+  EXPECT_EQ(message(no_torso), source +
+                                   ": expected a link \"chest\" (the world configuration's sensors.torso_link), "
+                                   "got no link of that name");
+  WorldConfig no_right_foot;
+  no_right_foot.sensors.foot_links = {"lfoot", "rsole"};
+  EXPECT_EQ(message(no_right_foot),
+            source +
+                ": expected a link \"rsole\" (the world configuration's sensors.foot_links[1]), "
+                "got no link of that name");
+  WorldConfig toes;  // any existing links will do: the toes of type 4 as the feet
+  toes.sensors.foot_links = {"ltoe", "rtoe"};
+  EXPECT_NO_THROW({ World world(Nao(4), toes); });
+}
+
 TEST(WorldTest, FallIsDetected) {
   World world(Nao(), WorldConfig{});
   BeamPose beam;

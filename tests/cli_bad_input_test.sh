@@ -37,6 +37,9 @@ expect_error "--seed: expected an integer" stand --seed 1.5
 expect_error "no such file" model --urdf "$tmp/none.urdf"
 expect_error "--robot-type: expected an integer in [0, 4]" model --robot-type 7
 expect_error "physics.stepsize: expected one of the keys" stand --config "$tmp/bad_world.yaml"
+printf 'sensors: {torso_link: chest}\n' > "$tmp/no_torso_world.yaml"
+expect_error "nao_type0.urdf: expected a link \"chest\" (the world configuration's sensors.torso_link)" \
+  stand --config "$tmp/no_torso_world.yaml"
 expect_error "--scenario: expected a scenario name" walk
 expect_error "--scenario: expected one of {" walk --scenario moonwalk
 expect_error "commands[0].walk: expected true or false" walk --scenario "$tmp/bad_scenario.yaml"
