@@ -8,8 +8,8 @@
 # ideal: an in-world servo on the true joint angle, acting in the same step (not SimSpark).
 timing: simspark
 physics:
-  step_s: 0.02                 # one dWorldStep per 0.02 s cycle (SimSpark main.cpp)
-  substeps: 1                  # option: >1 splits the cycle (not SimSpark)
+  step_s: 0.02                 # the control period, only 0.02: one dWorldStep per cycle (SimSpark main.cpp)
+  substeps: 1                  # option: >1 splits the cycle into ODE steps of step_s / substeps (not SimSpark)
   stepper: world_step          # world_step (SimSpark) | quick_step (option; diverges at 0.02 s)
   quickstep_iterations: 20
   gravity_mps2: -9.81

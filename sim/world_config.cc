@@ -14,7 +14,7 @@ namespace {
 constexpr double kInf = HUGE_VAL;
 
 void ReadPhysics(YamlReader& r, PhysicsConfig& p) {
-  r.Read("step_s", p.step_s, 1e-4, 0.1, "s");
+  r.Read("step_s", p.step_s, 0, kInf, "s");  // only kControlPeriodS passes ValidateWorldConfig
   r.Read("substeps", p.substeps, 1, 100);
   std::string stepper = p.stepper == Stepper::kWorldStep ? "world_step" : "quick_step";
   r.Read("stepper", stepper, {"world_step", "quick_step"});
@@ -84,8 +84,15 @@ void ValidateWorldConfig(const WorldConfig& c, const std::string& source) {
   for (size_t i = 0; i < c.sensors.foot_links.size(); ++i)
     check_link_name("sensors.foot_links[" + std::to_string(i) + "]", c.sensors.foot_links[i]);
   check_link_name("sensors.torso_link", c.sensors.torso_link);
-  if (!(c.physics.step_s > 0) || c.physics.substeps < 1)
-    throw ConfigError(source + ": physics.step_s/substeps: expected a positive step and >= 1 substep");
+  // Each World::Step() advances step_s, and the controllers tick once per step at the control
+  // period: any other step_s runs them at another rate than they were designed for.
+  if (!(c.physics.step_s == kControlPeriodS))
+    throw ConfigError(source + ": physics.step_s: expected " + FormatDouble(kControlPeriodS) +
+                      " s, the control period (for finer physics raise physics.substeps, the ODE steps of " +
+                      "step_s / substeps in each period), got " + FormatDouble(c.physics.step_s) + " s");
+  if (c.physics.substeps < 1)
+    throw ConfigError(source + ": physics.substeps: expected an integer >= 1, got " +
+                      std::to_string(c.physics.substeps));
 }
 
 WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& source_name) {

@@ -17,9 +17,17 @@ enum class Stepper {
   kQuickStep,  // dWorldQuickStep with an iteration count: an option, known to diverge at 0.02 s
 };
 
+// The control period (s): SimSpark's server cycle, the walk engine's tick (walk::kTickS) and
+// the simulated time one World::Step() advances. physics.step_s must equal it.
+inline constexpr double kControlPeriodS = 0.02;
+
 struct PhysicsConfig {
-  double step_s = 0.02;  // control period; one dWorldStep per period in SimSpark
-  int substeps = 1;      // option: split each period into this many ODE steps
+  // The control period, exactly kControlPeriodS (ValidateWorldConfig): each World::Step()
+  // advances step_s; one dWorldStep per period in SimSpark.
+  double step_s = kControlPeriodS;
+  // Option: split each period into this many ODE steps of step_s / substeps. More is finer,
+  // slower physics at the same control rate; safe range 1..10.
+  int substeps = 1;
   Stepper stepper = Stepper::kWorldStep;
   int quickstep_iterations = 20;  // QuickStep only
   double gravity_mps2 = -9.81;
@@ -108,6 +116,10 @@ WorldConfig LoadWorldConfig(const std::string& yaml_path);
 WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& source_name);
 // The configuration as YAML, every key written (for the effective configuration of a run).
 std::string WorldConfigToYaml(const WorldConfig& config);
+// The checks every configuration passes (also one built in code, when a World is made). Throws
+// ConfigError naming `source_name` and the key when sensors.foot_links is not two link names,
+// a link name is empty or has characters other than letters, digits and _ - . /, physics.step_s
+// is not the control period kControlPeriodS, or physics.substeps is below 1.
 void ValidateWorldConfig(const WorldConfig& config, const std::string& source_name);
 
 }  // namespace naowalk::sim

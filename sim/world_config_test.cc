@@ -49,6 +49,46 @@ TEST(WorldConfigTest, OutOfRange) {
   ExpectConfigError("physics:\n  stepper: euler\n", "expected one of world_step|quick_step");
 }
 
+// Each World::Step() advances physics.step_s and the controllers tick once per step, so the
+// step must be the control period: at 0.01 s the walk would run at twice its designed rate.
+// Finer physics comes from substeps, ODE steps of step_s / substeps within the period.
+TEST(WorldConfigTest, StepIsTheControlPeriod) {
+  const std::string expected =
+      "bad.yaml: physics.step_s: expected 0.02 s, the control period (for finer physics raise physics.substeps, "
+      "the ODE steps of step_s / substeps in each period), got ";
+  auto message = [](const std::string& yaml) {
+    try {
+      ParseWorldConfig(yaml, "bad.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no ConfigError");
+  };
+  EXPECT_EQ(message("physics:\n  step_s: 0.01\n"), expected + "0.01 s");
+  EXPECT_EQ(message("physics:\n  step_s: 0.04\n  substeps: 2\n"), expected + "0.04 s");
+  // Sub-stepping does not change the period: 0.01 s in 2 substeps is still a 0.01 s period.
+  EXPECT_EQ(message("physics:\n  step_s: 0.01\n  substeps: 2\n"), expected + "0.01 s");
+
+  const WorldConfig fine = ParseWorldConfig("physics:\n  step_s: 2e-2\n  substeps: 2\n", "fine.yaml");
+  EXPECT_EQ(fine.physics.step_s, kControlPeriodS);
+  EXPECT_EQ(fine.physics.substeps, 2);
+
+  // A configuration built in code passes the same check (World's constructor runs it).
+  WorldConfig code;
+  for (double step_s : {0.01, std::nan(""), 0.0}) {
+    code.physics.step_s = step_s;
+    EXPECT_THROW(ValidateWorldConfig(code, "code"), ConfigError) << step_s;
+  }
+  code.physics.step_s = kControlPeriodS;
+  code.physics.substeps = 0;
+  try {
+    ValidateWorldConfig(code, "code");
+    ADD_FAILURE() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "code: physics.substeps: expected an integer >= 1, got 0");
+  }
+}
+
 // Link names are written back unquoted, so only plain names are accepted (fuzz_world_config).
 TEST(WorldConfigTest, LinkNamesArePlain) {
   ExpectConfigError("sensors:\n  torso_link: \"to rso\"\n",

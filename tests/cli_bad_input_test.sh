@@ -37,6 +37,8 @@ expect_error "--seed: expected an integer" stand --seed 1.5
 expect_error "no such file" model --urdf "$tmp/none.urdf"
 expect_error "--robot-type: expected an integer in [0, 4]" model --robot-type 7
 expect_error "physics.stepsize: expected one of the keys" stand --config "$tmp/bad_world.yaml"
+printf 'physics: {step_s: 0.01, substeps: 2}\n' > "$tmp/fast_world.yaml"
+expect_error "fast_world.yaml: physics.step_s: expected 0.02 s, the control period (" stand --config "$tmp/fast_world.yaml"
 printf 'sensors: {torso_link: chest}\n' > "$tmp/no_torso_world.yaml"
 expect_error "nao_type0.urdf: expected a link \"chest\" (the world configuration's sensors.torso_link)" \
   stand --config "$tmp/no_torso_world.yaml"
