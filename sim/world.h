@@ -3,9 +3,10 @@
 // threads at once; each owns its ODE world, space and threading implementation, so their
 // trajectories do not depend on what else runs.
 //
-// ODE types stay inside world.cc; the sensor model is sim/sensor_model.h, the beam's geometry
-// sim/beam.h. Step() never throws or allocates: divergence, ODE's internal errors, non-finite
-// state and falls come back as a StepStatus.
+// ODE types stay inside the world's stages (sim/world_build.cc, world_step.cc, world_state.cc,
+// world_hash.cc, ode_errors.cc; their private header sim/world_internal.h); the sensor model is
+// sim/sensor_model.h, the beam's geometry sim/beam.h. Step() never throws or allocates: divergence, ODE's internal
+// errors, non-finite state and falls come back as a StepStatus.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -44,9 +45,12 @@ struct GroundTruth {
 
 class World {
  public:
-  // Builds the bodies, joints and geoms at the model's zero pose, torso at (0, 0) on the ground.
-  // `seed` drives the sensor noise. Throws ConfigError or ModelError on bad input (for example
-  // missing foot or torso links) and std::runtime_error if ODE reports an error.
+  // Builds the bodies, joints and geoms at the model's zero pose, then beams the robot to the
+  // default BeamPose (torso at (0, 0), all joints at 0). `seed` drives the sensor noise. Throws
+  // ModelError without a model, or when the model lacks the link config.sensors.torso_link or
+  // either of config.sensors.foot_links (the message names the link, the key and the model
+  // file); ConfigError when ValidateWorldConfig rejects `config`; std::runtime_error if ODE
+  // reports an error.
   World(std::shared_ptr<const RobotModel> model, const WorldConfig& config, uint64_t seed = 0);
   ~World();
   World(const World&) = delete;
@@ -87,14 +91,15 @@ class World {
   double time_s() const { return time_s_; }
   bool fallen() const { return fallen_; }
   bool dead() const { return dead_; }
-  // FNV-style hash over every body's pose and velocity after each step since construction or
-  // the last Beam(): equal hashes mean equal trajectories (bit for bit).
+  // FNV-style hash (sim/trajectory_hash.h) over every body's pose and velocity after each step
+  // since construction or the last Beam(): equal hashes mean equal trajectories (bit for bit).
   uint64_t trajectory_hash() const { return hash_; }
 
  private:
-  struct Impl;
+  struct Impl;  // sim/world_internal.h
+  // Step()'s ODE steps, then the sensors; false if ODE reported an error (world_step.cc).
+  bool StepPhysics();
   void ReadSensors(double time_s, bool after_beam);
-  void EnableBody(size_t link);
   std::shared_ptr<const RobotModel> model_;
   WorldConfig config_;
   std::unique_ptr<Impl> impl_;

@@ -17,9 +17,17 @@ enum class Stepper {
   kQuickStep,  // dWorldQuickStep with an iteration count: an option, known to diverge at 0.02 s
 };
 
+// The control period (s): SimSpark's server cycle, the walk engine's tick (walk::kTickS) and
+// the simulated time one World::Step() advances. physics.step_s must equal it.
+inline constexpr double kControlPeriodS = 0.02;
+
 struct PhysicsConfig {
-  double step_s = 0.02;  // control period; one dWorldStep per period in SimSpark
-  int substeps = 1;      // option: split each period into this many ODE steps
+  // The control period, exactly kControlPeriodS (ValidateWorldConfig): each World::Step()
+  // advances step_s; one dWorldStep per period in SimSpark.
+  double step_s = kControlPeriodS;
+  // Option: split each period into this many ODE steps of step_s / substeps. More is finer,
+  // slower physics at the same control rate; safe range 1..10.
+  int substeps = 1;
   Stepper stepper = Stepper::kWorldStep;
   int quickstep_iterations = 20;  // QuickStep only
   double gravity_mps2 = -9.81;
@@ -50,7 +58,7 @@ struct PhysicsConfig {
 // accelerometer is computed before the physics step, so it is one cycle older than the other
 // perceptors. SimSpark sends no joint rates: the world reports the change of the last two
 // perceived angles over the step, which any agent can compute. Any servo law lives on the
-// controller's side (loop::AgentServo).
+// controller's side (sim::AgentServo, sim/agent_servo.h).
 //
 // kIdeal is not SimSpark: an in-world position servo (ServoConfig) acts on the true joint
 // angle in the same step, the accelerometer is fresh and joint rates are the true ones. No
@@ -83,7 +91,8 @@ struct SensorConfig {
   bool quantize_like_simspark = true;
   SensorNoise noise;
   // Links whose contacts make up each foot's force and centre of pressure: [left, right].
-  // A link named "<foot>"'s toe ("ltoe"/"rtoe") is added when the model has one.
+  // Each foot is its link and every link below it (type 4's toes ltoe/rtoe). A World throws
+  // ModelError when its model lacks one of these links or the torso link.
   std::vector<std::string> foot_links{"lfoot", "rfoot"};
   std::string torso_link = "torso";
 };
@@ -107,6 +116,10 @@ WorldConfig LoadWorldConfig(const std::string& yaml_path);
 WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& source_name);
 // The configuration as YAML, every key written (for the effective configuration of a run).
 std::string WorldConfigToYaml(const WorldConfig& config);
+// The checks every configuration passes (also one built in code, when a World is made). Throws
+// ConfigError naming `source_name` and the key when sensors.foot_links is not two link names,
+// a link name is empty or has characters other than letters, digits and _ - . /, physics.step_s
+// is not the control period kControlPeriodS, or physics.substeps is below 1.
 void ValidateWorldConfig(const WorldConfig& config, const std::string& source_name);
 
 }  // namespace naowalk::sim
