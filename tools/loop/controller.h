@@ -18,9 +18,9 @@
 
 namespace naowalk::loop {
 
-// The control period: one controller tick, one SimSpark cycle (s). The world's physics step
-// times its substeps must equal it (sim::WorldConfig checks).
-inline constexpr double kControlPeriodS = 0.02;
+// The control period: one controller tick, one SimSpark cycle (s); the world's physics step
+// (sim::kControlPeriodS, which its configuration checks) and the walk engine's tick.
+inline constexpr double kControlPeriodS = sim::kControlPeriodS;
 
 // The loop's servo for a controller's targets (servo_stage.h).
 struct ServoSettings {

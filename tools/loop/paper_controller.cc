@@ -6,6 +6,8 @@
 
 namespace naowalk::loop {
 
+static_assert(walk::kTickS == kControlPeriodS, "the engine ticks once per control period");
+
 walk::LegGeometry LegGeometryOfModel(const sim::RobotModel& model, int preferred_type) {
   constexpr double kToleranceM = 1e-6;
   const walk::Foot feet[2] = {walk::Foot::kLeft, walk::Foot::kRight};
