@@ -20,7 +20,6 @@ target_link_libraries(naowalk_sensor_model PUBLIC Eigen3::Eigen PRIVATE naowalk_
 # The world (sim/world.h) is split by stage, MuJoCo-like: world_build.cc, world_step.cc,
 # world_state.cc, world_hash.cc and ode_errors.cc share the private sim/world_internal.h.
 add_library(naowalk_sim
-  agent_servo.cc
   beam.cc
   ode_errors.cc
   robot_model.cc

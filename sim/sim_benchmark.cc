@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "sim/agent_servo.h"
 #include "sim/world.h"
+#include "sim/world_test_util.h"
 
 namespace naowalk::sim {
 namespace {
@@ -24,7 +24,7 @@ std::unique_ptr<World> StandingWorld(const WorldConfig& config, int settle_steps
   beam.joint_angle_rad[world->model().FindActuated("RShoulderPitch")] = M_PI / 2;
   world->Beam(beam);
   world->SetJointTargets(beam.joint_angle_rad);
-  AgentServo servo(world->model(), AgentServoSettings{});
+  testing::HoldServo servo(world->model());
   std::vector<double> v;
   for (int k = 0; k < settle_steps; ++k) {  // settle on the ground, held by an agent's servo
     servo.Compute(world->sensors().joint_angle_rad, beam.joint_angle_rad, v);
@@ -75,7 +75,7 @@ BENCHMARK(BM_FullStepAwake)->Unit(benchmark::kMicrosecond);
 // cycles through them.
 std::vector<WorldState> SwingingStates(World& world, int count) {
   std::vector<WorldState> states;
-  AgentServo servo(world.model(), AgentServoSettings{});
+  testing::HoldServo servo(world.model());
   std::vector<double> q(world.model().actuated_joints.size(), 0.0), v;
   for (int k = 0; k < count; ++k) {
     q[world.model().FindActuated("LShoulderPitch")] = 1.5 * std::sin(0.2 * k);

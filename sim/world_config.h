@@ -58,7 +58,7 @@ struct PhysicsConfig {
 // accelerometer is computed before the physics step, so it is one cycle older than the other
 // perceptors. SimSpark sends no joint rates: the world reports the change of the last two
 // perceived angles over the step, which any agent can compute. Any servo law lives on the
-// controller's side (sim::AgentServo, sim/agent_servo.h).
+// controller's side (loop::ServoStage, tools/loop/servo_stage.h).
 //
 // kIdeal is not SimSpark: an in-world position servo (ServoConfig) acts on the true joint
 // angle in the same step, the accelerometer is fresh and joint rates are the true ones. No

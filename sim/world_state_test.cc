@@ -12,8 +12,6 @@
 #include <fstream>
 #include <iterator>
 
-#include "sim/agent_servo.h"
-
 namespace naowalk::sim {
 namespace {
 
@@ -36,7 +34,7 @@ uint64_t TickHash(const World& world) {
 // anything for a while (the robot falls asleep), and gets pushed: its commands depend on
 // the tick and on what it perceives. Copyable, like the world's state.
 struct Agent {
-  explicit Agent(const RobotModel& model) : model(&model), servo(model, AgentServoSettings{}) {
+  explicit Agent(const RobotModel& model) : model(&model), servo(model) {
     hold.assign(model.actuated_joints.size(), 0.0);
     hold[model.FindActuated("LShoulderPitch")] = M_PI / 2;
     hold[model.FindActuated("RShoulderPitch")] = M_PI / 2;
@@ -64,7 +62,7 @@ struct Agent {
     world.Step();
   }
   const RobotModel* model;
-  AgentServo servo;
+  testing::HoldServo servo;
   std::vector<double> hold, velocity;
 };
 

@@ -2,8 +2,6 @@
 #include "sim/world.h"
 #include "sim/world_test_util.h"
 
-#include "sim/agent_servo.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,7 +27,7 @@ std::vector<double> ArmsDown(const RobotModel& m) {
 
 // One cycle of a SimSpark agent holding `q`: its servo's velocities (or, in the ideal timing,
 // the targets themselves) go to the world, which steps.
-StepStatus StepHolding(World& world, AgentServo& servo, const std::vector<double>& q) {
+StepStatus StepHolding(World& world, testing::HoldServo& servo, const std::vector<double>& q) {
   std::vector<double> v;
   servo.Compute(world.sensors().joint_angle_rad, q, v);
   world.SetJointTargets(q);
@@ -41,7 +39,7 @@ uint64_t StandAndHash(World& world, int steps) {
   BeamPose beam;
   beam.joint_angle_rad = ArmsDown(world.model());
   world.Beam(beam);
-  AgentServo servo(world.model(), AgentServoSettings{});
+  testing::HoldServo servo(world.model());
   for (int k = 0; k < steps; ++k) StepHolding(world, servo, beam.joint_angle_rad);
   return world.trajectory_hash();
 }
@@ -171,7 +169,7 @@ TEST(WorldTest, DropFromTenCentimetresSettles) {
   beam.joint_angle_rad = ArmsDown(world.model());
   beam.torso_z_m = 0.385 + 0.1;
   world.Beam(beam);
-  AgentServo servo(world.model(), AgentServoSettings{});
+  testing::HoldServo servo(world.model());
   StepStatus status = StepStatus::kOk;
   double max_speed = 0.0;
   for (int k = 0; k < 150; ++k) {
@@ -282,7 +280,7 @@ TEST(WorldTest, FallIsDetected) {
   BeamPose beam;
   beam.joint_angle_rad = ArmsDown(world.model());
   world.Beam(beam);
-  AgentServo servo(world.model(), AgentServoSettings{});
+  testing::HoldServo servo(world.model());
   world.ApplyTorsoForce(Eigen::Vector3d(400, 0, 0));  // an 8 N s shove forward
   for (int k = 0; k < 250; ++k) StepHolding(world, servo, beam.joint_angle_rad);
   EXPECT_TRUE(world.fallen());
@@ -353,7 +351,7 @@ TEST(WorldDeterminismTest, SensorsAndSleepRepeatTheRunsRecordedBeforeTheSensorMo
     beam.joint_angle_rad = ArmsDown(model);
     beam.torso_z_m = c == 2 ? -1.0 : 0.385 + 0.02;
     world.Beam(beam);
-    AgentServo servo(model, AgentServoSettings{});
+    testing::HoldServo servo(model);
     std::vector<double> v, zero(model.actuated_joints.size(), 0.0);
     uint64_t h = SensorHash(0xcbf29ce484222325ull, world.sensors());
     int still = 0;

@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <memory>
 
-#include "sim/agent_servo.h"
 #include "sim/world.h"
 #include "tools/cli/commands.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/data_dir.h"
 #include "tools/common/summary.h"
+#include "tools/loop/servo_stage.h"
 
 namespace naowalk::cli {
 
@@ -101,8 +101,8 @@ int RunStand(const CommandLine& a) {
   sim::BeamPose beam;
   beam.joint_angle_rad = StandingPose(*model);
   world.Beam(beam);
-  world.SetJointTargets(beam.joint_angle_rad);               // the ideal timing's in-world servo
-  sim::AgentServo servo(*model, sim::AgentServoSettings{});  // SimSpark timing: the agent's
+  world.SetJointTargets(beam.joint_angle_rad);            // the ideal timing's in-world servo
+  loop::ServoStage servo(*model, loop::ServoSettings{});  // SimSpark timing: the agent's
   std::vector<double> velocities;
 
   const auto start = std::chrono::steady_clock::now();

@@ -16,7 +16,6 @@
 
 #include <vector>
 
-#include "sim/agent_servo.h"
 #include "sim/robot_model.h"
 #include "tools/loop/controller.h"
 
@@ -39,11 +38,13 @@ class ServoStage {
                std::vector<double>& velocity_radps);
 
   const ServoSettings& settings() const { return settings_; }
+  // What was sent last cycle, per joint (rad/s): the velocity still to act.
+  const std::vector<double>& in_flight() const { return in_flight_; }
 
  private:
   ServoSettings settings_;
-  sim::AgentServo servo_;
   std::vector<double> velocity_limit_radps_;
+  std::vector<double> in_flight_;
 };
 
 }  // namespace naowalk::loop

@@ -20,7 +20,6 @@
 #include <memory>
 #include <string>
 
-#include "sim/agent_servo.h"
 #include "sim/world.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/controller_registry.h"
@@ -28,6 +27,7 @@
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/run_report.h"
 #include "tools/loop/scenario.h"
+#include "tools/loop/servo_stage.h"
 #include "tools/python/vector_env.h"
 #include "tools/python/walk_env.h"
 #ifdef NAOWALK_HAVE_RENDER
@@ -403,14 +403,15 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("timing",
                              [](const sim::World& w) { return std::string(sim::ToString(w.config().timing)); });
 
-  py::class_<sim::AgentServo>(m, "AgentServo",
-                              "The SimSpark agent's joint servo: targets -> velocities (sim/agent_servo.h).")
+  py::class_<loop::ServoStage>(
+      m, "AgentServo",
+      "The loop's servo stage, a SimSpark agent's joint servo: targets -> velocities (tools/loop/servo_stage.h).")
       .def(py::init([](const ModelPtr& model, double kp, bool latency_compensation) {
-             return sim::AgentServo(*model, sim::AgentServoSettings{kp, latency_compensation, 0.02});
+             return loop::ServoStage(*model, loop::ServoSettings{kp, latency_compensation});
            }),
            py::arg("model"), py::arg("kp_per_s") = 40.0, py::arg("latency_compensation") = true)
-      .def("reset", &sim::AgentServo::Reset)
-      .def("compute", [](sim::AgentServo& s, const py::handle& q, const py::handle& target) {
+      .def("reset", &loop::ServoStage::Reset)
+      .def("compute", [](loop::ServoStage& s, const py::handle& q, const py::handle& target) {
         const size_t n = s.in_flight().size();
         std::vector<double> v(n, 0.0);
         s.Compute(JointVector(q, n, "perceived angles (rad)"), JointVector(target, n, "joint targets (rad)"), v);

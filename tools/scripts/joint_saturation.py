@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """How hard a logged walk drives its joints: the agent-side servo's velocities, rebuilt from the
-log's joint targets and perceived angles with the servo law of sim/agent_servo.h, the share of
+log's joint targets and perceived angles with the servo law of tools/loop/servo_stage.h, the share of
 ticks at SimSpark's joint-speed limit, and the tracking error.
 
 usage: tools/scripts/joint_saturation.py RUN.csv [--kp 40] [--no-compensation] [--limit 6.1395] [--skip-s 1]
