@@ -24,6 +24,7 @@ CommandLine StandCommandLine();
 CommandLine WalkCommandLine();
 CommandLine LqgCommandLine();
 CommandLine OptimizeCommandLine();
+CommandLine TuneCommandLine();
 CommandLine RenderCommandLine();
 CommandLine AgentCommandLine();
 
@@ -32,6 +33,8 @@ int RunStand(const CommandLine& args);
 int RunWalk(const CommandLine& args);
 int RunLqg(const CommandLine& args);
 int RunOptimize(const CommandLine& args, int argc, char** argv);
+// argv is the command for walk.yaml's header.
+int RunTune(const CommandLine& args, int argc, char** argv);
 int RunRender(const CommandLine& args);
 int RunAgent(const CommandLine& args);
 

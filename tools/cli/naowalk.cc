@@ -25,6 +25,7 @@ const Command kCommands[] = {
     {naowalk::cli::WalkCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunWalk(a); }},
     {naowalk::cli::LqgCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunLqg(a); }},
     {naowalk::cli::OptimizeCommandLine, naowalk::cli::RunOptimize},
+    {naowalk::cli::TuneCommandLine, naowalk::cli::RunTune},
     {naowalk::cli::RenderCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunRender(a); }},
     {naowalk::cli::AgentCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunAgent(a); }},
 };

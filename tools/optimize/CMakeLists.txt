@@ -66,7 +66,7 @@ endif()
 # naowalk_walk_tuning: the walk-tuning problem (genome -> walk parameters, the invalid-set
 # penalty, the evaluator factory) that joins the optimiser to the closed loop. A target of its
 # own, so naowalk_optimize stays free of walk/ and sim/.
-add_library(naowalk_walk_tuning walk_tuning.cc)
+add_library(naowalk_walk_tuning walk_tuning.cc walk_tune.cc)
 target_link_libraries(naowalk_walk_tuning
   PUBLIC naowalk_optimize naowalk_loop
   PRIVATE naowalk_common naowalk_warnings)

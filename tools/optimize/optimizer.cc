@@ -220,7 +220,7 @@ RunResult Optimizer::Run(const RunOptions& options) {
       }
     }
 
-    if (options.on_generation) {
+    if (options.on_generation || options.stop_after) {
       const double elapsed = std::chrono::duration<double>(Clock::now() - t_start).count();
       GenerationReport report;
       report.generation = g;
@@ -235,7 +235,8 @@ RunResult Optimizer::Run(const RunOptions& options) {
       if (c.evaluation_budget > 0 && session_evaluations > 0)
         report.eta_s = std::min(report.eta_s, elapsed / session_evaluations *
                                                   std::max<int64_t>(0, c.evaluation_budget - state.evaluations));
-      options.on_generation(report);
+      if (options.on_generation) options.on_generation(report);
+      if (options.stop_after && options.stop_after(report)) break;
     }
   }
 
@@ -246,6 +247,7 @@ RunResult Optimizer::Run(const RunOptions& options) {
   result.evaluations = state.evaluations;
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
   result.generations_done = state.generations_done;
+  result.history = state.history;
   return result;
 }
 

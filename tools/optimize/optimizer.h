@@ -44,6 +44,10 @@ struct RunOptions {
   // (see HistoryRow). Empty: no metric columns. Names are not part of the checkpoint's
   // fingerprint.
   std::vector<std::string> metric_names;
+  // Called after on_generation; true ends the run after this generation, as if
+  // config.generations were reached (a wall-time budget: naowalk tune --budget-s). The
+  // checkpoint holds that generation, so a --resume continues from it.
+  std::function<bool(const GenerationReport&)> stop_after;
 };
 
 struct RunResult {
@@ -53,6 +57,7 @@ struct RunResult {
   int64_t evaluations = 0;           // evaluator calls in the whole run
   double wall_time_s = 0.0;          // this session only
   int generations_done = 0;
+  std::vector<HistoryRow> history;  // one row per generation, the resumed part included
 };
 
 // Runs one optimisation. Generation g evaluates its candidates with evaluation seeds

@@ -50,8 +50,8 @@ walk::WalkParams WithGenome(walk::WalkParams params, const std::vector<std::stri
   return params;
 }
 
-optimize::EvaluationResult EvaluateWalk(const WalkProblem& problem, loop::ClosedLoop& closed_loop,
-                                        const std::vector<double>& genome, uint64_t evaluation_seed) {
+std::optional<loop::RunSummary> WalkGenome(const WalkProblem& problem, loop::ClosedLoop& closed_loop,
+                                           const std::vector<double>& genome, uint64_t evaluation_seed) {
   // A controller per candidate: its constructor validates the parameters too.
   const walk::WalkParams params = WithGenome(problem.base_params, problem.gene_names, genome);
   std::unique_ptr<loop::Controller> controller;
@@ -59,15 +59,21 @@ optimize::EvaluationResult EvaluateWalk(const WalkProblem& problem, loop::Closed
     params.Validate();
     controller = loop::MakeController(problem.controller, *problem.model, params);
   } catch (const std::exception&) {
-    return optimize::EvaluationResult{kInvalidFitness, std::vector<double>(MetricNames().size(), 0.0)};
+    return std::nullopt;
   }
   loop::RunOptions options;
   options.seed = evaluation_seed;
   options.seconds = problem.seconds;
   options.stop_on_fall = true;
-  const loop::RunSummary r = closed_loop.Run(loop::ResolveParamsSteps(problem.scenario, params), *controller, options);
-  return optimize::EvaluationResult{r.fitness,
-                                    {r.distance_x_m, r.deviation_y_m, r.fell ? 1.0 : 0.0, r.mean_speed_x_mps}};
+  return closed_loop.Run(loop::ResolveParamsSteps(problem.scenario, params), *controller, options);
+}
+
+optimize::EvaluationResult EvaluateWalk(const WalkProblem& problem, loop::ClosedLoop& closed_loop,
+                                        const std::vector<double>& genome, uint64_t evaluation_seed) {
+  const std::optional<loop::RunSummary> r = WalkGenome(problem, closed_loop, genome, evaluation_seed);
+  if (!r) return optimize::EvaluationResult{kInvalidFitness, std::vector<double>(MetricNames().size(), 0.0)};
+  return optimize::EvaluationResult{r->fitness,
+                                    {r->distance_x_m, r->deviation_y_m, r->fell ? 1.0 : 0.0, r->mean_speed_x_mps}};
 }
 
 optimize::EvaluatorFactory MakeWalkEvaluatorFactory(const WalkProblem& problem) {

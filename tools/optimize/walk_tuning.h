@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,13 @@ struct WalkProblem {
   // The controller that walks each candidate's parameters, by name (loop::MakeController).
   std::string controller = "paper";
 };
+
+// Walks one genome on `closed_loop` (a world built for problem.model and problem.world) with
+// every random draw seeded by evaluation_seed, stopping at a fall: the run's summary, or
+// nullopt for a parameter set that WalkParams::Validate() or the controller refuses. A genome
+// of the wrong length throws std::invalid_argument.
+std::optional<loop::RunSummary> WalkGenome(const WalkProblem& problem, loop::ClosedLoop& closed_loop,
+                                           const std::vector<double>& genome, uint64_t evaluation_seed);
 
 // Evaluates one genome on `closed_loop` (a world built for problem.model and problem.world),
 // seeding every random draw with evaluation_seed: fitness and the metrics of MetricNames(),

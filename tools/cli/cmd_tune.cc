@@ -1,0 +1,154 @@
+// naowalk tune: search, robust pick and validation of a scenario's walk in one run
+// (tools/optimize/walk_tune.h), writing DIR/walk.yaml, report.json and curve.csv.
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "sim/strict_yaml.h"
+#include "tools/cli/commands.h"
+#include "tools/loop/noise_file.h"
+#include "tools/loop/walk_params_file.h"
+#include "tools/optimize/walk_tune.h"
+
+namespace naowalk::cli {
+
+CommandLine TuneCommandLine() {
+  CommandLine c("tune", "--scenario NAME --out DIR (--budget-walks W | --budget-s S) [options]",
+                "Tunes a scenario's walk in one run: CMA-ES search, robust pick, validation on fresh seeds.");
+  c.AddText("scenario", "NAME", ScenarioHelp("the scenario to tune:"))
+      .Required("a scenario name (forward, map-left, map-turn-left, ...)")
+      .AddText("out", "DIR", "output directory (refused if it holds a run, unless --resume)")
+      .Required("an output directory")
+      .AddInteger("budget-walks", "W", "walks of the whole run: search, pick and validation", 1, 1LL << 40)
+      .AddNumber("budget-s", "S", "wall time of the whole run in s (search, pick and validation)", 1.0, 1e7)
+      .Exclusive("budget-walks", "budget-s")
+      .AddText("params", "F", "start walk parameters YAML (default: the scenario's)")
+      .AddInteger("robot-type", "N", "SimSpark robot type 0..4 (default: the start parameters')", 0, 4)
+      .AddText("config", "F",
+               "optimiser YAML (default: CMA-ES as configs/cma_forward_plain.yaml, the scenario's bounds)")
+      .AddInteger("population", "P", "override the config's population", 2, 100000)
+      .AddInteger("walks-per-candidate", "N", "override the config's evaluations_per_candidate", 1, 1000)
+      .AddInteger("threads", "T", "evaluation threads, 0 = all cores (results do not depend on it)", 0, 1024)
+      .AddInteger("seed", "S", "override the config's seed", 0, 1LL << 62)
+      .AddInteger("selection-seeds", "K", "seeds of the pick, 3001.. (default 10)", 1, tuning::kMaxSeeds)
+      .AddInteger("validation-seeds", "V", "fresh seeds of the validation, 1001.. (default 20)", 1, tuning::kMaxSeeds)
+      .AddInteger("pick-candidates", "C", "generations' bests the pick walks, at most (default 8)", 1, 1000)
+      .AddText("noise", "F", "noise of every walk (default configs/noise_ga.yaml)")
+      .AddNumber("seconds", "S", "simulated time per walk in s (default: the scenario's)", 0.02, 3600.0);
+  AddControllerOption(c);
+  c.AddFlag("resume", "continue the run in DIR (a finished run redoes its pick and validation)")
+      .AddFlag("quiet", "no progress on standard error");
+  return c;
+}
+
+int RunTune(const CommandLine& a, int argc, char** argv) {
+  if (!a.Has("budget-walks") && !a.Has("budget-s"))
+    a.Fail("budget-walks", "--budget-walks W or --budget-s S", "neither");
+  const std::string configs = DataPath("configs");
+  const std::vector<std::string> genome_names = tuning::GenomeNames();
+
+  // The experiment: scenario, start parameters, noise (as `naowalk walk --noise`).
+  const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
+  const std::string params_path = a.Has("params") ? ConfigOption(a, "params") : loop::ParamsPath(scenario, configs);
+  walk::WalkParams start = loop::LoadWalkParams(params_path);
+  start.robot_type = static_cast<int>(a.Integer("robot-type", start.robot_type));
+  const std::string noise_path = ConfigOption(a, "noise", configs + "/noise_ga.yaml");
+  const loop::NoiseConfig noise = loop::LoadNoiseConfig(noise_path);
+
+  // The search: the given config, or the scenario's default; the start is its initial guess.
+  std::string config_source;
+  optimize::OptimizerConfig config;
+  if (a.Has("config")) {
+    config_source = ConfigOption(a, "config");
+    config = optimize::LoadOptimizerConfig(config_source, genome_names);
+  } else {
+    try {
+      config = tuning::DefaultTuneConfig(configs, scenario.name, &config_source);
+    } catch (const std::invalid_argument& e) {
+      throw common::UsageError("naowalk tune: --scenario " + scenario.name + ": " + e.what());
+    }
+  }
+  tuning::CheckBoundsInsideFields(config, config_source);
+  if (a.Has("population")) config.population = static_cast<int>(a.Integer("population", 0));
+  if (a.Has("walks-per-candidate"))
+    config.evaluations_per_candidate = static_cast<int>(a.Integer("walks-per-candidate", 0));
+  if (a.Has("seed")) config.seed = static_cast<uint64_t>(a.Integer("seed", 0));
+  int clamped = 0;
+  config = tuning::WithStart(config, start, &clamped);
+  try {
+    optimize::ValidateOptimizerConfig(config, genome_names, config_source + " with command-line overrides");
+  } catch (const std::runtime_error& e) {
+    throw common::UsageError(std::string("naowalk tune: ") + e.what());
+  }
+  const int threads = a.Integer("threads", 0) > 0 ? static_cast<int>(a.Integer("threads", 0))
+                                                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+
+  tuning::TuneSettings s;
+  sim::WorldConfig world_config;
+  loop::Scenario run_scenario = scenario;
+  loop::ApplyNoise(noise, world_config, run_scenario);
+  s.problem.model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(start.robot_type)));
+  s.problem.world = world_config;
+  s.problem.scenario = run_scenario;
+  s.problem.base_params = start;
+  s.problem.gene_names = tuning::GeneNames(config);
+  s.problem.seconds = a.Number("seconds", scenario.seconds);
+  s.problem.controller = a.String("controller", "paper");
+  ControllerOption(a, *s.problem.model, start);  // a controller that refuses the start set fails here
+  s.config = config;
+  s.budget_walks = a.Integer("budget-walks", 0);
+  s.budget_s = a.Number("budget-s", 0.0);
+  s.selection_seeds = static_cast<int>(a.Integer("selection-seeds", 10));
+  s.validation_seeds = static_cast<int>(a.Integer("validation-seeds", 20));
+  s.pick_candidates = static_cast<int>(a.Integer("pick-candidates", 8));
+  s.threads = threads;
+  s.out_dir = a.String("out", "");
+  s.resume = a.Flag("resume");
+  for (int i = 0; i < argc; ++i) s.command += (i ? " " : "") + std::string(argv[i]);
+  if (!a.Flag("quiet")) s.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  try {
+    tuning::CheckTuneSettings(s);
+  } catch (const std::invalid_argument& e) {
+    throw common::UsageError(std::string("naowalk tune: ") + e.what());
+  }
+
+  sim::YamlWriter w;
+  w.Key("scenario", scenario.name)
+      .Key("seconds", s.problem.seconds)
+      .Key("search_config", config_source)
+      .Key("params_file", params_path)
+      .Key("start_genes_clamped_into_bounds", clamped)
+      .Key("noise_file", noise_path)
+      .Key("seed", static_cast<unsigned long long>(config.seed))
+      .Key("budget_walks", static_cast<long long>(s.budget_walks))
+      .Key("budget_s", s.budget_s)
+      .Key("selection_seeds", s.selection_seeds)
+      .Key("selection_first_seed", static_cast<unsigned long long>(tuning::kFirstSelectionSeed))
+      .Key("validation_seeds", s.validation_seeds)
+      .Key("validation_first_seed", static_cast<unsigned long long>(tuning::kFirstValidationSeed))
+      .Key("pick_candidates", s.pick_candidates)
+      .Key("controller", s.problem.controller)
+      .Document("start_params", loop::WalkParamsToYaml(start))
+      .Document("world", sim::WorldConfigToYaml(world_config))
+      .Document("noise", loop::NoiseConfigToYaml(noise));
+  s.effective_yaml =
+      "# effective configuration of this naowalk tune run (the search's: search/config.yaml)\n" + w.Finish();
+
+  const tuning::TuneResult r = tuning::Tune(s);
+  common::Summary summary;
+  summary.Add("scenario", scenario.name);
+  summary.Add("validated_mean_speed_mps", r.validation.mean_progress_rate);
+  summary.Add("validated_min_speed_mps", r.validation.min_progress_rate);
+  summary.Add("validation_falls", r.validation.falls);
+  summary.Add("validation_seeds", r.validation.seeds);
+  summary.Add("picked_generation", r.picked_generation);
+  summary.Add("walks", static_cast<long long>(r.search_walks + r.pick_walks + r.validation_walks));
+  summary.Add("wall_time_s", r.wall_time_s);
+  summary.Add("out", s.out_dir);
+  std::fputs(summary.ToText().c_str(), stdout);
+  return 0;
+}
+
+}  // namespace naowalk::cli

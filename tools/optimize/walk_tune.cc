@@ -1,0 +1,415 @@
+#include "tools/optimize/walk_tune.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "tools/common/atomic_file.h"
+#include "tools/common/summary.h"
+#include "tools/loop/walk_params_file.h"
+#include "tools/optimize/batch_evaluator.h"
+#include "tools/optimize/optimizer.h"
+
+namespace naowalk::tuning {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string Duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  return buf;
+}
+
+std::string Printf(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Printf(const char* format, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buf, sizeof buf, format, args);
+  va_end(args);
+  return buf;
+}
+
+// Walks per generation at most: every candidate's repetitions, and the re-evaluated elites.
+int64_t MaxWalksPerGeneration(const optimize::OptimizerConfig& c) {
+  int64_t candidates = c.population;
+  if (c.algorithm == optimize::Algorithm::kGa && c.reevaluate_elites) candidates += c.elite_count;
+  return candidates * c.evaluations_per_candidate;
+}
+
+int64_t ReservedWalks(const TuneSettings& s) {
+  return static_cast<int64_t>(s.selection_seeds) * s.pick_candidates + s.validation_seeds;
+}
+
+// The pick's and validation's evaluator: metrics fell (0/1), progress rate, |deviation y| (m).
+optimize::EvaluatorFactory MakeScoreFactory(const WalkProblem& problem) {
+  auto shared = std::make_shared<const WalkProblem>(problem);
+  return [shared]() -> optimize::Evaluator {
+    auto closed_loop = std::make_shared<loop::ClosedLoop>(shared->model, shared->world);
+    return [shared, closed_loop](const std::vector<double>& genome, uint64_t seed) {
+      const std::optional<loop::RunSummary> r = WalkGenome(*shared, *closed_loop, genome, seed);
+      if (!r) return optimize::EvaluationResult{kInvalidFitness, {1.0, 0.0, 0.0}};
+      return optimize::EvaluationResult{r->fitness,
+                                        {r->fell ? 1.0 : 0.0, r->progress_rate, std::abs(r->deviation_y_m)}};
+    };
+  };
+}
+
+// Each genome over `seeds` consecutive seeds from `first_seed`, as one batch.
+std::vector<SeedScore> Score(optimize::BatchEvaluator& evaluator, const std::vector<std::vector<double>>& genomes,
+                             int seeds, uint64_t first_seed) {
+  std::vector<optimize::EvaluationTask> tasks;
+  for (const auto& g : genomes)
+    for (int i = 0; i < seeds; ++i) tasks.push_back({g, first_seed + static_cast<uint64_t>(i)});
+  const std::vector<optimize::EvaluationResult> results = evaluator.EvaluateBatch(tasks);
+  std::vector<SeedScore> scores(genomes.size());
+  for (size_t k = 0; k < genomes.size(); ++k) {
+    SeedScore& s = scores[k];
+    s.seeds = seeds;
+    double sum = 0.0, deviation = 0.0;
+    for (int i = 0; i < seeds; ++i) {
+      const std::vector<double>& m = results[k * seeds + i].metrics;
+      s.falls += m[0] > 0.5 ? 1 : 0;
+      sum += m[1];
+      deviation += m[2];
+      s.min_progress_rate = i == 0 ? m[1] : std::min(s.min_progress_rate, m[1]);
+    }
+    s.mean_progress_rate = sum / seeds;
+    s.mean_abs_deviation_y_m = deviation / seeds;
+  }
+  return scores;
+}
+
+// The search's cumulative wall time per generation (all sessions): search/wall_times.csv.
+std::vector<double> ReadWallTimes(const std::string& path) {
+  std::vector<double> times;
+  if (!fs::exists(path)) return times;
+  std::istringstream in(common::ReadFile(path));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    const size_t comma = line.find(',');
+    if (comma != std::string::npos) times.push_back(std::stod(line.substr(comma + 1)));
+  }
+  return times;
+}
+
+std::string WallTimesCsv(const std::vector<double>& times) {
+  std::string out = "generation,wall_s\n";
+  for (size_t g = 0; g < times.size(); ++g) out += std::to_string(g) + "," + common::FormatDouble(times[g]) + "\n";
+  return out;
+}
+
+std::string ObjectiveUnit(const loop::Scenario& scenario) {
+  return scenario.objective.kind == loop::Objective::Kind::kTurn ? "rad/s" : "m/s";
+}
+
+}  // namespace
+
+optimize::OptimizerConfig DefaultTuneConfig(const std::string& configs_dir, const std::string& scenario_name,
+                                            std::string* source) {
+  const std::vector<std::string> names = GenomeNames();
+  const std::string cma_path = configs_dir + "/cma_forward_plain.yaml";
+  optimize::OptimizerConfig config = optimize::LoadOptimizerConfig(cma_path, names);
+  std::string bounds_path = cma_path;
+  bool mirrored = false;
+  if (scenario_name != "forward") {
+    const std::string prefix = "map-";
+    if (scenario_name.rfind(prefix, 0) != 0)
+      throw std::invalid_argument("no default search config for scenario " + scenario_name +
+                                  " (defaults exist for forward and map-*): give --config");
+    std::string dir = scenario_name.substr(prefix.size());
+    std::replace(dir.begin(), dir.end(), '-', '_');
+    for (const char* side : {"forward_right", "back_right", "right"}) {
+      if (dir == side) {
+        dir = std::string(side).replace(std::string(side).find("right"), 5, "left");
+        mirrored = true;
+        break;
+      }
+    }
+    bounds_path = configs_dir + "/map/ga_" + dir + ".yaml";
+    if (!fs::exists(bounds_path))
+      throw std::invalid_argument("no default search config for scenario " + scenario_name + " (no " + bounds_path +
+                                  "): give --config");
+    config.bounds = optimize::LoadOptimizerConfig(bounds_path, names).bounds;
+  }
+  for (auto& b : config.bounds) {
+    if (mirrored && (b.name == "step_y_m" || b.name == "step_theta_rad")) {
+      const double min = b.min;
+      b.min = -b.max;
+      b.max = -min;
+    }
+  }
+  config.initial_guess.clear();
+  if (source)
+    *source = cma_path + (bounds_path != cma_path ? " with the bounds of " + bounds_path : std::string()) +
+              (mirrored ? " mirrored" : "");
+  return config;
+}
+
+optimize::OptimizerConfig WithStart(optimize::OptimizerConfig config, const walk::WalkParams& start, int* clamped) {
+  int n = 0;
+  config.initial_guess.clear();
+  for (const auto& b : config.bounds) {
+    const double v = walk::GetParamByName(start, b.name).value_or(b.min);
+    const double c = std::clamp(v, b.min, b.max);
+    n += c != v ? 1 : 0;
+    config.initial_guess.push_back(c);
+  }
+  if (clamped) *clamped = n;
+  return config;
+}
+
+void CheckTuneSettings(const TuneSettings& s) {
+  if ((s.budget_walks > 0) == (s.budget_s > 0.0))
+    throw std::invalid_argument("expected exactly one of --budget-walks and --budget-s, got " +
+                                std::string(s.budget_walks > 0 ? "both" : "neither"));
+  for (const auto& [name, value] : {std::pair<const char*, int>{"--selection-seeds", s.selection_seeds},
+                                    {"--validation-seeds", s.validation_seeds}})
+    if (value < 1 || value > kMaxSeeds)
+      throw std::invalid_argument(std::string(name) + ": expected an integer in [1, " + std::to_string(kMaxSeeds) +
+                                  "], got " + std::to_string(value));
+  if (s.pick_candidates < 1) throw std::invalid_argument("--pick-candidates: expected at least 1");
+  if (s.config.algorithm == optimize::Algorithm::kCmaEs && s.config.cma_noise.enabled)
+    throw std::invalid_argument(
+        "--config: expected a config without cma_es.noise_handling (its walks per generation vary, so the budget "
+        "could not be kept), got one with it");
+  const int64_t per_generation = MaxWalksPerGeneration(s.config);
+  const int64_t needed = per_generation + ReservedWalks(s);
+  if (s.budget_walks > 0 && s.budget_walks < needed)
+    throw std::invalid_argument("--budget-walks: expected at least " + std::to_string(needed) +
+                                " walks (one generation of " + std::to_string(per_generation) + ", " +
+                                std::to_string(s.selection_seeds) + " x " + std::to_string(s.pick_candidates) +
+                                " pick walks, " + std::to_string(s.validation_seeds) + " validation walks), got " +
+                                std::to_string(s.budget_walks));
+}
+
+TuneResult Tune(const TuneSettings& s) {
+  CheckTuneSettings(s);
+  const auto t_start = Clock::now();
+  const std::string dir = s.out_dir;
+  const std::string search_dir = dir + "/search";
+  const std::string name = s.problem.scenario.name;
+  auto say = [&](const std::string& line) {
+    if (s.progress) s.progress("[tune " + name + "] " + line);
+  };
+  // A directory that holds a run is refused before anything is written (the optimiser
+  // refuses search/ too, but the report of an older run must not survive a failed start).
+  if (!s.resume)
+    for (const char* f : {"report.json", "walk.yaml", "search/checkpoint.bin", "search/history.csv"})
+      if (fs::exists(dir + "/" + f))
+        throw std::runtime_error(dir + ": already holds a tune run (" + f +
+                                 "); pass --resume to continue it or choose another directory");
+
+  // The search's plan: its walks, or its stop under a time budget.
+  optimize::OptimizerConfig config = s.config;
+  const int64_t per_generation = MaxWalksPerGeneration(config);
+  const int64_t reserved = ReservedWalks(s);
+  config.generations = 100000000;
+  config.threads = s.threads;
+  if (s.budget_walks > 0) {
+    // The generation that reaches the budget ends the run: so it must fit in what is left.
+    config.evaluation_budget = s.budget_walks - reserved - per_generation + 1;
+  } else {
+    config.evaluation_budget = 0;
+  }
+  const std::string wall_times_path = search_dir + "/wall_times.csv";
+  const std::string stop_path = search_dir + "/time_budget_stop.txt";
+  std::vector<double> wall_times = s.resume ? ReadWallTimes(wall_times_path) : std::vector<double>{};
+  if (s.resume && s.budget_s > 0.0 && fs::exists(stop_path))
+    config.generations = std::stoi(common::ReadFile(stop_path));  // the search had ended
+  const double previous_wall_s = wall_times.empty() ? 0.0 : wall_times.back();
+
+  // effective.yaml once the optimiser has accepted the directory, so a refused run leaves it as it was.
+  bool effective_written = false;
+  auto write_effective = [&]() {
+    if (effective_written || s.effective_yaml.empty()) return;
+    common::WriteFileAtomically(dir + "/effective.yaml", s.effective_yaml);
+    effective_written = true;
+  };
+  optimize::RunResult search;
+  double search_rate = 0.0;  // walks per second of this session's search
+  {
+    optimize::ThreadPoolBatchEvaluator evaluator(MakeWalkEvaluatorFactory(s.problem), s.threads);
+    optimize::Optimizer optimizer(config, evaluator);
+    optimize::RunOptions options;
+    options.out_dir = search_dir;
+    options.resume = s.resume;
+    options.metric_names = MetricNames();
+    options.on_generation = [&](const optimize::GenerationReport& g) {
+      write_effective();
+      wall_times.resize(g.generation);
+      wall_times.push_back(previous_wall_s + Since(t_start));
+      common::WriteFileAtomically(wall_times_path, WallTimesCsv(wall_times));
+      search_rate = g.evals_per_second;
+      const double left_walks =
+          (s.budget_walks > 0 ? std::max<int64_t>(0, config.evaluation_budget - g.evaluations_done) : 0) + reserved;
+      const double eta =
+          s.budget_s > 0.0 ? s.budget_s - wall_times.back() : (search_rate > 0 ? left_walks / search_rate : -1.0);
+      say(Printf("search: %d generations, %lld walks, best fitness %.4f (of this generation), %.1f walks/s, ETA %s",
+                 g.generation + 1, static_cast<long long>(g.evaluations_done), g.best, search_rate,
+                 Duration(eta).c_str()));
+    };
+    if (s.budget_s > 0.0)
+      options.stop_after = [&](const optimize::GenerationReport& g) {
+        const double rate = g.evals_per_second;
+        const double left_s = rate > 0 ? (per_generation + reserved) / rate * kTimeHeadroom : 0.0;
+        const bool stop = wall_times.back() + left_s > s.budget_s;
+        if (stop) common::WriteFileAtomically(stop_path, std::to_string(g.generation + 1) + "\n");
+        return stop;
+      };
+    search = optimizer.Run(options);
+  }
+  write_effective();
+  const double search_wall_s = previous_wall_s + Since(t_start);
+  if (search_rate <= 0.0 && search_wall_s > 0.0)
+    search_rate = static_cast<double>(search.evaluations) / search_wall_s;  // a finished run resumed
+  if (search.history.empty()) throw std::runtime_error(dir + ": the search ran no generation");
+
+  // The pick's candidates: every k-th generation's best, counting back from the last.
+  int candidates = s.pick_candidates;
+  if (s.budget_s > 0.0 && search_rate > 0.0) {
+    const double left_walks = (s.budget_s - search_wall_s) * search_rate / kTimeHeadroom;
+    const int affordable = static_cast<int>((left_walks - s.validation_seeds) / s.selection_seeds);
+    candidates = std::clamp(affordable, 1, s.pick_candidates);
+  }
+  const int generations = static_cast<int>(search.history.size());
+  const int stride = std::max(1, (generations + candidates - 1) / candidates);
+  std::vector<PickCandidate> picks;
+  for (int g = generations - 1; g >= 0 && static_cast<int>(picks.size()) < candidates; g -= stride) {
+    const optimize::HistoryRow& row = search.history[g];
+    const bool seen =
+        std::any_of(picks.begin(), picks.end(), [&](const PickCandidate& p) { return p.genome == row.best_genome; });
+    if (seen) continue;  // a later generation with the same best stands for it
+    PickCandidate p;
+    p.generation = g;
+    p.walks = row.evaluations;
+    p.search_wall_s = g < static_cast<int>(wall_times.size()) ? wall_times[g] : -1.0;
+    p.genome = row.best_genome;
+    picks.push_back(p);
+  }
+  std::reverse(picks.begin(), picks.end());
+
+  TuneResult result;
+  optimize::ThreadPoolBatchEvaluator scorer(MakeScoreFactory(s.problem), s.threads);
+  say(Printf("pick: %zu candidates x %d selection seeds (%llu..)", picks.size(), s.selection_seeds,
+             static_cast<unsigned long long>(kFirstSelectionSeed)));
+  std::vector<std::vector<double>> genomes;
+  for (const auto& p : picks) genomes.push_back(p.genome);
+  const std::vector<SeedScore> selection = Score(scorer, genomes, s.selection_seeds, kFirstSelectionSeed);
+  size_t chosen = 0;
+  for (size_t k = 0; k < picks.size(); ++k) {
+    picks[k].selection = selection[k];
+    const SeedScore& a = selection[k];
+    const SeedScore& b = selection[chosen];
+    // Fewest falls, then the highest mean, then the latest generation (picks ascend).
+    if (k > 0 && (a.falls < b.falls || (a.falls == b.falls && a.mean_progress_rate >= b.mean_progress_rate)))
+      chosen = k;
+    say(Printf("pick: generation %d: mean %.4f min %.4f %s, %d/%d falls", picks[k].generation, a.mean_progress_rate,
+               a.min_progress_rate, ObjectiveUnit(s.problem.scenario).c_str(), a.falls, a.seeds));
+  }
+  result.genome = picks[chosen].genome;
+  result.picked_generation = picks[chosen].generation;
+  result.params = WithGenome(s.problem.base_params, s.problem.gene_names, result.genome);
+
+  say(Printf("validation: generation %d's best on %d fresh seeds (%llu..)", result.picked_generation,
+             s.validation_seeds, static_cast<unsigned long long>(kFirstValidationSeed)));
+  result.validation = Score(scorer, {result.genome}, s.validation_seeds, kFirstValidationSeed).front();
+  result.candidates = picks;
+  result.generations = generations;
+  result.search_walks = search.evaluations;
+  result.pick_walks = static_cast<int64_t>(picks.size()) * s.selection_seeds;
+  result.validation_walks = s.validation_seeds;
+  result.search_wall_time_s = search_wall_s;
+  result.wall_time_s = previous_wall_s + Since(t_start);
+  const SeedScore& v = result.validation;
+  const std::string unit = ObjectiveUnit(s.problem.scenario);
+  say(Printf("validated: mean %.4f min %.4f %s, %d/%d falls, %lld walks in %s", v.mean_progress_rate,
+             v.min_progress_rate, unit.c_str(), v.falls, v.seeds,
+             static_cast<long long>(result.search_walks + result.pick_walks + result.validation_walks),
+             Duration(result.wall_time_s).c_str()));
+
+  // walk.yaml: the chosen set, headed by how it was made.
+  std::string header = "# naowalk tune: " + s.command + "\n";
+  header +=
+      Printf("# scenario %s; search generation %d's best (generations 0..%d, %lld walks), the most robust of %zu\n",
+             name.c_str(), result.picked_generation, generations - 1, static_cast<long long>(result.search_walks),
+             picks.size());
+  header += Printf("# candidates on %d selection seeds (%llu..): mean %.4f %s, %d falls.\n", s.selection_seeds,
+                   static_cast<unsigned long long>(kFirstSelectionSeed), picks[chosen].selection.mean_progress_rate,
+                   unit.c_str(), picks[chosen].selection.falls);
+  header +=
+      Printf("# validated on %d fresh seeds (%llu..) with the search's noise: mean %.4f %s, min %.4f, %d falls.\n",
+             v.seeds, static_cast<unsigned long long>(kFirstValidationSeed), v.mean_progress_rate, unit.c_str(),
+             v.min_progress_rate, v.falls);
+  common::WriteFileAtomically(dir + "/walk.yaml", header + loop::WalkParamsToYaml(result.params));
+
+  // curve.csv: per candidate, and the best selected speed (no fall) so far against walks.
+  std::string csv =
+      "generation,walks,wall_s,selection_mean_speed,selection_min_speed,selection_falls,best_selected_speed\n";
+  double best_so_far = -std::numeric_limits<double>::infinity();
+  for (const auto& p : picks) {
+    if (p.selection.falls == 0) best_so_far = std::max(best_so_far, p.selection.mean_progress_rate);
+    csv += std::to_string(p.generation) + "," + std::to_string(p.walks) + "," +
+           (p.search_wall_s >= 0 ? common::FormatDouble(p.search_wall_s) : std::string()) + "," +
+           common::FormatDouble(p.selection.mean_progress_rate) + "," +
+           common::FormatDouble(p.selection.min_progress_rate) + "," + std::to_string(p.selection.falls) + "," +
+           (std::isfinite(best_so_far) ? common::FormatDouble(best_so_far) : std::string()) + "\n";
+  }
+  common::WriteFileAtomically(dir + "/curve.csv", csv);
+
+  common::Summary r;
+  r.Add("scenario", name);
+  r.Add("speed_unit", unit);
+  r.Add("validated_mean_speed_mps", v.mean_progress_rate);
+  r.Add("validated_min_speed_mps", v.min_progress_rate);
+  r.Add("validation_falls", v.falls);
+  r.Add("validation_seeds", v.seeds);
+  r.Add("validation_first_seed", static_cast<long long>(kFirstValidationSeed));
+  r.Add("validated_mean_abs_deviation_y_m", v.mean_abs_deviation_y_m);
+  r.Add("picked_generation", result.picked_generation);
+  r.Add("selection_mean_speed_mps", picks[chosen].selection.mean_progress_rate);
+  r.Add("selection_falls", picks[chosen].selection.falls);
+  r.Add("selection_seeds", s.selection_seeds);
+  r.Add("selection_first_seed", static_cast<long long>(kFirstSelectionSeed));
+  r.Add("pick_candidates", static_cast<int>(picks.size()));
+  r.Add("generations", generations);
+  r.Add("walks", static_cast<long long>(result.search_walks + result.pick_walks + result.validation_walks));
+  r.Add("search_walks", static_cast<long long>(result.search_walks));
+  r.Add("pick_walks", static_cast<long long>(result.pick_walks));
+  r.Add("validation_walks", static_cast<long long>(result.validation_walks));
+  if (s.budget_walks > 0) r.Add("budget_walks", static_cast<long long>(s.budget_walks));
+  if (s.budget_s > 0.0) r.Add("budget_s", s.budget_s);
+  r.Add("algorithm", optimize::AlgorithmName(config.algorithm));
+  r.Add("seed", static_cast<long long>(config.seed));
+  std::string genome_json = "{";
+  for (size_t i = 0; i < s.problem.gene_names.size(); ++i)
+    genome_json +=
+        (i ? ", " : "") + common::JsonEscape(s.problem.gene_names[i]) + ": " + common::FormatDouble(result.genome[i]);
+  r.AddRaw("genome", genome_json + "}");
+  r.Add("threads", s.threads);
+  r.Add("wall_time_s", result.wall_time_s);
+  r.Add("search_wall_time_s", result.search_wall_time_s);
+  r.Add("search_walks_per_second", search_rate);
+  common::WriteFileAtomically(dir + "/report.json", r.ToJson() + "\n");
+  return result;
+}
+
+}  // namespace naowalk::tuning

@@ -1,0 +1,114 @@
+#!/bin/bash
+# End-to-end test of `naowalk tune` on the built binary, with a tiny run: population 4, 6 walks
+# a candidate, 1 s walks, 2 selection and 2 validation seeds, 2 pick candidates, 60 walks in all
+# (2 search generations of 24, 4 pick walks, 2 validation walks).
+#   usage: tune_cli_test.sh NAOWALK SOURCE_DIR WORK_DIR
+# Checks: walk.yaml and report.json are written with the required keys and the figures agree
+# (walks = search + pick + validation <= budget; report's validation = walk.yaml's header);
+# walk.yaml (bar its command line), curve.csv (bar wall_s) and report.json (bar wall times,
+# throughput and threads) are byte-identical for --threads 1 and 2; --resume of the finished
+# run gives the same files again; a second run into the directory without --resume, an unknown
+# scenario, no budget, both budgets, a budget below one generation and a scenario without a
+# default config each fail with one line on stderr; `naowalk walk --params walk.yaml` accepts
+# the result.
+set -u
+NAOWALK=$1
+SRC=$2
+WORK=$3
+PY=/usr/bin/python3
+rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
+cd "$WORK" || exit 1
+
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+
+TINY=(--scenario forward --budget-walks 60 --population 4 --walks-per-candidate 6 --seconds 1
+      --selection-seeds 2 --validation-seeds 2 --pick-candidates 2 --quiet)
+
+# expect_usage NAME WANT_STATUS PATTERN ARGS...: exit status, one stderr line matching PATTERN.
+expect_error() {
+  local name=$1 want=$2 pattern=$3
+  shift 3
+  "$NAOWALK" tune "$@" >"$name.out" 2>"$name.err"
+  local got=$?
+  local lines
+  lines=$(wc -l <"$name.err")
+  if [ "$got" -eq "$want" ] && [ "$lines" -eq 1 ] && grep -q -- "$pattern" "$name.err"; then
+    pass "$name: exit $got, $(cat "$name.err")"
+  else
+    fail "$name: expected exit $want and one line matching '$pattern', got exit $got:"; cat "$name.err"
+  fi
+}
+
+"$NAOWALK" tune "${TINY[@]}" --threads 1 --out t1 >t1.out 2>t1.err || { fail "threads 1 run"; cat t1.err; }
+"$NAOWALK" tune "${TINY[@]}" --threads 2 --out t2 >t2.out 2>t2.err || { fail "threads 2 run"; cat t2.err; }
+
+# report.json: required keys, the budget kept, its figures in walk.yaml's header.
+$PY - t1 <<'EOF' && pass "report.json keys and budget" || fail "report.json keys and budget"
+import json, sys
+d = sys.argv[1]
+r = json.load(open(f"{d}/report.json"))
+for k in ["validated_mean_speed_mps", "validated_min_speed_mps", "validation_falls", "validation_seeds", "walks",
+          "wall_time_s", "search_walks", "pick_walks", "validation_walks", "picked_generation", "generations"]:
+    assert k in r, k
+assert r["validation_seeds"] == 2 and r["selection_seeds"] == 2, r
+assert r["walks"] == r["search_walks"] + r["pick_walks"] + r["validation_walks"] <= 60, r
+assert r["search_walks"] == 48 and r["generations"] == 2 and r["pick_walks"] == 4, r
+assert r["validated_min_speed_mps"] <= r["validated_mean_speed_mps"], r
+header = [l for l in open(f"{d}/walk.yaml") if l.startswith("#")]
+assert header[0].startswith("# naowalk tune: ") and "--budget-walks 60" in header[0], header[0]
+figures = "mean %.4f m/s, min %.4f, %d falls" % (r["validated_mean_speed_mps"], r["validated_min_speed_mps"],
+                                                 r["validation_falls"])
+assert any(figures in l for l in header), (figures, header)
+genome = r["genome"]
+body = dict(l.split(": ", 1) for l in open(f"{d}/walk.yaml") if not l.startswith("#") and ": " in l)
+for name, value in genome.items():
+    assert float(body[name]) == value, (name, body[name], value)
+rows = open(f"{d}/curve.csv").read().splitlines()
+assert rows[0].startswith("generation,walks,wall_s,"), rows[0]
+assert 1 <= len(rows) - 1 <= 2, rows
+EOF
+
+# The same outputs for 1 and 2 threads (wall times, throughput and thread count aside).
+strip() {
+  case $2 in
+    walk.yaml) grep -v '^# naowalk tune: ' "$1/$2" ;;
+    curve.csv) cut -d, -f1,2,4- "$1/$2" ;;
+    report.json) $PY -c 'import json,sys; r=json.load(open(sys.argv[1]))
+for k in ("wall_time_s", "search_wall_time_s", "search_walks_per_second", "threads"): r.pop(k)
+print(json.dumps(r, sort_keys=True))' "$1/$2" ;;
+    *) cat "$1/$2" ;;
+  esac
+}
+for f in walk.yaml report.json curve.csv search/history.csv; do
+  if [ -f "t1/$f" ] && cmp -s <(strip t1 "$f") <(strip t2 "$f"); then pass "$f: threads 1 = threads 2"
+  else fail "$f differs between --threads 1 and 2"; diff <(strip t1 "$f") <(strip t2 "$f") | head -5; fi
+done
+
+# --resume of the finished run: no more search, the same pick and validation.
+mkdir -p before && cp t1/walk.yaml t1/report.json t1/curve.csv t1/search/history.csv before/
+"$NAOWALK" tune "${TINY[@]}" --threads 1 --out t1 --resume >resume.out 2>resume.err || { fail "resume"; cat resume.err; }
+for f in walk.yaml report.json curve.csv history.csv; do
+  src=t1/$f; [ "$f" = history.csv ] && src=t1/search/$f
+  if cmp -s <(strip "$(dirname "$src")" "$f") <(strip before "$f"); then pass "$f unchanged by --resume of a finished run"
+  else fail "$f changed by --resume"; diff <(strip "$(dirname "$src")" "$f") <(strip before "$f") | head -5; fi
+done
+
+# The result walks.
+"$NAOWALK" walk --scenario forward --params t1/walk.yaml --seconds 1 --quiet >walk.out 2>walk.err &&
+  pass "naowalk walk accepts walk.yaml" || { fail "naowalk walk --params walk.yaml"; cat walk.err; }
+
+# Bad input: one line each, nothing run.
+expect_error again 1 "already holds a tune run" "${TINY[@]}" --out t1
+expect_error unknown_scenario 1 "nosuch" --scenario nosuch --budget-walks 60 --out e1
+expect_error no_budget 2 "budget" --scenario forward --out e2
+expect_error both_budgets 2 "budget" --scenario forward --budget-walks 60 --budget-s 10 --out e3
+expect_error small_budget 2 "expected at least 100 walks" --scenario forward --budget-walks 48 --selection-seeds 2 \
+  --validation-seeds 2 --pick-candidates 1 --walks-per-candidate 6 --population 16 --out e4
+expect_error no_default_config 2 "give --config" --scenario push --budget-walks 60 --out e5
+for d in e1 e2 e3 e4 e5; do [ -e "$d" ] && fail "$d was created by a refused run"; done
+[ -f t1/report.json ] || fail "the refused rerun removed t1/report.json"
+
+echo "$failures failure(s)"
+[ "$failures" -eq 0 ]
