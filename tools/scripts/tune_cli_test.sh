@@ -9,8 +9,9 @@
 # throughput and threads) are byte-identical for --threads 1 and 2; --resume of the finished
 # run gives the same files again; a second run into the directory without --resume, an unknown
 # scenario, no budget, both budgets, a budget below one generation and a scenario without a
-# default config each fail with one line on stderr; `naowalk walk --params walk.yaml` accepts
-# the result.
+# default config each fail with one line on stderr; SIGKILL during the search and --resume
+# give an uninterrupted run's files; map-right searches map/ga_left.yaml's bounds mirrored;
+# --budget-s runs; `naowalk walk --params walk.yaml` accepts the result.
 set -u
 NAOWALK=$1
 SRC=$2
@@ -23,8 +24,9 @@ failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 pass() { echo "ok: $*"; }
 
-TINY=(--scenario forward --budget-walks 60 --population 4 --walks-per-candidate 6 --seconds 1
-      --selection-seeds 2 --validation-seeds 2 --pick-candidates 2 --quiet)
+SMALL=(--population 4 --walks-per-candidate 6 --seconds 1 --selection-seeds 2 --validation-seeds 2 --pick-candidates 2
+       --quiet)
+TINY=(--scenario forward --budget-walks 60 "${SMALL[@]}")
 
 # expect_usage NAME WANT_STATUS PATTERN ARGS...: exit status, one stderr line matching PATTERN.
 expect_error() {
@@ -72,6 +74,7 @@ EOF
 
 # The same outputs for 1 and 2 threads (wall times, throughput and thread count aside).
 strip() {
+  [ -f "$1/$2" ] || { echo "missing: $1/$2"; return; }
   case $2 in
     walk.yaml) grep -v '^# naowalk tune: ' "$1/$2" ;;
     curve.csv) cut -d, -f1,2,4- "$1/$2" ;;
@@ -94,6 +97,40 @@ for f in walk.yaml report.json curve.csv history.csv; do
   if cmp -s <(strip "$(dirname "$src")" "$f") <(strip before "$f"); then pass "$f unchanged by --resume of a finished run"
   else fail "$f changed by --resume"; diff <(strip "$(dirname "$src")" "$f") <(strip before "$f") | head -5; fi
 done
+
+# SIGKILL during the search, then --resume: the same files as an uninterrupted run.
+LONGER=(--scenario forward --budget-walks 108 "${SMALL[@]}" --threads 2)
+"$NAOWALK" tune "${LONGER[@]}" --out ref >ref.out 2>ref.err || { fail "reference run"; cat ref.err; }
+"$NAOWALK" tune "${LONGER[@]}" --out killed >killed.out 2>killed.err &
+pid=$!
+for _ in $(seq 1 500); do [ -f killed/search/checkpoint.bin ] && break; sleep 0.01; done
+kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+if [ -f killed/report.json ]; then echo "note: the run finished before the kill"; fi
+"$NAOWALK" tune "${LONGER[@]}" --out killed --resume >killed2.out 2>killed2.err || { fail "resume after SIGKILL"; cat killed2.err; }
+for f in walk.yaml report.json curve.csv search/history.csv; do
+  if cmp -s <(strip ref "$f") <(strip killed "$f"); then pass "$f after SIGKILL and --resume = uninterrupted"
+  else fail "$f after SIGKILL and --resume differs"; diff <(strip ref "$f") <(strip killed "$f") | head -5; fi
+done
+
+# map-right: the default search has configs/map/ga_left.yaml's bounds mirrored.
+"$NAOWALK" tune --scenario map-right --budget-walks 60 "${SMALL[@]}" --out right >right.out 2>right.err || { fail "map-right"; cat right.err; }
+$PY - "$SRC/configs/map/ga_left.yaml" right/search/config.yaml <<'EOF2' && pass "map-right: mirrored map/ga_left.yaml bounds" || fail "map-right bounds"
+import re, sys
+def bounds(path):
+    return {m[0]: (float(m[1]), float(m[2])) for m in
+            re.findall(r"name: (\w+),?\s+min: ([-\d.e]+),?\s+max: ([-\d.e]+)", open(path).read())}
+left, right = bounds(sys.argv[1]), bounds(sys.argv[2])
+assert left.keys() == right.keys() and left, (left, right)
+for n, (lo, hi) in left.items():
+    want = (-hi, -lo) if n in ("step_y_m", "step_theta_rad") else (lo, hi)
+    assert right[n] == want, (n, right[n], want)
+EOF2
+
+# --budget-s: a run under a wall-time budget completes and says so.
+# (No bound on its wall time is asserted: speed is for benchmarks; the README gives a measured run.)
+"$NAOWALK" tune --scenario forward --budget-s 4 "${SMALL[@]}" --out timed >timed.out 2>timed.err || { fail "--budget-s"; cat timed.err; }
+$PY -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["budget_s"] == 4 and r["generations"] >= 1 and r["walks"] == r["search_walks"] + r["pick_walks"] + 2, r' timed/report.json &&
+  pass "--budget-s 4: report.json" || fail "--budget-s report.json"
 
 # The result walks.
 "$NAOWALK" walk --scenario forward --params t1/walk.yaml --seconds 1 --quiet >walk.out 2>walk.err &&
