@@ -95,6 +95,35 @@ TEST(Optimizer, GaReevaluatedElitesAreScoredAgainEveryGeneration) {
   EXPECT_EQ(Minimise(c, testing::ShiftedSphere).evaluations, 20 + 29 * (20 - c.elite_count));
 }
 
+// RunOptions::stop_after (naowalk tune's wall-time budget) ends a run after the generation it
+// returns true for: the result and history equal a run configured for that many generations.
+TEST(Optimizer, StopAfterEndsTheRunLikeAShorterOne) {
+  const OptimizerConfig long_run = Config(Algorithm::kCmaEs, 3, 8, 50);
+  ThreadPoolBatchEvaluator pool(
+      [] {
+        return Evaluator([](const std::vector<double>& x, uint64_t) {
+          return EvaluationResult{testing::ShiftedSphere(x), {}};
+        });
+      },
+      2);
+  Optimizer optimizer(long_run, pool);
+  RunOptions options;
+  int calls = 0;
+  options.stop_after = [&](const GenerationReport& g) {
+    ++calls;
+    return g.generation == 2;
+  };
+  const RunResult stopped = optimizer.Run(options);
+  EXPECT_EQ(calls, 3);
+  EXPECT_EQ(stopped.generations_done, 3);
+  ASSERT_EQ(stopped.history.size(), 3u);
+  const RunResult short_run = Minimise(Config(Algorithm::kCmaEs, 3, 8, 3), testing::ShiftedSphere);
+  EXPECT_EQ(stopped.best_genome, short_run.best_genome);
+  EXPECT_EQ(stopped.evaluations, short_run.evaluations);
+  ASSERT_EQ(short_run.history.size(), 3u);
+  for (size_t g = 0; g < 3; ++g) EXPECT_EQ(stopped.history[g].best_genome, short_run.history[g].best_genome) << g;
+}
+
 // GA, 2-D Rosenbrock: the curved valley makes x converge slowly; 0.1 per coordinate.
 constexpr double kGaRosenbrockXTol = 0.1;
 TEST(Optimizer, GaFindsTheRosenbrockMinimumIn2D) {
