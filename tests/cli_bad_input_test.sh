@@ -53,7 +53,7 @@ expect_error "passwd: top level: expected a mapping of keys, got \"$(tr '\n' ' '
 expect_error "...\"" optimize --scenario forward --out "$tmp/opt" --config "$tmp/passwd"
 expect_error "--seconds: expected a number in [0, 36000], got \"$(printf '9%.0s' $(seq 80))...\"" \
   stand --seconds "$(printf '9%.0s' $(seq 2000))"
-expect_error "expected a command (model, stand, walk, lqg, optimize, render, agent), got \"$(printf 'x%.0s' $(seq 80))...\"" \
+expect_error "expected a command (model, stand, walk, push, lqg, optimize, render, agent), got \"$(printf 'x%.0s' $(seq 80))...\"" \
   "$(printf 'x%.0s' $(seq 1000))"
 mkdir "$tmp/mine"
 printf 'params: my_walk.yaml\ncommands:\n  - {at_s: 0, walk: true}\n' > "$tmp/mine/relative.yaml"
@@ -95,10 +95,20 @@ expect_error "--out: expected an output directory" optimize --scenario forward
 expect_error "unknown option \"--speed\"" render --log "$tmp/none.csv" --video "$tmp/v.mp4" --speed 2
 expect_error "--log: expected a value" render --log
 expect_error "no such file" render --log "$tmp/none.csv" --video "$tmp/v.mp4"
+expect_error "unknown option \"--seed\"" push --seed 3
+expect_error "--seeds: expected an integer in [1, 1000], got \"0\"" push --seeds 0
+expect_error "--seeds: expected a value" push --seeds
+expect_error "--first-seed: expected an integer" push --first-seed -1
+expect_error "--threads: expected an integer in [0, 1024]" push --threads many
+expect_error "--robot-type: expected an integer in [0, 4]" push --robot-type 5
+expect_error "--controller: expected one of paper, stand, got \"moonwalk\"" push --controller moonwalk
+expect_error "t_ss_s: expected a number in" push --params "$tmp/bad_params.yaml"
+expect_error "no such file" push --params "$tmp/none.yaml"
 [ -e "$tmp/opt" ] && { echo "FAIL: a refused optimize created its --out directory"; failures=$((failures + 1)); }
 # A directory where a file is expected: every reader says so (never an empty file).
 mkdir "$tmp/adir"
 expect_error "adir: expected a YAML file, got a directory" walk --scenario forward --params "$tmp/adir"
+expect_error "adir: expected a YAML file, got a directory" push --params "$tmp/adir"
 expect_error "adir: expected a YAML file, got a directory" walk --scenario forward --noise "$tmp/adir"
 expect_error "adir: expected a YAML file, got a directory" walk --scenario forward --config "$tmp/adir"
 expect_error "adir: expected a YAML file, got a directory" walk --scenario "$tmp/adir"
@@ -117,6 +127,7 @@ done
 expect_error "--frame: expected a file to write, got a directory" walk --scenario forward --frame 1 "$tmp/adir"
 expect_error "--json: expected a file to write, got a directory" stand --json "$tmp/adir"
 expect_error "--json: expected a file to write, got a directory" model --json "$tmp/adir"
+expect_error "--json: expected a file to write, got a directory" push --json "$tmp/adir"
 expect_error "--csv: expected a file to write, got a directory" lqg --experiment kalman --csv "$tmp/adir"
 expect_error "--video: expected a file to write, got a directory" render --log "$tmp/none.csv" --video "$tmp/adir"
 expect_error "--log: expected a file to write, got a directory" agent --scenario forward --log "$tmp/adir"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # naowalk used as a new user would: every command's --help and -h; progress on standard error
 # in a log (one line per simulated second, no carriage returns), with --quiet and on a
-# terminal; a scenario file outside configs/ with its params: beside it or absolute.
+# terminal; a scenario file outside configs/ with its params: beside it or absolute; the
+# push-recovery table's JSON.
 # Usage: cli_usage_test.sh NAOWALK
 set -u
 naowalk=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
@@ -14,7 +15,7 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 # Each command: --help and -h, alone, after other options and after an unknown option, print
 # the command's usage on standard output and exit 0; the help names every option the parser
 # accepts (listed by its unknown-option error).
-for cmd in model stand walk lqg optimize render; do
+for cmd in model stand walk push lqg optimize render; do
   known=$("$naowalk" "$cmd" --no-such-option 2>&1 >/dev/null |
     sed -n 's/.*expected one of the options \(.*\), got unknown option.*/\1/p')
   [ -n "$known" ] || fail "$cmd: no option list in the unknown-option error"
@@ -106,6 +107,41 @@ sed 's/^t_ss_s: .*/t_ss_s: 0.2/' "$(dirname "$0")/../configs/walk_forward.yaml" 
   --log l.csv >/dev/null 2>&1) && grep -qx "  t_ss_s: 0.2" "$tmp/elsewhere/l.csv.config.yaml" &&
   pass "a config in the working directory wins" || fail "walk --params walk_forward.yaml did not read ./walk_forward.yaml"
 
+# ---- naowalk push: the table as JSON, progress one line per impulse ----
+# The stand controller on one seed (a few seconds): a bare --params name from another directory,
+# --robot-type over the parameters' robot_type, and every side with both ends of its bracket.
+if (cd "$tmp/elsewhere" && "$naowalk" push --params walk_forward --controller stand --robot-type 1 --seeds 1 \
+      --first-seed 3001 --json - >"$tmp/push.json" 2>"$tmp/push.err"); then
+  if /usr/bin/python3 - "$tmp/push.json" <<'PY'; then
+import json, sys
+t = json.load(open(sys.argv[1]))
+sides = ["front", "back", "left", "right"]
+settings = {"params": None, "controller": "stand", "robot_type": 1, "seeds": 1, "first_seed": 3001}
+assert list(t)[:9] == sides + list(settings), list(t)
+assert t["params"].endswith("/configs/walk_forward.yaml"), t["params"]
+for key, value in settings.items():
+    assert value is None or t[key] == value, (key, t[key])
+for side in sides:
+    assert sorted(t[side]) == ["fell_ns", "survived_ns"], t[side]
+    fell = t[side]["fell_ns"]
+    assert fell is None or 0 <= fell - t[side]["survived_ns"] <= t["resolution_ns"], (side, t[side])
+assert t["trials"] == 1 + sum(1 if t[s]["fell_ns"] is None else 11 for s in sides), t["trials"]
+PY
+    pass "push --json -: the four sides and the run's settings"
+  else
+    fail "push --json -: unexpected JSON: $(cat "$tmp/push.json")"
+  fi
+  trials=$(/usr/bin/python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['trials'])" "$tmp/push.json")
+  if grep -q $'\r' "$tmp/push.err" || [ "$(grep -c '^\[push ' "$tmp/push.err")" -ne "$trials" ] ||
+     [ "$(wc -l <"$tmp/push.err")" -ne "$trials" ]; then
+    fail "push progress in a file: expected $trials lines, one per impulse, got: $(head -n 3 "$tmp/push.err")"
+  else
+    pass "push progress in a file: one line per impulse"
+  fi
+else
+  fail "push --controller stand --seeds 1: $(cat "$tmp/push.err")"
+fi
+
 # ---- --json - : standard output is the JSON alone ----
 for cmd in "walk --scenario forward --seconds 0.2 --quiet" "stand --seconds 0.2" "model" \
            "lqg --experiment kalman --seconds 0.2" "walk --scenario forward --seconds 0.2 --quiet --golden $tmp/g.csv"; do
@@ -128,7 +164,7 @@ help=$("$naowalk" walk --help)
 for scenario in $(ls "$(dirname "$0")/../configs/scenarios" | sed 's/\.yaml$//'); do
   grep -qE "(^| )$scenario(,|$)" <<<"$help" || fail "walk --help does not list the scenario $scenario"
 done
-for cmd in model stand walk lqg optimize render agent; do
+for cmd in model stand walk push lqg optimize render agent; do
   long=$("$naowalk" "$cmd" --help | awk 'length($0) > 80')
   [ -z "$long" ] || fail "naowalk $cmd --help has lines over 80 characters: $long"
 done

@@ -391,7 +391,7 @@ TEST(ScenarioBadInputTest, ShippedFilesAllLoad) {
 
 // The push-recovery walk (0.5 m/s, hand-tuned set) survives 1.0 N s on the torso over 0.1 s
 // from the front, back, left and right on two noise seeds (the README's table, from
-// build/tools/loop/push_recovery, bisects the limit over 10 seeds), and falls at 6 N s.
+// naowalk push, bisects the limit over 10 seeds), and falls at 6 N s.
 TEST(ScenarioTest, PushRecoveryWalkSurvivesOneNewtonSecondFromEverySide) {
   LoadedScenario r = Load("push-recovery");
   sim::WorldConfig config;

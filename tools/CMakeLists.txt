@@ -28,6 +28,7 @@ add_executable(naowalk
   cli/cmd_model_stand.cc
   cli/cmd_render.cc
   cli/cmd_walk.cc
+  cli/cmd_push.cc
   cli/cmd_lqg.cc
   cli/cmd_optimize.cc
   cli/cmd_agent.cc

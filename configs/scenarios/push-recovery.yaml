@@ -1,6 +1,6 @@
-# The push-recovery test (tools/loop/push_recovery.cc adds the push): walk forward at about
-# 0.5 m/s with the hand-tuned set (step 0.085 m: 0.50 m/s without noise), take an impulse on
-# the torso at 4 s over 0.1 s, and stay up for the 3 s after it.
+# The push-recovery test (naowalk push adds the push, tools/loop/push_recovery.h): walk forward
+# at about 0.5 m/s with the hand-tuned set (step 0.085 m: 0.50 m/s without noise), take an
+# impulse on the torso at 4 s over 0.1 s, and stay up for the 3 s after it.
 name: push-recovery
 description: walk forward at 0.5 m/s; the push-recovery tool pushes at 4 s
 seconds: 7.1

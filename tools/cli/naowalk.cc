@@ -23,6 +23,7 @@ const Command kCommands[] = {
     {naowalk::cli::ModelCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunModel(a); }},
     {naowalk::cli::StandCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunStand(a); }},
     {naowalk::cli::WalkCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunWalk(a); }},
+    {naowalk::cli::PushCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunPush(a); }},
     {naowalk::cli::LqgCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunLqg(a); }},
     {naowalk::cli::OptimizeCommandLine, naowalk::cli::RunOptimize},
     {naowalk::cli::RenderCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunRender(a); }},

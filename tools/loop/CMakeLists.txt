@@ -7,6 +7,7 @@ add_library(naowalk_loop
   golden_run.cc
   noise_file.cc
   paper_controller.cc
+  push_recovery.cc
   run_log.cc
   run_report.cc
   scenario.cc
@@ -15,7 +16,7 @@ add_library(naowalk_loop
 )
 target_include_directories(naowalk_loop PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(naowalk_loop PUBLIC naowalk_geometry naowalk_sim naowalk_walk naowalk_common
-                                   PRIVATE naowalk_config naowalk_warnings)
+                                   PRIVATE naowalk_config Threads::Threads naowalk_warnings)
 
 if(NAOWALK_BUILD_BENCHMARKS)
   add_executable(loop_benchmark loop_benchmark.cc)
@@ -26,15 +27,12 @@ if(NAOWALK_BUILD_BENCHMARKS)
   target_compile_definitions(loop_memory PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-# The push-recovery table (README): a tool, not a test.
-add_executable(push_recovery push_recovery.cc)
-target_link_libraries(push_recovery PRIVATE naowalk_loop naowalk_warnings)
-target_compile_definitions(push_recovery PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
 naowalk_add_test(loop_golden_run_test SOURCES golden_run_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_robot_description_test SOURCES robot_description_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_fork_test SOURCES fork_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_episode_test SOURCES episode_test.cc LIBS naowalk_loop)
+# The push-recovery table on a coarse bisection: the old tool's brackets, for any thread count.
+naowalk_add_test(loop_push_recovery_test SOURCES push_recovery_test.cc LIBS naowalk_loop)
 # The run log written, read back and drawn the same both ways (with the renderer: the HUD text too).
 naowalk_add_test(loop_run_log_test SOURCES run_log_test.cc LIBS naowalk_loop naowalk_common)
 if(TARGET loop_run_log_test AND TARGET naowalk_render)

@@ -1,92 +1,147 @@
-// The largest impulse on the torso that a walk survives, from the front, back, left and right:
-// the push-recovery scenario (walk forward at 0.5 m/s, push at 4 s over 0.1 s, survive = no
-// fall in the 3 s after it), each impulse tried on every noise seed (configs/noise_ga.yaml),
-// bisected to 0.01 N s. The push is along the field axes; the robot starts facing +x and its
-// heading at 4 s stays within the beam-noise yaw (10 deg) and a few degrees of drift.
-//
-//   push_recovery [PARAMS.yaml=configs/walk_forward.yaml] [SEEDS=10] [FIRST_SEED=3001]
-//   prints one markdown row per direction: survived impulse (N s), first failing impulse
-#include <cstdio>
-#include <cstdlib>
-#include <memory>
-#include <string>
+#include "tools/loop/push_recovery.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/noise_file.h"
-#include "tools/loop/paper_controller.h"
+#include "tools/loop/walk_params_file.h"
+
+namespace naowalk::loop {
+
+const char* ToString(PushSide side) {
+  switch (side) {
+    case PushSide::kFront: return "front";
+    case PushSide::kBack: return "back";
+    case PushSide::kLeft: return "left";
+    case PushSide::kRight: return "right";
+  }
+  return "?";
+}
+
+Eigen::Vector3d PushDirection(PushSide side) {
+  switch (side) {
+    case PushSide::kFront: return {-1, 0, 0};
+    case PushSide::kBack: return {1, 0, 0};
+    case PushSide::kLeft: return {0, -1, 0};
+    case PushSide::kRight: return {0, 1, 0};
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+PushRecoverySetup LoadPushRecoverySetup(const std::string& configs_dir, const walk::WalkParams& params) {
+  PushRecoverySetup setup;
+  setup.scenario_path = configs_dir + "/scenarios/push-recovery.yaml";
+  setup.noise_path = configs_dir + "/noise_ga.yaml";
+  Scenario scenario = LoadScenario(setup.scenario_path);
+  ApplyNoise(LoadNoiseConfig(setup.noise_path), setup.world, scenario);
+  setup.scenario = ResolveParamsSteps(scenario, params);
+  return setup;
+}
 
 namespace {
 
-using namespace naowalk;
-const std::string kRoot = NAOWALK_SOURCE_DIR;
-constexpr double kPushAt_s = 4.0, kPushDuration_s = 0.1;
-constexpr double kLargestTried_Ns = 6.0, kResolution_Ns = 0.01;
-
-struct Trial {
-  loop::ClosedLoop& closed_loop;
-  loop::Controller& controller;
-  const loop::Scenario& base;  // its "params" steps resolved
-  uint64_t first_seed;
-  int seeds;
-
-  // True when the walk stays up on every seed after `impulse_ns` along `direction`.
-  bool Survives(const Eigen::Vector3d& direction, double impulse_ns) const {
-    loop::Scenario scenario = base;
-    if (impulse_ns > 0)
-      scenario.pushes.push_back({kPushAt_s, direction * (impulse_ns / kPushDuration_s), kPushDuration_s});
-    for (int s = 0; s < seeds; ++s) {
-      loop::RunOptions options;
-      options.seed = first_seed + static_cast<uint64_t>(s);
-      if (closed_loop.Run(scenario, controller, options).fell) return false;
-    }
-    return true;
-  }
+// One thread's robot: a world kept between runs and a controller of its own.
+struct Worker {
+  ClosedLoop closed_loop;
+  std::unique_ptr<Controller> controller;
 };
+
+// The index of the first seed that falls walking `scenario`, or `seeds` if none does. Worker w
+// runs the indices w, w + n, ... in order and stops at its first fall or at an index above the
+// smallest fallen one found so far. The smallest fallen index is never skipped (every index
+// found is at least it), so the answer does not depend on how the threads are scheduled.
+int FirstFall(std::vector<Worker>& workers, const Scenario& scenario, int seeds, uint64_t first_seed) {
+  const int n = static_cast<int>(workers.size());
+  std::atomic<int> first_fall(seeds);
+  std::vector<std::exception_ptr> errors(workers.size());
+  auto work = [&](int w) {
+    try {
+      for (int s = w; s < seeds && s < first_fall.load(); s += n) {
+        RunOptions options;
+        options.seed = first_seed + static_cast<uint64_t>(s);
+        if (workers[w].closed_loop.Run(scenario, *workers[w].controller, options).fell) {
+          int current = first_fall.load();
+          while (s < current && !first_fall.compare_exchange_weak(current, s)) {
+          }
+          return;
+        }
+      }
+    } catch (...) {
+      errors[w] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int w = 1; w < n; ++w) threads.emplace_back(work, w);
+  work(0);
+  for (std::thread& t : threads) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  return first_fall.load();
+}
+
+void CheckOptions(const PushRecoveryOptions& o) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("push recovery: " + what); };
+  if (o.seeds < 1) fail("seeds: expected at least 1, got " + std::to_string(o.seeds));
+  if (o.threads < 1) fail("threads: expected at least 1, got " + std::to_string(o.threads));
+  if (!(o.push_at_s >= 0)) fail("push_at_s: expected a time >= 0 s");
+  if (!(o.push_duration_s > 0)) fail("push_duration_s: expected a duration > 0 s");
+  if (!(o.largest_ns > 0)) fail("largest_ns: expected an impulse > 0 N s");
+  if (!(o.resolution_ns > 0)) fail("resolution_ns: expected an impulse > 0 N s");
+}
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  const std::string params_path = argc > 1 ? argv[1] : kRoot + "/configs/walk_forward.yaml";
-  const int seeds = argc > 2 ? std::atoi(argv[2]) : 10;
-  const uint64_t first_seed = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 3001;
-  try {
-    const walk::WalkParams params = loop::LoadWalkParams(params_path);
-    loop::Scenario scenario = loop::LoadScenario(kRoot + "/configs/scenarios/push-recovery.yaml");
-    sim::WorldConfig world;
-    loop::ApplyNoise(loop::LoadNoiseConfig(kRoot + "/configs/noise_ga.yaml"), world, scenario);
-    auto model = std::make_shared<const sim::RobotModel>(
-        sim::LoadRobotModel(kRoot + "/models/nao_type" + std::to_string(params.robot_type) + ".urdf"));
-    loop::ClosedLoop closed_loop(model, world);
-    loop::PaperWalkController controller(*model, params);
-    const loop::Scenario resolved = loop::ResolveParamsSteps(scenario, params);
-    const Trial trial{closed_loop, controller, resolved, first_seed, seeds};
-    std::printf("params: %s, %d seeds from %llu, timing %s\n", params_path.c_str(), seeds,
-                static_cast<unsigned long long>(first_seed), sim::ToString(world.timing));
-    if (!trial.Survives(Eigen::Vector3d::Zero(), 0.0)) {
-      std::fprintf(stderr, "push_recovery: the walk falls without a push on one of the seeds\n");
-      return 1;
-    }
-    std::printf("| Push from | Survived (N s) | Fell at (N s) |\n|---|---|---|\n");
-    const struct {
-      const char* name;
-      Eigen::Vector3d direction;
-    } pushes[] = {{"front", {-1, 0, 0}}, {"back", {1, 0, 0}}, {"left", {0, -1, 0}}, {"right", {0, 1, 0}}};
-    for (const auto& push : pushes) {
-      double survived = 0.0, fell = kLargestTried_Ns;
-      if (trial.Survives(push.direction, fell)) {
-        std::printf("| %s | >= %.2f | - |\n", push.name, fell);
-        continue;
-      }
-      while (fell - survived > kResolution_Ns) {
-        const double mid = 0.5 * (survived + fell);
-        (trial.Survives(push.direction, mid) ? survived : fell) = mid;
-      }
-      std::printf("| %s | %.3f | %.3f |\n", push.name, survived, fell);
-      std::fflush(stdout);
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "push_recovery: %s\n", e.what());
-    return 1;
+PushRecoveryTable MeasurePushRecovery(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& world,
+                                      const Scenario& scenario, const ControllerMaker& make_controller,
+                                      const PushRecoveryOptions& options, const PushTrialCallback& on_trial) {
+  CheckOptions(options);
+  std::vector<Worker> workers;
+  const int n = std::min(options.threads, options.seeds);
+  workers.reserve(static_cast<size_t>(n));
+  for (int w = 0; w < n; ++w) {
+    workers.push_back({ClosedLoop(model, world), make_controller()});
+    if (!workers.back().controller) throw std::invalid_argument("push recovery: the controller maker made none");
   }
-  return 0;
+
+  PushRecoveryTable table;
+  // One impulse from one side on every seed.
+  auto survives = [&](PushSide side, double impulse_ns) {
+    Scenario pushed = scenario;
+    if (impulse_ns > 0)
+      pushed.pushes.push_back(
+          {options.push_at_s, PushDirection(side) * (impulse_ns / options.push_duration_s), options.push_duration_s});
+    const int fall = FirstFall(workers, pushed, options.seeds, options.first_seed);
+    PushTrial trial{side, impulse_ns, fall == options.seeds, 0};
+    if (!trial.survived) trial.fallen_seed = options.first_seed + static_cast<uint64_t>(fall);
+    ++table.trials;
+    if (on_trial) on_trial(trial);
+    return trial;
+  };
+
+  const PushTrial unpushed = survives(PushSide::kFront, 0.0);
+  if (!unpushed.survived)
+    throw std::runtime_error("the walk falls without a push on seed " + std::to_string(unpushed.fallen_seed));
+  for (size_t i = 0; i < kPushSides.size(); ++i) {
+    PushLimit& limit = table.limits[i];
+    limit.side = kPushSides[i];
+    if (survives(limit.side, options.largest_ns).survived) {
+      limit.survived_ns = options.largest_ns;
+      continue;
+    }
+    // Bisection: every seed survived limit.survived_ns, a seed fell at `fell`.
+    double fell = options.largest_ns;
+    while (fell - limit.survived_ns > options.resolution_ns) {
+      const double mid = 0.5 * (limit.survived_ns + fell);
+      (survives(limit.side, mid).survived ? limit.survived_ns : fell) = mid;
+    }
+    limit.fell_ns = fell;
+  }
+  return table;
 }
+
+}  // namespace naowalk::loop
