@@ -22,6 +22,7 @@ using common::CommandLine;
 CommandLine ModelCommandLine();
 CommandLine StandCommandLine();
 CommandLine WalkCommandLine();
+CommandLine PushCommandLine();
 CommandLine LqgCommandLine();
 CommandLine OptimizeCommandLine();
 CommandLine TuneCommandLine();
@@ -31,6 +32,7 @@ CommandLine AgentCommandLine();
 int RunModel(const CommandLine& args);
 int RunStand(const CommandLine& args);
 int RunWalk(const CommandLine& args);
+int RunPush(const CommandLine& args);
 int RunLqg(const CommandLine& args);
 int RunOptimize(const CommandLine& args, int argc, char** argv);
 // argv is the command for walk.yaml's header.
