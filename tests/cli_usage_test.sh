@@ -15,7 +15,7 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 # Each command: --help and -h, alone, after other options and after an unknown option, print
 # the command's usage on standard output and exit 0; the help names every option the parser
 # accepts (listed by its unknown-option error).
-for cmd in model stand walk push lqg optimize render; do
+for cmd in model stand walk push lqg optimize tune render; do
   known=$("$naowalk" "$cmd" --no-such-option 2>&1 >/dev/null |
     sed -n 's/.*expected one of the options \(.*\), got unknown option.*/\1/p')
   [ -n "$known" ] || fail "$cmd: no option list in the unknown-option error"
@@ -164,7 +164,7 @@ help=$("$naowalk" walk --help)
 for scenario in $(ls "$(dirname "$0")/../configs/scenarios" | sed 's/\.yaml$//'); do
   grep -qE "(^| )$scenario(,|$)" <<<"$help" || fail "walk --help does not list the scenario $scenario"
 done
-for cmd in model stand walk push lqg optimize render agent; do
+for cmd in model stand walk push lqg optimize tune render agent; do
   long=$("$naowalk" "$cmd" --help | awk 'length($0) > 80')
   [ -z "$long" ] || fail "naowalk $cmd --help has lines over 80 characters: $long"
 done
