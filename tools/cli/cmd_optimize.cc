@@ -21,6 +21,7 @@
 #include "sim/strict_yaml.h"
 #include "tools/cli/commands.h"
 #include "tools/common/atomic_file.h"
+#include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #include "tools/loop/noise_file.h"
 #include "tools/loop/walk_params_file.h"
@@ -39,17 +40,6 @@ bool UnderMpiRun() {
   for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
     if (const char* v = std::getenv(var); v && std::atoi(v) > 1) return true;
   return false;
-}
-
-std::string Duration(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  const long t = std::lround(s);
-  char buf[32];
-  if (t >= 3600)
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  return buf;
 }
 
 }  // namespace
@@ -183,7 +173,7 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
     if (!quiet)
       std::fprintf(stderr, "[optimize %s] generation %d/%d  best %.4f  mean %.4f  worst %.4f  %.1f eval/s  ETA %s\n",
                    scenario.name.c_str(), g.generation + 1, config.generations, g.best, g.mean, g.worst,
-                   g.evals_per_second, Duration(g.eta_s).c_str());
+                   g.evals_per_second, common::FormatDuration(g.eta_s).c_str());
   };
   const optimize::RunResult result = optimizer.Run(run_options);
   write_effective();

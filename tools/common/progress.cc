@@ -1,10 +1,23 @@
 #include "tools/common/progress.h"
 
+#include <cmath>
+
 #include <unistd.h>
 
 #include <cstdarg>
 
 namespace naowalk::common {
+
+std::string FormatDuration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  return buf;
+}
 
 Progress::Progress(bool quiet) : Progress(stderr, isatty(STDERR_FILENO) == 1, quiet) {}
 

@@ -5,8 +5,12 @@
 #pragma once
 
 #include <cstdio>
+#include <string>
 
 namespace naowalk::common {
+
+// A duration for progress lines and ETAs: "4m07s", "1h12m"; "?" if negative or not finite.
+std::string FormatDuration(double seconds);
 
 class Progress {
  public:

@@ -2,7 +2,9 @@
 #include "tools/common/progress.h"
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <cmath>
 
 #include <cstdio>
 #include <string>
@@ -59,6 +61,15 @@ TEST(Progress, FinishEndsTheLineOnceAndNothingWithoutUpdates) {
 // pseudo-terminal and in a file).
 TEST(Progress, DefaultReporterIsATerminalExactlyWhenStandardErrorIs) {
   EXPECT_EQ(Progress(false).terminal(), isatty(STDERR_FILENO) == 1);
+}
+
+TEST(FormatDuration, MinutesAndSecondsThenHoursAndMinutes) {
+  EXPECT_EQ(FormatDuration(0.4), "0m00s");
+  EXPECT_EQ(FormatDuration(247), "4m07s");
+  EXPECT_EQ(FormatDuration(3599.4), "59m59s");
+  EXPECT_EQ(FormatDuration(4320), "1h12m");
+  EXPECT_EQ(FormatDuration(-1), "?");
+  EXPECT_EQ(FormatDuration(NAN), "?");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "tools/common/atomic_file.h"
+#include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #include "tools/loop/walk_params_file.h"
 #include "tools/optimize/batch_evaluator.h"
@@ -25,17 +26,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::string Duration(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  const long t = std::lround(s);
-  char buf[32];
-  if (t >= 3600)
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  return buf;
-}
 
 std::string Printf(const char* format, ...) __attribute__((format(printf, 1, 2)));
 std::string Printf(const char* format, ...) {
@@ -265,7 +255,7 @@ TuneResult Tune(const TuneSettings& s) {
           s.budget_s > 0.0 ? s.budget_s - wall_times.back() : (search_rate > 0 ? left_walks / search_rate : -1.0);
       say(Printf("search: %d generations, %lld walks, best fitness %.4f (of this generation), %.1f walks/s, ETA %s",
                  g.generation + 1, static_cast<long long>(g.evaluations_done), g.best, search_rate,
-                 Duration(eta).c_str()));
+                 common::FormatDuration(eta).c_str()));
     };
     if (s.budget_s > 0.0)
       options.stop_after = [&](const optimize::GenerationReport& g) {
@@ -344,7 +334,7 @@ TuneResult Tune(const TuneSettings& s) {
   say(Printf("validated: mean %.4f min %.4f %s, %d/%d falls, %lld walks in %s", v.mean_progress_rate,
              v.min_progress_rate, unit.c_str(), v.falls, v.seeds,
              static_cast<long long>(result.search_walks + result.pick_walks + result.validation_walks),
-             Duration(result.wall_time_s).c_str()));
+             common::FormatDuration(result.wall_time_s).c_str()));
 
   // walk.yaml: the chosen set, headed by how it was made.
   std::string header = "# naowalk tune: " + s.command + "\n";
