@@ -160,7 +160,6 @@ class ServerBackend : public loop::Backend {
   ServerBackend(const sim::RobotModel& model, const std::vector<AgentJoint>& joints, const AgentOptions& options,
                 AgentResult& result)
       : model_(model),
-        joints_(joints),
         options_(options),
         result_(result),
         parser_(joints, HasToes(joints)),
@@ -284,7 +283,6 @@ class ServerBackend : public loop::Backend {
   }
 
   const sim::RobotModel& model_;
-  const std::vector<AgentJoint>& joints_;
   const AgentOptions& options_;
   AgentResult& result_;
   std::unique_ptr<ServerLink> link_;
