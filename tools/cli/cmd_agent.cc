@@ -93,18 +93,7 @@ int RunAgent(const CommandLine& a) {
 
   WalkOutputs outputs(a, *model, options.seconds);  // --log, checked before connecting
   WriteAgentConfig(a.String("log", ""), options, scenario, params, options.seconds);
-  // Progress: ten updates of the line on a terminal, one line per second of walking in a log.
-  const double progress_every_s = progress.terminal() ? options.seconds / 10.0 : 1.0;
-  double next_progress_s = progress_every_s;
-  options.on_tick = [&](const loop::TickView& view) {
-    outputs.OnTick(view);
-    if (!progress.quiet() && view.time_s >= next_progress_s - 1e-9) {
-      next_progress_s += progress_every_s;
-      progress.Update("[agent %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(), view.time_s,
-                      view.truth.T_WT.translation().x(), view.truth.T_WT.translation().y(),
-                      view.output.telemetry.phase);
-    }
-  };
+  options.on_tick = outputs.Observer(progress, "agent", scenario.name, options.seconds);
   const auto start = std::chrono::steady_clock::now();
   const agent::AgentResult result =
       agent::RunAgent(*model, joints, loop::ResolveParamsSteps(scenario, params), *controller, options);

@@ -63,18 +63,7 @@ int RunWalk(const CommandLine& a) {
   WalkOutputs outputs(a, *model, options.seconds);  // log, golden/check, video, frame
   outputs.WriteEffectiveConfig(run_scenario, options.seconds, a.String("controller", "paper"), params, world_config,
                                noise, options.seed);
-  // Progress: ten updates of the line on a terminal, one line per simulated second in a log.
-  const double progress_every_s = progress.terminal() ? options.seconds / 10.0 : 1.0;
-  double next_progress_s = progress_every_s;
-  options.on_tick = [&](const loop::TickView& view) {
-    outputs.OnTick(view);
-    if (!progress.quiet() && view.time_s >= next_progress_s - 1e-9) {
-      next_progress_s += progress_every_s;
-      const auto& truth = view.truth;
-      progress.Update("[walk %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", scenario.name.c_str(), view.time_s,
-                      truth.T_WT.translation().x(), truth.T_WT.translation().y(), view.output.telemetry.phase);
-    }
-  };
+  options.on_tick = outputs.Observer(progress, "walk", scenario.name, options.seconds);
   const auto start = std::chrono::steady_clock::now();
   const loop::RunSummary r = closed_loop.Run(loop::ResolveParamsSteps(run_scenario, params), *controller, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

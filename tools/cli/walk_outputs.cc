@@ -162,6 +162,19 @@ void WalkOutputs::OnTick(const loop::TickView& v) {
 #endif
 }
 
+std::function<void(const loop::TickView&)> WalkOutputs::Observer(common::Progress& progress, const std::string& tag,
+                                                                 const std::string& scenario, double seconds) {
+  const double every_s = progress.terminal() ? seconds / 10.0 : 1.0;
+  return [this, &progress, tag, scenario, every_s, next_s = every_s](const loop::TickView& view) mutable {
+    OnTick(view);
+    if (progress.quiet() || view.time_s < next_s - 1e-9) return;
+    next_s += every_s;
+    const Eigen::Vector3d& p = view.truth.T_WT.translation();
+    progress.Update("[%s %s] t=%5.2f s  x=%+6.3f m  y=%+6.3f m  phase=%-6s", tag.c_str(), scenario.c_str(), view.time_s,
+                    p.x(), p.y(), view.output.telemetry.phase);
+  };
+}
+
 int WalkOutputs::Finish(const loop::RunSummary& r, std::FILE* text_out) {
 #ifdef NAOWALK_HAVE_RENDER
   if (video_->writer) video_->writer->Close();

@@ -4,12 +4,14 @@
 #pragma once
 
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "sim/world.h"
 #include "tools/common/command_line.h"
+#include "tools/common/progress.h"
 #include "tools/common/summary.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/golden_run.h"
@@ -36,6 +38,10 @@ class WalkOutputs {
                             const walk::WalkParams& params, const sim::WorldConfig& world,
                             const loop::NoiseConfig& noise, uint64_t seed);
   void OnTick(const loop::TickView& view);
+  // The on_tick of a run: OnTick, and a progress line ("[<tag> <scenario>] t=... x=... y=...
+  // phase=...") ten times on a terminal, once per simulated second in a log.
+  std::function<void(const loop::TickView&)> Observer(common::Progress& progress, const std::string& tag,
+                                                      const std::string& scenario, double seconds);
   // Writes the files and says so on `text_out`; returns the exit status (3 if --check found a
   // difference).
   int Finish(const loop::RunSummary& summary, std::FILE* text_out);

@@ -10,16 +10,13 @@
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/scenario.h"
 
+#include "tools/loop/loop_test_util.h"
+
 namespace naowalk::loop {
 namespace {
 
-const std::string kConfigs = std::string(NAOWALK_SOURCE_DIR) + "/configs";
-
-std::shared_ptr<const sim::RobotModel> Nao() {
-  static auto model = std::make_shared<const sim::RobotModel>(
-      sim::LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type0.urdf"));
-  return model;
-}
+using testing::kConfigs;
+using testing::Nao;
 
 static_assert(std::is_copy_constructible_v<PaperWalkController>, "a fork copies the controller");
 static_assert(std::is_copy_constructible_v<ServoStage>, "a fork copies the servo stage");

@@ -12,16 +12,13 @@
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/walk_params_file.h"
 
+#include "tools/loop/loop_test_util.h"
+
 namespace naowalk::loop {
 namespace {
 
-const std::string kConfigs = std::string(NAOWALK_SOURCE_DIR) + "/configs";
-
-std::shared_ptr<const sim::RobotModel> Nao() {
-  static auto model = std::make_shared<const sim::RobotModel>(
-      sim::LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type0.urdf"));
-  return model;
-}
+using testing::kConfigs;
+using testing::Nao;
 
 struct Measured {
   PushRecoveryTable table;
@@ -81,11 +78,11 @@ TEST(PushRecovery, CoarseTableIsTheOldToolsForAnyThreadCount) {
   // Threads: 2 split the seeds unevenly (3001 and 3003 on one), 3 give each its own world,
   // restored between runs instead of rebuilt. The same trials, down to the first seed to fall.
   for (const int threads : {2, 3}) {
-    SCOPED_TRACE(testing::Message() << threads << " threads");
+    SCOPED_TRACE(::testing::Message() << threads << " threads");
     const Measured parallel = Measure(Coarse(threads));
     ASSERT_EQ(parallel.trials.size(), serial.trials.size());
     for (size_t t = 0; t < serial.trials.size(); ++t) {
-      SCOPED_TRACE(testing::Message() << "trial " << t);
+      SCOPED_TRACE(::testing::Message() << "trial " << t);
       EXPECT_EQ(parallel.trials[t].side, serial.trials[t].side);
       EXPECT_EQ(parallel.trials[t].impulse_ns, serial.trials[t].impulse_ns);
       EXPECT_EQ(parallel.trials[t].survived, serial.trials[t].survived);
