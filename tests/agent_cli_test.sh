@@ -15,15 +15,16 @@ fail() {
   failures=$((failures + 1))
 }
 
-# start_server NAME TRANSCRIPT [FAULT AT]: the replay server (robot type 0) in the background;
-# sets port and server_pid.
+# start_server NAME TRANSCRIPT [FAULT AT] [trainer]: the replay server (robot type 0) in the
+# background; sets port, monitor (with trainer) and server_pid.
 start_server() {
   local name=$1 transcript=$2; shift 2
   "$server" "$transcript" 0 "$@" >"$dir/$name.port" 2>"$dir/$name.server.txt" &
   server_pid=$!
   port=""
   for _ in $(seq 100); do
-    port=$(sed -n 's/^port //p' "$dir/$name.port")
+    port=$(sed -n 's/^port \([0-9]*\).*/\1/p' "$dir/$name.port")
+    monitor=$(sed -n 's/^port [0-9]* monitor //p' "$dir/$name.port")
     [ -n "$port" ] && return
     sleep 0.05
   done
@@ -38,7 +39,7 @@ whole_csv() {
 
 # 1. The forward scenario on the ground-truth transcript: 2 s settle + 10 s walk = 500 rows.
 start_server forward transcript_type0_gt.txt
-timeout 120 "$naowalk" agent --port "$port" --scenario forward --log "$dir/forward.csv" --json "$dir/forward.json" \
+timeout 120 "$naowalk" agent --port "$port" --no-trainer --scenario forward --log "$dir/forward.csv" --json "$dir/forward.json" \
   --quiet >"$dir/forward.txt" 2>"$dir/forward.err"
 status=$?
 wait "$server_pid" || fail "forward: the replay server found bad replies: $(cat "$dir/forward.server.txt")"
@@ -82,7 +83,7 @@ grep -q "127.0.0.1:1: expected an rcssserver3d accepting agents, got Connection 
 # 3. Faults mid-run (walk perceptions start at 103): NAME FAULT AT ROWS STATUS MESSAGE-FRAGMENT
 while read -r name fault at expected summary_status fragment; do
   start_server "$name" transcript_type0_gt.txt "$fault" "$at"
-  out=$(timeout 60 "$naowalk" agent --port "$port" --scenario forward --timeout-s 0.5 --log "$dir/$name.csv" --quiet \
+  out=$(timeout 60 "$naowalk" agent --port "$port" --no-trainer --scenario forward --timeout-s 0.5 --log "$dir/$name.csv" --quiet \
     2>&1 >"$dir/$name.txt"); status=$?
   wait "$server_pid" || fail "$name: the replay server found bad replies: $(cat "$dir/$name.server.txt")"
   [ $status -eq 1 ] || fail "$name: exit $status"
@@ -100,7 +101,48 @@ malformed malformed 150 47 malformed_message message 150: expected a perception,
 oversized oversized 160 57 oversized_message expected a length prefix of 1..1048576 bytes, got 2147483648
 EOF
 
-# 4. Bad options.
+# 4. The trainer: a relocation at perception 300 ends the walk (exit 1, one line, status
+#    relocated, the log whole); three walks on one connection.
+start_server relocated transcript_type0_gt.txt relocate 300 trainer
+out=$(timeout 60 "$naowalk" agent --port "$port" --monitor-port "$monitor" --scenario forward --log "$dir/relocated.csv" \
+  --quiet 2>&1 >"$dir/relocated.txt"); status=$?
+wait "$server_pid" || fail "relocated: the replay server found bad replies: $(cat "$dir/relocated.server.txt")"
+[ $status -eq 1 ] || fail "relocated: exit $status"
+grep -q "relocated at t = .* s: the server's pose jumped 2.4. m in 0.02 s" <<<"$out" || fail "relocated: message: $out"
+[ "$(printf '%s\n' "$out" | wc -l)" -eq 1 ] || fail "relocated: not one line: $out"
+[ "$(value status "$dir/relocated.txt")" = relocated ] || fail "relocated: status $(value status "$dir/relocated.txt")"
+whole_csv "$dir/relocated.csv" || fail "relocated: ragged log"
+start_server walks transcript_type0_gt.txt none 0 trainer
+timeout 60 "$naowalk" agent --port "$port" --monitor-port "$monitor" --scenario forward --walks 3 --seconds 1 \
+  --settle-s 0.4 --json "$dir/walks.json" --quiet >"$dir/walks.txt" 2>"$dir/walks.err" || fail "walks: $(cat "$dir/walks.err")"
+wait "$server_pid" || fail "walks: the replay server found bad replies: $(cat "$dir/walks.server.txt")"
+[ "$(grep -c '^status: ok' "$dir/walks.txt")" = 3 ] || fail "walks: not 3 walks ok: $(cat "$dir/walks.txt")"
+/usr/bin/python3 -c "import json,sys; w=json.load(open(sys.argv[1])); assert [x['walk_index'] for x in w]==[0,1,2]" \
+  "$dir/walks.json" || fail "walks: the JSON is not a list of 3 walks"
+
+# 5. Without the trainer: a scenario that leaves the own half is refused before connecting;
+#    the stock scene's odometry is said on stderr, and --require-ground-truth refuses it.
+out=$(timeout 60 "$naowalk" agent --port 1 --no-trainer --scenario map-forward-left --quiet 2>&1 >/dev/null); status=$?
+[ $status -eq 1 ] || fail "no-trainer map-forward-left: exit $status"
+grep -q "scenario map-forward-left leaves the own half" <<<"$out" || fail "no-trainer map-forward-left: $out"
+start_server stock transcript_type0_stock.txt
+timeout 60 "$naowalk" agent --port "$port" --no-trainer --scenario forward --seconds 3 --quiet >/dev/null \
+  2>"$dir/stock.err" || fail "stock: exit $?"
+wait "$server_pid"
+grep -q "the server sent no pose (mypos and myorien): distances, heading and falls are the controller's odometry" \
+  "$dir/stock.err" || fail "stock: no odometry warning: $(cat "$dir/stock.err")"
+start_server stock_gt transcript_type0_stock.txt
+out=$(timeout 60 "$naowalk" agent --port "$port" --no-trainer --scenario forward --require-ground-truth --quiet 2>&1 \
+  >"$dir/stock_gt.txt"); status=$?
+wait "$server_pid"
+[ $status -eq 1 ] || fail "require-ground-truth: exit $status"
+grep -q -- "--require-ground-truth: expected the robot's pose" <<<"$out" || fail "require-ground-truth: $out"
+[ "$(value status "$dir/stock_gt.txt")" = no_ground_truth ] || fail "require-ground-truth: status"
+out=$(timeout 30 "$naowalk" agent --scenario forward --no-trainer --walks 2 2>&1 >/dev/null); [ $? -eq 2 ] ||
+  fail "--walks 2 --no-trainer accepted"
+grep -q -- "--walks: expected 1 with --no-trainer" <<<"$out" || fail "--walks 2 --no-trainer: $out"
+
+# 6. Bad options.
 out=$(timeout 30 "$naowalk" agent --scenario forward --port 0 2>&1 >/dev/null); [ $? -eq 2 ] || fail "--port 0 accepted"
 grep -q -- "--port: expected an integer" <<<"$out" || fail "--port 0: $out"
 out=$(timeout 30 "$naowalk" agent --scenario forward --team "two words" 2>&1 >/dev/null); [ $? -eq 2 ] || fail "bad team accepted"

@@ -1,8 +1,9 @@
-// agent_replay_server TRANSCRIPT ROBOT_TYPE [FAULT AT]: serves one naowalk agent on 127.0.0.1
+// agent_replay_server TRANSCRIPT ROBOT_TYPE [FAULT AT] [trainer]: serves one naowalk agent on 127.0.0.1
 // with the recorded perceptions of tests/data/simspark/transcripts/TRANSCRIPT (see
-// agent_support.h). Prints "port N" once listening; exits 0 when an agent connected and every
-// reply was valid, 1 otherwise (the problems on stderr), 2 on bad arguments.
-// FAULT: none, silent, disconnect, truncated, malformed, oversized; AT: the perception it replaces.
+// agent_support.h). Prints "port N" once listening ("port N monitor M" with a trainer port); exits 0 when an agent
+// connected and every reply was valid, 1 otherwise (the problems on stderr), 2 on bad arguments. FAULT: none, silent,
+// disconnect, truncated, malformed, oversized, relocate; AT: the perception it replaces (relocate: from which on the
+// pose is moved). trainer: listen on a monitor port too.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,15 +13,21 @@
 
 int main(int argc, char** argv) {
   using naowalk::agent::testing::Fault;
+  bool trainer = false;
+  if (argc > 3 && !std::strcmp(argv[argc - 1], "trainer")) {
+    trainer = true;
+    --argc;
+  }
   if (argc != 3 && argc != 5) {
-    std::fprintf(stderr, "usage: agent_replay_server TRANSCRIPT ROBOT_TYPE [FAULT AT]\n");
+    std::fprintf(stderr, "usage: agent_replay_server TRANSCRIPT ROBOT_TYPE [FAULT AT] [trainer]\n");
     return 2;
   }
   const struct {
     const char* name;
     Fault fault;
   } faults[] = {{"none", Fault::kNone},           {"silent", Fault::kSilent},       {"disconnect", Fault::kDisconnect},
-                {"truncated", Fault::kTruncated}, {"malformed", Fault::kMalformed}, {"oversized", Fault::kOversized}};
+                {"truncated", Fault::kTruncated}, {"malformed", Fault::kMalformed}, {"oversized", Fault::kOversized},
+                {"relocate", Fault::kRelocate}};
   Fault fault = Fault::kNone;
   size_t at = 0;
   if (argc == 5) {
@@ -29,7 +36,8 @@ int main(int argc, char** argv) {
       if (!std::strcmp(argv[3], f.name)) fault = f.fault, known = true;
     if (!known) {
       std::fprintf(stderr,
-                   "agent_replay_server: FAULT: expected none, silent, disconnect, truncated, malformed or oversized, "
+                   "agent_replay_server: FAULT: expected none, silent, disconnect, truncated, malformed, oversized or "
+                   "relocate, "
                    "got \"%s\"\n",
                    argv[3]);
       return 2;
@@ -41,8 +49,11 @@ int main(int argc, char** argv) {
     const auto robot = naowalk::agent::testing::LoadRobot(type);
     naowalk::agent::testing::ReplayServer server(
         naowalk::agent::testing::ServerMessages(naowalk::agent::testing::LoadTranscript(argv[1])), robot.joints, type,
-        fault, at);
-    std::printf("port %d\n", server.port());
+        fault, at, trainer);
+    if (trainer)
+      std::printf("port %d monitor %d\n", server.port(), server.monitor_port());
+    else
+      std::printf("port %d\n", server.port());
     std::fflush(stdout);
     const auto report = server.Finish();
     for (const std::string& p : report.problems) std::fprintf(stderr, "agent_replay_server: %s\n", p.c_str());

@@ -1,6 +1,7 @@
 // naowalk agent against a loopback server that replays recorded rcssserver3d sessions: the
 // forward scenario played through, every reply checked, and every server fault (not there,
-// silent, disconnecting, truncating, malformed, oversized) ending the run with one line.
+// silent, disconnecting, truncating, malformed, oversized) ending the run with one line; the
+// trainer's placing, a relocation, many walks per connection and the ground-truth guard.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,14 +45,16 @@ struct Session {
 };
 
 Session Play(const std::string& transcript, Fault fault = Fault::kNone, size_t fault_at = 0, double seconds = -1,
-             double timeout_s = 5.0) {
+             double timeout_s = 5.0, bool trainer = false) {
   const auto robot = LoadRobot(0);
   const loop::Scenario scenario = loop::LoadScenario(kRoot + "/configs/scenarios/forward.yaml");
   const walk::WalkParams params = loop::LoadWalkParams(kRoot + "/configs/walk_forward.yaml");
   loop::PaperWalkController controller(*robot.model, params);
-  ReplayServer server(ServerMessages(LoadTranscript(transcript)), robot.joints, 0, fault, fault_at);
+  ReplayServer server(ServerMessages(LoadTranscript(transcript)), robot.joints, 0, fault, fault_at, trainer);
   AgentOptions options;
   options.port = server.port();
+  options.trainer = trainer;  // the recorded sessions beamed
+  options.monitor_port = server.monitor_port();
   options.seconds = seconds;
   options.timeout_s = timeout_s;
   Session s;
@@ -200,6 +203,124 @@ TEST(AgentSession, RejectsAScenarioWithUnresolvedParamsSteps) {
   AgentOptions options;
   options.port = testing::UnusedPort();
   EXPECT_THROW(RunAgent(*robot.model, robot.joints, scenario, controller, options), std::invalid_argument);
+}
+
+// The trainer's session: no beam; PlayOn, the ball away and the robot at the start before the
+// settle; the exact beam pose of naowalk's world at the settle's end; 64 KiB of monitor state
+// per cycle read and dropped (38 MiB in all, far beyond any socket buffer).
+TEST(AgentSession, WithTheTrainerTheRobotIsPlacedAtNaowalksBeamPose) {
+  const Session s = Play("transcript_type0_gt.txt", Fault::kNone, 0, 9.0, 5.0, /*trainer=*/true);
+  EXPECT_EQ(s.result.status, AgentStatus::kOk) << s.result.error;
+  EXPECT_TRUE(s.report.problems.empty()) << Problems(s.report);
+  for (const std::string& reply : s.report.replies) EXPECT_EQ(reply.find("(beam"), std::string::npos) << reply;
+  ASSERT_EQ(s.report.trainer_commands.size(), 2u);
+  const testing::TrainerCommand& place = s.report.trainer_commands[0];
+  EXPECT_EQ(place.before_reply, 3u);  // scene, init, the cycle that names the side, then this
+  EXPECT_NE(place.command.find("(playMode PlayOn)"), std::string::npos) << place.command;
+  EXPECT_NE(place.command.find("(ball (pos 14.00 9.00 0.0420)"), std::string::npos) << place.command;
+  EXPECT_NE(place.command.find("(agent (unum 1) (team Left) (move -10.0000 0.0000 0.4000 0.0000))"), std::string::npos)
+      << place.command;
+  // The settle's 100 cycles after that, then the move to the beam pose (torso at naowalk's
+  // standing height) and two cycles for it to show.
+  const testing::TrainerCommand& exact = s.report.trainer_commands[1];
+  EXPECT_EQ(exact.before_reply, 3u + 1 + 100);
+  double x = 0, y = 0, z = 0, yaw = 1;
+  ASSERT_EQ(std::sscanf(exact.command.c_str(), "(agent (unum 1) (team Left) (move %lf %lf %lf %lf))", &x, &y, &z, &yaw),
+            4)
+      << exact.command;
+  EXPECT_DOUBLE_EQ(x, -10.0);
+  EXPECT_DOUBLE_EQ(y, 0.0);
+  EXPECT_GT(z, 0.30);
+  EXPECT_LT(z, 0.40);
+  EXPECT_DOUBLE_EQ(yaw, 0.0);
+  EXPECT_EQ(s.result.walk_ticks, 450);
+}
+
+// Perception 300 on has the pose 2.46 m back, as the soccer rules put it: the walk ends there,
+// scored up to the perception before, which is what a run cut there scores.
+TEST(AgentSession, ARelocationEndsTheWalkBeforeItIsScored) {
+  const Session moved = Play("transcript_type0_gt.txt", Fault::kRelocate, 300);
+  ExpectFault(moved, AgentStatus::kRelocated, "relocated at t = ");
+  EXPECT_NE(moved.result.error.find("jumped 2.4"), std::string::npos) << moved.result.error;
+  // Walk perceptions start at S 103: S 300 is the 198th walk perception, so 197 were scored.
+  EXPECT_EQ(moved.result.walk_ticks, 300 - 102);
+  EXPECT_EQ(moved.rows, 300 - 103);
+  const Session cut = Play("transcript_type0_gt.txt", Fault::kNone, 0, (300 - 103) * 0.02);
+  EXPECT_EQ(cut.result.status, AgentStatus::kOk) << cut.result.error;
+  EXPECT_EQ(moved.result.summary.distance_x_m, cut.result.summary.distance_x_m);
+  EXPECT_EQ(moved.result.summary.deviation_y_m, cut.result.summary.deviation_y_m);
+  EXPECT_GT(moved.result.summary.distance_x_m, 2.0);
+}
+
+struct Walks {
+  std::vector<AgentResult> results;
+  testing::ReplayReport report;
+};
+
+Walks PlayWalks(const std::string& transcript, int walks, bool trainer, bool require_ground_truth = false) {
+  const auto robot = LoadRobot(0);
+  const loop::Scenario scenario = loop::LoadScenario(kRoot + "/configs/scenarios/forward.yaml");
+  const walk::WalkParams params = loop::LoadWalkParams(kRoot + "/configs/walk_forward.yaml");
+  loop::PaperWalkController controller(*robot.model, params);
+  ReplayServer server(ServerMessages(LoadTranscript(transcript)), robot.joints, 0, Fault::kNone, 0, trainer);
+  AgentOptions options;
+  options.port = server.port();
+  options.trainer = trainer;
+  options.monitor_port = server.monitor_port();
+  options.seconds = 1.0;
+  options.settle_s = 0.4;
+  options.require_ground_truth = require_ground_truth;
+  Walks w;
+  {
+    AgentSession session(*robot.model, robot.joints, options);
+    for (int k = 0; k < walks; ++k)
+      w.results.push_back(session.Run(loop::ResolveParamsSteps(scenario, params), controller));
+  }  // disconnects
+  w.report = server.Finish();
+  return w;
+}
+
+// One connection, three walks: one scene and one init, and each walk placed by the trainer.
+TEST(AgentSession, ManyWalksOnOneConnection) {
+  const Walks w = PlayWalks("transcript_type0_gt.txt", 3, /*trainer=*/true);
+  EXPECT_TRUE(w.report.problems.empty()) << Problems(w.report);
+  ASSERT_EQ(w.results.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(w.results[k].status, AgentStatus::kOk) << w.results[k].error;
+    EXPECT_EQ(w.results[k].walk_index, k);
+    EXPECT_EQ(w.results[k].walk_ticks, 50);
+  }
+  int scenes = 0, inits = 0;
+  for (const std::string& reply : w.report.replies) {
+    scenes += reply.rfind("(scene", 0) == 0;
+    inits += reply.rfind("(init", 0) == 0;
+  }
+  EXPECT_EQ(scenes, 1);
+  EXPECT_EQ(inits, 1);
+  EXPECT_EQ(w.report.trainer_commands.size(), 6u);  // two per walk
+  // Each later walk costs its placing cycle, the 20-cycle settle, 2 cycles to show the move and
+  // its 50 walk cycles.
+  EXPECT_EQ(w.results[1].messages_received - w.results[0].messages_received, 1 + 20 + 2 + 50);
+}
+
+TEST(AgentSession, WithoutTheTrainerALaterWalkIsRefused) {
+  const Walks w = PlayWalks("transcript_type0_gt.txt", 2, /*trainer=*/false);
+  ASSERT_EQ(w.results.size(), 2u);
+  EXPECT_EQ(w.results[0].status, AgentStatus::kOk) << w.results[0].error;
+  EXPECT_EQ(w.results[1].status, AgentStatus::kNotPlaced);
+  EXPECT_NE(w.results[1].error.find("needs the trainer"), std::string::npos) << w.results[1].error;
+  EXPECT_EQ(w.results[1].walk_ticks, 0);
+}
+
+// The stock scene sends no pose: --require-ground-truth refuses to walk after the settle.
+TEST(AgentSession, RequireGroundTruthRefusesTheStockScene) {
+  const Walks stock = PlayWalks("transcript_type0_stock.txt", 1, /*trainer=*/false, /*require=*/true);
+  EXPECT_EQ(stock.results[0].status, AgentStatus::kNoGroundTruth);
+  EXPECT_NE(stock.results[0].error.find("expected the robot's pose"), std::string::npos) << stock.results[0].error;
+  EXPECT_EQ(stock.results[0].walk_ticks, 0);
+  const Walks gt = PlayWalks("transcript_type0_gt.txt", 1, /*trainer=*/false, /*require=*/true);
+  EXPECT_EQ(gt.results[0].status, AgentStatus::kOk) << gt.results[0].error;
+  EXPECT_TRUE(gt.results[0].ground_truth_from_server);
 }
 
 }  // namespace

@@ -102,7 +102,96 @@ void AppendVector(std::string& out, const char* key, const Eigen::Vector3d& v) {
   out += text;
 }
 
+// A socket listening on 127.0.0.1 at a free port; the port in `port`.
+int ListenOnLoopback(int& port) {
+  const int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  const int one = 1;
+  setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof(a);
+  if (bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) != 0 || listen(fd, 1) != 0 ||
+      getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0)
+    throw std::runtime_error(std::string("ReplayServer: ") + std::strerror(errno));
+  port = ntohs(a.sin_port);
+  return fd;
+}
+
+bool IsNumber(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(v);
+}
+
+// The atoms of list `list` after its name, or nullopt-like false when one is a list.
+bool Atoms(const SexpParser& parser, const SexpNode& list, std::vector<std::string>& out) {
+  out.clear();
+  const int name = list.first_child;
+  for (int i = name >= 0 ? parser.node(name).next : -1; i >= 0; i = parser.node(i).next) {
+    if (parser.node(i).is_list) return false;
+    out.emplace_back(parser.node(i).atom);
+  }
+  return true;
+}
+
 }  // namespace
+
+std::vector<std::string> CheckTrainerMessage(const std::string& message) {
+  static const std::set<std::string> kPlayModes = {"BeforeKickOff", "KickOff_Left", "KickOff_Right", "PlayOn"};
+  std::vector<std::string> problems;
+  SexpParser parser;
+  if (!parser.Parse(message)) return {"malformed: " + parser.error()};
+  std::vector<std::string> atoms;
+  for (int i = parser.first_top(); i >= 0; i = parser.node(i).next) {
+    const SexpNode& command = parser.node(i);
+    const std::string name(ListName(parser, command));
+    if (name == "playMode") {
+      if (!Atoms(parser, command, atoms) || atoms.size() != 1 || !kPlayModes.count(atoms[0]))
+        problems.push_back("playMode: expected one play mode");
+    } else if (name == "agent" || name == "ball") {
+      bool placed = false;
+      const int first = command.first_child >= 0 ? parser.node(command.first_child).next : -1;
+      for (int j = first; j >= 0; j = parser.node(j).next) {
+        const SexpNode& part = parser.node(j);
+        const std::string key(part.is_list ? ListName(parser, part) : std::string_view("?"));
+        const bool ok = part.is_list && Atoms(parser, part, atoms);
+        size_t numbers = 0;
+        if (ok)
+          for (const std::string& a : atoms) numbers += IsNumber(a);
+        if (key == "unum" && ok && atoms.size() == 1 && numbers == 1) continue;
+        if (key == "team" && ok && atoms.size() == 1 && (atoms[0] == "Left" || atoms[0] == "Right")) continue;
+        if ((key == "pos" || key == "vel") && ok && atoms.size() == 3 && numbers == 3) {
+          placed = placed || key == "pos";
+          continue;
+        }
+        if (key == "move" && name == "agent" && ok && atoms.size() == 4 && numbers == 4) {
+          placed = true;
+          continue;
+        }
+        problems.push_back(name + ": unexpected part \"" + key + "\"");
+      }
+      if (!placed) problems.push_back(name + ": expected a pos or a move");
+    } else {
+      problems.push_back("unknown trainer command \"" + name + "\"");
+    }
+  }
+  return problems;
+}
+
+std::string ShiftMypos(const std::string& message, double dx_m) {
+  std::string out;
+  size_t from = 0;
+  for (size_t at; (at = message.find("(mypos ", from)) != std::string::npos;) {
+    const size_t x_begin = at + 7, x_end = message.find(' ', x_begin);
+    out += message.substr(from, x_begin - from);
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.2f", std::strtod(message.c_str() + x_begin, nullptr) + dx_m);
+    out += text;
+    from = x_end;
+  }
+  return out + message.substr(from);
+}
 
 std::vector<TranscriptLine> LoadTranscript(const std::string& name) {
   const std::string path = std::string(NAOWALK_SOURCE_DIR) + "/tests/data/simspark/transcripts/" + name;
@@ -227,29 +316,62 @@ int UnusedPort() {
 }
 
 ReplayServer::ReplayServer(std::vector<std::string> perceptions, std::vector<AgentJoint> joints, int robot_type,
-                           Fault fault, size_t fault_at)
+                           Fault fault, size_t fault_at, bool trainer)
     : perceptions_(std::move(perceptions)),
       joints_(std::move(joints)),
       robot_type_(robot_type),
       fault_(fault),
-      fault_at_(fault_at) {
-  listen_fd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  const int one = 1;
-  setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof(a);
-  if (bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a)) != 0 || listen(listen_fd_, 1) != 0 ||
-      getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len) != 0)
-    throw std::runtime_error(std::string("ReplayServer: ") + std::strerror(errno));
-  port_ = ntohs(a.sin_port);
+      fault_at_(fault_at),
+      trainer_(trainer) {
+  if (fault_ == Fault::kRelocate)
+    for (size_t i = fault_at_; i < perceptions_.size(); ++i) perceptions_[i] = ShiftMypos(perceptions_[i], -2.46);
+  listen_fd_ = ListenOnLoopback(port_);
+  if (trainer_) monitor_fd_ = ListenOnLoopback(monitor_port_);
   thread_ = std::thread([this] { Serve(); });
 }
 
 ReplayServer::~ReplayServer() {
   if (thread_.joinable()) thread_.join();
-  if (listen_fd_ >= 0) close(listen_fd_);
+  for (int fd : {listen_fd_, monitor_fd_, trainer_fd_})
+    if (fd >= 0) close(fd);
+}
+
+void ReplayServer::ReadTrainer(size_t before_reply) {
+  if (!trainer_) return;
+  pollfd p{trainer_fd_ >= 0 ? trainer_fd_ : monitor_fd_, POLLIN, 0};
+  if (trainer_fd_ < 0) {
+    if (poll(&p, 1, 0) <= 0) return;
+    trainer_fd_ = accept(monitor_fd_, nullptr, nullptr);
+    if (trainer_fd_ < 0) return;
+    p.fd = trainer_fd_;
+  }
+  std::string message;
+  while (poll(&p, 1, 0) > 0 && (p.revents & POLLIN) && ReadMessage(trainer_fd_, message)) {
+    report_.trainer_commands.push_back({before_reply, message});
+    for (const std::string& problem : CheckTrainerMessage(message))
+      report_.problems.push_back("trainer message before reply " + std::to_string(before_reply) + ": " + problem);
+  }
+}
+
+bool ReplayServer::SendMonitorState() {
+  if (trainer_fd_ < 0) return true;
+  static const std::string kState(64 * 1024, 'm');
+  // The server's own sends would block; here a full buffer for 5 s is the agent not reading.
+  const uint32_t length = htonl(static_cast<uint32_t>(kState.size()));
+  std::string frame(reinterpret_cast<const char*>(&length), 4);
+  frame += kState;
+  size_t done = 0;
+  while (done < frame.size()) {
+    pollfd p{trainer_fd_, POLLOUT, 0};
+    if (poll(&p, 1, 5000) <= 0) {
+      report_.problems.push_back("the trainer's connection took no monitor state for 5 s (the agent does not read it)");
+      return false;
+    }
+    const ssize_t sent = send(trainer_fd_, frame.data() + done, frame.size() - done, MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (sent <= 0) return true;  // the agent closed the trainer: nothing more to send there
+    done += static_cast<size_t>(sent);
+  }
+  return true;
 }
 
 ReplayReport ReplayServer::Finish() {
@@ -268,6 +390,7 @@ void ReplayServer::Serve() {
   std::string reply;
   const std::string scene = "(scene rsg/agent/nao/nao_hetero.rsg " + std::to_string(robot_type_) + ")";
   for (size_t next = 0; ReadMessage(fd, reply); ++next) {
+    ReadTrainer(next);  // the commands sent before this reply
     report_.replies.push_back(reply);
     const std::string where = "reply " + std::to_string(next) + ": ";
     if (next == 0) {
@@ -276,14 +399,14 @@ void ReplayServer::Serve() {
       if (reply.rfind("(init (unum ", 0) != 0 || reply.find("(teamname ") == std::string::npos || reply.size() < 5 ||
           reply.compare(reply.size() - 5, 5, "(syn)") != 0)
         report_.problems.push_back(where + "expected (init (unum N)(teamname T))(syn), got \"" + reply + "\"");
-    } else if (next == 2) {
+    } else if (next == 2 && !trainer_) {
       if (reply.rfind("(beam ", 0) != 0 || reply.compare(reply.size() - 5, 5, "(syn)") != 0)
         report_.problems.push_back(where + "expected (beam X Y DEG)(syn), got \"" + reply + "\"");
     } else {
       for (const std::string& problem : CheckEffectorReply(reply, joints_)) report_.problems.push_back(where + problem);
     }
     if (next >= perceptions_.size()) break;  // the reply to the last perception
-    if (fault_ != Fault::kNone && next == fault_at_) {
+    if (fault_ != Fault::kNone && fault_ != Fault::kRelocate && next == fault_at_) {
       const std::string& m = perceptions_[next];
       if (fault_ == Fault::kSilent) {
         while (ReadMessage(fd, reply)) report_.replies.push_back(reply);  // until the agent gives up
@@ -301,9 +424,10 @@ void ReplayServer::Serve() {
       }
       break;  // kDisconnect and the others end here
     }
-    if (!WriteMessage(fd, perceptions_[next])) break;
+    if (!SendMonitorState() || !WriteMessage(fd, perceptions_[next])) break;
     ++report_.perceptions_sent;
   }
+  if (trainer_ && report_.trainer_commands.empty()) report_.problems.push_back("no trainer command arrived");
   close(fd);
 }
 

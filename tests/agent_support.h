@@ -49,6 +49,14 @@ enum class Fault {
   kTruncated,   // send the length and half of the message, then close
   kMalformed,   // send a message with an unclosed list
   kOversized,   // send a length prefix of 2 GiB
+  kRelocate,    // from this perception on, every mypos is 2.46 m further back in x (soccer rules)
+};
+
+// A trainer command the replay server received on its monitor port, and the agent reply it
+// came before (the commands act in that reply's cycle).
+struct TrainerCommand {
+  size_t before_reply = 0;
+  std::string command;
 };
 
 struct ReplayReport {
@@ -56,6 +64,7 @@ struct ReplayReport {
   std::vector<std::string> problems;  // replies that broke the protocol, one line each
   size_t perceptions_sent = 0;
   bool accepted = false;  // an agent connected
+  std::vector<TrainerCommand> trainer_commands;
 };
 
 // Listens on 127.0.0.1 (a free port), serves one agent in its own thread: waits for the
@@ -64,24 +73,34 @@ struct ReplayReport {
 // (syn), at the end; each of the robot's effectors exactly once and nothing else; values
 // finite and within the joint's velocity limit. It stops after the last perception and the
 // agent's reply to it, when the agent disconnects, or after 60 s.
+//
+// With `trainer`, it also listens on a monitor port, as rcssserver3d does: the handshake then
+// has no beam (reply 2 on are effectors), every trainer message must be known trainer commands
+// with well-formed arguments ((playMode M), (agent (unum N) (team Left|Right) (move X Y Z DEG)),
+// (ball (pos X Y Z) ...)), and before each perception it sends the trainer 64 KiB of monitor
+// state, which an agent that does not read it finds piling up until the server stalls.
 class ReplayServer {
  public:
   ReplayServer(std::vector<std::string> perceptions, std::vector<AgentJoint> joints, int robot_type,
-               Fault fault = Fault::kNone, size_t fault_at = 0);
+               Fault fault = Fault::kNone, size_t fault_at = 0, bool trainer = false);
   ~ReplayServer();
   int port() const { return port_; }
+  int monitor_port() const { return monitor_port_; }  // 0 without a trainer
   // Waits for the session to end.
   ReplayReport Finish();
 
  private:
   void Serve();
+  void ReadTrainer(size_t before_reply);
+  bool SendMonitorState();
   std::vector<std::string> perceptions_;
   std::vector<AgentJoint> joints_;
   int robot_type_;
   Fault fault_;
   size_t fault_at_;
-  int listen_fd_ = -1;
-  int port_ = 0;
+  bool trainer_;
+  int listen_fd_ = -1, monitor_fd_ = -1, trainer_fd_ = -1;
+  int port_ = 0, monitor_port_ = 0;
   ReplayReport report_;
   std::thread thread_;
 };
@@ -91,5 +110,9 @@ int UnusedPort();
 
 // The problems of one effector reply (empty if it is valid), as ReplayServer checks it.
 std::vector<std::string> CheckEffectorReply(const std::string& reply, const std::vector<AgentJoint>& joints);
+// The problems of one trainer message (empty if every command in it is valid).
+std::vector<std::string> CheckTrainerMessage(const std::string& message);
+// `message` with every (mypos X Y Z) moved by dx in x.
+std::string ShiftMypos(const std::string& message, double dx_m);
 
 }  // namespace naowalk::agent::testing

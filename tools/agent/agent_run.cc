@@ -6,10 +6,12 @@
 #include <memory>
 #include <stdexcept>
 
+#include "sim/beam.h"
 #include "tools/agent/messages.h"
 #include "tools/agent/server_link.h"
 #include "tools/common/fnv1a.h"
 #include "tools/loop/episode.h"
+#include "tools/loop/run_report.h"
 
 namespace naowalk::agent {
 namespace {
@@ -95,6 +97,7 @@ class TruthEstimate {
   }
 
   bool from_server() const { return server_; }
+  bool pose_seen() const { return pose_seen_; }
   // The heading of the last Fill(): the server's myorien, or the odometry's, without the tilt.
   double yaw_rad() const { return yaw_rad_; }
   double up_z() const { return up_z_; }
@@ -145,6 +148,9 @@ const char* ToString(AgentStatus status) {
     case AgentStatus::kMalformed: return "malformed_message";
     case AgentStatus::kOversized: return "oversized_message";
     case AgentStatus::kIoError: return "io_error";
+    case AgentStatus::kRelocated: return "relocated";
+    case AgentStatus::kNoGroundTruth: return "no_ground_truth";
+    case AgentStatus::kNotPlaced: return "not_placed";
   }
   return "unknown";
 }
@@ -153,69 +159,66 @@ bool IsFault(AgentStatus status) { return status != AgentStatus::kOk && status !
 
 namespace {
 
-// A server connection as the episode's robot (loop::Backend): the handshake and the settle in
-// Start(), then one effector message and one perception per Step().
+constexpr double kBeamTorsoZM = 0.4;  // where a beam drops the torso (SimSpark's AgentRadius)
+// The fastest a torso moves in one cycle under physics: a walk is below 1.5 m/s, a fall's
+// torso below 3 m/s. A jump beyond this over the time between two poses is a relocation.
+constexpr double kMaxTorsoSpeedMps = 5.0;
+constexpr double kPoseResolutionM = 0.02;  // mypos has 2 decimals; a jump must exceed this too
+
+// Where the ball waits during a walk: the field corner farthest from the walk's start, inside
+// the field, so that no walk of naowalk's scenarios (all within 10 m of their start) meets it.
+Eigen::Vector2d BallPlace(double start_x, double start_y) {
+  return Eigen::Vector2d(start_x > 0 ? -14.0 : 14.0, start_y > 0 ? -9.0 : 9.0);
+}
+
+}  // namespace
+
+// What lasts from one walk to the next: the links, the reusable buffers, the team's side.
+struct AgentSession::Connection {
+  Connection(const std::vector<AgentJoint>& joints, const sim::RobotModel& model)
+      : parser(joints, HasToes(joints)), conversion(model, joints), effectors(joints) {}
+
+  static bool HasToes(const std::vector<AgentJoint>& joints) {
+    for (const AgentJoint& j : joints)
+      if (j.perceptor == "llj7" || j.perceptor == "rlj7") return true;
+    return false;
+  }
+
+  std::unique_ptr<ServerLink> link, trainer;
+  PerceptionParser parser;
+  SensorConversion conversion;
+  EffectorWriter effectors;
+  Perception perception;
+  std::string message;
+  long messages_received = 0;
+  bool handshake_done = false;
+  bool broken = false;  // a fault ended it: no later walk
+  std::string side = "Left";
+};
+
+namespace {
+
+// A server connection as the episode's robot (loop::Backend): the handshake (first walk), the
+// placing and the settle in Start(), then one effector message and one perception per Step().
 class ServerBackend : public loop::Backend {
  public:
-  ServerBackend(const sim::RobotModel& model, const std::vector<AgentJoint>& joints, const AgentOptions& options,
+  ServerBackend(const sim::RobotModel& model, const AgentOptions& options, AgentSession::Connection& c,
                 AgentResult& result)
-      : model_(model),
-        options_(options),
-        result_(result),
-        parser_(joints, HasToes(joints)),
-        conversion_(model, joints),
-        effectors_(joints) {
-    message_.reserve(options.max_message_bytes < 4096 ? options.max_message_bytes : 4096);
+      : model_(model), options_(options), c_(c), result_(result) {
+    c_.message.reserve(options.max_message_bytes < 4096 ? options.max_message_bytes : 4096);
+    messages_at_start_ = c_.messages_received;
   }
 
   bool Start(uint64_t, const sim::BeamPose& beam, loop::ServoStage& servo) override {
-    try {
-      link_ = std::make_unique<ServerLink>(options_.host, options_.port, static_cast<int>(options_.timeout_s * 1000),
-                                           options_.max_message_bytes);
-    } catch (const AgentError& e) {
-      failed_ = AgentStatus::kNotConnected;
-      result_.error = e.what();
+    if (!c_.handshake_done) {
+      if (!Handshake()) return false;
+    } else if (!options_.trainer) {
+      failed_ = AgentStatus::kNotPlaced;
+      result_.error = c_.link->peer() + ": a later walk on the same connection needs the trainer (not --no-trainer)";
       return false;
     }
-    // Handshake: the scene (no syn: the server answers once the robot is built), init, beam.
-    if (!Send(SceneMessage(options_.scene, options_.robot_type), "the scene") || !Receive() ||
-        !Send(InitMessage(options_.unum, options_.team), "init") || !Receive() ||
-        !Send(BeamMessage(beam.x_m, beam.y_m, beam.yaw_rad * 180.0 / M_PI), "the beam") || !Receive())
-      return false;
-
-    // Settle: the servo stage ramps from the perceived joint angles to the initial pose, then
-    // holds it.
-    const std::vector<double>& stand_pose = beam.joint_angle_rad;
-    const Eigen::Isometry3d T_W_start =
-        Eigen::Translation3d(beam.x_m, beam.y_m, 0.0) * Eigen::AngleAxisd(beam.yaw_rad, Eigen::Vector3d::UnitZ());
-    estimate_ = std::make_unique<TruthEstimate>(model_, stand_pose, T_W_start);
-    conversion_.Convert(perception_, 0.0, sensors_);
-    estimate_->Observe(perception_, sensors_);
-    const std::vector<double> from = sensors_.joint_angle_rad;
-    std::vector<double> target(from.size()), velocity(from.size(), 0.0);
-    const long settle_ticks = std::lround(std::max(0.0, options_.settle_s) / kStepS);
-    const long ramp_ticks = std::max(1L, settle_ticks / 2);
-    for (long k = 0; k < settle_ticks; ++k) {
-      const double a = std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(ramp_ticks));
-      for (size_t i = 0; i < target.size(); ++i) target[i] = from[i] + a * (stand_pose[i] - from[i]);
-      servo.Compute(sensors_.joint_angle_rad, target, velocity);
-      if (!Send(effectors_.Write(velocity), "effectors") || !Receive()) return false;
-      conversion_.Convert(perception_, 0.0, sensors_);
-      estimate_->Observe(perception_, sensors_);
-    }
-    servo.Reset();  // the walk's servo starts from nothing in flight, as in naowalk's world
-
-    // The walk: time runs from the first walk perception's server time.
-    walking_ = true;
-    hash_ = common::Fnv1a64(message_, hash_);
-    now_start_ = perception_.now_s;
-    sensors_.time_s = 0.0;
-    estimate_->BeginWalk();
-    result_.ground_truth_from_server = estimate_->from_server();
-    // The server's pose is known now; odometry starts with the controller's first reply.
-    have_truth_ = estimate_->from_server();
-    if (have_truth_) estimate_->Fill(sensors_, loop::ControllerTelemetry{}, truth_);
-    return true;
+    if (!Place(beam)) return false;
+    return Settle(beam, servo);
   }
 
   const sim::SensorReadings& sensors() const override { return sensors_; }
@@ -231,10 +234,11 @@ class ServerBackend : public loop::Backend {
   void Push(const Eigen::Vector3d&) override {}  // a server takes no pushes from its agents
 
   sim::StepStatus Step() override {
-    if (!Send(effectors_.Write(*velocity_), "effectors") || !Receive()) return sim::StepStatus::kOk;
+    if (!Send(c_.effectors.Write(*velocity_), "effectors") || !Receive()) return sim::StepStatus::kOk;
     ++result_.walk_ticks;
-    conversion_.Convert(perception_, std::round((perception_.now_s - now_start_) * 100.0) / 100.0, sensors_);
-    estimate_->Observe(perception_, sensors_);
+    c_.conversion.Convert(c_.perception, std::round((c_.perception.now_s - now_start_) * 100.0) / 100.0, sensors_);
+    if (Relocated()) return sim::StepStatus::kOk;
+    estimate_->Observe(c_.perception, sensors_);
     estimate_->Fill(sensors_, *telemetry_, truth_);
     return fallen() ? sim::StepStatus::kFell : sim::StepStatus::kOk;
   }
@@ -251,32 +255,180 @@ class ServerBackend : public loop::Backend {
   AgentStatus failure() const { return failed_; }
 
  private:
-  static bool HasToes(const std::vector<AgentJoint>& joints) {
-    for (const AgentJoint& j : joints)
-      if (j.perceptor == "llj7" || j.perceptor == "rlj7") return true;
+  // scene -> P0, init -> P1, (syn) -> P2, which names the side; then the trainer connects.
+  bool Handshake() {
+    try {
+      c_.link = std::make_unique<ServerLink>(options_.host, options_.port, static_cast<int>(options_.timeout_s * 1000),
+                                             options_.max_message_bytes);
+    } catch (const AgentError& e) {
+      failed_ = AgentStatus::kNotConnected;
+      result_.error = e.what();
+      return false;
+    }
+    if (!Send(SceneMessage(options_.scene, options_.robot_type), "the scene") || !Receive() ||
+        !Send(InitMessage(options_.unum, options_.team), "init") || !Receive())
+      return false;
+    c_.handshake_done = true;
+    if (!options_.trainer) return true;
+    if (!HoldCycle(nullptr)) return false;
+    if (c_.message.find("(team right)") != std::string::npos) {
+      failed_ = AgentStatus::kNotPlaced;
+      result_.error = c_.link->peer() + ": the server put team " + options_.team +
+                      " on the right side; the agent plays the left side's field frame (connect it first)";
+      return false;
+    }
+    try {
+      c_.trainer = std::make_unique<ServerLink>(options_.host, options_.monitor_port,
+                                                static_cast<int>(options_.timeout_s * 1000), options_.max_message_bytes,
+                                                "monitors (the trainer)");
+    } catch (const AgentError& e) {
+      failed_ = AgentStatus::kNotConnected;
+      result_.error = std::string(e.what()) + "; --no-trainer plays without it";
+      return false;
+    }
+    return true;
+  }
+
+  // The first placing: PlayOn, the ball out of the way, the robot upright at the start (as a
+  // beam puts it); without the trainer, the beam.
+  bool Place(const sim::BeamPose& beam) {
+    const double yaw_deg = beam.yaw_rad * 180.0 / M_PI;
+    if (!options_.trainer) return Send(BeamMessage(beam.x_m, beam.y_m, yaw_deg), "the beam") && Receive();
+    const Eigen::Vector2d ball = BallPlace(beam.x_m, beam.y_m);
+    char ball_command[96];
+    std::snprintf(ball_command, sizeof(ball_command), "(ball (pos %.2f %.2f 0.0420) (vel 0 0 0))", ball.x(), ball.y());
+    return SendTrainer(TrainerPlayOnMessage() + ball_command +
+                       TrainerMoveMessage(options_.unum, c_.side, beam.x_m, beam.y_m, kBeamTorsoZM, yaw_deg)) &&
+           HoldCycle(nullptr);
+  }
+
+  // Settle: the servo stage ramps from the perceived joint angles to the initial pose, then
+  // holds it; with the trainer, its last cycle puts the robot at naowalk's beam pose exactly.
+  bool Settle(const sim::BeamPose& beam, loop::ServoStage& servo) {
+    const std::vector<double>& stand_pose = beam.joint_angle_rad;
+    const Eigen::Isometry3d T_W_start =
+        Eigen::Translation3d(beam.x_m, beam.y_m, 0.0) * Eigen::AngleAxisd(beam.yaw_rad, Eigen::Vector3d::UnitZ());
+    estimate_ = std::make_unique<TruthEstimate>(model_, stand_pose, T_W_start);
+    c_.conversion.Convert(c_.perception, 0.0, sensors_);
+    estimate_->Observe(c_.perception, sensors_);
+    const std::vector<double> from = sensors_.joint_angle_rad;
+    std::vector<double> target(from.size()), velocity(from.size(), 0.0);
+    const long settle_ticks = std::lround(std::max(0.0, options_.settle_s) / kStepS);
+    const long ramp_ticks = std::max(1L, settle_ticks / 2);
+    for (long k = 0; k < settle_ticks; ++k) {
+      const double a = std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(ramp_ticks));
+      for (size_t i = 0; i < target.size(); ++i) target[i] = from[i] + a * (stand_pose[i] - from[i]);
+      servo.Compute(sensors_.joint_angle_rad, target, velocity);
+      if (!Send(c_.effectors.Write(velocity), "effectors") || !Receive()) return false;
+      c_.conversion.Convert(c_.perception, 0.0, sensors_);
+      estimate_->Observe(c_.perception, sensors_);
+    }
+    if (options_.trainer) {
+      // naowalk's beam pose: the torso where sim::BeamLinkPoses puts it. The move acts in the
+      // cycle of the next agent message and shows in the perception after the one answering it.
+      const int torso = model_.FindLink("torso");
+      const Eigen::Vector3d p =
+          sim::BeamLinkPoses(model_, beam)[static_cast<size_t>(torso < 0 ? 0 : torso)].translation();
+      if (!SendTrainer(TrainerMoveMessage(options_.unum, c_.side, p.x(), p.y(), p.z(), beam.yaw_rad * 180.0 / M_PI)))
+        return false;
+      for (int k = 0; k < 2; ++k) {
+        servo.Compute(sensors_.joint_angle_rad, stand_pose, velocity);
+        if (!HoldCycle(&velocity)) return false;
+        c_.conversion.Convert(c_.perception, 0.0, sensors_);
+        estimate_->Observe(c_.perception, sensors_);
+      }
+    }
+    servo.Reset();  // the walk's servo starts from nothing in flight, as in naowalk's world
+
+    if (options_.require_ground_truth && !estimate_->pose_seen()) {
+      failed_ = AgentStatus::kNoGroundTruth;
+      result_.error = c_.link->peer() + ": --require-ground-truth: expected the robot's pose (a See with mypos and " +
+                      "myorien) during the settle, got none in " +
+                      std::to_string(c_.messages_received - messages_at_start_) +
+                      " perceptions (docs/agent.md shows the scene settings that send it)";
+      return false;
+    }
+    // The walk: time runs from the first walk perception's server time.
+    walking_ = true;
+    hash_ = common::Fnv1a64(c_.message, hash_);
+    now_start_ = c_.perception.now_s;
+    sensors_.time_s = 0.0;
+    estimate_->BeginWalk();
+    result_.ground_truth_from_server = estimate_->from_server();
+    // The server's pose is known now; odometry starts with the controller's first reply.
+    have_truth_ = estimate_->from_server();
+    if (have_truth_) estimate_->Fill(sensors_, loop::ControllerTelemetry{}, truth_);
+    if (c_.perception.has_pose) last_pose_ = {c_.perception.mypos_m.x(), c_.perception.mypos_m.y(), 0.0};
+    last_pose_now_ = c_.perception.now_s;
+    have_last_pose_ = c_.perception.has_pose;
+    return true;
+  }
+
+  // One cycle of `velocity` (nullptr: zero velocities).
+  bool HoldCycle(const std::vector<double>* velocity) {
+    static const std::vector<double> kNone;
+    return Send(c_.effectors.Write(velocity ? *velocity : kNone), "effectors") && Receive();
+  }
+
+  // A walk perception whose pose jumped farther than physics moves a torso since the last pose.
+  bool Relocated() {
+    const Perception& p = c_.perception;
+    if (!p.has_pose) return false;
+    const Eigen::Vector3d now(p.mypos_m.x(), p.mypos_m.y(), 0.0);
+    if (have_last_pose_) {
+      const double dt = std::max(kStepS, p.now_s - last_pose_now_);
+      const double jump = (now - last_pose_).norm();
+      if (jump > kMaxTorsoSpeedMps * dt + kPoseResolutionM) {
+        failed_ = AgentStatus::kRelocated;
+        char text[256];
+        std::snprintf(text, sizeof(text),
+                      "relocated at t = %.2f s: the server's pose jumped %.2f m in %.2f s (x %.2f -> %.2f, y %.2f -> "
+                      "%.2f); the walk ends before it",
+                      sensors_.time_s, jump, dt, last_pose_.x(), now.x(), last_pose_.y(), now.y());
+        result_.error = c_.link->peer() + ": " + text;
+        return true;
+      }
+    }
+    last_pose_ = now;
+    last_pose_now_ = p.now_s;
+    have_last_pose_ = true;
     return false;
   }
+
   // One exchange with the server; on failure failed_ and result_.error say why.
   bool Send(std::string_view text, const char* what) {
-    const LinkStatus status = link_->Send(text);
+    const LinkStatus status = c_.link->Send(text);
     if (status == LinkStatus::kOk) return true;
     failed_ = FromLink(status);
-    result_.error = link_->peer() + ": sending " + what + ": " + link_->error();
+    result_.error = c_.link->peer() + ": sending " + what + ": " + c_.link->error();
+    return false;
+  }
+  bool SendTrainer(const std::string& command) {
+    const LinkStatus status = c_.trainer->Send(command);
+    if (status == LinkStatus::kOk) return true;
+    failed_ = FromLink(status);
+    result_.error = c_.trainer->peer() + ": sending the trainer command " + command + ": " + c_.trainer->error();
     return false;
   }
   bool Receive() {
-    const LinkStatus status = link_->Receive(message_);
+    const LinkStatus status = c_.link->Receive(c_.message);
     if (status != LinkStatus::kOk) {
       failed_ = FromLink(status);
-      result_.error = link_->peer() + ": message " + std::to_string(result_.messages_received) + ": " + link_->error();
+      result_.error = c_.link->peer() + ": message " + std::to_string(c_.messages_received) + ": " + c_.link->error();
       return false;
     }
-    ++result_.messages_received;
-    if (walking_) hash_ = common::Fnv1a64(message_, hash_);
-    if (!parser_.Parse(message_, perception_)) {
+    ++c_.messages_received;
+    // The monitor's per-cycle state was sent before this perception: drop it.
+    if (c_.trainer && c_.trainer->Discard() != LinkStatus::kOk) {
+      failed_ = AgentStatus::kDisconnected;
+      result_.error = c_.trainer->peer() + ": the trainer's connection: " + c_.trainer->error();
+      return false;
+    }
+    if (walking_) hash_ = common::Fnv1a64(c_.message, hash_);
+    if (!c_.parser.Parse(c_.message, c_.perception)) {
       failed_ = AgentStatus::kMalformed;
-      result_.error = link_->peer() + ": message " + std::to_string(result_.messages_received - 1) +
-                      ": expected a perception, got a malformed one: " + parser_.error();
+      result_.error = c_.link->peer() + ": message " + std::to_string(c_.messages_received - 1) +
+                      ": expected a perception, got a malformed one: " + c_.parser.error();
       return false;
     }
     return true;
@@ -284,54 +436,89 @@ class ServerBackend : public loop::Backend {
 
   const sim::RobotModel& model_;
   const AgentOptions& options_;
+  AgentSession::Connection& c_;
   AgentResult& result_;
-  std::unique_ptr<ServerLink> link_;
-  PerceptionParser parser_;
-  SensorConversion conversion_;
-  EffectorWriter effectors_;
-  Perception perception_;
   sim::SensorReadings sensors_;
-  std::string message_;
   uint64_t hash_ = common::kFnv1aOffset;
   bool walking_ = false, have_truth_ = false;
   AgentStatus failed_ = AgentStatus::kOk;
   std::unique_ptr<TruthEstimate> estimate_;
   double now_start_ = 0.0;
+  long messages_at_start_ = 0;
   sim::GroundTruth truth_;
   const loop::ControllerTelemetry* telemetry_ = nullptr;
   const std::vector<double>* velocity_ = nullptr;
+  Eigen::Vector3d last_pose_ = Eigen::Vector3d::Zero();
+  double last_pose_now_ = 0.0;
+  bool have_last_pose_ = false;
 };
 
 }  // namespace
 
-AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>& joints,
-                     const loop::Scenario& scenario, loop::Controller& controller, const AgentOptions& options) {
-  if (!IsValidTeamName(options.team))
-    throw std::invalid_argument("agent: --team: expected 1..64 letters, digits, '_' or '-', got \"" + options.team +
+AgentSession::AgentSession(const sim::RobotModel& model, std::vector<AgentJoint> joints, AgentOptions options)
+    : model_(model), joints_(std::move(joints)), options_(std::move(options)) {
+  if (!IsValidTeamName(options_.team))
+    throw std::invalid_argument("agent: --team: expected 1..64 letters, digits, '_' or '-', got \"" + options_.team +
                                 "\"");
-  if (!(options.timeout_s > 0))
+  if (!(options_.timeout_s > 0))
     throw std::invalid_argument("agent: --timeout-s: expected a positive number of seconds");
+  connection_ = std::make_unique<Connection>(joints_, model_);
+}
+
+AgentSession::~AgentSession() = default;
+
+AgentResult AgentSession::Run(const loop::Scenario& scenario, loop::Controller& controller) {
   AgentResult result;
-  ServerBackend server(model, joints, options, result);
-  loop::Episode episode(server, scenario, controller, model);  // refuses unresolved "params" steps
-  loop::EpisodeOptions episode_options;
-  episode_options.seconds = options.seconds;
-  episode_options.on_tick = options.on_tick;
-  if (!episode.Reset(0, episode_options)) {  // seed 0: the server owns its randomness
-    result.status = server.failure();        // no walk was played
-    result.summary.scenario = scenario.name;
+  result.walk_index = walks_++;
+  result.summary.scenario = scenario.name;
+  ServerBackend server(model_, options_, *connection_, result);
+  loop::Episode episode(server, scenario, controller, model_);  // refuses unresolved "params" steps
+  if (connection_->broken) {
+    result.status = AgentStatus::kNotConnected;
+    result.error = options_.host + ":" + std::to_string(options_.port) +
+                   ": the connection ended with an earlier walk's fault; no walk was played";
     return result;
   }
-  while (!episode.over() && episode.Tick()) {
+  loop::EpisodeOptions episode_options;
+  episode_options.seconds = options_.seconds;
+  episode_options.on_tick = options_.on_tick;
+  const bool started = episode.Reset(0, episode_options);  // seed 0: the server owns its randomness
+  if (started) {
+    while (!episode.over() && episode.Tick()) {
+    }
+    result.summary = episode.Summary();
+    result.summary.final_status = result.summary.fell ? sim::StepStatus::kFell : sim::StepStatus::kOk;
   }
-  result.summary = episode.Summary();
-  result.summary.final_status = result.summary.fell ? sim::StepStatus::kFell : sim::StepStatus::kOk;
+  result.messages_received = connection_->messages_received;
   if (server.failed()) {
     result.status = server.failure();
+    // A relocation or a refused walk leaves the protocol in step; any other fault does not.
+    connection_->broken = result.status != AgentStatus::kRelocated && result.status != AgentStatus::kNoGroundTruth &&
+                          result.status != AgentStatus::kNotPlaced;
     return result;
   }
   result.status = result.summary.fell ? AgentStatus::kFell : AgentStatus::kOk;
   return result;
+}
+
+AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>& joints,
+                     const loop::Scenario& scenario, loop::Controller& controller, const AgentOptions& options) {
+  AgentSession session(model, joints, options);
+  return session.Run(scenario, controller);
+}
+
+common::Summary AgentReport(const AgentResult& result, const AgentOptions& options, double wall_time_s) {
+  const loop::RunSummary& r = result.summary;
+  // seed 0: the server owns its randomness (beam noise); the timing is the server's own.
+  common::Summary s = loop::RunReport(r, 0, "server", ToString(result.status), wall_time_s);
+  s.Add("ground_truth", result.ground_truth_from_server ? "server" : "odometry");
+  s.Add("server", options.host + ":" + std::to_string(options.port));
+  s.Add("trainer", options.trainer ? options.host + ":" + std::to_string(options.monitor_port) : std::string("none"));
+  s.Add("robot_type", options.robot_type);
+  s.Add("messages_received", static_cast<long long>(result.messages_received));
+  s.Add("walk_ticks", static_cast<long long>(result.walk_ticks));
+  s.Add("walk_index", result.walk_index);
+  return s;
 }
 
 }  // namespace naowalk::agent

@@ -26,6 +26,15 @@ std::string BeamMessage(double x_m, double y_m, double yaw_deg) {
   return text;
 }
 
+std::string TrainerPlayOnMessage() { return "(playMode PlayOn)"; }
+
+std::string TrainerMoveMessage(int unum, const std::string& side, double x_m, double y_m, double z_m, double yaw_deg) {
+  char text[160];
+  std::snprintf(text, sizeof(text), "(agent (unum %d) (team %s) (move %.4f %.4f %.4f %.4f))", unum, side.c_str(), x_m,
+                y_m, z_m, yaw_deg);
+  return text;
+}
+
 EffectorWriter::EffectorWriter(std::vector<AgentJoint> joints)
     : joints_(std::move(joints)), sent_(joints_.size(), 0.0) {
   buffer_.reserve(joints_.size() * kBytesPerEffector + 8);

@@ -17,6 +17,15 @@ std::string InitMessage(int unum, const std::string& team);
 // "(beam X Y DEG)(syn)": field frame, m and degrees.
 std::string BeamMessage(double x_m, double y_m, double yaw_deg);
 
+// Trainer commands, sent on the server's monitor port (rcssserver3d's TrainerCommandParser).
+// "(playMode PlayOn)": no soccer rule moves a lone player in PlayOn (in BeforeKickOff a player
+// in the opponent half is put back 2.5 m).
+std::string TrainerPlayOnMessage();
+// "(agent (unum N) (team Left|Right) (move X Y Z DEG))": puts the torso at (X, Y, Z) upright with
+// heading DEG, the other bodies moved with it, every body at rest (SoccerBase::MoveAndRotateAgent,
+// as a beam does, in any play mode and anywhere on the field). Field frame, m and degrees.
+std::string TrainerMoveMessage(int unum, const std::string& side, double x_m, double y_m, double z_m, double yaw_deg);
+
 // An effector message per cycle into one reused buffer.
 class EffectorWriter {
  public:

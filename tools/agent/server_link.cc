@@ -42,7 +42,7 @@ std::string Seconds(int ms) {
 
 }  // namespace
 
-ServerLink::ServerLink(const std::string& host, int port, int timeout_ms, size_t max_message_bytes)
+ServerLink::ServerLink(const std::string& host, int port, int timeout_ms, size_t max_message_bytes, const char* role)
     : timeout_ms_(timeout_ms), max_message_bytes_(max_message_bytes), peer_(host + ":" + std::to_string(port)) {
   addrinfo hints{};
   hints.ai_family = AF_UNSPEC;
@@ -80,7 +80,7 @@ ServerLink::ServerLink(const std::string& host, int port, int timeout_ms, size_t
   }
   freeaddrinfo(found);
   if (fd_ < 0)
-    throw AgentError(peer_ + ": expected an rcssserver3d accepting agents, got " + why +
+    throw AgentError(peer_ + ": expected an rcssserver3d accepting " + role + ", got " + why +
                      " (is the server running, on this port?)");
 }
 
@@ -145,6 +145,22 @@ LinkStatus ServerLink::ReadExactly(char* data, size_t size, long long deadline_m
     return LinkStatus::kIoError;
   }
   return LinkStatus::kOk;
+}
+
+LinkStatus ServerLink::Discard() {
+  char scratch[16384];
+  for (;;) {
+    const ssize_t n = recv(fd_, scratch, sizeof(scratch), MSG_DONTWAIT);
+    if (n > 0) continue;
+    if (n == 0 || (n < 0 && errno == ECONNRESET)) {
+      error_ = "the server closed the connection";
+      return LinkStatus::kClosed;
+    }
+    if (errno == EINTR) continue;
+    if (errno == EAGAIN || errno == EWOULDBLOCK) return LinkStatus::kOk;
+    error_ = std::string("receiving failed: ") + std::strerror(errno);
+    return LinkStatus::kIoError;
+  }
 }
 
 LinkStatus ServerLink::Send(std::string_view payload) {

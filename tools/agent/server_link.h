@@ -29,7 +29,8 @@ class ServerLink {
  public:
   // Connects to host:port (a name or a numeric address) within `timeout_ms`. Throws
   // AgentError when the name does not resolve, nobody listens or the connection times out.
-  ServerLink(const std::string& host, int port, int timeout_ms, size_t max_message_bytes);
+  // `role` names what the port should accept, for the error ("agents", "monitors").
+  ServerLink(const std::string& host, int port, int timeout_ms, size_t max_message_bytes, const char* role = "agents");
   ~ServerLink();
   ServerLink(const ServerLink&) = delete;
   ServerLink& operator=(const ServerLink&) = delete;
@@ -39,6 +40,11 @@ class ServerLink {
   // Receives one message into `payload` (its capacity is reused). A length prefix of 0 or more
   // than max_message_bytes is kOversized: the rest of the stream cannot be trusted then.
   LinkStatus Receive(std::string& payload);
+
+  // Reads and drops every byte already received, without waiting: a monitor connection's
+  // per-cycle state, which the server would otherwise pile up until its sends block. kClosed
+  // if the server closed the connection. No allocation.
+  LinkStatus Discard();
 
   const std::string& error() const { return error_; }
   const std::string& peer() const { return peer_; }  // "host:port"

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
 #include "tools/agent/agent_run.h"
 #include "tools/agent/messages.h"
@@ -57,13 +58,55 @@ CommandLine AgentCommandLine() {
       .AddInteger("robot-type", "N", "SimSpark robot type 0..4 (default: the parameters' robot_type)", 0, 4)
       .AddNumber("seconds", "S", "walking time in s (default: the scenario's)", 0.02, 3600.0)
       .AddNumber("settle-s", "S", "time to reach and hold the initial pose after the beam (default 2)", 0.0, 60.0)
-      .AddNumber("timeout-s", "S", "longest wait for a server message (default 5)", 0.01, 3600.0);
+      .AddNumber("timeout-s", "S", "longest wait for a server message (default 5)", 0.01, 3600.0)
+      .AddInteger("monitor-port", "P", "the server's monitor port, where the trainer places the robot (default 3200)",
+                  1, 65535)
+      .AddFlag("no-trainer",
+               "the player protocol alone: beam, play mode BeforeKickOff, one walk; a scenario whose path leaves the "
+               "own half is refused")
+      .AddFlag("require-ground-truth", "fail (status no_ground_truth) unless the server sends the robot's pose")
+      .AddInteger("walks", "N", "walks on one connection, the robot placed again by the trainer (default 1)", 1,
+                  100000);
   AddControllerOption(c);
   AddWalkOutputOptions(c, /*agent=*/true);
   c.AddText("json", "OUT", "the summary as JSON (- for standard output)")
       .AddFlag("quiet", "no progress on standard error");
   return c;
 }
+
+namespace {
+
+// Without the trainer, the server's soccer rules hold: in BeforeKickOff a player whose torso
+// crosses into the opponent half (x >= 0) is put back 2.5 m, and a beam stays at x <= 0. The
+// walk's path, as naowalk's world predicts it, must stay in the own half.
+void RefuseLeavingTheOwnHalf(const loop::Scenario& scenario, std::shared_ptr<const sim::RobotModel> model,
+                             loop::Controller& controller, double seconds) {
+  constexpr double kMarginM = 0.1;
+  double max_x = scenario.start_x_m, at_s = 0.0;
+  loop::RunOptions options;
+  options.seed = 0;
+  options.seconds = seconds;
+  options.on_tick = [&](const loop::TickView& v) {
+    if (v.truth.T_WT.translation().x() > max_x) {
+      max_x = v.truth.T_WT.translation().x();
+      at_s = v.time_s;
+    }
+  };
+  loop::ClosedLoop closed_loop(model, sim::WorldConfig{});
+  closed_loop.Run(scenario, controller, options);
+  if (max_x > -kMarginM) {
+    char text[320];
+    std::snprintf(
+        text, sizeof(text),
+        "--no-trainer: scenario %s leaves the own half (naowalk's world puts the torso at x = "
+        "%.2f m at t = %.2f s; the start is x = %.2f m); in play mode BeforeKickOff the server moves a player "
+        "in the other half (x >= 0) back by 2.5 m. Run it with the trainer (without --no-trainer).",
+        scenario.name.c_str(), max_x, at_s, scenario.start_x_m);
+    throw std::runtime_error(text);
+  }
+}
+
+}  // namespace
 
 int RunAgent(const CommandLine& a) {
   CheckOutputOptions(a, {"log", "json"});
@@ -84,42 +127,61 @@ int RunAgent(const CommandLine& a) {
   options.seconds = a.Number("seconds", scenario.seconds);
   options.timeout_s = a.Number("timeout-s", options.timeout_s);
   options.settle_s = a.Number("settle-s", options.settle_s);
+  options.monitor_port = static_cast<int>(a.Integer("monitor-port", options.monitor_port));
+  options.trainer = !a.Flag("no-trainer");
+  options.require_ground_truth = a.Flag("require-ground-truth");
+  const long walks = a.Integer("walks", 1);
+  if (walks > 1 && !options.trainer)
+    a.Fail("walks", "1 with --no-trainer (only the trainer places the robot again)", std::to_string(walks));
+  if (walks > 1 && a.Has("log")) a.Fail("walks", "1 with --log (a log records one walk)", std::to_string(walks));
   common::Progress progress(a.Flag("quiet"));
 
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
   const std::string map_path = DataPath("models/nao_joint_map.csv");
   const std::vector<agent::AgentJoint> joints = agent::MapJoints(*model, loop::LoadJointMap(map_path), map_path);
   const std::unique_ptr<loop::Controller> controller = ControllerOption(a, *model, params);
+  const loop::Scenario resolved = loop::ResolveParamsSteps(scenario, params);
+  if (!options.trainer) RefuseLeavingTheOwnHalf(resolved, model, *controller, options.seconds);
 
   WalkOutputs outputs(a, *model, options.seconds);  // --log, checked before connecting
   WriteAgentConfig(a.String("log", ""), options, scenario, params, options.seconds);
   options.on_tick = outputs.Observer(progress, "agent", scenario.name, options.seconds);
-  const auto start = std::chrono::steady_clock::now();
-  const agent::AgentResult result =
-      agent::RunAgent(*model, joints, loop::ResolveParamsSteps(scenario, params), *controller, options);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  progress.Finish();
-
-  if (result.status == agent::AgentStatus::kNotConnected) {  // nothing was played
-    std::fprintf(stderr, "naowalk agent: %s\n", result.error.c_str());
-    return 1;
+  agent::AgentSession session(*model, joints, options);
+  std::string json_walks;
+  int status = 0;
+  bool warned_odometry = false;
+  for (long k = 0; k < walks; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    const agent::AgentResult result = session.Run(resolved, *controller);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.Finish();
+    if (result.status == agent::AgentStatus::kNotConnected && result.walk_ticks == 0 && k == 0) {
+      std::fprintf(stderr, "naowalk agent: %s\n", result.error.c_str());  // nothing was played
+      return 1;
+    }
+    if (!result.ground_truth_from_server && !warned_odometry && result.walk_ticks > 0) {
+      std::fprintf(stderr,
+                   "naowalk agent: the server sent no pose (mypos and myorien): distances, heading and falls are the "
+                   "controller's odometry, which read a forward walk 15%% long (docs/agent.md: the scene settings "
+                   "that send the pose; --require-ground-truth makes this an error)\n");
+      warned_odometry = true;
+    }
+    const common::Summary s = agent::AgentReport(result, options, wall);
+    if (k == 0) outputs.Finish(result.summary, TextOutput(a));  // the log of the ticks played, even after a fault
+    if (walks == 1) {
+      PrintSummary(a, s);
+    } else {
+      if (!JsonToStdout(a)) std::printf("%s# walk %ld of %ld\n%s", k ? "\n" : "", k + 1, walks, s.ToText().c_str());
+      json_walks += (k ? ",\n" : "[\n") + s.ToJson();
+    }
+    if (agent::IsFault(result.status)) {
+      std::fprintf(stderr, "naowalk agent: %s\n", result.error.c_str());
+      status = 1;
+    }
   }
-  // naowalk walk's keys, then the agent's own.
-  const loop::RunSummary& r = result.summary;
-  // seed 0: the server owns its randomness (beam noise); the timing is the server's own.
-  common::Summary s = loop::RunReport(r, 0, "server", agent::ToString(result.status), wall);
-  s.Add("ground_truth", result.ground_truth_from_server ? "server" : "odometry");
-  s.Add("server", options.host + ":" + std::to_string(options.port));
-  s.Add("robot_type", options.robot_type);
-  s.Add("messages_received", static_cast<long long>(result.messages_received));
-  s.Add("walk_ticks", static_cast<long long>(result.walk_ticks));
-  outputs.Finish(r, TextOutput(a));  // the log of the ticks played, even after a fault
-  PrintSummary(a, s);
-  if (agent::IsFault(result.status)) {
-    std::fprintf(stderr, "naowalk agent: %s\n", result.error.c_str());
-    return 1;
-  }
-  return 0;
+  if (walks > 1)
+    if (auto json = a.OptionalString("json")) WriteOutput(*json, json_walks + "\n]\n");
+  return status;
 }
 
 }  // namespace naowalk::cli
