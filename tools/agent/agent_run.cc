@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 
@@ -518,7 +519,33 @@ common::Summary AgentReport(const AgentResult& result, const AgentOptions& optio
   s.Add("messages_received", static_cast<long long>(result.messages_received));
   s.Add("walk_ticks", static_cast<long long>(result.walk_ticks));
   s.Add("walk_index", result.walk_index);
+  if (IsFault(result.status)) s.Add("error", result.error);
   return s;
+}
+
+std::string OwnHalfProblem(std::shared_ptr<const sim::RobotModel> model, const loop::Scenario& scenario,
+                           loop::Controller& controller, double seconds) {
+  constexpr double kMarginM = 0.1;
+  double max_x = scenario.start_x_m, at_s = 0.0;
+  loop::RunOptions options;
+  options.seed = 0;
+  options.seconds = seconds;
+  options.on_tick = [&](const loop::TickView& v) {
+    if (v.truth.T_WT.translation().x() > max_x) {
+      max_x = v.truth.T_WT.translation().x();
+      at_s = v.time_s;
+    }
+  };
+  loop::ClosedLoop closed_loop(std::move(model), sim::WorldConfig{});
+  closed_loop.Run(scenario, controller, options);
+  if (max_x <= -kMarginM) return "";
+  char text[320];
+  std::snprintf(text, sizeof(text),
+                "scenario %s leaves the own half (naowalk's world puts the torso at x = %.2f m at t = %.2f s; the "
+                "start is x = %.2f m); in play mode BeforeKickOff the server moves a player in the other half "
+                "(x >= 0) back by 2.5 m. Run it with the trainer.",
+                scenario.name.c_str(), max_x, at_s, scenario.start_x_m);
+  return text;
 }
 
 }  // namespace naowalk::agent

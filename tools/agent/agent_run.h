@@ -99,7 +99,8 @@ struct AgentResult {
 };
 
 // The summary of `naowalk agent --json`: naowalk walk's keys (seed 0, timing "server"), then
-// ground_truth, server, robot_type, messages_received, walk_ticks, walk_index.
+// ground_truth, server, trainer, robot_type, messages_received, walk_ticks, walk_index, and
+// error (the one line) after a fault.
 common::Summary AgentReport(const AgentResult& result, const AgentOptions& options, double wall_time_s);
 
 // One connection to a server, on which walks are played one after the other. The first Run()
@@ -131,6 +132,12 @@ class AgentSession {
   std::unique_ptr<Connection> connection_;
   int walks_ = 0;
 };
+
+// Without the trainer the soccer rules hold: in BeforeKickOff a player whose torso crosses into
+// the opponent half (x >= 0) is put back 2.5 m. Empty if the walk's path, as naowalk's world
+// predicts it (seed 0, SimSpark's defaults), stays 0.1 m inside the own half; else the reason.
+std::string OwnHalfProblem(std::shared_ptr<const sim::RobotModel> model, const loop::Scenario& scenario,
+                           loop::Controller& controller, double seconds);
 
 // One walk on a connection of its own (AgentSession). Never throws for what the server does: faults come back as a
 // status and a one-line error, with the summary of the walk so far. Throws std::invalid_argument

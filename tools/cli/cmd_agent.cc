@@ -74,40 +74,6 @@ CommandLine AgentCommandLine() {
   return c;
 }
 
-namespace {
-
-// Without the trainer, the server's soccer rules hold: in BeforeKickOff a player whose torso
-// crosses into the opponent half (x >= 0) is put back 2.5 m, and a beam stays at x <= 0. The
-// walk's path, as naowalk's world predicts it, must stay in the own half.
-void RefuseLeavingTheOwnHalf(const loop::Scenario& scenario, std::shared_ptr<const sim::RobotModel> model,
-                             loop::Controller& controller, double seconds) {
-  constexpr double kMarginM = 0.1;
-  double max_x = scenario.start_x_m, at_s = 0.0;
-  loop::RunOptions options;
-  options.seed = 0;
-  options.seconds = seconds;
-  options.on_tick = [&](const loop::TickView& v) {
-    if (v.truth.T_WT.translation().x() > max_x) {
-      max_x = v.truth.T_WT.translation().x();
-      at_s = v.time_s;
-    }
-  };
-  loop::ClosedLoop closed_loop(model, sim::WorldConfig{});
-  closed_loop.Run(scenario, controller, options);
-  if (max_x > -kMarginM) {
-    char text[320];
-    std::snprintf(
-        text, sizeof(text),
-        "--no-trainer: scenario %s leaves the own half (naowalk's world puts the torso at x = "
-        "%.2f m at t = %.2f s; the start is x = %.2f m); in play mode BeforeKickOff the server moves a player "
-        "in the other half (x >= 0) back by 2.5 m. Run it with the trainer (without --no-trainer).",
-        scenario.name.c_str(), max_x, at_s, scenario.start_x_m);
-    throw std::runtime_error(text);
-  }
-}
-
-}  // namespace
-
 int RunAgent(const CommandLine& a) {
   CheckOutputOptions(a, {"log", "json"});
   const std::string configs = DataPath("configs");
@@ -141,7 +107,10 @@ int RunAgent(const CommandLine& a) {
   const std::vector<agent::AgentJoint> joints = agent::MapJoints(*model, loop::LoadJointMap(map_path), map_path);
   const std::unique_ptr<loop::Controller> controller = ControllerOption(a, *model, params);
   const loop::Scenario resolved = loop::ResolveParamsSteps(scenario, params);
-  if (!options.trainer) RefuseLeavingTheOwnHalf(resolved, model, *controller, options.seconds);
+  if (!options.trainer) {
+    const std::string problem = agent::OwnHalfProblem(model, resolved, *controller, options.seconds);
+    if (!problem.empty()) throw std::runtime_error("--no-trainer: " + problem);
+  }
 
   WalkOutputs outputs(a, *model, options.seconds);  // --log, checked before connecting
   WriteAgentConfig(a.String("log", ""), options, scenario, params, options.seconds);

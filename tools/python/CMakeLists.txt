@@ -33,7 +33,7 @@ set(_package_dir ${CMAKE_CURRENT_BINARY_DIR}/naowalk)
 
 pybind11_add_module(naowalk_python MODULE module.cc)
 set_target_properties(naowalk_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${_package_dir})
-target_link_libraries(naowalk_python PRIVATE naowalk_envs naowalk_warnings)
+target_link_libraries(naowalk_python PRIVATE naowalk_envs naowalk_agent naowalk_warnings)
 target_compile_definitions(naowalk_python PRIVATE NAOWALK_VERSION="${PROJECT_VERSION}")
 # pybind11 links with -flto; =auto runs its LTRANS jobs in parallel (plain -flto warns "using
 # serial compilation").

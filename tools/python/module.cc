@@ -21,6 +21,7 @@
 #include <string>
 
 #include "sim/world.h"
+#include "tools/agent/agent_run.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/controller_registry.h"
 #include "tools/loop/noise_file.h"
@@ -449,6 +450,70 @@ PYBIND11_MODULE(_core, m) {
       "naowalk.controller_names()) or a Python object with tick(sensors, command) -> joint targets; returns\n"
       "the summary dict. Releases the GIL (the Python controller takes it for each tick).");
   m.def("controller_names", &loop::ControllerNames, "The controllers run_scenario takes by name.");
+
+  m.def(
+      "run_agent",
+      [](const ModelPtr& model, const std::string& joint_map_path, const loop::Scenario& scenario,
+         const walk::WalkParams& params, py::object controller, const std::string& host, int port, int monitor_port,
+         bool trainer, double seconds, double settle_s, double timeout_s, const std::string& team, int unum,
+         bool require_ground_truth, int walks, int robot_type) {
+        agent::AgentOptions options;
+        options.host = host;
+        options.port = port;
+        options.monitor_port = monitor_port;
+        options.trainer = trainer;
+        options.seconds = seconds >= 0 ? seconds : scenario.seconds;
+        options.settle_s = settle_s;
+        options.timeout_s = timeout_s;
+        options.team = team;
+        options.unum = unum;
+        options.robot_type = robot_type >= 0 ? robot_type : params.robot_type;
+        options.require_ground_truth = require_ground_truth;
+        if (walks < 1)
+          throw py::value_error("naowalk: run_agent: walks: expected 1 or more, got " + std::to_string(walks));
+        if (walks > 1 && !trainer)
+          throw py::value_error("naowalk: run_agent: walks: expected 1 without the trainer, got " +
+                                std::to_string(walks));
+        const std::vector<agent::AgentJoint> joints =
+            agent::MapJoints(*model, loop::LoadJointMap(joint_map_path), joint_map_path);
+        const loop::Scenario resolved = loop::ResolveParamsSteps(scenario, params);
+        std::unique_ptr<loop::Controller> owned;
+        if (controller.is_none() || py::isinstance<py::str>(controller))
+          owned = loop::MakeController(controller.is_none() ? "paper" : controller.cast<std::string>(), *model, params);
+        else
+          owned = std::make_unique<PythonController>(controller, *model, params);
+        if (!trainer) {
+          std::string problem;
+          {
+            py::gil_scoped_release release;
+            problem = agent::OwnHalfProblem(model, resolved, *owned, options.seconds);
+          }
+          if (!problem.empty()) throw py::value_error("naowalk: run_agent: trainer=False: " + problem);
+        }
+        agent::AgentSession session(*model, joints, options);
+        py::list summaries;
+        for (int k = 0; k < walks; ++k) {
+          agent::AgentResult result;
+          const auto start = std::chrono::steady_clock::now();
+          {
+            py::gil_scoped_release release;
+            result = session.Run(resolved, *owned);
+          }
+          const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          if (result.status == agent::AgentStatus::kNotConnected && k == 0)
+            throw py::value_error("naowalk: run_agent: " + result.error);
+          summaries.append(
+              py::module_::import("json").attr("loads")(agent::AgentReport(result, options, wall).ToJson()));
+        }
+        return walks == 1 ? py::object(summaries[0]) : py::object(summaries);
+      },
+      py::arg("model"), py::arg("joint_map_path"), py::arg("scenario"), py::arg("params"),
+      py::arg("controller") = py::none(), py::arg("host") = "127.0.0.1", py::arg("port") = 3100,
+      py::arg("monitor_port") = 3200, py::arg("trainer") = true, py::arg("seconds") = -1.0, py::arg("settle_s") = 2.0,
+      py::arg("timeout_s") = 5.0, py::arg("team") = "naowalk", py::arg("unum") = 1,
+      py::arg("require_ground_truth") = false, py::arg("walks") = 1, py::arg("robot_type") = -1,
+      "Plays a scenario on an rcssserver3d (tools/agent/agent_run.h) and returns naowalk agent --json's\n"
+      "summary dict (a list of them for walks > 1). Releases the GIL (a Python controller takes it per tick).");
 
   py::class_<envs::TaskSettings>(m, "TaskSettings")
       .def(py::init<>())

@@ -20,7 +20,7 @@ from . import _core
 from ._core import (AgentServo, ConfigError, ModelError, RobotModel, WalkParams, WorldConfig,  # noqa: F401
                     WorldState, __version__, controller_names, has_renderer)
 
-__all__ = ["World", "Env", "VectorEnv", "run_scenario", "load_robot", "load_world_config", "load_walk_params",
+__all__ = ["World", "Env", "VectorEnv", "run_scenario", "run_agent", "load_robot", "load_world_config", "load_walk_params",
            "load_scenario", "data_dir", "ConfigError", "ModelError", "AgentServo", "WorldState",
            "controller_names", "has_renderer"]
 
@@ -135,6 +135,31 @@ def run_scenario(scenario="forward", controller=None, params=None, robot=None, c
     model = load_robot(params.robot_type if robot is None else robot)
     world_config, scenario = _apply_noise(noise, load_world_config(config, timing), scenario)
     return _core.run_scenario(model, world_config, scenario, params, controller, seed, seconds)
+
+
+def run_agent(scenario="forward", controller=None, params=None, host="127.0.0.1", port=3100, seconds=-1.0, robot=None,
+              monitor_port=3200, trainer=True, settle_s=2.0, timeout_s=5.0, team="naowalk", unum=1,
+              require_ground_truth=False, walks=1):
+    """Plays a scenario on a real rcssserver3d, as `naowalk agent`, and returns its summary dict
+    (the keys of `naowalk agent --json`; a list of them, one per walk, for walks > 1).
+
+    controller, params, robot and seconds as in run_scenario: a named controller or an object with
+    tick(sensors, command); its targets go through the agent-side servo stage, as in the world.
+    trainer: place the robot through the monitor port (monitor_port) in play mode PlayOn; False
+    plays the player protocol alone (the beam) and refuses a scenario that leaves the own half.
+    walks: walks on one connection, each placed again by the trainer. Raises ValueError when no
+    server answers; a fault during a walk is the summary's status and error.
+    """
+    scenario = load_scenario(scenario)
+    if params is None:
+        params = scenario.params_path(_os.path.join(_DATA_DIR, "configs"))
+    params = load_walk_params(params)
+    if robot is not None and (isinstance(robot, bool) or not isinstance(robot, int) or not 0 <= robot <= 4):
+        raise ValueError("naowalk: run_agent: robot: expected a robot type 0-4 (the server's), got %r" % (robot,))
+    robot_type = params.robot_type if robot is None else robot
+    return _core.run_agent(load_robot(robot_type), _os.path.join(_DATA_DIR, "models", "nao_joint_map.csv"), scenario,
+                           params, controller, host, port, monitor_port, trainer, seconds, settle_s, timeout_s, team,
+                           unum, require_ground_truth, walks, robot_type)
 
 
 from .env import Env, VectorEnv, TASKS, RESIDUALS, SAGITTAL_LEG_JOINTS  # noqa: E402,F401
