@@ -205,34 +205,51 @@ TEST(AgentSession, RejectsAScenarioWithUnresolvedParamsSteps) {
   EXPECT_THROW(RunAgent(*robot.model, robot.joints, scenario, controller, options), std::invalid_argument);
 }
 
-// The trainer's session: no beam; PlayOn, the ball away and the robot at the start before the
-// settle; the exact beam pose of naowalk's world at the settle's end; 64 KiB of monitor state
-// per cycle read and dropped (38 MiB in all, far beyond any socket buffer).
+// The trainer's session: no beam; PlayOn, the ball away and the robot hanging 5 cm above
+// naowalk's beam pose before the settle, held there by a move in every settle cycle; then the
+// move to the beam pose itself (torso at naowalk's standing height) and two cycles for it to
+// show. 64 KiB of monitor state per cycle are read and dropped (38 MiB in all, far beyond any
+// socket buffer).
 TEST(AgentSession, WithTheTrainerTheRobotIsPlacedAtNaowalksBeamPose) {
   const Session s = Play("transcript_type0_gt.txt", Fault::kNone, 0, 9.0, 5.0, /*trainer=*/true);
   EXPECT_EQ(s.result.status, AgentStatus::kOk) << s.result.error;
   EXPECT_TRUE(s.report.problems.empty()) << Problems(s.report);
   for (const std::string& reply : s.report.replies) EXPECT_EQ(reply.find("(beam"), std::string::npos) << reply;
-  ASSERT_EQ(s.report.trainer_commands.size(), 2u);
+  ASSERT_EQ(s.report.trainer_commands.size(), 1u + 100 + 1);
   const testing::TrainerCommand& place = s.report.trainer_commands[0];
   EXPECT_EQ(place.before_reply, 3u);  // scene, init, the cycle that names the side, then this
   EXPECT_NE(place.command.find("(playMode PlayOn)"), std::string::npos) << place.command;
   EXPECT_NE(place.command.find("(ball (pos 14.00 9.00 0.0420)"), std::string::npos) << place.command;
-  EXPECT_NE(place.command.find("(agent (unum 1) (team Left) (move -10.0000 0.0000 0.4000 0.0000))"), std::string::npos)
-      << place.command;
-  // The settle's 100 cycles after that, then the move to the beam pose (torso at naowalk's
-  // standing height) and two cycles for it to show.
-  const testing::TrainerCommand& exact = s.report.trainer_commands[1];
+  struct Move {
+    double x = 0, y = 0, z = 0, deg = 1;
+  };
+  const auto read_move = [](const std::string& text) {
+    Move m;
+    const size_t at = text.find("(agent ");
+    EXPECT_EQ(
+        std::sscanf(text.c_str() + at, "(agent (unum 1) (team Left) (move %lf %lf %lf %lf))", &m.x, &m.y, &m.z, &m.deg),
+        4)
+        << text;
+    return m;
+  };
+  const Move hang = read_move(place.command);
+  for (size_t k = 1; k <= 100; ++k) {  // the settle's 100 cycles, each held in the air
+    EXPECT_EQ(s.report.trainer_commands[k].before_reply, 3u + k);
+    EXPECT_EQ(s.report.trainer_commands[k].command, s.report.trainer_commands[1].command);
+  }
+  const Move held = read_move(s.report.trainer_commands[1].command);
+  const testing::TrainerCommand& exact = s.report.trainer_commands[101];
   EXPECT_EQ(exact.before_reply, 3u + 1 + 100);
-  double x = 0, y = 0, z = 0, yaw = 1;
-  ASSERT_EQ(std::sscanf(exact.command.c_str(), "(agent (unum 1) (team Left) (move %lf %lf %lf %lf))", &x, &y, &z, &yaw),
-            4)
-      << exact.command;
-  EXPECT_DOUBLE_EQ(x, -10.0);
-  EXPECT_DOUBLE_EQ(y, 0.0);
-  EXPECT_GT(z, 0.30);
-  EXPECT_LT(z, 0.40);
-  EXPECT_DOUBLE_EQ(yaw, 0.0);
+  const Move beam = read_move(exact.command);
+  for (const Move& m : {hang, held, beam}) {
+    EXPECT_DOUBLE_EQ(m.x, -10.0);
+    EXPECT_DOUBLE_EQ(m.y, 0.0);
+    EXPECT_DOUBLE_EQ(m.deg, -90.0);  // the torso body faces its +y: heading 0
+  }
+  EXPECT_GT(beam.z, 0.30);
+  EXPECT_LT(beam.z, 0.40);
+  EXPECT_NEAR(hang.z - beam.z, 0.05, 1e-4);
+  EXPECT_EQ(held.z, hang.z);
   EXPECT_EQ(s.result.walk_ticks, 450);
 }
 
@@ -297,7 +314,7 @@ TEST(AgentSession, ManyWalksOnOneConnection) {
   }
   EXPECT_EQ(scenes, 1);
   EXPECT_EQ(inits, 1);
-  EXPECT_EQ(w.report.trainer_commands.size(), 6u);  // two per walk
+  EXPECT_EQ(w.report.trainer_commands.size(), 3u * (1 + 20 + 1));  // placing, settle, beam pose
   // Each later walk costs its placing cycle, the 20-cycle settle, 2 cycles to show the move and
   // its 50 walk cycles.
   EXPECT_EQ(w.results[1].messages_received - w.results[0].messages_received, 1 + 20 + 2 + 50);

@@ -160,11 +160,19 @@ bool IsFault(AgentStatus status) { return status != AgentStatus::kOk && status !
 
 namespace {
 
-constexpr double kBeamTorsoZM = 0.4;  // where a beam drops the torso (SimSpark's AgentRadius)
+constexpr double kHangM = 0.05;  // how far above its beam pose the trainer holds the robot while it settles
 // The fastest a torso moves in one cycle under physics: a walk is below 1.5 m/s, a fall's
 // torso below 3 m/s. A jump beyond this over the time between two poses is a relocation.
 constexpr double kMaxTorsoSpeedMps = 5.0;
 constexpr double kPoseResolutionM = 0.02;  // mypos has 2 decimals; a jump must exceed this too
+
+// A perception without its leading (time (now X)): the server's clock runs from its start, before
+// any agent connects, so two runs of one walk differ there alone.
+std::string_view WithoutServerClock(std::string_view message) {
+  if (message.rfind("(time ", 0) != 0) return message;
+  const size_t end = message.find("))");
+  return end == std::string_view::npos ? message : message.substr(end + 2);
+}
 
 // Where the ball waits during a walk: the field corner farthest from the walk's start, inside
 // the field, so that no walk of naowalk's scenarios (all within 10 m of their start) meets it.
@@ -290,21 +298,30 @@ class ServerBackend : public loop::Backend {
     return true;
   }
 
-  // The first placing: PlayOn, the ball out of the way, the robot upright at the start (as a
-  // beam puts it); without the trainer, the beam.
+  // The first placing: PlayOn, the ball out of the way, the robot hanging upright above the start
+  // with its joints at rest; without the trainer, the beam.
   bool Place(const sim::BeamPose& beam) {
     const double yaw_deg = beam.yaw_rad * 180.0 / M_PI;
     if (!options_.trainer) return Send(BeamMessage(beam.x_m, beam.y_m, yaw_deg), "the beam") && Receive();
+    // naowalk's beam pose: the torso where sim::BeamLinkPoses puts it (feet 0.5 mm up).
+    const int torso = model_.FindLink("torso");
+    beam_torso_ = sim::BeamLinkPoses(model_, beam)[static_cast<size_t>(torso < 0 ? 0 : torso)].translation();
+    heading_deg_ = yaw_deg;
     const Eigen::Vector2d ball = BallPlace(beam.x_m, beam.y_m);
     char ball_command[96];
     std::snprintf(ball_command, sizeof(ball_command), "(ball (pos %.2f %.2f 0.0420) (vel 0 0 0))", ball.x(), ball.y());
-    return SendTrainer(TrainerPlayOnMessage() + ball_command +
-                       TrainerMoveMessage(options_.unum, c_.side, beam.x_m, beam.y_m, kBeamTorsoZM, yaw_deg)) &&
-           HoldCycle(nullptr);
+    return SendTrainer(TrainerPlayOnMessage() + ball_command + HangMessage()) && HoldCycle(nullptr);
+  }
+  // The robot kept kHangM above naowalk's beam pose, at rest, by a trainer move every cycle.
+  std::string HangMessage() const {
+    return TrainerMoveMessage(options_.unum, c_.side, beam_torso_.x(), beam_torso_.y(), beam_torso_.z() + kHangM,
+                              heading_deg_);
   }
 
   // Settle: the servo stage ramps from the perceived joint angles to the initial pose, then
-  // holds it; with the trainer, its last cycle puts the robot at naowalk's beam pose exactly.
+  // holds it. With the trainer the robot hangs in the air meanwhile, so that it meets the ground
+  // the way naowalk's world beams it: after the settle, a move to the beam pose, the joints at
+  // the initial pose and every body at rest, whatever the walk before it did.
   bool Settle(const sim::BeamPose& beam, loop::ServoStage& servo) {
     const std::vector<double>& stand_pose = beam.joint_angle_rad;
     const Eigen::Isometry3d T_W_start =
@@ -320,18 +337,16 @@ class ServerBackend : public loop::Backend {
       const double a = std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(ramp_ticks));
       for (size_t i = 0; i < target.size(); ++i) target[i] = from[i] + a * (stand_pose[i] - from[i]);
       servo.Compute(sensors_.joint_angle_rad, target, velocity);
+      if (options_.trainer && !SendTrainer(HangMessage())) return false;
       if (!Send(c_.effectors.Write(velocity), "effectors") || !Receive()) return false;
       c_.conversion.Convert(c_.perception, 0.0, sensors_);
       estimate_->Observe(c_.perception, sensors_);
     }
     if (options_.trainer) {
-      // naowalk's beam pose: the torso where sim::BeamLinkPoses puts it. The move acts in the
-      // cycle of the next agent message and shows in the perception after the one answering it.
-      const int torso = model_.FindLink("torso");
-      const Eigen::Vector3d p =
-          sim::BeamLinkPoses(model_, beam)[static_cast<size_t>(torso < 0 ? 0 : torso)].translation();
-      if (!SendTrainer(TrainerMoveMessage(options_.unum, c_.side, p.x(), p.y(), p.z(), beam.yaw_rad * 180.0 / M_PI)))
-        return false;
+      // The move acts in the cycle of the next agent message (the server reads its agents,
+      // then its monitors) and shows in the perception after the one answering it.
+      const Eigen::Vector3d& p = beam_torso_;
+      if (!SendTrainer(TrainerMoveMessage(options_.unum, c_.side, p.x(), p.y(), p.z(), heading_deg_))) return false;
       for (int k = 0; k < 2; ++k) {
         servo.Compute(sensors_.joint_angle_rad, stand_pose, velocity);
         if (!HoldCycle(&velocity)) return false;
@@ -351,7 +366,7 @@ class ServerBackend : public loop::Backend {
     }
     // The walk: time runs from the first walk perception's server time.
     walking_ = true;
-    hash_ = common::Fnv1a64(c_.message, hash_);
+    hash_ = common::Fnv1a64(WithoutServerClock(c_.message), hash_);
     now_start_ = c_.perception.now_s;
     sensors_.time_s = 0.0;
     estimate_->BeginWalk();
@@ -425,7 +440,7 @@ class ServerBackend : public loop::Backend {
       result_.error = c_.trainer->peer() + ": the trainer's connection: " + c_.trainer->error();
       return false;
     }
-    if (walking_) hash_ = common::Fnv1a64(c_.message, hash_);
+    if (walking_) hash_ = common::Fnv1a64(WithoutServerClock(c_.message), hash_);
     if (!c_.parser.Parse(c_.message, c_.perception)) {
       failed_ = AgentStatus::kMalformed;
       result_.error = c_.link->peer() + ": message " + std::to_string(c_.messages_received - 1) +
@@ -450,6 +465,8 @@ class ServerBackend : public loop::Backend {
   const loop::ControllerTelemetry* telemetry_ = nullptr;
   const std::vector<double>* velocity_ = nullptr;
   Eigen::Vector3d last_pose_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d beam_torso_ = Eigen::Vector3d::Zero();  // naowalk's beam pose of the torso
+  double heading_deg_ = 0.0;
   double last_pose_now_ = 0.0;
   bool have_last_pose_ = false;
 };

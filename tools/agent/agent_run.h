@@ -88,7 +88,8 @@ bool IsFault(AgentStatus status);
 
 struct AgentResult {
   // As naowalk walk's: distance, deviation and heading from the start of the walk to its end
-  // or the fall. trajectory_hash hashes the bytes of every walk perception.
+  // or the fall. trajectory_hash hashes the bytes of every walk perception but its server clock
+  // (time (now X)), which runs from the server's start.
   loop::RunSummary summary;
   AgentStatus status = AgentStatus::kOk;
   std::string error;  // one line when IsFault(status)

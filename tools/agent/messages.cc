@@ -28,10 +28,11 @@ std::string BeamMessage(double x_m, double y_m, double yaw_deg) {
 
 std::string TrainerPlayOnMessage() { return "(playMode PlayOn)"; }
 
-std::string TrainerMoveMessage(int unum, const std::string& side, double x_m, double y_m, double z_m, double yaw_deg) {
+std::string TrainerMoveMessage(int unum, const std::string& side, double x_m, double y_m, double z_m,
+                               double heading_deg) {
   char text[160];
   std::snprintf(text, sizeof(text), "(agent (unum %d) (team %s) (move %.4f %.4f %.4f %.4f))", unum, side.c_str(), x_m,
-                y_m, z_m, yaw_deg);
+                y_m, z_m, heading_deg - 90.0);
   return text;
 }
 

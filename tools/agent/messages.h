@@ -22,9 +22,12 @@ std::string BeamMessage(double x_m, double y_m, double yaw_deg);
 // in the opponent half is put back 2.5 m).
 std::string TrainerPlayOnMessage();
 // "(agent (unum N) (team Left|Right) (move X Y Z DEG))": puts the torso at (X, Y, Z) upright with
-// heading DEG, the other bodies moved with it, every body at rest (SoccerBase::MoveAndRotateAgent,
-// as a beam does, in any play mode and anywhere on the field). Field frame, m and degrees.
-std::string TrainerMoveMessage(int unum, const std::string& side, double x_m, double y_m, double z_m, double yaw_deg);
+// heading `heading_deg`, the other bodies moved with it, every body at rest
+// (SoccerBase::MoveAndRotateAgent, as a beam does, in any play mode and anywhere on the field).
+// Field frame, m and degrees. DEG turns the torso body, which faces its own +y: DEG = heading - 90
+// (a beam adds the same -90 for the left team).
+std::string TrainerMoveMessage(int unum, const std::string& side, double x_m, double y_m, double z_m,
+                               double heading_deg);
 
 // An effector message per cycle into one reused buffer.
 class EffectorWriter {
