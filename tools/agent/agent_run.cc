@@ -543,25 +543,26 @@ common::Summary AgentReport(const AgentResult& result, const AgentOptions& optio
 std::string OwnHalfProblem(std::shared_ptr<const sim::RobotModel> model, const loop::Scenario& scenario,
                            loop::Controller& controller, double seconds) {
   constexpr double kMarginM = 0.1;
-  double max_x = scenario.start_x_m, at_s = 0.0;
+  double max_x = scenario.start_x_m, max_at_s = 0.0, first_x = 0.0, first_at_s = -1.0;
+  if (scenario.start_x_m > -kMarginM) first_x = scenario.start_x_m, first_at_s = 0.0;
   loop::RunOptions options;
   options.seed = 0;
   options.seconds = seconds;
   options.on_tick = [&](const loop::TickView& v) {
-    if (v.truth.T_WT.translation().x() > max_x) {
-      max_x = v.truth.T_WT.translation().x();
-      at_s = v.time_s;
-    }
+    const double x = v.truth.T_WT.translation().x();
+    if (x > -kMarginM && first_at_s < 0) first_x = x, first_at_s = v.time_s;
+    if (x > max_x) max_x = x, max_at_s = v.time_s;
   };
   loop::ClosedLoop closed_loop(std::move(model), sim::WorldConfig{});
   closed_loop.Run(scenario, controller, options);
-  if (max_x <= -kMarginM) return "";
-  char text[320];
+  if (first_at_s < 0) return "";
+  char text[400];
   std::snprintf(text, sizeof(text),
-                "scenario %s leaves the own half (naowalk's world puts the torso at x = %.2f m at t = %.2f s; the "
-                "start is x = %.2f m); in play mode BeforeKickOff the server moves a player in the other half "
-                "(x >= 0) back by 2.5 m. Run it with the trainer.",
-                scenario.name.c_str(), max_x, at_s, scenario.start_x_m);
+                "scenario %s leaves the own half: naowalk's world puts the torso at x = %.2f m at t = %.2f s, and "
+                "at x = %.2f m at t = %.2f s (within 0.1 m of the halfway line or past it); in play mode "
+                "BeforeKickOff the server moves a player in the other half (x >= 0) back by 2.5 m. Run it with the "
+                "trainer.",
+                scenario.name.c_str(), first_x, first_at_s, max_x, max_at_s);
   return text;
 }
 
