@@ -66,11 +66,6 @@ if(NAOWALK_BUILD_TESTS)
         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test_${case} ${case})
     set_tests_properties(${name} PROPERTIES TIMEOUT 600)
   endforeach()
-  # naowalk tune end to end with a 60-walk run: outputs, thread independence, resume, errors.
-  add_test(NAME naowalk_tune_cli_test
-    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tune_cli_test.sh $<TARGET_FILE:naowalk>
-      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test_tune)
-  set_tests_properties(naowalk_tune_cli_test PROPERTIES TIMEOUT 300)
 endif()
 
 # naowalk render from a walk log: video frame count and size, still frame, bad input, and the

@@ -34,15 +34,6 @@
 #endif
 
 namespace naowalk::cli {
-namespace {
-
-bool UnderMpiRun() {
-  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
-    if (const char* v = std::getenv(var); v && std::atoi(v) > 1) return true;
-  return false;
-}
-
-}  // namespace
 
 CommandLine OptimizeCommandLine() {
   CommandLine c("optimize", "--scenario NAME --out DIR [options]",

@@ -11,6 +11,9 @@
 #include "tools/loop/noise_file.h"
 #include "tools/loop/walk_params_file.h"
 #include "tools/optimize/walk_tune.h"
+#ifdef NAOWALK_HAVE_MPI
+#include "tools/optimize/mpi_batch_evaluator.h"
+#endif
 
 namespace naowalk::cli {
 
@@ -31,6 +34,7 @@ CommandLine TuneCommandLine() {
       .AddInteger("population", "P", "override the config's population", 2, 100000)
       .AddInteger("walks-per-candidate", "N", "override the config's evaluations_per_candidate", 1, 1000)
       .AddInteger("threads", "T", "evaluation threads, 0 = all cores (results do not depend on it)", 0, 1024)
+      .AddFlag("mpi", "split every batch of walks over MPI ranks, under mpirun (results do not depend on the ranks)")
       .AddInteger("seed", "S", "override the config's seed", 0, 1LL << 62)
       .AddInteger("selection-seeds", "K", "seeds of the pick, 3001.. (default 10)", 1, tuning::kMaxSeeds)
       .AddInteger("validation-seeds", "V", "fresh seeds of the validation, 1001.. (default 20)", 1, tuning::kMaxSeeds)
@@ -82,6 +86,11 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
   } catch (const std::runtime_error& e) {
     throw common::UsageError(std::string("naowalk tune: ") + e.what());
   }
+  const bool use_mpi = a.Flag("mpi") || UnderMpiRun();
+#ifndef NAOWALK_HAVE_MPI
+  // Every rank would otherwise run the whole tuning into the same directory.
+  if (use_mpi) a.Fail("mpi", "a naowalk built with -DNAOWALK_WITH_MPI=ON for --mpi or mpirun", "a build without MPI");
+#endif
   const int threads = a.Integer("threads", 0) > 0 ? static_cast<int>(a.Integer("threads", 0))
                                                   : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 
@@ -136,6 +145,24 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
   s.effective_yaml =
       "# effective configuration of this naowalk tune run (the search's: search/config.yaml)\n" + w.Finish();
 
+#ifdef NAOWALK_HAVE_MPI
+  // The session first, so that it finalises after every evaluator. Rank 0 tunes and writes every
+  // file; the others serve its two evaluators in turn (walk_tune.h: EvaluatorMaker).
+  std::unique_ptr<optimize::MpiSession> mpi_session;
+  if (use_mpi) {
+    mpi_session = std::make_unique<optimize::MpiSession>(&argc, &argv);
+    if (mpi_session->rank() != 0) {
+      for (const optimize::EvaluatorFactory& factory :
+           {tuning::MakeWalkEvaluatorFactory(s.problem), tuning::MakeSeedScoreFactory(s.problem)})
+        optimize::MpiBatchEvaluator(factory, threads).ServeUntilStopped();
+      return 0;
+    }
+    s.make_evaluator = [threads](optimize::EvaluatorFactory factory) -> std::unique_ptr<optimize::BatchEvaluator> {
+      return std::make_unique<optimize::MpiBatchEvaluator>(std::move(factory), threads);
+    };
+    if (s.progress) s.progress("[tune] MPI with " + std::to_string(mpi_session->size()) + " ranks");
+  }
+#endif
   const tuning::TuneResult r = tuning::Tune(s);
   common::Summary summary;
   summary.Add("scenario", scenario.name);

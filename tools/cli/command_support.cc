@@ -49,6 +49,12 @@ bool JsonToStdout(const CommandLine& a) { return a.Declares("json") && a.String(
 
 std::FILE* TextOutput(const CommandLine& a) { return JsonToStdout(a) ? stderr : stdout; }
 
+bool UnderMpiRun() {
+  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+    if (const char* v = std::getenv(var); v && std::atoi(v) > 1) return true;
+  return false;
+}
+
 void PrintSummary(const CommandLine& a, const common::Summary& summary) {
   if (!JsonToStdout(a)) std::fputs(summary.ToText().c_str(), stdout);
   if (auto json = a.Declares("json") ? a.OptionalString("json") : std::nullopt) WriteOutput(*json, summary.ToJson());

@@ -66,6 +66,9 @@ void WriteOutput(const std::string& path, const std::string& text);
 // else UsageError naming --option.
 void CheckOutputPath(const CommandLine& a, const std::string& option, const std::string& path);
 // CheckOutputPath for each of `options` the command declares and was given.
+// Run by mpirun with more than one rank (OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_SIZE).
+bool UnderMpiRun();
+
 void CheckOutputOptions(const CommandLine& a, std::initializer_list<const char*> options);
 // --json - : standard output is the JSON alone, so every other line goes to TextOutput().
 bool JsonToStdout(const CommandLine& a);

@@ -76,3 +76,17 @@ if(NAOWALK_BUILD_BENCHMARKS)
   add_executable(optimize_benchmark optimize_benchmark.cc)
   target_link_libraries(optimize_benchmark PRIVATE naowalk_optimize benchmark::benchmark naowalk_warnings)
 endif()
+
+# naowalk tune end to end with a 60-walk run: outputs, thread independence, resume, errors; with
+# MPI also mpirun -np 2 and 3 against the threads. Here, where MPI is known.
+if(NAOWALK_BUILD_TESTS AND TARGET naowalk)
+  set(_tune_mpiexec "")
+  if(NAOWALK_OPTIMIZE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+    set(_tune_mpiexec ${MPIEXEC_EXECUTABLE})
+  endif()
+  add_test(NAME naowalk_tune_cli_test
+    COMMAND ${CMAKE_COMMAND} -E env MPIEXEC=${_tune_mpiexec}
+      /bin/bash ${PROJECT_SOURCE_DIR}/tools/scripts/tune_cli_test.sh $<TARGET_FILE:naowalk>
+      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test_tune)
+  set_tests_properties(naowalk_tune_cli_test PROPERTIES TIMEOUT 300)
+endif()

@@ -48,8 +48,9 @@ int64_t ReservedWalks(const TuneSettings& s) {
   return static_cast<int64_t>(s.selection_seeds) * s.pick_candidates + s.validation_seeds;
 }
 
-// The pick's and validation's evaluator: metrics fell (0/1), progress rate, |deviation y| (m).
-optimize::EvaluatorFactory MakeScoreFactory(const WalkProblem& problem) {
+}  // namespace
+
+optimize::EvaluatorFactory MakeSeedScoreFactory(const WalkProblem& problem) {
   auto shared = std::make_shared<const WalkProblem>(problem);
   return [shared]() -> optimize::Evaluator {
     auto closed_loop = std::make_shared<loop::ClosedLoop>(shared->model, shared->world);
@@ -60,6 +61,13 @@ optimize::EvaluatorFactory MakeScoreFactory(const WalkProblem& problem) {
                                         {r->fell ? 1.0 : 0.0, r->progress_rate, std::abs(r->deviation_y_m)}};
     };
   };
+}
+
+namespace {
+
+std::unique_ptr<optimize::BatchEvaluator> MakeEvaluator(const TuneSettings& s, optimize::EvaluatorFactory factory) {
+  if (s.make_evaluator) return s.make_evaluator(std::move(factory));
+  return std::make_unique<optimize::ThreadPoolBatchEvaluator>(std::move(factory), s.threads);
 }
 
 // Each genome over `seeds` consecutive seeds from `first_seed`, as one batch.
@@ -237,8 +245,8 @@ TuneResult Tune(const TuneSettings& s) {
   optimize::RunResult search;
   double search_rate = 0.0;  // walks per second of this session's search
   {
-    optimize::ThreadPoolBatchEvaluator evaluator(MakeWalkEvaluatorFactory(s.problem), s.threads);
-    optimize::Optimizer optimizer(config, evaluator);
+    const std::unique_ptr<optimize::BatchEvaluator> evaluator = MakeEvaluator(s, MakeWalkEvaluatorFactory(s.problem));
+    optimize::Optimizer optimizer(config, *evaluator);
     optimize::RunOptions options;
     options.out_dir = search_dir;
     options.resume = s.resume;
@@ -298,7 +306,8 @@ TuneResult Tune(const TuneSettings& s) {
   std::reverse(picks.begin(), picks.end());
 
   TuneResult result;
-  optimize::ThreadPoolBatchEvaluator scorer(MakeScoreFactory(s.problem), s.threads);
+  const std::unique_ptr<optimize::BatchEvaluator> scorer_owner = MakeEvaluator(s, MakeSeedScoreFactory(s.problem));
+  optimize::BatchEvaluator& scorer = *scorer_owner;
   say(Printf("pick: %zu candidates x %d selection seeds (%llu..)", picks.size(), s.selection_seeds,
              static_cast<unsigned long long>(kFirstSelectionSeed)));
   std::vector<std::vector<double>> genomes;

@@ -28,9 +28,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "tools/optimize/batch_evaluator.h"
 #include "tools/optimize/optimizer_config.h"
 #include "tools/optimize/walk_tuning.h"
 #include "walk/walk_params.h"
@@ -60,6 +62,14 @@ optimize::OptimizerConfig DefaultTuneConfig(const std::string& configs_dir, cons
 // its bound; returns the count of clamped genes in *clamped.
 optimize::OptimizerConfig WithStart(optimize::OptimizerConfig config, const walk::WalkParams& start, int* clamped);
 
+// Makes the evaluator of one stage from its factory: Tune() makes exactly two, in this order, the
+// search's (MakeWalkEvaluatorFactory) and then the pick's and validation's (MakeSeedScoreFactory),
+// so that MPI ranks other than 0 can serve the same two in turn. Empty: a thread pool.
+using EvaluatorMaker = std::function<std::unique_ptr<optimize::BatchEvaluator>(optimize::EvaluatorFactory)>;
+
+// The pick's and validation's evaluator: metrics fell (0/1), progress rate, |deviation y| (m).
+optimize::EvaluatorFactory MakeSeedScoreFactory(const WalkProblem& problem);
+
 struct TuneSettings {
   WalkProblem problem;               // noise applied; base_params = the start parameters
   optimize::OptimizerConfig config;  // the search; its bounds are problem.gene_names
@@ -69,6 +79,7 @@ struct TuneSettings {
   int validation_seeds = 20;  // V in [1, kMaxSeeds]
   int pick_candidates = 8;    // at most this many generations' bests walk the selection seeds
   int threads = 1;            // evaluation threads; results do not depend on them
+  EvaluatorMaker make_evaluator;  // MPI: results do not depend on the ranks either
   std::string out_dir;
   bool resume = false;
   std::string command;  // the command line, for walk.yaml's header

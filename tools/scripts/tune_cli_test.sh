@@ -11,7 +11,8 @@
 # scenario, no budget, both budgets, a budget below one generation and a scenario without a
 # default config each fail with one line on stderr; SIGKILL during the search and --resume
 # give an uninterrupted run's files; map-right searches map/ga_left.yaml's bounds mirrored;
-# --budget-s runs; `naowalk walk --params walk.yaml` accepts the result.
+# --budget-s runs; `naowalk walk --params walk.yaml` accepts the result; with MPIEXEC set, mpirun
+# with 2 and 3 ranks (--mpi) gives the threaded run's files.
 set -u
 NAOWALK=$1
 SRC=$2
@@ -88,6 +89,18 @@ for f in walk.yaml report.json curve.csv search/history.csv; do
   if [ -f "t1/$f" ] && cmp -s <(strip t1 "$f") <(strip t2 "$f"); then pass "$f: threads 1 = threads 2"
   else fail "$f differs between --threads 1 and 2"; diff <(strip t1 "$f") <(strip t2 "$f") | head -5; fi
 done
+
+# MPI (when the test is given MPIEXEC): mpirun with 2 and 3 ranks gives the threads' files.
+if [ -n "${MPIEXEC:-}" ]; then
+  for ranks in 2 3; do
+    "$MPIEXEC" --oversubscribe --allow-run-as-root -np $ranks "$NAOWALK" tune "${TINY[@]}" --threads 1 --mpi \
+      --out mpi$ranks >mpi$ranks.out 2>mpi$ranks.err || { fail "mpirun -np $ranks"; cat mpi$ranks.err; }
+    for f in walk.yaml report.json curve.csv search/history.csv; do
+      if [ -f "mpi$ranks/$f" ] && cmp -s <(strip t1 "$f") <(strip mpi$ranks "$f"); then pass "$f: $ranks MPI ranks = threads"
+      else fail "$f differs between $ranks MPI ranks and threads"; diff <(strip t1 "$f") <(strip mpi$ranks "$f") | head -5; fi
+    done
+  done
+fi
 
 # --resume of the finished run: no more search, the same pick and validation.
 mkdir -p before && cp t1/walk.yaml t1/report.json t1/curve.csv t1/search/history.csv before/
