@@ -1,6 +1,10 @@
 // naowalk tune: search, robust pick and validation of a scenario's walk in one run
 // (tools/optimize/walk_tune.h), writing DIR/walk.yaml, report.json and curve.csv.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -16,6 +20,29 @@
 #endif
 
 namespace naowalk::cli {
+namespace {
+
+// DIR/curve.png by tools/scripts/plot.py tune (Debian's python3 with matplotlib); "" if drawn,
+// else why not. The run's figures do not depend on it.
+std::string DrawCurve(const std::string& dir) {
+  const std::string python = "/usr/bin/python3", script = DataPath("tools/scripts/plot.py");
+  if (!std::filesystem::exists(python) || !std::filesystem::exists(script)) return "no " + python + " or " + script;
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) return "fork failed";
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    execl(python.c_str(), python.c_str(), script.c_str(), "tune", dir.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  return "plot.py tune exited with " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+         " (python3-matplotlib missing?)";
+}
+
+}  // namespace
 
 CommandLine TuneCommandLine() {
   CommandLine c("tune", "--scenario NAME --out DIR (--budget-walks W | --budget-s S) [options]",
@@ -174,6 +201,8 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
   summary.Add("walks", static_cast<long long>(r.search_walks + r.pick_walks + r.validation_walks));
   summary.Add("wall_time_s", r.wall_time_s);
   summary.Add("out", s.out_dir);
+  const std::string plot_problem = DrawCurve(s.out_dir);
+  summary.Add("plot", plot_problem.empty() ? s.out_dir + "/curve.png" : "none: " + plot_problem);
   std::fputs(summary.ToText().c_str(), stdout);
   return 0;
 }

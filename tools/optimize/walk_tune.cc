@@ -376,6 +376,7 @@ TuneResult Tune(const TuneSettings& s) {
 
   common::Summary r;
   r.Add("scenario", name);
+  r.Add("robot_type", s.problem.base_params.robot_type);
   r.Add("speed_unit", unit);
   r.Add("validated_mean_speed_mps", v.mean_progress_rate);
   r.Add("validated_min_speed_mps", v.min_progress_rate);

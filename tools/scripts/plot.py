@@ -390,6 +390,50 @@ def plot_speed_map(args):
     save(fig, args.out)
 
 
+def plot_tune(args):
+    """A naowalk tune run: each pick candidate's selection speed and the best without a fall so far,
+    against walks and against wall time, and the validated figure of the chosen set."""
+    import json
+    curve = os.path.join(args.dir, "curve.csv")
+    log = Log(curve)
+    log.require("generation", "walks", "wall_s", "selection_mean_speed", "selection_falls", "best_selected_speed")
+    walks = log.numbers("walks")
+    wall = log.numbers("wall_s", empty_is_nan=True)  # empty: a generation of an older session
+    mean = log.numbers("selection_mean_speed")
+    falls = log.numbers("selection_falls")
+    best = log.numbers("best_selected_speed", empty_is_nan=True)  # empty: no candidate without a fall yet
+    report_path = os.path.join(args.dir, "report.json")
+    try:
+        with open(report_path) as f:
+            report = json.load(f)
+    except (OSError, ValueError) as e:
+        raise PlotError(f"{report_path}: expected a naowalk tune report, got {e}")
+    unit = report.get("speed_unit", "m/s")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    for ax, x, label, total in ((axes[0], walks, "walks [-]", report.get("walks")),
+                                (axes[1], wall, "wall time [s]", report.get("wall_time_s"))):
+        ok = [(a, m) for a, m, f in zip(x, mean, falls) if f == 0]
+        bad = [(a, m) for a, m, f in zip(x, mean, falls) if f > 0]
+        if ok:
+            ax.plot(*zip(*ok), "o", color="tab:blue", ms=5, label="pick candidate, no fall")
+        if bad:
+            ax.plot(*zip(*bad), "x", color="tab:red", ms=6, label="pick candidate that fell")
+        steps = [(a, b) for a, b in zip(x, best) if b == b]  # NaN: nothing without a fall yet
+        if steps:
+            ax.step(*zip(*steps), where="post", color="tab:green", lw=1.8, label="best selected so far")
+        if total is not None and "validated_mean_speed_mps" in report:
+            ax.plot([total], [report["validated_mean_speed_mps"]], "*", color="black", ms=12,
+                    label="validated: mean %.3f %s, %d/%d falls" % (report["validated_mean_speed_mps"], unit,
+                                                                     report["validation_falls"],
+                                                                     report["validation_seeds"]))
+        ax.set_xlabel(label)
+        ax.grid(True, alpha=0.3)
+    axes[0].set_ylabel(f"speed along the objective [{unit}]")
+    axes[0].legend(loc="lower right", fontsize=8)
+    fig.suptitle("naowalk tune %s (robot type %s)" % (report.get("scenario", "?"), report.get("robot_type", "?")))
+    save(fig, args.out or os.path.join(args.dir, "curve.png"))
+
+
 class Parser(argparse.ArgumentParser):
     def error(self, message):
         self.print_usage(sys.stderr)
@@ -426,6 +470,11 @@ def main(argv=None):
     speed_map.add_argument("csv", help="out/speed_map.csv")
     speed_map.add_argument("out", help="output PNG")
     speed_map.set_defaults(func=plot_speed_map)
+
+    tune = sub.add_parser("tune", help="speed against walks and wall time of a naowalk tune run")
+    tune.add_argument("dir", help="the run's directory (curve.csv, report.json)")
+    tune.add_argument("--out", help="output PNG (default DIR/curve.png)")
+    tune.set_defaults(func=plot_tune)
 
     args = parser.parse_args(argv)
     try:

@@ -73,6 +73,12 @@ assert rows[0].startswith("generation,walks,wall_s,"), rows[0]
 assert 1 <= len(rows) - 1 <= 2, rows
 EOF
 
+# The plot of speed against walks and wall time (drawn when Debian's python3 has matplotlib).
+if $PY -c "import matplotlib" 2>/dev/null; then
+  if [ -s t1/curve.png ] && grep -q "^plot: t1/curve.png" t1.out; then pass "curve.png drawn"
+  else fail "no t1/curve.png: $(grep '^plot:' t1.out)"; fi
+fi
+
 # The same outputs for 1 and 2 threads (wall times, throughput and thread count aside).
 strip() {
   [ -f "$1/$2" ] || { echo "missing: $1/$2"; return; }
