@@ -346,7 +346,13 @@ void ReplayServer::ReadTrainer(size_t before_reply) {
     p.fd = trainer_fd_;
   }
   std::string message;
-  while (poll(&p, 1, 0) > 0 && (p.revents & POLLIN) && ReadMessage(trainer_fd_, message)) {
+  while (poll(&p, 1, 0) > 0 && (p.revents & (POLLIN | POLLHUP))) {
+    if (!ReadMessage(trainer_fd_, message)) {  // closed: a probe; the trainer may come next
+      close(trainer_fd_);
+      trainer_fd_ = -1;
+      ReadTrainer(before_reply);
+      return;
+    }
     report_.trainer_commands.push_back({before_reply, message});
     for (const std::string& problem : CheckTrainerMessage(message))
       report_.problems.push_back("trainer message before reply " + std::to_string(before_reply) + ": " + problem);
@@ -380,16 +386,27 @@ ReplayReport ReplayServer::Finish() {
 }
 
 void ReplayServer::Serve() {
-  pollfd p{listen_fd_, POLLIN, 0};
-  if (poll(&p, 1, kSessionTimeoutMs) <= 0) return;
-  const int fd = accept(listen_fd_, nullptr, nullptr);
+  // The agent: the first connection that sends a message (a probe that only connects, as
+  // naowalk tune --server's check does, is let go).
+  int fd = -1;
+  std::string reply;
+  for (int attempt = 0; attempt < 4 && fd < 0; ++attempt) {
+    pollfd p{listen_fd_, POLLIN, 0};
+    if (poll(&p, 1, kSessionTimeoutMs) <= 0) return;
+    fd = accept(listen_fd_, nullptr, nullptr);
+    if (fd < 0) return;
+    const int one = 1;
+    setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
+    if (!ReadMessage(fd, reply)) {
+      close(fd);
+      fd = -1;
+    }
+  }
   if (fd < 0) return;
   report_.accepted = true;
-  const int one = 1;
-  setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
-  std::string reply;
   const std::string scene = "(scene rsg/agent/nao/nao_hetero.rsg " + std::to_string(robot_type_) + ")";
-  for (size_t next = 0; ReadMessage(fd, reply); ++next) {
+  bool first = true;
+  for (size_t next = 0; first || ReadMessage(fd, reply); ++next, first = false) {
     ReadTrainer(next);  // the commands sent before this reply
     report_.replies.push_back(reply);
     const std::string where = "reply " + std::to_string(next) + ": ";

@@ -5,13 +5,21 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "sim/strict_yaml.h"
+#include "tools/agent/agent_run.h"
+#include "tools/agent/server_link.h"
 #include "tools/cli/commands.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/summary.h"
+#include "tools/loop/closed_loop.h"
+#include "tools/loop/controller_registry.h"
 #include "tools/loop/noise_file.h"
 #include "tools/loop/walk_params_file.h"
 #include "tools/optimize/walk_tune.h"
@@ -42,6 +50,122 @@ std::string DrawCurve(const std::string& dir) {
          " (python3-matplotlib missing?)";
 }
 
+// The starts of --server's walks: the scenario's, then 2 cm and 2 degrees away from it.
+struct StartOffset {
+  double dx_m, dy_m, dyaw_rad;
+};
+constexpr StartOffset kServerStarts[] = {{0, 0, 0},     {0.02, 0, 0},     {-0.02, 0, 0},     {0, 0.02, 0},
+                                         {0, -0.02, 0}, {0, 0, 0.034907}, {0, 0, -0.034907}, {0.02, 0.02, 0}};
+constexpr int kMaxServerStarts = static_cast<int>(sizeof(kServerStarts) / sizeof(kServerStarts[0]));
+
+struct ServerCheck {
+  std::string host;
+  int port = 3100, monitor_port = 3200, starts = 5;
+};
+
+// HOST:PORT of --server.
+ServerCheck ParseServer(const CommandLine& a) {
+  ServerCheck c;
+  const std::string text = a.String("server", "");
+  const size_t colon = text.rfind(':');
+  char* end = nullptr;
+  const long port = colon == std::string::npos ? 0 : std::strtol(text.c_str() + colon + 1, &end, 10);
+  if (colon == std::string::npos || colon == 0 || end == text.c_str() + colon + 1 || *end != '\0' || port < 1 ||
+      port > 65535)
+    a.Fail("server", "HOST:PORT (an rcssserver3d's agent port, e.g. 127.0.0.1:3100)", common::QuoteInput(text));
+  c.host = text.substr(0, colon);
+  c.port = static_cast<int>(port);
+  c.monitor_port = static_cast<int>(a.Integer("monitor-port", 3200));
+  c.starts = static_cast<int>(a.Integer("server-starts", 5));
+  return c;
+}
+
+// The tuned set walked from each start in naowalk's world (SimSpark's defaults, no noise: a
+// server without beam noise) and on the server through the agent, one connection for all. Adds
+// "server" to report.json and writes server.csv; returns the summary lines, or throws
+// std::runtime_error after writing them if the server failed.
+void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const walk::WalkParams& params,
+                   const std::string& controller_name, common::Summary& summary) {
+  const loop::Scenario base = loop::ResolveParamsSteps(s.problem.scenario, params);
+  const std::string map_path = DataPath("models/nao_joint_map.csv");
+  agent::AgentOptions options;
+  options.host = c.host;
+  options.port = c.port;
+  options.monitor_port = c.monitor_port;
+  options.robot_type = params.robot_type;
+  options.seconds = s.problem.seconds;
+  agent::AgentSession session(*s.problem.model,
+                              agent::MapJoints(*s.problem.model, loop::LoadJointMap(map_path), map_path), options);
+  loop::ClosedLoop world(s.problem.model, sim::WorldConfig{});
+  std::string csv =
+      "start,dx_m,dy_m,dyaw_rad,naowalk_progress_rate,naowalk_fell,server_progress_rate,server_fell,"
+      "server_status,server_ground_truth\n";
+  std::string starts_json = "[";
+  double world_sum = 0, server_sum = 0;
+  int world_falls = 0, server_falls = 0, played = 0;
+  std::string error;
+  for (int k = 0; k < c.starts; ++k) {
+    loop::Scenario scenario = base;
+    scenario.start_x_m += kServerStarts[k].dx_m;
+    scenario.start_y_m += kServerStarts[k].dy_m;
+    scenario.start_yaw_rad += kServerStarts[k].dyaw_rad;
+    scenario.beam_noise_xy_m = scenario.beam_noise_yaw_rad = 0.0;
+    const std::unique_ptr<loop::Controller> controller =
+        loop::MakeController(controller_name, *s.problem.model, params);
+    loop::RunOptions run;
+    run.seed = 0;
+    run.seconds = s.problem.seconds;
+    const loop::RunSummary predicted = world.Run(scenario, *controller, run);
+    const agent::AgentResult on_server = session.Run(scenario, *controller);
+    world_sum += predicted.progress_rate;
+    world_falls += predicted.fell;
+    if (agent::IsFault(on_server.status)) {
+      error = on_server.error;
+      break;
+    }
+    ++played;
+    server_sum += on_server.summary.progress_rate;
+    server_falls += on_server.summary.fell;
+    const std::string gt = on_server.ground_truth_from_server ? "server" : "odometry";
+    csv += std::to_string(k) + "," + common::FormatDouble(kServerStarts[k].dx_m) + "," +
+           common::FormatDouble(kServerStarts[k].dy_m) + "," + common::FormatDouble(kServerStarts[k].dyaw_rad) + "," +
+           common::FormatDouble(predicted.progress_rate) + "," + (predicted.fell ? "true" : "false") + "," +
+           common::FormatDouble(on_server.summary.progress_rate) + "," + (on_server.summary.fell ? "true" : "false") +
+           "," + agent::ToString(on_server.status) + "," + gt + "\n";
+    starts_json += std::string(k ? ", " : "") +
+                   "{\"naowalk_progress_rate\": " + common::FormatDouble(predicted.progress_rate) +
+                   ", \"naowalk_fell\": " + (predicted.fell ? "true" : "false") +
+                   ", \"server_progress_rate\": " + common::FormatDouble(on_server.summary.progress_rate) +
+                   ", \"server_fell\": " + (on_server.summary.fell ? "true" : "false") +
+                   ", \"server_ground_truth\": \"" + gt + "\"}";
+  }
+  common::WriteFileAtomically(s.out_dir + "/server.csv", csv);
+  common::Summary server;
+  server.Add("server", c.host + ":" + std::to_string(c.port));
+  server.Add("starts", played);
+  if (played > 0) {
+    server.Add("naowalk_mean_speed_mps", world_sum / played);
+    server.Add("naowalk_falls", world_falls);
+    server.Add("server_mean_speed_mps", server_sum / played);
+    server.Add("server_falls", server_falls);
+  }
+  if (!error.empty()) server.Add("error", error);
+  server.AddRaw("walks", starts_json + "]");
+  // report.json gains the "server" object.
+  const std::string report_path = s.out_dir + "/report.json";
+  std::string report = common::ReadFile(report_path);
+  const size_t close = report.rfind('}');
+  report = report.substr(0, close) + ", \"server\": " + server.ToJson() + "}\n";
+  common::WriteFileAtomically(report_path, report);
+  if (played > 0) {
+    summary.Add("server_mean_speed_mps", server_sum / played);
+    summary.Add("server_falls", server_falls);
+    summary.Add("server_starts", played);
+    summary.Add("naowalk_mean_speed_mps_same_starts", world_sum / played);
+  }
+  if (!error.empty()) throw std::runtime_error("--server: " + error + " (the tuned walk is in " + s.out_dir + ")");
+}
+
 }  // namespace
 
 CommandLine TuneCommandLine() {
@@ -62,6 +186,14 @@ CommandLine TuneCommandLine() {
       .AddInteger("walks-per-candidate", "N", "override the config's evaluations_per_candidate", 1, 1000)
       .AddInteger("threads", "T", "evaluation threads, 0 = all cores (results do not depend on it)", 0, 1024)
       .AddFlag("mpi", "split every batch of walks over MPI ranks, under mpirun (results do not depend on the ranks)")
+      .AddText("server", "HOST:PORT",
+               "also walk the tuned set on an rcssserver3d through the agent, from several starts (report.json's "
+               "server, server.csv)")
+      .AddInteger("monitor-port", "P", "the server's monitor port for the trainer (default 3200)", 1, 65535)
+      .AddInteger("server-starts", "N",
+                  "starts walked on the server: the scenario's and 2 cm / 2 deg off it "
+                  "(default 5)",
+                  1, kMaxServerStarts)
       .AddInteger("seed", "S", "override the config's seed", 0, 1LL << 62)
       .AddInteger("selection-seeds", "K", "seeds of the pick, 3001.. (default 10)", 1, tuning::kMaxSeeds)
       .AddInteger("validation-seeds", "V", "fresh seeds of the validation, 1001.. (default 20)", 1, tuning::kMaxSeeds)
@@ -150,6 +282,17 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
     throw common::UsageError(std::string("naowalk tune: ") + e.what());
   }
 
+  std::optional<ServerCheck> server;
+  if (a.Has("server")) {
+    server = ParseServer(a);
+    try {  // before hours of tuning: is anybody there?
+      agent::ServerLink probe(server->host, server->port, 5000, 1024);
+      agent::ServerLink trainer(server->host, server->monitor_port, 5000, 1024, "monitors (the trainer)");
+    } catch (const agent::AgentError& e) {
+      throw std::runtime_error(std::string("--server: ") + e.what());
+    }
+  }
+
   sim::YamlWriter w;
   w.Key("scenario", scenario.name)
       .Key("seconds", s.problem.seconds)
@@ -201,6 +344,7 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
   summary.Add("walks", static_cast<long long>(r.search_walks + r.pick_walks + r.validation_walks));
   summary.Add("wall_time_s", r.wall_time_s);
   summary.Add("out", s.out_dir);
+  if (server) CheckOnServer(*server, s, r.params, s.problem.controller, summary);
   const std::string plot_problem = DrawCurve(s.out_dir);
   summary.Add("plot", plot_problem.empty() ? s.out_dir + "/curve.png" : "none: " + plot_problem);
   std::fputs(summary.ToText().c_str(), stdout);

@@ -85,7 +85,7 @@ if(NAOWALK_BUILD_TESTS AND TARGET naowalk)
     set(_tune_mpiexec ${MPIEXEC_EXECUTABLE})
   endif()
   add_test(NAME naowalk_tune_cli_test
-    COMMAND ${CMAKE_COMMAND} -E env MPIEXEC=${_tune_mpiexec}
+    COMMAND ${CMAKE_COMMAND} -E env MPIEXEC=${_tune_mpiexec} REPLAY_SERVER=$<TARGET_FILE:agent_replay_server>
       /bin/bash ${PROJECT_SOURCE_DIR}/tools/scripts/tune_cli_test.sh $<TARGET_FILE:naowalk>
       ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test_tune)
   set_tests_properties(naowalk_tune_cli_test PROPERTIES TIMEOUT 300)

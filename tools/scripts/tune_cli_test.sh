@@ -12,7 +12,8 @@
 # default config each fail with one line on stderr; SIGKILL during the search and --resume
 # give an uninterrupted run's files; map-right searches map/ga_left.yaml's bounds mirrored;
 # --budget-s runs; `naowalk walk --params walk.yaml` accepts the result; with MPIEXEC set, mpirun
-# with 2 and 3 ranks (--mpi) gives the threaded run's files.
+# with 2 and 3 ranks (--mpi) gives the threaded run's files; with REPLAY_SERVER set, --server walks
+# the tuned set through the agent on the loopback replay server.
 set -u
 NAOWALK=$1
 SRC=$2
@@ -106,6 +107,37 @@ if [ -n "${MPIEXEC:-}" ]; then
       else fail "$f differs between $ranks MPI ranks and threads"; diff <(strip t1 "$f") <(strip mpi$ranks "$f") | head -5; fi
     done
   done
+fi
+
+# --server against the loopback replay server (given REPLAY_SERVER): the tuned set walked from
+# 2 starts through the agent, report.json's server and server.csv; a bad or absent server fails
+# before any tuning.
+if [ -n "${REPLAY_SERVER:-}" ]; then
+  "$REPLAY_SERVER" transcript_type0_gt.txt 0 none 0 trainer >replay.port 2>replay.err &
+  replay=$!
+  for _ in $(seq 100); do grep -q monitor replay.port 2>/dev/null && break; sleep 0.05; done
+  port=$(awk '{print $2}' replay.port); monitor=$(awk '{print $4}' replay.port)
+  "$NAOWALK" tune "${TINY[@]}" --threads 2 --out srv --server 127.0.0.1:$port --monitor-port $monitor \
+    --server-starts 2 >srv.out 2>srv.err || { fail "--server run"; cat srv.err; }
+  wait $replay && pass "--server: every reply and trainer command valid" || { fail "--server: replay"; cat replay.err; }
+  $PY - srv <<'EOF3' && pass "--server: report.json server and server.csv" || fail "--server report"
+import json, sys
+d = sys.argv[1]
+s = json.load(open(f"{d}/report.json"))["server"]
+assert s["starts"] == 2 and len(s["walks"]) == 2 and "server_mean_speed_mps" in s and s["server_falls"] == 0, s
+assert all(w["server_ground_truth"] == "server" for w in s["walks"]), s
+rows = open(f"{d}/server.csv").read().splitlines()
+assert len(rows) == 3 and rows[0].startswith("start,dx_m,dy_m,dyaw_rad,naowalk_progress_rate"), rows
+assert "server_mean_speed_mps: " in open(f"{d}.out").read()
+EOF3
+  for f in walk.yaml curve.csv search/history.csv; do
+    cmp -s <(strip t2 "$f") <(strip srv "$f") && pass "--server: $f as without it" || fail "--server changed $f"
+  done
+  expect_error bad_server 2 "--server: expected HOST:PORT" "${TINY[@]}" --out bad_server --server nocolon
+  expect_error absent_server 1 "--server: 127.0.0.1:1: expected an rcssserver3d accepting agents" "${TINY[@]}" \
+    --out absent_server --server 127.0.0.1:1
+  [ ! -e absent_server/report.json ] && [ ! -e absent_server/search ] && pass "absent server: nothing tuned" ||
+    fail "absent server: tuned anyway"
 fi
 
 # --resume of the finished run: no more search, the same pick and validation.
