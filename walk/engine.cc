@@ -128,6 +128,7 @@ void WalkEngine::Reset() {
   heading_target_ = 0.0;
   zmp_meas_.setZero();
   for (int i = 0; i < 2; ++i) x_i_[i].setZero();
+  cp_error_.setZero();
 
   const Reference ref = ComputeReference();
   prev_model_ = DiscretizeZoh(MakeLipm(model_, ref.z_c_m, ref.zddot_c_mps2), kTickS);
@@ -254,6 +255,7 @@ void WalkEngine::StartStep(bool first_step, const WalkCommand& command) {
   }
   const Foot swing = Other(support_);
   next_foothold_ = planner_.Plan(support_, feet_W_[FootIndex(support_)], step);
+  if (params_.footstep_cp_gain > 0.0 && !first_step && !closing_step_) MoveFootholdByCapturePoint();
   swing_ = SwingTrajectory{feet_W_[FootIndex(swing)], next_foothold_.pose_W, params_.z_swing_m, params_.t_ss_s};
   zmp_f_i_ = Position(feet_W_[FootIndex(support_)]);
   zmp_f_next_ = Position(next_foothold_.pose_W);
@@ -264,6 +266,23 @@ void WalkEngine::StartStep(bool first_step, const WalkCommand& command) {
   }
   ++step_count_;
   step_x_scale_ = params_.max_step_x_m > 0.0 ? std::clamp(step_applied_.x() / params_.max_step_x_m, -1.0, 1.0) : 0.0;
+}
+
+// The foothold moved along the capture-point error, per axis at most max_footstep_cp_m, and
+// never closer to the support foot sideways than the smallest foot separation (feet never cross).
+void WalkEngine::MoveFootholdByCapturePoint() {
+  const double limit = params_.max_footstep_cp_m;
+  const Eigen::Vector2d move = (params_.footstep_cp_gain * cp_error_).cwiseMax(-limit).cwiseMin(limit);
+  const Pose2d& support = feet_W_[FootIndex(support_)];
+  Pose2d& foothold = next_foothold_.pose_W;
+  const double c = std::cos(support.yaw_rad), s = std::sin(support.yaw_rad);
+  // The moved foothold in the support foot's frame: its lateral side keeps the separation.
+  double fx = c * (foothold.x_m + move.x() - support.x_m) + s * (foothold.y_m + move.y() - support.y_m);
+  double fy = -s * (foothold.x_m + move.x() - support.x_m) + c * (foothold.y_m + move.y() - support.y_m);
+  const double side = support_ == Foot::kLeft ? -1.0 : 1.0;  // the swing foot's side
+  fy = side * std::clamp(side * fy, params_.min_foot_separation_m, params_.max_foot_separation_m);
+  foothold.x_m = support.x_m + c * fx - s * fy;
+  foothold.y_m = support.y_m + s * fx + c * fy;
 }
 
 Eigen::Vector2d WalkEngine::MeasuredPelvis(const EngineInput& in) const {
@@ -384,6 +403,7 @@ EngineOutput WalkEngine::Tick(const EngineInput& in) {
   for (int i = 0; i < 2; ++i) {
     kf_[i].Update(Eigen::Vector2d(pelvis[i], lean_meas[i]));
     const Eigen::Vector4d e = kf_[i].x() - prev_x_des_[i];
+    cp_error_[i] = e[0] + e[1] / omega_plan_;
     if (params_.feedback_gain > 0.0) {
       x_i_[i] += kTickS * MeasurementC() * e;
       x_i_[i][0] = std::clamp(x_i_[i][0], -kIntegratorLimitX, kIntegratorLimitX);

@@ -98,6 +98,7 @@ class WalkEngine {
   };
 
   void StartStep(bool first_step, const WalkCommand& command);
+  void MoveFootholdByCapturePoint();
   Reference ComputeReference() const;
   Eigen::Vector2d MeasuredPelvis(const EngineInput& input) const;
   JointVector SolvePose(const std::array<Eigen::Vector4d, 2>& x_cmd, const Reference& ref, bool* clamped) const;
@@ -120,6 +121,7 @@ class WalkEngine {
   std::array<Eigen::Vector4d, 2> x_cmd_;
   std::array<Eigen::Vector4d, 2> prev_x_des_;
   std::array<Eigen::Vector2d, 2> prev_u_ref_;
+  Eigen::Vector2d cp_error_ = Eigen::Vector2d::Zero();  // estimated minus reference capture point, W (m)
   LipmDiscrete prev_model_;
   std::array<geometry::Pose2d, 2> feet_W_;  // planned sole pose of each foot on the ground
   Foot support_ = Foot::kRight;

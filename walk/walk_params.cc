@@ -55,6 +55,8 @@ std::vector<ParamField> MakeFields() {
     {"max_zmp_correction_m", &P::max_zmp_correction_m, nullptr, 0.0, 0.1, "m", "largest LQR ZMP correction", false},
     {"tilt_filter_tau_s", &P::tilt_filter_tau_s, nullptr, 0.02, 5.0, "s", "tilt complementary filter time constant", false},
     {"heading_gain", &P::heading_gain, nullptr, 0.0, 1.0, "1", "share of the heading error turned back per step", false},
+    {"footstep_cp_gain", &P::footstep_cp_gain, nullptr, 0.0, 2.0, "1", "foothold move per capture-point error", false},
+    {"max_footstep_cp_m", &P::max_footstep_cp_m, nullptr, 0.0, 0.1, "m", "largest capture-point foothold move", false},
     {"servo_kp_per_s", &P::servo_kp_per_s, nullptr, 0.0, 50.0, "1/s", "agent-side servo gain", false},
     {"servo_latency_compensation", nullptr, nullptr, 0.0, 1.0, "", "servo predicts the angle when the command acts", false,
      &P::servo_latency_compensation},

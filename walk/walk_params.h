@@ -106,6 +106,13 @@ struct WalkParams {
   // the commanded turns summed) that each step turns back; 0 = the paper's open-loop heading.
   // [0, 1]
   double heading_gain = 0.0;
+  // Capture-point footsteps, not in the paper (0 = the paper's engine): at each step's start the
+  // swing foot's foothold moves by this gain times the capture-point error, the Kalman
+  // estimate's (x + xdot / omega) minus the reference's, in x and y, so a push or a stumble is
+  // caught by where the foot lands and not by the ZMP inside the foot alone. [0, 2]
+  double footstep_cp_gain = 0.0;
+  // Largest such move of a foothold per axis (m). [0, 0.1]
+  double max_footstep_cp_m = 0.04;
 
   // --- Agent-side joint servo (loop::ServoStage): joint targets to the velocities sent ---
   // Servo gain (1/s): velocity = kp (target - angle). 1/step = 50 would close an error in one
