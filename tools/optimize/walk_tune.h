@@ -75,10 +75,10 @@ struct TuneSettings {
   optimize::OptimizerConfig config;  // the search; its bounds are problem.gene_names
   int64_t budget_walks = 0;          // exactly one of budget_walks and budget_s is > 0
   double budget_s = 0.0;
-  int selection_seeds = 10;   // K in [1, kMaxSeeds]
-  int validation_seeds = 20;  // V in [1, kMaxSeeds]
-  int pick_candidates = 8;    // at most this many generations' bests walk the selection seeds
-  int threads = 1;            // evaluation threads; results do not depend on them
+  int selection_seeds = 10;       // K in [1, kMaxSeeds]
+  int validation_seeds = 20;      // V in [1, kMaxSeeds]
+  int pick_candidates = 8;        // at most this many generations' bests walk the selection seeds
+  int threads = 1;                // evaluation threads; results do not depend on them
   EvaluatorMaker make_evaluator;  // MPI: results do not depend on the ranks either
   std::string out_dir;
   bool resume = false;
