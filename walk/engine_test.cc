@@ -125,7 +125,7 @@ TEST(WalkEngine, RejectsBadParams) {
     WalkEngine engine(p, LegGeometry::ForRobotType(0));
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "walk params: t_ss_s: expected a number in [0.1, 1] s, got 0.02");
+    EXPECT_STREQ(e.what(), "walk params: t_ss_s: expected a number in [0.04, 1] s, got 0.02");
   }
   EXPECT_THROW(WalkEngine(WalkParams{}, LegGeometry::ForRobotType(2)), std::invalid_argument);
 }

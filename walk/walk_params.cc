@@ -14,11 +14,19 @@ using P = WalkParams;
 std::vector<ParamField> MakeFields() {
   // clang-format off
   return {
-    {"step_x_m", &P::step_x_m, nullptr, -0.08, 0.12, "m", "forward step per step", true},
+    // Steps: the straight leg's reach. At the shipped torso heights (type 0, z0_torso_m 0.35:
+    // hip pitch 0.185 m above the ankle pitch, 0.22 m of thigh and shank) a foot reaches
+    // 0.12 m ahead of or behind the hip, so a step (feet +-step/2 about the pelvis) up to
+    // 0.24 m; beyond it the leg IK clamps. Longer legs (types 1, 3) and lower torsos reach more.
+    {"step_x_m", &P::step_x_m, nullptr, -0.25, 0.25, "m", "forward step per step", true},
     {"step_y_m", &P::step_y_m, nullptr, -0.08, 0.08, "m", "sideways step per step, + left", true},
     {"step_theta_rad", &P::step_theta_rad, nullptr, -0.6, 0.6, "rad", "turn per step, + left", true},
-    {"z_swing_m", &P::z_swing_m, nullptr, 0.0, 0.06, "m", "swing apex height", true},
-    {"t_ss_s", &P::t_ss_s, nullptr, 0.1, 1.0, "s", "single-support duration", true},
+    // The knee's flexion: fully bent (130 deg) it leaves 0.095 m from hip to ankle, so at
+    // z0_torso_m 0.35 a foot lifts at most 0.09 m; the IK clamps beyond.
+    {"z_swing_m", &P::z_swing_m, nullptr, 0.0, 0.1, "m", "swing apex height", true},
+    // Two 0.02 s control ticks: one that lifts the foot and one that sets it down (the phase
+    // machine advances per tick; what stops shorter useful swings is measured in the README).
+    {"t_ss_s", &P::t_ss_s, nullptr, 0.04, 1.0, "s", "single-support duration", true},
     {"ti_to_rad", &P::ti_to_rad, nullptr, -0.2, 0.35, "rad", "constant torso inclination", true},
     {"a_z_m", &P::a_z_m, nullptr, 0.0, 0.02, "m", "COM height oscillation amplitude", true},
     {"a_to_rad", &P::a_to_rad, nullptr, 0.0, 0.15, "rad", "torso pitch oscillation amplitude", true},
@@ -28,8 +36,8 @@ std::vector<ParamField> MakeFields() {
     {"arm_swing_rad", &P::arm_swing_rad, nullptr, 0.0, 0.8, "rad", "arm swing amplitude", false},
     {"t_init_s", &P::t_init_s, nullptr, 0.02, 2.0, "s", "Initialize phase duration", false},
     {"init_com_shift", &P::init_com_shift, nullptr, 0.0, 1.0, "1", "Initialize COM shift fraction", false},
-    {"max_step_x_m", &P::max_step_x_m, nullptr, 0.0, 0.15, "m", "largest forward step", false},
-    {"min_step_x_m", &P::min_step_x_m, nullptr, -0.1, 0.0, "m", "largest backward step", false},
+    {"max_step_x_m", &P::max_step_x_m, nullptr, 0.0, 0.25, "m", "largest forward step", false},
+    {"min_step_x_m", &P::min_step_x_m, nullptr, -0.25, 0.0, "m", "largest backward step", false},
     {"max_step_y_m", &P::max_step_y_m, nullptr, 0.0, 0.1, "m", "largest sideways step", false},
     {"max_step_theta_rad", &P::max_step_theta_rad, nullptr, 0.0, 0.8, "rad", "largest turn per step", false},
     {"min_foot_separation_m", &P::min_foot_separation_m, nullptr, 0.08, 0.15, "m", "smallest sole distance", false},
@@ -57,7 +65,10 @@ std::vector<ParamField> MakeFields() {
     {"heading_gain", &P::heading_gain, nullptr, 0.0, 1.0, "1", "share of the heading error turned back per step", false},
     {"footstep_cp_gain", &P::footstep_cp_gain, nullptr, 0.0, 2.0, "1", "foothold move per capture-point error", false},
     {"max_footstep_cp_m", &P::max_footstep_cp_m, nullptr, 0.0, 0.1, "m", "largest capture-point foothold move", false},
-    {"servo_kp_per_s", &P::servo_kp_per_s, nullptr, 0.0, 50.0, "1/s", "agent-side servo gain", false},
+    // The servo loop's stability: with latency compensation each cycle leaves (1 - kp 0.02) of
+    // the error (no error at 50 /s, growing from 100 /s); without it, the one-cycle-late loop
+    // oscillates from 50 /s on (checked in Validate).
+    {"servo_kp_per_s", &P::servo_kp_per_s, nullptr, 0.0, 99.0, "1/s", "agent-side servo gain", false},
     {"servo_latency_compensation", nullptr, nullptr, 0.0, 1.0, "", "servo predicts the angle when the command acts", false,
      &P::servo_latency_compensation},
     {"robot_type", nullptr, &P::robot_type, 0.0, 4.0, "", "SimSpark robot type", false},
@@ -118,6 +129,13 @@ void WalkParams::Validate() const {
         "max_foot_separation_m] = [" +
         Format(min_foot_separation_m) + ", " + Format(max_foot_separation_m) + "] m, got " + Format(foot_separation_m));
   }
+  // Without the prediction, a command acts one cycle late: e' = e - kp dt e_(k-1) oscillates
+  // unboundedly from kp dt = 1 (50 /s) on.
+  if (!servo_latency_compensation && servo_kp_per_s >= 50.0)
+    throw std::invalid_argument(
+        "walk params: servo_kp_per_s: expected below 50 /s without servo_latency_compensation "
+        "(the one-cycle-late servo loop is unstable from there), got " +
+        Format(servo_kp_per_s));
   // Leave the knee at least 1 cm short of straight at the top of the height oscillation.
   const double straight = LegGeometry::ForRobotType(robot_type).StandingHeight();
   if (z0_torso_m + a_z_m > straight - 0.01) {

@@ -11,15 +11,18 @@ namespace naowalk::walk {
 
 struct WalkParams {
   // --- The paper's eight GA parameters (names fixed) ---
-  // Forward step per step (m); raising it speeds the walk up. [-0.08, 0.12]
+  // Forward step per step (m); raising it speeds the walk up. [-0.25, 0.25]: the
+  // straight leg's reach (walk_params.cc)
   double step_x_m = 0.04;
   // Sideways step per step (m), positive left; led by the foot on that side. [-0.08, 0.08]
   double step_y_m = 0.0;
   // Turn per step (rad), positive left (counter-clockwise). [-0.6, 0.6]
   double step_theta_rad = 0.0;
-  // Swing-foot apex height above the ground (m); higher clears bumps but costs time. [0, 0.06]
+  // Swing-foot apex height above the ground (m); higher clears bumps but costs time. [0, 0.1]:
+  // the bent knee's reach
   double z_swing_m = 0.02;
-  // Single-support duration T_ss (s); shorter = faster cadence, less time to balance. [0.1, 1]
+  // Single-support duration T_ss (s); shorter = faster cadence, less time to balance. [0.04, 1]:
+  // two control ticks
   double t_ss_s = 0.25;
   // Constant torso inclination TI_to (rad, positive leans forward). [-0.2, 0.35]
   double ti_to_rad = 0.05;
@@ -44,9 +47,9 @@ struct WalkParams {
   double init_com_shift = 0.2;
 
   // --- Footstep limits and ramp ---
-  // Largest forward step (m). [0, 0.15]
+  // Largest forward step (m). [0, 0.25]
   double max_step_x_m = 0.10;
-  // Largest backward step (m, negative). [-0.1, 0]
+  // Largest backward step (m, negative). [-0.25, 0]
   double min_step_x_m = -0.05;
   // Largest sideways step magnitude (m). [0, 0.1]
   double max_step_y_m = 0.05;
@@ -115,9 +118,10 @@ struct WalkParams {
   double max_footstep_cp_m = 0.04;
 
   // --- Agent-side joint servo (loop::ServoStage): joint targets to the velocities sent ---
-  // Servo gain (1/s): velocity = kp (target - angle). 1/step = 50 would close an error in one
-  // cycle if commands acted at once; SimSpark acts on them one cycle late, so high gains
-  // without compensation oscillate. [0, 50]
+  // Servo gain (1/s): velocity = kp (target - angle). With latency compensation each cycle
+  // leaves (1 - kp 0.02) of the error: none at 50, an error that grows from 100. SimSpark acts
+  // on commands one cycle late, so without compensation the loop is unstable from 50. [0, 99],
+  // below 50 without compensation
   double servo_kp_per_s = 40.0;
   // Predict the angle at the moment the command acts (perceived angle + velocity in flight x
   // step) instead of using the perceived angle: removes most of SimSpark's latency. [true/false]
@@ -127,7 +131,7 @@ struct WalkParams {
   int robot_type = 0;
 
   // Throws std::invalid_argument naming the first field out of range, e.g.
-  // "walk params: t_ss_s: expected a number in [0.1, 1] s, got 0.02". Also checks that the
+  // "walk params: t_ss_s: expected a number in [0.04, 1] s, got 0.02". Also checks that the
   // walking height is reachable for the robot type.
   void Validate() const;
 };

@@ -19,8 +19,14 @@ TEST(WalkParams, OutOfRangeMessageNamesFieldRangeAndValue) {
     p.Validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "walk params: t_ss_s: expected a number in [0.1, 1] s, got 0.02");
+    EXPECT_STREQ(e.what(), "walk params: t_ss_s: expected a number in [0.04, 1] s, got 0.02");
   }
+  WalkParams late;  // a gain the one-cycle-late servo cannot hold without the prediction
+  late.servo_latency_compensation = false;
+  late.servo_kp_per_s = 60.0;
+  EXPECT_THROW(late.Validate(), std::invalid_argument);
+  late.servo_latency_compensation = true;
+  EXPECT_NO_THROW(late.Validate());
   WalkParams tall;
   tall.z0_torso_m = 0.40;  // inside its own range but a straight leg for type 0
   EXPECT_THROW(tall.Validate(), std::invalid_argument);
