@@ -89,6 +89,38 @@ TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
   }
 }
 
+// The forward walks tuned for the other robot types (naowalk tune; README "Tuning a walk": 20
+// fresh seeds each, no fall, at least 0.805 m/s): no fall without noise and on three noise
+// seeds, above a floor below the validated mean.
+TEST(ScenarioTest, EachRobotTypesForwardWalkIsFastAndStable) {
+  const struct {
+    int robot_type;
+    double floor_mps;  // the validated mean less 0.05
+  } sets[] = {{1, 0.77}};
+  for (const auto& set : sets) {
+    SCOPED_TRACE(set.robot_type);
+    LoadedScenario r = Load("forward");
+    r.params = LoadWalkParams(kConfigs + "/walk_forward_type" + std::to_string(set.robot_type) + ".yaml");
+    ASSERT_EQ(r.params.robot_type, set.robot_type);
+    const auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(
+        std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" + std::to_string(set.robot_type) + ".urdf"));
+    PaperWalkController controller(*model, r.params);
+    ClosedLoop quiet(model, sim::WorldConfig{});
+    const RunSummary s = quiet.Run(ResolveParamsSteps(r.scenario, r.params), controller, RunOptions{});
+    EXPECT_FALSE(s.fell);
+    EXPECT_GT(s.mean_speed_x_mps, set.floor_mps);
+    ClosedLoop noisy(model, NoisyWorld(r.scenario));
+    for (uint64_t seed : {1001u, 1002u, 1003u}) {
+      SCOPED_TRACE(seed);
+      RunOptions options;
+      options.seed = seed;
+      const RunSummary n = noisy.Run(ResolveParamsSteps(r.scenario, r.params), controller, options);
+      EXPECT_FALSE(n.fell);
+      EXPECT_GT(n.mean_speed_x_mps, set.floor_mps);
+    }
+  }
+}
+
 // The omnidirectional speed map's sets (README, tools/scripts/speed_map.sh validate: 20 fresh seeds
 // each, no fall) walk their direction on two of those noise seeds without falling, at 85% or
 // more of the README's mean speed along the objective (m/s, rad/s for the turn).
