@@ -96,7 +96,7 @@ TEST(ScenarioTest, EachRobotTypesForwardWalkIsFastAndStable) {
   const struct {
     int robot_type;
     double floor_mps;  // the validated mean less 0.05
-  } sets[] = {{1, 0.77}};
+  } sets[] = {{1, 0.77}, {3, 0.76}};
   for (const auto& set : sets) {
     SCOPED_TRACE(set.robot_type);
     LoadedScenario r = Load("forward");
