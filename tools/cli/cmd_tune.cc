@@ -50,6 +50,18 @@ std::string DrawCurve(const std::string& dir) {
          " (python3-matplotlib missing?)";
 }
 
+// The default start: the shipped tuned walk of the scenario for the robot type (forward:
+// walk_forward_ga.yaml for type 0, walk_forward_type<N>.yaml for the others), else the
+// scenario's own parameters (the hand set for forward).
+std::string DefaultTuneStart(const std::string& configs, const loop::Scenario& scenario, int robot_type) {
+  if (scenario.name == "forward") {
+    const std::string tuned = configs + (robot_type == 0 ? "/walk_forward_ga.yaml"
+                                                         : "/walk_forward_type" + std::to_string(robot_type) + ".yaml");
+    if (std::filesystem::exists(tuned)) return tuned;
+  }
+  return loop::ParamsPath(scenario, configs);
+}
+
 // The starts of --server's walks: the scenario's, then 2 cm and 2 degrees away from it.
 struct StartOffset {
   double dx_m, dy_m, dyaw_rad;
@@ -178,7 +190,9 @@ CommandLine TuneCommandLine() {
       .AddInteger("budget-walks", "W", "walks of the whole run: search, pick and validation", 1, 1LL << 40)
       .AddNumber("budget-s", "S", "wall time of the whole run in s (search, pick and validation)", 1.0, 1e7)
       .Exclusive("budget-walks", "budget-s")
-      .AddText("params", "F", "start walk parameters YAML (default: the scenario's)")
+      .AddText("params", "F",
+               "start walk parameters YAML (default: the scenario's shipped tuned walk for the robot type, "
+               "forward: walk_forward_ga.yaml or walk_forward_type<N>.yaml; else the scenario's params)")
       .AddInteger("robot-type", "N", "SimSpark robot type 0..4 (default: the start parameters')", 0, 4)
       .AddText("config", "F",
                "optimiser YAML (default: CMA-ES as configs/cma_forward_plain.yaml, the scenario's bounds)")
@@ -214,7 +228,9 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
 
   // The experiment: scenario, start parameters, noise (as `naowalk walk --noise`).
   const loop::Scenario scenario = loop::LoadScenario(loop::ScenarioPath(configs, a.String("scenario", "")));
-  const std::string params_path = a.Has("params") ? ConfigOption(a, "params") : loop::ParamsPath(scenario, configs);
+  const std::string params_path =
+      a.Has("params") ? ConfigOption(a, "params")
+                      : DefaultTuneStart(configs, scenario, static_cast<int>(a.Integer("robot-type", 0)));
   walk::WalkParams start = loop::LoadWalkParams(params_path);
   start.robot_type = static_cast<int>(a.Integer("robot-type", start.robot_type));
   const std::string noise_path = ConfigOption(a, "noise", configs + "/noise_ga.yaml");
