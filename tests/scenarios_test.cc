@@ -121,6 +121,28 @@ TEST(ScenarioTest, EachRobotTypesForwardWalkIsFastAndStable) {
   }
 }
 
+// Type 0's GA walk on robot type 2 (fast ankle pitch, slow ankle roll): on a real rcssserver3d
+// (trainer placing, 6 walks on one connection) it fell in 4 of 6, at 3.1-6.3 s. naowalk's world
+// without noise does not fall, which looked like a fidelity gap; under the GA's noise it falls on
+// 11 of 20 fresh seeds (1001-1020), at 2.3-7.9 s. The walk is marginal on type 2, not mispredicted:
+// the noise-free run is one draw of a chaotic outcome. This holds the noisy prediction.
+TEST(ScenarioTest, TypeTwoFallsWithTypeZerosWalkAsOnTheServer) {
+  LoadedScenario r = Load("forward");
+  r.params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");
+  r.params.robot_type = 2;
+  const auto model = std::make_shared<const sim::RobotModel>(
+      sim::LoadRobotModel(std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type2.urdf"));
+  PaperWalkController controller(*model, r.params);
+  ClosedLoop noisy(model, NoisyWorld(r.scenario));
+  int falls = 0;
+  for (uint64_t seed = 1001; seed <= 1010; ++seed) {
+    RunOptions options;
+    options.seed = seed;
+    falls += noisy.Run(ResolveParamsSteps(r.scenario, r.params), controller, options).fell;
+  }
+  EXPECT_GE(falls, 3);  // measured 4 of these 10
+}
+
 // The omnidirectional speed map's sets (README, tools/scripts/speed_map.sh validate: 20 fresh seeds
 // each, no fall) walk their direction on two of those noise seeds without falling, at 85% or
 // more of the README's mean speed along the objective (m/s, rad/s for the turn).
