@@ -4,7 +4,7 @@ import pytest
 
 import naowalk
 
-TASKS = ["walk-residual", "walk-direct"]
+TASKS = ["walk-residual", "push-residual", "walk-direct"]
 
 
 def rollout(env, seed, steps, action_seed=0):
@@ -13,7 +13,7 @@ def rollout(env, seed, steps, action_seed=0):
     trace = [obs]
     for _ in range(steps):
         low, high = env.action_space.low, env.action_space.high
-        action = rng.uniform(low, high).astype(np.float32) if env.task == "walk-residual" else \
+        action = rng.uniform(low, high).astype(np.float32) if env.task != "walk-direct" else \
             env.world.sensors["joint_angle_rad"].astype(np.float32)
         obs, reward, terminated, truncated, _ = env.step(action)
         trace.append(np.append(obs, reward))
@@ -54,9 +54,10 @@ def test_residual_bounds_and_direct_bounds_are_the_joint_limits():
 
 @pytest.mark.parametrize("task", TASKS)
 def test_same_seed_same_episode_other_seed_other_episode(task):
-    env = naowalk.Env(task, noise="noise_ga.yaml", episode_seconds=0.6)
+    push = {"push_earliest_s": 0.1, "push_latest_s": 0.4} if task == "push-residual" else {}
+    env = naowalk.Env(task, noise="noise_ga.yaml", episode_seconds=0.6, **push)
     a = rollout(env, seed=5, steps=30)
-    b = rollout(naowalk.Env(task, noise="noise_ga.yaml", episode_seconds=0.6), seed=5, steps=30)
+    b = rollout(naowalk.Env(task, noise="noise_ga.yaml", episode_seconds=0.6, **push), seed=5, steps=30)
     c = rollout(env, seed=6, steps=30)
     assert np.array_equal(a, b)
     assert not np.array_equal(a, c)
@@ -126,7 +127,7 @@ def test_bad_actions_raise_and_leave_the_world_untouched():
 
 
 def test_bad_options_raise():
-    with pytest.raises(ValueError, match="walk-residual, walk-direct"):
+    with pytest.raises(ValueError, match="walk-residual, push-residual, walk-direct"):
         naowalk.Env("run")
     with pytest.raises(TypeError, match="unknown option 'speed'"):
         naowalk.Env(speed=2)
@@ -166,3 +167,22 @@ def test_residual_on_chosen_joints():
         naowalk.Env("walk-direct", residual_joints=["LHipPitch"])
     with pytest.raises(TypeError, match="list of joint names"):
         naowalk.Env(residual_joints="LHipPitch")
+
+
+def test_push_residual_pushes_once_per_episode_and_says_which():
+    env = naowalk.Env("push-residual", episode_seconds=6.0)
+    _, info = env.reset(seed=3)
+    push = info["push"]
+    assert 2.0 <= push["at_s"] <= 5.0 and push["duration_s"] == 0.1 and 0.5 <= push["impulse_ns"] <= 4.0
+    assert -180.0 <= push["direction_deg"] <= 180.0
+    assert env.reset(seed=3)[1]["push"] == push and env.reset(seed=4)[1]["push"] != push
+    strong = naowalk.Env("push-residual", episode_seconds=6.0, push_min_ns=20.0, push_max_ns=20.0)
+    strong.reset(seed=3)
+    zero = np.zeros(strong.action_space.shape, dtype=np.float32)
+    for _ in range(300):
+        _, _, terminated, truncated, _ = strong.step(zero)
+        if terminated or truncated:
+            break
+    assert terminated  # 20 N s fells the engine alone
+    with pytest.raises(ValueError, match="push_latest_s"):
+        naowalk.Env("push-residual", episode_seconds=3.0)  # the default window ends at 5 s

@@ -1,5 +1,5 @@
-// One tuning run of a scenario's walk, start to finish (naowalk tune): what the README's
-// "The genetic algorithm" did by hand with naowalk optimize, tools/scripts/pick_robust_genome.py
+// One tuning run of a scenario's walk, start to finish (naowalk tune): what the
+// hand-run pipeline (docs/tuning_history.md) did with naowalk optimize, tools/scripts/pick_robust_genome.py
 // and tools/scripts/validate_walk.sh.
 //
 //   1. Search: CMA-ES (or the given optimiser config) on the walk-tuning problem

@@ -220,6 +220,15 @@ py::dict EnvInfo(const envs::WalkEnv& env) {
   d["distance_x_m"] = env.distance_x_m();
   d["episode_return"] = env.episode_return();
   d["fell"] = env.world().fallen();
+  if (!env.pushes().empty()) {  // push-residual: this episode's push
+    const loop::Push& p = env.pushes().front();
+    py::dict push;
+    push["at_s"] = p.at_s;
+    push["duration_s"] = p.duration_s;
+    push["impulse_ns"] = p.force_n.norm() * p.duration_s;
+    push["direction_deg"] = std::atan2(p.force_n.y(), p.force_n.x()) * 180.0 / M_PI;
+    d["push"] = push;
+  }
   return d;
 }
 
@@ -525,6 +534,11 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("step_scale_x_m", &envs::TaskSettings::step_scale_x_m)
       .def_readwrite("step_scale_y_m", &envs::TaskSettings::step_scale_y_m)
       .def_readwrite("step_scale_theta_rad", &envs::TaskSettings::step_scale_theta_rad)
+      .def_readwrite("push_min_ns", &envs::TaskSettings::push_min_ns)
+      .def_readwrite("push_max_ns", &envs::TaskSettings::push_max_ns)
+      .def_readwrite("push_earliest_s", &envs::TaskSettings::push_earliest_s)
+      .def_readwrite("push_latest_s", &envs::TaskSettings::push_latest_s)
+      .def_readwrite("push_duration_s", &envs::TaskSettings::push_duration_s)
       .def_property(
           "residual", [](const envs::TaskSettings& s) { return std::string(envs::ToString(s.residual)); },
           [](envs::TaskSettings& s, const std::string& r) { s.residual = envs::ParseResidual(r); })

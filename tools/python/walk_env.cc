@@ -32,10 +32,19 @@ uint64_t NextSeed(uint64_t& state) { return sim::NextSplitMix64(state); }
 Task ParseTask(const std::string& name) {
   if (name == "walk-residual") return Task::kWalkResidual;
   if (name == "walk-direct") return Task::kWalkDirect;
-  throw std::invalid_argument("naowalk env: task: expected walk-residual or walk-direct, got \"" + name + "\"");
+  if (name == "push-residual") return Task::kPushResidual;
+  throw std::invalid_argument("naowalk env: task: expected walk-residual, push-residual or walk-direct, got \"" + name +
+                              "\"");
 }
 
-const char* ToString(Task task) { return task == Task::kWalkResidual ? "walk-residual" : "walk-direct"; }
+const char* ToString(Task task) {
+  switch (task) {
+    case Task::kWalkResidual: return "walk-residual";
+    case Task::kWalkDirect: return "walk-direct";
+    case Task::kPushResidual: return "push-residual";
+  }
+  return "?";
+}
 
 Residual ParseResidual(const std::string& name) {
   if (name == "joints") return Residual::kJoints;
@@ -66,6 +75,13 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   CheckRange("step_scale_x_m", s.step_scale_x_m, 0.0, 0.1);
   CheckRange("step_scale_y_m", s.step_scale_y_m, 0.0, 0.1);
   CheckRange("step_scale_theta_rad", s.step_scale_theta_rad, 0.0, 0.5);
+  if (s.task == Task::kPushResidual) {
+    CheckRange("push_min_ns", s.push_min_ns, 0.0, 20.0);
+    CheckRange("push_max_ns", s.push_max_ns, s.push_min_ns, 20.0);
+    CheckRange("push_duration_s", s.push_duration_s, 0.02, 1.0);
+    CheckRange("push_earliest_s", s.push_earliest_s, 0.0, s.episode_seconds);
+    CheckRange("push_latest_s", s.push_latest_s, s.push_earliest_s, s.episode_seconds - s.push_duration_s);
+  }
   const sim::RobotModel& model = *spec_.model;
   const int n = static_cast<int>(model.actuated_joints.size());
   joint_count_ = n;
@@ -80,7 +96,7 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   }
   const bool joint_actions = s.residual != Residual::kStep;
   if (!s.residual_joints.empty()) {
-    if (s.task != Task::kWalkResidual)
+    if (!IsResidual(s.task))
       throw std::invalid_argument(
           "naowalk env: residual_joints: expected none for walk-direct (its action is every "
           "joint's target), got " +
@@ -103,8 +119,8 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   for (size_t k = step_actions_; k < action_joint_.size(); ++k)
     action_names_.push_back(model.joints[model.actuated_joints[action_joint_[k]]].name);
   action_size_ = static_cast<int>(action_joint_.size());
-  observation_size_ = 2 * n + kSensorExtras + (s.task == Task::kWalkResidual ? n + kEngineExtras : 0) +
-                      (step_actions_ > 0 ? kStepExtras : 0);
+  observation_size_ =
+      2 * n + kSensorExtras + (IsResidual(s.task) ? n + kEngineExtras : 0) + (step_actions_ > 0 ? kStepExtras : 0);
   episode_ticks_ = std::lround(s.episode_seconds / loop::kControlPeriodS);
   for (int i = 0; i < n; ++i) {
     const sim::JointSpec& joint = model.joints[model.actuated_joints[i]];
@@ -114,8 +130,8 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
     velocity_limit_radps_.push_back(joint.velocity_limit_radps > 0 ? joint.velocity_limit_radps : 1.0);
   }
   for (int i : action_joint_) {
-    action_low_.push_back(s.task == Task::kWalkResidual ? -1.0f : static_cast<float>(joint_lower_rad_[i]));
-    action_high_.push_back(s.task == Task::kWalkResidual ? 1.0f : static_cast<float>(joint_upper_rad_[i]));
+    action_low_.push_back(IsResidual(s.task) ? -1.0f : static_cast<float>(joint_lower_rad_[i]));
+    action_high_.push_back(IsResidual(s.task) ? 1.0f : static_cast<float>(joint_upper_rad_[i]));
   }
   // A world from the start, so that world(), render and info work before the first Reset().
   backend_.BuildWorld(0);
@@ -132,7 +148,7 @@ std::vector<std::string> WalkEnv::ObservationNames() const {
                            "accel_T_mps2:z", "foot_contact:left", "foot_contact:right", "foot_force_z_n:left",
                            "foot_force_z_n:right", "gait_clock:sin", "gait_clock:cos", "episode_time_fraction"})
     names.push_back(name);
-  if (spec_.settings.task == Task::kWalkResidual) {
+  if (IsResidual(spec_.settings.task)) {
     for (int j : model.actuated_joints) names.push_back("engine_target_rad:" + model.joints[j].name);
     for (const char* name : {"engine_phase:idle", "engine_phase:init", "engine_phase:ss", "engine_phase:ds",
                              "engine_support_foot", "engine_phase_time_fraction"})
@@ -149,6 +165,7 @@ void WalkEnv::Reset(std::optional<uint64_t> seed, float* obs) {
   episode_seed_ = episode_seed;
   // The episode rebuilds the world for a new seed (restores it for the same one), draws the
   // beam noise, resets the engine and the servo stage and beams the robot.
+  if (spec_.settings.task == Task::kPushResidual) DrawPush(episode_seed);
   loop::EpisodeOptions options;
   options.seconds = spec_.settings.episode_seconds;
   episode_.Reset(episode_seed, options);
@@ -162,6 +179,23 @@ void WalkEnv::Reset(std::optional<uint64_t> seed, float* obs) {
   // The engine ticks inside Step(), on the perception the policy saw (as in the closed loop);
   // until then its targets are the stand pose.
   WriteObservation(obs);
+}
+
+// The episode's push, from a stream of its own (the seed's beam and sensor noise are unchanged).
+void WalkEnv::DrawPush(uint64_t episode_seed) {
+  const TaskSettings& s = spec_.settings;
+  uint64_t rng = episode_seed ^ 0x5055534850555348ull;  // "PUSHPUSH"
+  auto uniform = [&rng](double low, double high) {
+    return low + (high - low) * static_cast<double>(NextSeed(rng) >> 11) * 0x1.0p-53;
+  };
+  loop::Push push;
+  // At a tick, so the push spans whole steps.
+  push.at_s = std::round(uniform(s.push_earliest_s, s.push_latest_s) / loop::kControlPeriodS) * loop::kControlPeriodS;
+  push.duration_s = s.push_duration_s;
+  const double impulse_ns = uniform(s.push_min_ns, s.push_max_ns);
+  const double direction_rad = uniform(0.0, 2.0 * M_PI);
+  push.force_n = impulse_ns / s.push_duration_s * Eigen::Vector3d(std::cos(direction_rad), std::sin(direction_rad), 0);
+  spec_.scenario.pushes.assign(1, push);
 }
 
 void WalkEnv::CheckAction(const float* action) const {
@@ -182,7 +216,7 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
   const double step_s = loop::kControlPeriodS;
   double effort = 0.0;
   std::vector<double>& q_target = episode_.output().q_target;  // what goes to the servo stage
-  if (spec_.settings.task == Task::kWalkResidual) {
+  if (IsResidual(spec_.settings.task)) {
     const TaskSettings& s = spec_.settings;
     loop::StepCommand command = episode_.Command();
     if (step_actions_ > 0) {
@@ -257,7 +291,7 @@ void WalkEnv::WriteObservation(float* obs) const {
   put(std::sin(2.0 * M_PI * t / period_s));
   put(std::cos(2.0 * M_PI * t / period_s));
   put(static_cast<double>(tick_) / static_cast<double>(episode_ticks_));
-  if (spec_.settings.task == Task::kWalkResidual) {
+  if (IsResidual(spec_.settings.task)) {
     for (int i = 0; i < n; ++i) put(out_.q_target[i]);
     const walk::EngineOutput& e = controller_.last_output();
     const bool started = tick_ > 0;

@@ -14,6 +14,11 @@
 //                  With a step residual the observation ends with the engine's planned heading
 //                  (rad) and lateral offset (m) since the start (its odometry), so that a policy
 //                  can see and undo what its turn and sideways offsets did.
+//   push-residual  walk-residual with a push in every episode: at a time drawn in
+//                  [push_earliest_s, push_latest_s], for push_duration_s, a horizontal force on
+//                  the torso whose impulse is drawn in [push_min_ns, push_max_ns] N s and whose
+//                  direction is drawn in [0, 360) deg of the field frame, all from the episode
+//                  seed. The observation does not show the push: the policy must feel it.
 //   walk-direct    the action is the joint targets themselves (rad, within the joint limits).
 //
 // Reward per 0.02 s step: forward torso velocity (m/s, along field x)
@@ -39,10 +44,13 @@
 
 namespace naowalk::envs {
 
-enum class Task { kWalkResidual, kWalkDirect };
+enum class Task { kWalkResidual, kWalkDirect, kPushResidual };
+// The tasks whose action is a residual on the paper's engine (walk-residual, push-residual).
+inline bool IsResidual(Task task) { return task != Task::kWalkDirect; }
 // What a walk-residual action moves (see the file comment).
 enum class Residual { kJoints, kStep, kStepAndJoints };
-// "walk-residual" or "walk-direct"; throws std::invalid_argument naming the known tasks.
+// "walk-residual", "push-residual" or "walk-direct"; throws std::invalid_argument naming the
+// known tasks.
 Task ParseTask(const std::string& name);
 const char* ToString(Task task);
 // "joints", "step" or "step+joints"; throws std::invalid_argument naming the known ones.
@@ -71,6 +79,13 @@ struct TaskSettings {
   // walk-residual with a joint residual: the joints the action moves, in action order (empty:
   // every actuated joint, model order). Fewer joints explore less and learn faster.
   std::vector<std::string> residual_joints;
+  // push-residual: the push's impulse (N s, 0 to 20), its window of start times (s, inside the
+  // episode) and its duration (s, 0.02 to 1). naowalk push's table measures 1.2-3.2 N s.
+  double push_min_ns = 0.5;
+  double push_max_ns = 4.0;
+  double push_earliest_s = 2.0;
+  double push_latest_s = 5.0;
+  double push_duration_s = 0.1;
 };
 
 // Everything a WalkEnv needs, loaded and validated by the caller (the Python module).
@@ -127,6 +142,8 @@ class WalkEnv {
 
   bool episode_over() const { return episode_over_; }
   int tick() const { return tick_; }
+  // push-residual: this episode's push (empty for the other tasks).
+  const std::vector<loop::Push>& pushes() const { return spec_.scenario.pushes; }
   uint64_t episode_seed() const { return episode_seed_; }
   double episode_return() const { return episode_return_; }
   // Torso x displacement since the episode's start (m), up to the fall if it fell.
@@ -137,6 +154,7 @@ class WalkEnv {
 
  private:
   void WriteObservation(float* obs) const;
+  void DrawPush(uint64_t episode_seed);
 
   EnvSpec spec_;
   int joint_count_ = 0;

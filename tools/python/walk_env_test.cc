@@ -150,7 +150,8 @@ TEST(WalkEnv, UnknownTaskNamesTheKnownOnes) {
     ParseTask("run");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("walk-residual or walk-direct, got \"run\""), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("walk-residual, push-residual or walk-direct, got \"run\""),
+              std::string::npos);
   }
 }
 
@@ -180,6 +181,58 @@ TEST(VectorWalkEnv, ResultsDoNotDependOnTheThreadCount) {
   const std::vector<double> one = RunVector(1);
   EXPECT_EQ(one, RunVector(2));
   EXPECT_EQ(one, RunVector(3));
+}
+
+// push-residual: one push per episode, drawn from the episode seed within the settings; a zero
+// residual walks it as the paper's closed loop does with that push in the scenario; a push far
+// beyond the table's (20 N s) fells the robot, a null one does not.
+TEST(WalkEnv, PushResidualPushesOncePerEpisodeFromTheSeed) {
+  EnvSpec spec = ForwardSpec(Task::kPushResidual, 6.0);
+  WalkEnv env(spec);
+  std::vector<float> obs(env.observation_size()), action(env.action_size(), 0.0f);
+  std::vector<double> times;
+  for (uint64_t seed : {11u, 12u, 13u, 11u}) {
+    env.Reset(seed, obs.data());
+    ASSERT_EQ(env.pushes().size(), 1u);
+    const loop::Push& p = env.pushes().front();
+    EXPECT_GE(p.at_s, spec.settings.push_earliest_s - 1e-9);
+    EXPECT_LE(p.at_s, spec.settings.push_latest_s + 1e-9);
+    EXPECT_DOUBLE_EQ(p.duration_s, 0.1);
+    const double impulse = p.force_n.norm() * p.duration_s;
+    EXPECT_GE(impulse, spec.settings.push_min_ns - 1e-9);
+    EXPECT_LE(impulse, spec.settings.push_max_ns + 1e-9);
+    EXPECT_EQ(p.force_n.z(), 0.0);
+    times.push_back(p.at_s);
+  }
+  EXPECT_EQ(times[0], times[3]);  // the same seed, the same push
+  EXPECT_NE(times[0], times[1]);
+
+  // A zero residual is the closed loop with that push.
+  env.Reset(12, obs.data());
+  loop::Scenario pushed = loop::ResolveParamsSteps(spec.scenario, spec.params);
+  pushed.pushes = env.pushes();
+  StepResult r;
+  while (!r.truncated && !r.terminated) r = env.Step(action.data(), obs.data());
+  loop::ClosedLoop closed_loop(spec.model, spec.world);
+  loop::PaperWalkController paper(*spec.model, spec.params);
+  loop::RunOptions options;
+  options.seed = 12;
+  options.seconds = 6.0;
+  const loop::RunSummary summary = closed_loop.Run(pushed, paper, options);
+  EXPECT_EQ(env.world().trajectory_hash(), summary.trajectory_hash);
+
+  for (const double impulse : {0.0, 20.0}) {
+    EnvSpec fixed = ForwardSpec(Task::kPushResidual, 6.0);
+    fixed.settings.push_min_ns = fixed.settings.push_max_ns = impulse;
+    WalkEnv e(fixed);
+    e.Reset(5, obs.data());
+    StepResult step;
+    while (!step.truncated && !step.terminated) step = e.Step(action.data(), obs.data());
+    EXPECT_EQ(step.terminated, impulse > 0) << impulse << " N s";
+  }
+  EnvSpec bad = ForwardSpec(Task::kPushResidual, 6.0);
+  bad.settings.push_latest_s = 7.0;  // after the episode
+  EXPECT_THROW(WalkEnv{bad}, std::invalid_argument);
 }
 
 }  // namespace

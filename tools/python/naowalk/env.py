@@ -10,6 +10,10 @@ Tasks (observation, action, reward, termination: see TASKS and the README):
                    step_scale_theta_rad) = (0.03 m, 0.03 m, 0.1 rad) are added to the step command
                    (step_x_m, step_y_m, step_theta_rad) the engine gets each tick;
                  "step+joints": the 3 step components, then the joint residuals.
+  push-residual  walk-residual with one push per episode: a horizontal force on the torso for
+                 push_duration_s (0.1 s), at a time in [push_earliest_s, push_latest_s] (2-5 s),
+                 of an impulse in [push_min_ns, push_max_ns] (0.5-4 N s) and a direction in
+                 [0, 360) deg, all drawn from the episode seed; info()["push"] says which.
   walk-direct    the action is the 22 joint targets (rad, within the joint limits).
 """
 
@@ -28,11 +32,13 @@ except ImportError:  # Debian has no gymnasium: the same API without it.
 
 TASKS = {
     "walk-residual": "the paper's engine walks forward; action = bounded offsets of its joint targets",
+    "push-residual": "walk-residual with a random push in every episode; recover and keep walking",
     "walk-direct": "action = the joint targets themselves (rad)",
 }
 
 _SETTINGS = ("episode_seconds", "residual", "residual_scale_rad", "step_scale_x_m", "step_scale_y_m",
-             "step_scale_theta_rad", "effort_weight", "fall_penalty", "residual_joints")
+             "step_scale_theta_rad", "effort_weight", "fall_penalty", "residual_joints", "push_min_ns", "push_max_ns",
+             "push_earliest_s", "push_latest_s", "push_duration_s")
 RESIDUALS = ("joints", "step", "step+joints")
 # The sagittal leg joints: a residual there changes the stride, not the lateral balance.
 SAGITTAL_LEG_JOINTS = ["LHipPitch", "LKneePitch", "LAnklePitch", "RHipPitch", "RKneePitch", "RAnklePitch"]
