@@ -5,6 +5,7 @@ add_library(naowalk_loop
   episode.cc
   servo_stage.cc
   golden_run.cc
+  mlp_policy.cc
   noise_file.cc
   paper_controller.cc
   push_recovery.cc
@@ -39,3 +40,4 @@ if(TARGET loop_run_log_test AND TARGET naowalk_render)
   target_link_libraries(loop_run_log_test PRIVATE naowalk_render)
   target_compile_definitions(loop_run_log_test PRIVATE NAOWALK_HAVE_RENDER)
 endif()
+naowalk_add_test(loop_mlp_policy_test SOURCES mlp_policy_test.cc LIBS naowalk_loop naowalk_config)

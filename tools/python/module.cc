@@ -24,6 +24,7 @@
 #include "tools/agent/agent_run.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/controller_registry.h"
+#include "tools/loop/mlp_policy.h"
 #include "tools/loop/noise_file.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/run_report.h"
@@ -459,6 +460,30 @@ PYBIND11_MODULE(_core, m) {
       "naowalk.controller_names()) or a Python object with tick(sensors, command) -> joint targets; returns\n"
       "the summary dict. Releases the GIL (the Python controller takes it for each tick).");
   m.def("controller_names", &loop::ControllerNames, "The controllers run_scenario takes by name.");
+
+  py::class_<loop::MlpPolicy, std::shared_ptr<loop::MlpPolicy>>(
+      m, "MlpPolicy", "A policy file (tools/loop/mlp_policy.h) as naowalk's C++ evaluates it.")
+      .def_property_readonly("observation_size", &loop::MlpPolicy::observation_size)
+      .def_property_readonly("action_size", &loop::MlpPolicy::action_size)
+      .def_property_readonly("task", &loop::MlpPolicy::task)
+      .def_property_readonly("residual", &loop::MlpPolicy::residual)
+      .def_property_readonly("episode_seconds", &loop::MlpPolicy::episode_seconds)
+      .def(
+          "evaluate",
+          [](const loop::MlpPolicy& p, const py::array_t<double, py::array::c_style | py::array::forcecast>& obs) {
+            if (obs.ndim() != 1 || obs.shape(0) != p.observation_size())
+              throw py::value_error("naowalk: MlpPolicy.evaluate: expected an observation of " +
+                                    std::to_string(p.observation_size()) + " numbers, got shape (" +
+                                    std::to_string(obs.ndim() ? obs.shape(0) : 0) + (obs.ndim() > 1 ? ", ...)" : ")"));
+            py::array_t<double> action(p.action_size());
+            p.Evaluate(obs.data(), action.mutable_data());
+            return action;
+          },
+          py::arg("observation"), "The action for one observation, in double precision.");
+  m.def(
+      "load_policy",
+      [](const std::string& path) { return std::make_shared<loop::MlpPolicy>(loop::MlpPolicy::Load(path)); },
+      py::arg("path"), "Reads a policy file (naowalk-policy-1 YAML).");
 
   m.def(
       "run_agent",

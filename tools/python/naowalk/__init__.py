@@ -17,12 +17,12 @@ another World of the same robot and config, continues bit for bit.
 import os as _os
 
 from . import _core
-from ._core import (AgentServo, ConfigError, ModelError, RobotModel, WalkParams, WorldConfig,  # noqa: F401
-                    WorldState, __version__, controller_names, has_renderer)
+from ._core import (AgentServo, ConfigError, ModelError, MlpPolicy, RobotModel, WalkParams,  # noqa: F401
+                    WorldConfig, WorldState, __version__, controller_names, has_renderer, load_policy)
 
 __all__ = ["World", "Env", "VectorEnv", "run_scenario", "run_agent", "load_robot", "load_world_config", "load_walk_params",
            "load_scenario", "data_dir", "ConfigError", "ModelError", "AgentServo", "WorldState",
-           "controller_names", "has_renderer"]
+           "controller_names", "has_renderer", "load_policy", "MlpPolicy"]
 
 
 def _find_data_dir():

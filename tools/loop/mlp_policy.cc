@@ -1,0 +1,106 @@
+#include "tools/loop/mlp_policy.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/config_error.h"
+#include "sim/strict_yaml.h"
+
+namespace naowalk::loop {
+namespace {
+
+constexpr int kMaxWidth = 4096;
+
+}  // namespace
+
+// The one reader of a policy file, for a file and for text alike.
+MlpPolicy ReadMlpPolicy(const sim::YamlDocument& document) {
+  sim::YamlReader r(document);
+  MlpPolicy p;
+  p.source_ = document.source();
+  std::string format;
+  r.Read("format", format, {"naowalk-policy-1"});
+  if (format.empty()) throw sim::ConfigError(r.Where("format") + ": expected naowalk-policy-1, got nothing");
+  r.Read("task", p.task_, {"walk-residual", "push-residual"});
+  r.Read("residual", p.residual_, {"joints", "step", "step+joints"});
+  r.Read("episode_seconds", p.episode_seconds_, 0.02, 3600.0, "s");
+  int observation_size = 0, action_size = 0;
+  r.Read("observation_size", observation_size, 1, kMaxWidth);
+  r.Read("action_size", action_size, 1, kMaxWidth);
+  for (const char* key : {"task", "residual", "observation_size", "action_size"})
+    if (!r.Has(key)) throw sim::ConfigError(r.Where(key) + ": expected a value, got nothing");
+  r.Read("observation_mean", p.mean_, static_cast<size_t>(observation_size), -1e9, 1e9);
+  r.Read("observation_std", p.std_, static_cast<size_t>(observation_size), 1e-12, 1e9);
+  for (const char* key : {"observation_mean", "observation_std"})
+    if (!r.Has(key))
+      throw sim::ConfigError(r.Where(key) + ": expected " + std::to_string(observation_size) + " numbers, got nothing");
+  int width = observation_size;
+  r.ReadSequence("layers", "a sequence of layers", [&](sim::YamlReader& l, size_t index) {
+    MlpLayer layer;
+    l.Read("inputs", layer.inputs, 1, kMaxWidth);
+    l.Read("outputs", layer.outputs, 1, kMaxWidth);
+    if (layer.inputs != width)
+      throw sim::ConfigError(l.Where("inputs") + ": expected " + std::to_string(width) + " (the " +
+                             (index == 0 ? std::string("observation size") : "previous layer's outputs") + "), got " +
+                             std::to_string(layer.inputs));
+    std::string activation = "none";
+    l.Read("activation", activation, {"none", "tanh", "relu"});
+    layer.activation = activation == "tanh"   ? Activation::kTanh
+                       : activation == "relu" ? Activation::kRelu
+                                              : Activation::kNone;
+    l.Read("weights", layer.weights, static_cast<size_t>(layer.inputs) * layer.outputs, -1e9, 1e9);
+    l.Read("bias", layer.bias, static_cast<size_t>(layer.outputs), -1e9, 1e9);
+    for (const char* key : {"weights", "bias"})
+      if (!l.Has(key)) throw sim::ConfigError(l.Where(key) + ": expected the layer's numbers, got nothing");
+    width = layer.outputs;
+    p.layers_.push_back(std::move(layer));
+  });
+  r.RejectUnknownKeys();
+  if (p.layers_.empty()) throw sim::ConfigError(r.Where("layers") + ": expected at least one layer, got none");
+  if (width != action_size)
+    throw sim::ConfigError(r.Where("layers") + ": expected the last layer to give action_size = " +
+                           std::to_string(action_size) + " outputs, got " + std::to_string(width));
+  int widest = observation_size;
+  for (const MlpLayer& layer : p.layers_) widest = std::max(widest, layer.outputs);
+  p.a_.assign(static_cast<size_t>(widest), 0.0);
+  p.b_.assign(static_cast<size_t>(widest), 0.0);
+  return p;
+}
+
+MlpPolicy MlpPolicy::Load(const std::string& path) { return ReadMlpPolicy(sim::LoadYamlFile(path)); }
+
+MlpPolicy MlpPolicy::Parse(const std::string& yaml_text, const std::string& source_name) {
+  return ReadMlpPolicy(sim::ParseYamlText(yaml_text, source_name));
+}
+
+const std::vector<double>& MlpPolicy::Forward() const {
+  std::vector<double>* in = &a_;
+  std::vector<double>* out = &b_;
+  for (const MlpLayer& layer : layers_) {
+    const double* x = in->data();
+    for (int j = 0; j < layer.outputs; ++j) {
+      const double* w = layer.weights.data() + static_cast<size_t>(j) * layer.inputs;
+      double sum = layer.bias[j];
+      for (int i = 0; i < layer.inputs; ++i) sum += w[i] * x[i];
+      if (layer.activation == Activation::kTanh) sum = std::tanh(sum);
+      if (layer.activation == Activation::kRelu) sum = std::max(0.0, sum);
+      (*out)[j] = sum;
+    }
+    std::swap(in, out);
+  }
+  return *in;
+}
+
+void MlpPolicy::Evaluate(const double* observation, double* action) const {
+  for (int i = 0; i < observation_size(); ++i) a_[i] = (observation[i] - mean_[i]) / std_[i];
+  const std::vector<double>& y = Forward();
+  std::copy(y.begin(), y.begin() + action_size(), action);
+}
+
+void MlpPolicy::Evaluate(const float* observation, float* action) const {
+  for (int i = 0; i < observation_size(); ++i) a_[i] = (static_cast<double>(observation[i]) - mean_[i]) / std_[i];
+  const std::vector<double>& y = Forward();
+  for (int k = 0; k < action_size(); ++k) action[k] = static_cast<float>(y[k]);
+}
+
+}  // namespace naowalk::loop

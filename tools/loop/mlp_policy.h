@@ -1,0 +1,68 @@
+// A learned policy as a plain file, evaluated without torch or Python: a multilayer perceptron
+// on the normalised observation of a learning task (tools/python/walk_env.h), read from YAML.
+//
+//   format: naowalk-policy-1
+//   task: push-residual            # the task it was trained on, and its settings:
+//   residual: step                 #   what the action moves (joints, step, step+joints)
+//   episode_seconds: 10            #   the scale of the observation's episode-time feature
+//   observation_size: 85
+//   action_size: 3
+//   observation_mean: [...]        # observation_size numbers
+//   observation_std: [...]         # observation_size numbers, each > 0
+//   layers:                        # in order; the last one's outputs are the action
+//     - {inputs: 85, outputs: 64, activation: tanh, weights: [...], bias: [...]}
+//     - {inputs: 64, outputs: 3, activation: none, weights: [...], bias: [...]}
+//
+// weights are row-major (outputs x inputs): output j = activation(sum_i w[j inputs + i] x_i + b_j),
+// as torch.nn.Linear's weight and bias. tools/python/naowalk/policy.py writes such files.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace naowalk::sim {
+class YamlDocument;
+}
+
+namespace naowalk::loop {
+
+enum class Activation { kNone, kTanh, kRelu };
+
+struct MlpLayer {
+  int inputs = 0, outputs = 0;
+  Activation activation = Activation::kNone;
+  std::vector<double> weights;  // outputs x inputs, row-major
+  std::vector<double> bias;     // outputs
+};
+
+class MlpPolicy {
+ public:
+  // Throws sim::ConfigError naming the file, the key and what was expected (layer sizes that do
+  // not chain, a std of 0, a weight count that is not inputs x outputs, ...).
+  static MlpPolicy Load(const std::string& path);
+  static MlpPolicy Parse(const std::string& yaml_text, const std::string& source_name);
+
+  // action = MLP((observation - mean) / std), in double precision. No allocation.
+  void Evaluate(const float* observation, float* action) const;
+  void Evaluate(const double* observation, double* action) const;
+
+  int observation_size() const { return static_cast<int>(mean_.size()); }
+  int action_size() const { return layers_.empty() ? 0 : layers_.back().outputs; }
+  const std::string& task() const { return task_; }
+  const std::string& residual() const { return residual_; }
+  double episode_seconds() const { return episode_seconds_; }
+  const std::string& source() const { return source_; }
+
+ private:
+  friend MlpPolicy ReadMlpPolicy(const sim::YamlDocument& document);
+  // The layers on the normalised observation in a_; returns the buffer holding the action.
+  const std::vector<double>& Forward() const;
+
+  std::string source_, task_, residual_;
+  double episode_seconds_ = 10.0;
+  std::vector<double> mean_, std_;
+  std::vector<MlpLayer> layers_;
+  mutable std::vector<double> a_, b_;  // the two layer buffers, sized once
+};
+
+}  // namespace naowalk::loop

@@ -1,0 +1,58 @@
+"""Policies as plain files (naowalk-policy-1 YAML, tools/loop/mlp_policy.h), which naowalk's C++
+evaluates without torch: write one from a torch MLP, read one back.
+
+    from naowalk.policy import write_policy
+    write_policy("push_residual.yaml", net, mean, std, task="push-residual", residual="step")
+
+`net` is a torch.nn.Sequential of Linear layers, each optionally followed by Tanh or ReLU.
+"""
+import math
+
+_ACTIVATIONS = {"Tanh": "tanh", "ReLU": "relu"}
+
+
+def mlp_layers(net):
+    """[(weight (outputs x inputs), bias, activation)] of a torch.nn.Sequential of Linear,
+    Tanh and ReLU modules; anything else raises TypeError."""
+    layers = []
+    for module in net:
+        name = type(module).__name__
+        if name == "Linear":
+            layers.append([module.weight.detach().double().cpu().numpy(),
+                           module.bias.detach().double().cpu().numpy(), "none"])
+        elif name in _ACTIVATIONS and layers and layers[-1][2] == "none":
+            layers[-1][2] = _ACTIVATIONS[name]
+        else:
+            raise TypeError("naowalk.policy: expected Linear layers, each followed by at most one Tanh or ReLU, got "
+                            + name)
+    return [tuple(layer) for layer in layers]
+
+
+def _numbers(values):
+    out = []
+    for v in values:
+        v = float(v)
+        if not math.isfinite(v):
+            raise ValueError("naowalk.policy: expected finite numbers, got %r" % v)
+        out.append(repr(v))
+    return "[" + ", ".join(out) + "]"
+
+
+def write_policy(path, net, mean, std, task="push-residual", residual="step", episode_seconds=10.0, header=""):
+    """Writes the policy file: the MLP's layers and the observation's normalisation."""
+    layers = mlp_layers(net)
+    mean = [float(v) for v in mean]
+    std = [float(v) for v in std]
+    if len(mean) != layers[0][0].shape[1] or len(std) != len(mean):
+        raise ValueError("naowalk.policy: expected mean and std of the network's %d inputs, got %d and %d"
+                         % (layers[0][0].shape[1], len(mean), len(std)))
+    lines = ["# " + line for line in header.splitlines()]
+    lines += ["format: naowalk-policy-1", "task: " + task, "residual: " + residual,
+              "episode_seconds: %r" % float(episode_seconds), "observation_size: %d" % len(mean),
+              "action_size: %d" % layers[-1][0].shape[0], "observation_mean: " + _numbers(mean),
+              "observation_std: " + _numbers(std), "layers:"]
+    for weight, bias, activation in layers:
+        lines.append("  - {inputs: %d, outputs: %d, activation: %s, weights: %s, bias: %s}"
+                     % (weight.shape[1], weight.shape[0], activation, _numbers(weight.reshape(-1)), _numbers(bias)))
+    with open(path, "w") as out:
+        out.write("\n".join(lines) + "\n")
