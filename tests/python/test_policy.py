@@ -51,3 +51,66 @@ def test_a_bad_file_is_a_clear_error(tmp_path):
         good = tmp_path / "good.yaml"
         write_policy(str(good), net, np.zeros(85), np.ones(85))
         naowalk.load_policy(str(good)).evaluate(np.zeros(84))
+
+
+@pytest.mark.parametrize("residual", ["step", "step+joints", "joints"])
+def test_the_policy_controller_walks_what_the_environment_walks(tmp_path, residual):
+    """A policy played by C++ (run_scenario(policy=)) and the same policy acting in naowalk.Env
+    (evaluated in Python each step) walk the same trajectory, bit for bit."""
+    joints = naowalk.SAGITTAL_LEG_JOINTS if residual != "step" else None
+    env = naowalk.Env("walk-residual", residual=residual, residual_joints=joints, episode_seconds=3.0,
+                      noise="noise_ga.yaml")
+    n_obs, n_act = env.observation_space.shape[0], env.action_space.shape[0]
+    torch.manual_seed(11)
+    net = torch.nn.Sequential(torch.nn.Linear(n_obs, 16), torch.nn.Tanh(), torch.nn.Linear(16, n_act))
+    with torch.no_grad():
+        net[2].weight.mul_(0.3)
+    path = tmp_path / "policy.yaml"
+    write_policy(str(path), net, np.zeros(n_obs), np.full(n_obs, 5.0), task="walk-residual", residual=residual,
+                 episode_seconds=3.0, residual_joints=joints)
+    policy = naowalk.load_policy(str(path))
+    obs, _ = env.reset(seed=21)
+    actions = []
+    while True:
+        action = policy.evaluate(obs).astype(np.float32)
+        actions.append(action)
+        obs, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            break
+    assert np.max(np.abs(np.array(actions))) > 0.05  # the policy does act
+    played = naowalk.run_scenario("forward", seed=21, seconds=3.0, noise="noise_ga.yaml", policy=str(path))
+    assert played["trajectory_hash"] == "%016x" % env.world.trajectory_hash
+    alone = naowalk.run_scenario("forward", seed=21, seconds=3.0, noise="noise_ga.yaml")
+    assert alone["trajectory_hash"] != played["trajectory_hash"]
+    with pytest.raises(ValueError, match="expected paper with a policy"):
+        naowalk.run_scenario("forward", controller="stand", seconds=0.1, policy=str(path))
+
+
+def test_the_cli_takes_the_policy(tmp_path):
+    """naowalk walk --policy plays it as run_scenario(policy=) does; naowalk push --policy measures
+    its table; a file that is no policy is one line naming it."""
+    import json
+    import os
+    import subprocess
+    env = naowalk.Env("walk-residual", residual="step", episode_seconds=2.0)
+    n_obs = env.observation_space.shape[0]
+    torch.manual_seed(5)
+    net = torch.nn.Sequential(torch.nn.Linear(n_obs, 8), torch.nn.Tanh(), torch.nn.Linear(8, 3))
+    path = str(tmp_path / "policy.yaml")
+    write_policy(path, net, np.zeros(n_obs), np.full(n_obs, 5.0), task="walk-residual", residual="step",
+                 episode_seconds=2.0)
+    cli = subprocess.run([os.environ["NAOWALK_CLI"], "walk", "--scenario", "forward", "--seconds", "2", "--seed", "4",
+                          "--policy", path, "--quiet", "--json", "-"], capture_output=True, text=True, check=True)
+    assert json.loads(cli.stdout)["trajectory_hash"] == naowalk.run_scenario(
+        "forward", seed=4, seconds=2.0, policy=path)["trajectory_hash"]
+    push = subprocess.run([os.environ["NAOWALK_CLI"], "push", "--params", "walk_forward", "--policy", path, "--seeds", "1",
+                           "--json", "-"], capture_output=True, text=True, timeout=600)
+    assert push.returncode == 0, push.stderr
+    table = json.loads(push.stdout)
+    assert all(side in table and table[side]["survived_ns"] < table[side]["fell_ns"]
+               for side in ("front", "back", "left", "right"))
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("format: onnx\n")
+    out = subprocess.run([os.environ["NAOWALK_CLI"], "walk", "--scenario", "forward", "--policy", str(bad), "--quiet"],
+                         capture_output=True, text=True)
+    assert out.returncode != 0 and "bad.yaml: format: expected" in out.stderr and out.stderr.count("\n") == 1

@@ -110,6 +110,7 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
   problem.gene_names = tuning::GeneNames(config);
   problem.seconds = seconds;
   problem.controller = a.String("controller", "paper");
+  problem.policy = PolicyOption(a);
   ControllerOption(a, *problem.model, base_params);  // a controller that refuses the start set fails here, not silently
   const optimize::EvaluatorFactory factory = tuning::MakeWalkEvaluatorFactory(problem);
 

@@ -123,7 +123,7 @@ void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const wa
     scenario.start_yaw_rad += kServerStarts[k].dyaw_rad;
     scenario.beam_noise_xy_m = scenario.beam_noise_yaw_rad = 0.0;
     const std::unique_ptr<loop::Controller> controller =
-        loop::MakeController(controller_name, *s.problem.model, params);
+        loop::MakeController(controller_name, *s.problem.model, params, s.problem.policy);
     loop::RunOptions run;
     run.seed = 0;
     run.seconds = s.problem.seconds;
@@ -280,6 +280,7 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
   s.problem.gene_names = tuning::GeneNames(config);
   s.problem.seconds = a.Number("seconds", scenario.seconds);
   s.problem.controller = a.String("controller", "paper");
+  s.problem.policy = PolicyOption(a);
   ControllerOption(a, *s.problem.model, start);  // a controller that refuses the start set fails here
   s.config = config;
   s.budget_walks = a.Integer("budget-walks", 0);

@@ -82,11 +82,25 @@ void AddControllerOption(CommandLine& c) {
   for (const std::string& name : loop::ControllerNames()) names += (names.empty() ? "" : ", ") + name;
   c.AddChoice("controller", "NAME", "the controller that walks: " + names + " (default paper, the paper's engine)",
               loop::ControllerNames());
+  c.AddText("policy", "P",
+            "a learned residual on the paper's engine: a policy file (naowalk-policy-1, e.g. "
+            "configs/policies/push_residual.yaml), a path or a name in configs/");
+}
+
+std::shared_ptr<const loop::MlpPolicy> PolicyOption(const CommandLine& a) {
+  if (!a.Declares("policy") || !a.Has("policy")) return nullptr;
+  return std::make_shared<const loop::MlpPolicy>(loop::MlpPolicy::Load(ConfigOption(a, "policy")));
 }
 
 std::unique_ptr<loop::Controller> ControllerOption(const CommandLine& a, const sim::RobotModel& model,
                                                    const walk::WalkParams& params) {
-  return loop::MakeController(a.String("controller", "paper"), model, params);
+  const std::shared_ptr<const loop::MlpPolicy> policy = PolicyOption(a);
+  try {
+    return loop::MakeController(a.String("controller", "paper"), model, params, policy);
+  } catch (const std::invalid_argument& e) {
+    if (policy) throw std::runtime_error(std::string("--policy: ") + e.what());
+    throw;
+  }
 }
 
 void AddTimingOption(CommandLine& c) {

@@ -13,6 +13,7 @@
 #include "tools/common/command_line.h"
 #include "tools/common/summary.h"
 #include "tools/loop/controller.h"
+#include "tools/loop/mlp_policy.h"
 #include "walk/walk_params.h"
 
 namespace naowalk::cli {
@@ -52,6 +53,8 @@ std::string ScenarioHelp(const std::string& lead);
 void AddControllerOption(CommandLine& c);
 // The --controller's controller for the model and walk parameters; an unknown name is a
 // UsageError naming the option.
+// --policy P of AddControllerOption, loaded (null without it); a bad file is a ConfigError.
+std::shared_ptr<const loop::MlpPolicy> PolicyOption(const CommandLine& a);
 std::unique_ptr<loop::Controller> ControllerOption(const CommandLine& a, const sim::RobotModel& model,
                                                    const walk::WalkParams& params);
 // Declares --timing simspark|ideal, with its help.

@@ -9,6 +9,8 @@ add_library(naowalk_loop
   noise_file.cc
   paper_controller.cc
   push_recovery.cc
+  residual_observation.cc
+  residual_policy_controller.cc
   run_log.cc
   run_report.cc
   scenario.cc

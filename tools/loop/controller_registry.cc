@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "tools/loop/paper_controller.h"
+#include "tools/loop/residual_policy_controller.h"
 
 namespace naowalk::loop {
 namespace {
@@ -58,6 +59,16 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const sim::R
     throw std::invalid_argument("controller: expected one of " + known + ", got \"" + name + "\"");
   }
   return it->second(model, params);
+}
+
+std::unique_ptr<Controller> MakeController(const std::string& name, const sim::RobotModel& model,
+                                           const walk::WalkParams& params,
+                                           const std::shared_ptr<const MlpPolicy>& policy) {
+  if (!policy) return MakeController(name, model, params);
+  if (name != "paper")
+    throw std::invalid_argument(
+        "controller: expected paper with a policy (it is a residual on the paper's engine), got \"" + name + "\"");
+  return std::make_unique<ResidualPolicyController>(model, params, std::make_shared<const MlpPolicy>(*policy));
 }
 
 void RegisterController(const std::string& name, ControllerFactory factory) { Registry()[name] = std::move(factory); }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tools/loop/controller.h"
+#include "tools/loop/mlp_policy.h"
 #include "walk/walk_params.h"
 
 namespace naowalk::loop {
@@ -28,6 +29,13 @@ std::vector<std::string> ControllerNames();
 // stand, got \"x\"" for an unknown name.
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::RobotModel& model,
                                            const walk::WalkParams& params);
+// The named controller with a learned residual on top (residual_policy_controller.h), or the
+// named one alone for a null policy. A policy wraps the paper's engine: any other name throws
+// std::invalid_argument. Each call copies the policy, so controllers on different threads
+// share nothing.
+std::unique_ptr<Controller> MakeController(const std::string& name, const sim::RobotModel& model,
+                                           const walk::WalkParams& params,
+                                           const std::shared_ptr<const MlpPolicy>& policy);
 // Adds (or replaces) a name. Not thread-safe: register before running.
 void RegisterController(const std::string& name, ControllerFactory factory);
 

@@ -24,6 +24,11 @@ MlpPolicy ReadMlpPolicy(const sim::YamlDocument& document) {
   r.Read("task", p.task_, {"walk-residual", "push-residual"});
   r.Read("residual", p.residual_, {"joints", "step", "step+joints"});
   r.Read("episode_seconds", p.episode_seconds_, 0.02, 3600.0, "s");
+  r.Read("step_scale_x_m", p.step_scale_x_m_, 0.0, 0.1, "m");
+  r.Read("step_scale_y_m", p.step_scale_y_m_, 0.0, 0.1, "m");
+  r.Read("step_scale_theta_rad", p.step_scale_theta_rad_, 0.0, 0.5, "rad");
+  r.Read("residual_scale_rad", p.residual_scale_rad_, 0.0, 1.0, "rad");
+  r.Read("residual_joints", p.residual_joints_);
   int observation_size = 0, action_size = 0;
   r.Read("observation_size", observation_size, 1, kMaxWidth);
   r.Read("action_size", action_size, 1, kMaxWidth);

@@ -5,6 +5,11 @@
 //   task: push-residual            # the task it was trained on, and its settings:
 //   residual: step                 #   what the action moves (joints, step, step+joints)
 //   episode_seconds: 10            #   the scale of the observation's episode-time feature
+//   step_scale_x_m: 0.03           #   the task's residual scales and joints (optional: the
+//   step_scale_y_m: 0.03           #   task's defaults, residual_joints empty = every joint)
+//   step_scale_theta_rad: 0.1
+//   residual_scale_rad: 0.05
+//   residual_joints: []
 //   observation_size: 85
 //   action_size: 3
 //   observation_mean: [...]        # observation_size numbers
@@ -52,6 +57,11 @@ class MlpPolicy {
   const std::string& residual() const { return residual_; }
   double episode_seconds() const { return episode_seconds_; }
   const std::string& source() const { return source_; }
+  double step_scale_x_m() const { return step_scale_x_m_; }
+  double step_scale_y_m() const { return step_scale_y_m_; }
+  double step_scale_theta_rad() const { return step_scale_theta_rad_; }
+  double residual_scale_rad() const { return residual_scale_rad_; }
+  const std::vector<std::string>& residual_joints() const { return residual_joints_; }
 
  private:
   friend MlpPolicy ReadMlpPolicy(const sim::YamlDocument& document);
@@ -60,6 +70,9 @@ class MlpPolicy {
 
   std::string source_, task_, residual_;
   double episode_seconds_ = 10.0;
+  double step_scale_x_m_ = 0.03, step_scale_y_m_ = 0.03, step_scale_theta_rad_ = 0.1;
+  double residual_scale_rad_ = 0.05;
+  std::vector<std::string> residual_joints_;
   std::vector<double> mean_, std_;
   std::vector<MlpLayer> layers_;
   mutable std::vector<double> a_, b_;  // the two layer buffers, sized once

@@ -63,7 +63,8 @@ TEST(MlpPolicy, MalformedFilesNameWhatIsWrong) {
   ExpectError(Replace(kTwoLayers, "naowalk-policy-1", "onnx"), "format");
   ExpectError(Replace(kTwoLayers, "observation_std: [2, 0.5]", "observation_std: [2, 0]"), "observation_std");
   ExpectError(Replace(kTwoLayers, "observation_mean: [1, -1]", "observation_mean: [1]"), "observation_mean");
-  ExpectError(Replace(kTwoLayers, "{inputs: 2, outputs: 1,", "{inputs: 3, outputs: 1,"), "layers[1].inputs: expected 2");
+  ExpectError(Replace(kTwoLayers, "{inputs: 2, outputs: 1,", "{inputs: 3, outputs: 1,"),
+              "layers[1].inputs: expected 2");
   ExpectError(Replace(kTwoLayers, "weights: [2, -3]", "weights: [2]"), "layers[1].weights");
   ExpectError(Replace(kTwoLayers, "action_size: 1", "action_size: 2"), "action_size = 2");
   ExpectError(Replace(kTwoLayers, "activation: tanh", "activation: gelu"), "activation");

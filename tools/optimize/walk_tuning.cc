@@ -57,7 +57,7 @@ std::optional<loop::RunSummary> WalkGenome(const WalkProblem& problem, loop::Clo
   std::unique_ptr<loop::Controller> controller;
   try {
     params.Validate();
-    controller = loop::MakeController(problem.controller, *problem.model, params);
+    controller = loop::MakeController(problem.controller, *problem.model, params, problem.policy);
   } catch (const std::exception&) {
     return std::nullopt;
   }

@@ -22,6 +22,7 @@
 #include "sim/robot_model.h"
 #include "sim/world_config.h"
 #include "tools/loop/closed_loop.h"
+#include "tools/loop/mlp_policy.h"
 #include "tools/loop/scenario.h"
 #include "tools/optimize/batch_evaluator.h"
 #include "tools/optimize/optimizer_config.h"
@@ -67,6 +68,8 @@ struct WalkProblem {
   double seconds = 0.0;  // simulated time per evaluation (s); a fall ends it earlier
   // The controller that walks each candidate's parameters, by name (loop::MakeController).
   std::string controller = "paper";
+  // A learned residual on that controller (loop::MakeController's policy), or none.
+  std::shared_ptr<const loop::MlpPolicy> policy;
 };
 
 // Walks one genome on `closed_loop` (a world built for problem.model and problem.world) with

@@ -432,7 +432,10 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "run_scenario",
       [](const ModelPtr& model, const sim::WorldConfig& config, const loop::Scenario& scenario,
-         const walk::WalkParams& params, py::object controller, uint64_t seed, double seconds) {
+         const walk::WalkParams& params, py::object controller, uint64_t seed, double seconds,
+         const std::string& policy_path) {
+        const std::shared_ptr<const loop::MlpPolicy> policy =
+            policy_path.empty() ? nullptr : std::make_shared<const loop::MlpPolicy>(loop::MlpPolicy::Load(policy_path));
         loop::RunOptions options;
         options.seed = seed;
         options.seconds = seconds;
@@ -443,10 +446,12 @@ PYBIND11_MODULE(_core, m) {
         const auto start = std::chrono::steady_clock::now();
         if (controller.is_none() || py::isinstance<py::str>(controller)) {
           const std::string name = controller.is_none() ? "paper" : controller.cast<std::string>();
-          const std::unique_ptr<loop::Controller> named = loop::MakeController(name, *model, params);
+          const std::unique_ptr<loop::Controller> named = loop::MakeController(name, *model, params, policy);
           py::gil_scoped_release release;
           summary = closed_loop.Run(resolved, *named, options);
         } else {
+          if (policy)
+            throw py::value_error("naowalk: policy: expected a named controller (paper) under it, got an object");
           PythonController python(controller, *model, params);
           py::gil_scoped_release release;
           summary = closed_loop.Run(resolved, python, options);
@@ -455,7 +460,7 @@ PYBIND11_MODULE(_core, m) {
                            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       },
       py::arg("model"), py::arg("config"), py::arg("scenario"), py::arg("params"), py::arg("controller") = py::none(),
-      py::arg("seed") = 1, py::arg("seconds") = -1.0,
+      py::arg("seed") = 1, py::arg("seconds") = -1.0, py::arg("policy") = "",
       "Runs a scenario closed loop (tools/loop/closed_loop.h) with a named controller (None: \"paper\";\n"
       "naowalk.controller_names()) or a Python object with tick(sensors, command) -> joint targets; returns\n"
       "the summary dict. Releases the GIL (the Python controller takes it for each tick).");
@@ -490,7 +495,7 @@ PYBIND11_MODULE(_core, m) {
       [](const ModelPtr& model, const std::string& joint_map_path, const loop::Scenario& scenario,
          const walk::WalkParams& params, py::object controller, const std::string& host, int port, int monitor_port,
          bool trainer, double seconds, double settle_s, double timeout_s, const std::string& team, int unum,
-         bool require_ground_truth, int walks, int robot_type) {
+         bool require_ground_truth, int walks, int robot_type, const std::string& policy_path) {
         agent::AgentOptions options;
         options.host = host;
         options.port = port;
@@ -511,11 +516,17 @@ PYBIND11_MODULE(_core, m) {
         const std::vector<agent::AgentJoint> joints =
             agent::MapJoints(*model, loop::LoadJointMap(joint_map_path), joint_map_path);
         const loop::Scenario resolved = loop::ResolveParamsSteps(scenario, params);
+        const std::shared_ptr<const loop::MlpPolicy> policy =
+            policy_path.empty() ? nullptr : std::make_shared<const loop::MlpPolicy>(loop::MlpPolicy::Load(policy_path));
         std::unique_ptr<loop::Controller> owned;
-        if (controller.is_none() || py::isinstance<py::str>(controller))
-          owned = loop::MakeController(controller.is_none() ? "paper" : controller.cast<std::string>(), *model, params);
-        else
+        if (controller.is_none() || py::isinstance<py::str>(controller)) {
+          owned = loop::MakeController(controller.is_none() ? "paper" : controller.cast<std::string>(), *model, params,
+                                       policy);
+        } else {
+          if (policy)
+            throw py::value_error("naowalk: policy: expected a named controller (paper) under it, got an object");
           owned = std::make_unique<PythonController>(controller, *model, params);
+        }
         if (!trainer) {
           std::string problem;
           {
@@ -545,7 +556,7 @@ PYBIND11_MODULE(_core, m) {
       py::arg("controller") = py::none(), py::arg("host") = "127.0.0.1", py::arg("port") = 3100,
       py::arg("monitor_port") = 3200, py::arg("trainer") = true, py::arg("seconds") = -1.0, py::arg("settle_s") = 2.0,
       py::arg("timeout_s") = 5.0, py::arg("team") = "naowalk", py::arg("unum") = 1,
-      py::arg("require_ground_truth") = false, py::arg("walks") = 1, py::arg("robot_type") = -1,
+      py::arg("require_ground_truth") = false, py::arg("walks") = 1, py::arg("robot_type") = -1, py::arg("policy") = "",
       "Plays a scenario on an rcssserver3d (tools/agent/agent_run.h) and returns naowalk agent --json's\n"
       "summary dict (a list of them for walks > 1). Releases the GIL (a Python controller takes it per tick).");
 

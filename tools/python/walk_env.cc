@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sim/splitmix64.h"
+#include "tools/loop/residual_observation.h"
 
 namespace naowalk::envs {
 namespace {
@@ -14,10 +15,6 @@ EnvSpec Resolved(EnvSpec spec) {
   spec.scenario = loop::ResolveParamsSteps(spec.scenario, spec.params);
   return spec;
 }
-
-constexpr int kSensorExtras = 3 + 3 + 2 + 2 + 2 + 1;  // gyro, accel, contacts, forces, clock, time
-constexpr int kEngineExtras = 4 + 1 + 1;              // phase one-hot, support foot, phase time
-constexpr int kStepExtras = 2;                        // the engine's planned heading and lateral offset
 
 void CheckRange(const char* name, double value, double low, double high) {
   if (!(value >= low && value <= high))
@@ -119,8 +116,7 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   for (size_t k = step_actions_; k < action_joint_.size(); ++k)
     action_names_.push_back(model.joints[model.actuated_joints[action_joint_[k]]].name);
   action_size_ = static_cast<int>(action_joint_.size());
-  observation_size_ =
-      2 * n + kSensorExtras + (IsResidual(s.task) ? n + kEngineExtras : 0) + (step_actions_ > 0 ? kStepExtras : 0);
+  observation_size_ = loop::ResidualObservationSize(n, IsResidual(s.task), step_actions_ > 0);
   episode_ticks_ = std::lround(s.episode_seconds / loop::kControlPeriodS);
   for (int i = 0; i < n; ++i) {
     const sim::JointSpec& joint = model.joints[model.actuated_joints[i]];
@@ -273,43 +269,16 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
 }
 
 void WalkEnv::WriteObservation(float* obs) const {
-  const sim::SensorReadings& s = backend_.sensors();
-  const int n = joint_count_;
-  float* o = obs;
-  // A dead world's perception may hold NaN: the observation stays finite (zeros there).
-  auto put = [&o](double v) { *o++ = std::isfinite(v) ? static_cast<float>(v) : 0.0f; };
-  for (int i = 0; i < n; ++i) put(s.joint_angle_rad[i]);
-  for (int i = 0; i < n; ++i) put(s.joint_rate_radps[i]);
-  for (int k = 0; k < 3; ++k) put(s.gyro_T[k]);
-  for (int k = 0; k < 3; ++k) put(s.accel_T[k]);
-  for (int side = 0; side < 2; ++side) put(s.feet[side].in_contact ? 1.0 : 0.0);
-  for (int side = 0; side < 2; ++side) put(s.feet[side].force_F.z());
-  // A clock at the gait's period (two single supports), for policies without memory.
-  const double step_s = loop::kControlPeriodS;
-  const double period_s = 2.0 * (spec_.params.t_ss_s + spec_.params.t_ds_s);
-  const double t = static_cast<double>(tick_) * step_s;
-  put(std::sin(2.0 * M_PI * t / period_s));
-  put(std::cos(2.0 * M_PI * t / period_s));
-  put(static_cast<double>(tick_) / static_cast<double>(episode_ticks_));
-  if (IsResidual(spec_.settings.task)) {
-    for (int i = 0; i < n; ++i) put(out_.q_target[i]);
-    const walk::EngineOutput& e = controller_.last_output();
-    const bool started = tick_ > 0;
-    const walk::WalkPhase phase = started ? e.phase : walk::WalkPhase::kIdle;
-    for (walk::WalkPhase p : {walk::WalkPhase::kIdle, walk::WalkPhase::kInitialize, walk::WalkPhase::kSingleSupport,
-                              walk::WalkPhase::kDoubleSupport})
-      put(phase == p ? 1.0 : 0.0);
-    put(started && phase == walk::WalkPhase::kSingleSupport ? (e.support_foot == walk::Foot::kLeft ? 1.0 : -1.0) : 0.0);
-    put(started ? e.phase_time_s / spec_.params.t_ss_s : 0.0);
-    if (step_actions_ > 0) {
-      // The engine's own odometry (its planned feet, from the episode's start): what the turn
-      // and sideways offsets have done so far, which the sensors above do not show.
-      put(started ? std::atan2(std::sin(e.left_foot_W.yaw_rad) + std::sin(e.right_foot_W.yaw_rad),
-                               std::cos(e.left_foot_W.yaw_rad) + std::cos(e.right_foot_W.yaw_rad))
-                  : 0.0);
-      put(started ? 0.5 * (e.left_foot_W.y_m + e.right_foot_W.y_m) : 0.0);
-    }
-  }
+  loop::ResidualObservationInput in;
+  in.sensors = &backend_.sensors();
+  in.engine = &controller_.last_output();
+  in.engine_q_target = &out_.q_target;
+  in.params = &spec_.params;
+  in.tick = tick_;
+  in.episode_ticks = episode_ticks_;
+  in.engine_part = IsResidual(spec_.settings.task);
+  in.step_part = step_actions_ > 0;
+  loop::WriteResidualObservation(in, obs);
 }
 
 }  // namespace naowalk::envs

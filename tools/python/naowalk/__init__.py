@@ -118,7 +118,7 @@ class World(_core.World):
 
 
 def run_scenario(scenario="forward", controller=None, params=None, robot=None, config=None, noise=None, seed=1,
-                 seconds=-1.0, timing=None):
+                 seconds=-1.0, timing=None, policy=None):
     """Runs a scenario closed loop in C++ and returns its summary dict (as `naowalk walk --json`).
 
     controller: a name of naowalk.controller_names() ("paper", the default with None, or "stand"),
@@ -126,7 +126,8 @@ def run_scenario(scenario="forward", controller=None, params=None, robot=None, c
     initial_pose() and reset(); its targets go through the loop's servo stage, as the paper's do. command is the loop's StepCommand as a dict: walk (bool), step_x_m, step_y_m,
     step_theta_rad (the body displacement per step, m, m, rad), a scenario's `params` steps taken
     from params. params: walk parameters (default: the scenario's `params:`). robot: defaults to
-    the params' robot_type. noise: e.g. "noise_ga.yaml". Releases the GIL while it runs.
+    the params' robot_type. noise: e.g. "noise_ga.yaml". policy: a policy file (naowalk-policy-1) whose
+    learned residual rides on the paper engine. Releases the GIL while it runs.
     """
     scenario = load_scenario(scenario)
     if params is None:
@@ -134,12 +135,17 @@ def run_scenario(scenario="forward", controller=None, params=None, robot=None, c
     params = load_walk_params(params)
     model = load_robot(params.robot_type if robot is None else robot)
     world_config, scenario = _apply_noise(noise, load_world_config(config, timing), scenario)
-    return _core.run_scenario(model, world_config, scenario, params, controller, seed, seconds)
+    return _core.run_scenario(model, world_config, scenario, params, controller, seed, seconds, _policy_path(policy))
+
+
+def _policy_path(policy):
+    """A policy file's path: a path as given, or a name in configs/ (policies/push_residual.yaml)."""
+    return "" if policy is None else _config_path(_os.fspath(policy))
 
 
 def run_agent(scenario="forward", controller=None, params=None, host="127.0.0.1", port=3100, seconds=-1.0, robot=None,
               monitor_port=3200, trainer=True, settle_s=2.0, timeout_s=5.0, team="naowalk", unum=1,
-              require_ground_truth=False, walks=1):
+              require_ground_truth=False, walks=1, policy=None):
     """Plays a scenario on a real rcssserver3d, as `naowalk agent`, and returns its summary dict
     (the keys of `naowalk agent --json`; a list of them, one per walk, for walks > 1).
 
@@ -147,7 +153,8 @@ def run_agent(scenario="forward", controller=None, params=None, host="127.0.0.1"
     tick(sensors, command); its targets go through the agent-side servo stage, as in the world.
     trainer: place the robot through the monitor port (monitor_port) in play mode PlayOn; False
     plays the player protocol alone (the beam) and refuses a scenario that leaves the own half.
-    walks: walks on one connection, each placed again by the trainer. Raises ValueError when no
+    walks: walks on one connection, each placed again by the trainer. policy: a policy file
+    (naowalk-policy-1) whose residual rides on the named controller, as in run_scenario. Raises ValueError when no
     server answers; a fault during a walk is the summary's status and error.
     """
     scenario = load_scenario(scenario)
@@ -159,7 +166,7 @@ def run_agent(scenario="forward", controller=None, params=None, host="127.0.0.1"
     robot_type = params.robot_type if robot is None else robot
     return _core.run_agent(load_robot(robot_type), _os.path.join(_DATA_DIR, "models", "nao_joint_map.csv"), scenario,
                            params, controller, host, port, monitor_port, trainer, seconds, settle_s, timeout_s, team,
-                           unum, require_ground_truth, walks, robot_type)
+                           unum, require_ground_truth, walks, robot_type, _policy_path(policy))
 
 
 from .env import Env, VectorEnv, TASKS, RESIDUALS, SAGITTAL_LEG_JOINTS  # noqa: E402,F401

@@ -38,8 +38,11 @@ def _numbers(values):
     return "[" + ", ".join(out) + "]"
 
 
-def write_policy(path, net, mean, std, task="push-residual", residual="step", episode_seconds=10.0, header=""):
-    """Writes the policy file: the MLP's layers and the observation's normalisation."""
+def write_policy(path, net, mean, std, task="push-residual", residual="step", episode_seconds=10.0, header="",
+                 residual_joints=None, step_scale_x_m=0.03, step_scale_y_m=0.03, step_scale_theta_rad=0.1,
+                 residual_scale_rad=0.05):
+    """Writes the policy file: the MLP's layers, the observation's normalisation and the task's
+    residual settings (as naowalk.Env took them), so that C++ plays it as the Env did."""
     layers = mlp_layers(net)
     mean = [float(v) for v in mean]
     std = [float(v) for v in std]
@@ -48,7 +51,11 @@ def write_policy(path, net, mean, std, task="push-residual", residual="step", ep
                          % (layers[0][0].shape[1], len(mean), len(std)))
     lines = ["# " + line for line in header.splitlines()]
     lines += ["format: naowalk-policy-1", "task: " + task, "residual: " + residual,
-              "episode_seconds: %r" % float(episode_seconds), "observation_size: %d" % len(mean),
+              "episode_seconds: %r" % float(episode_seconds), "step_scale_x_m: %r" % float(step_scale_x_m),
+              "step_scale_y_m: %r" % float(step_scale_y_m), "step_scale_theta_rad: %r" % float(step_scale_theta_rad),
+              "residual_scale_rad: %r" % float(residual_scale_rad),
+              "residual_joints: [" + ", ".join(residual_joints or []) + "]",
+              "observation_size: %d" % len(mean),
               "action_size: %d" % layers[-1][0].shape[0], "observation_mean: " + _numbers(mean),
               "observation_std: " + _numbers(std), "layers:"]
     for weight, bias, activation in layers:

@@ -1,0 +1,54 @@
+#include "tools/loop/residual_observation.h"
+
+#include <cmath>
+
+#include "tools/loop/controller.h"
+
+namespace naowalk::loop {
+
+int ResidualObservationSize(int joints, bool engine_part, bool step_part) {
+  constexpr int kSensorExtras = 3 + 3 + 2 + 2 + 2 + 1;  // gyro, accel, contacts, forces, clock, time
+  constexpr int kEngineExtras = 4 + 1 + 1;              // phase one-hot, support foot, phase time
+  constexpr int kStepExtras = 2;                        // planned heading and lateral offset
+  return 2 * joints + kSensorExtras + (engine_part ? joints + kEngineExtras : 0) + (step_part ? kStepExtras : 0);
+}
+
+void WriteResidualObservation(const ResidualObservationInput& in, float* obs) {
+  const sim::SensorReadings& s = *in.sensors;
+  const int n = static_cast<int>(s.joint_angle_rad.size());
+  float* o = obs;
+  // A dead world's perception may hold NaN: the observation stays finite (zeros there).
+  auto put = [&o](double v) { *o++ = std::isfinite(v) ? static_cast<float>(v) : 0.0f; };
+  for (int i = 0; i < n; ++i) put(s.joint_angle_rad[i]);
+  for (int i = 0; i < n; ++i) put(s.joint_rate_radps[i]);
+  for (int k = 0; k < 3; ++k) put(s.gyro_T[k]);
+  for (int k = 0; k < 3; ++k) put(s.accel_T[k]);
+  for (int side = 0; side < 2; ++side) put(s.feet[side].in_contact ? 1.0 : 0.0);
+  for (int side = 0; side < 2; ++side) put(s.feet[side].force_F.z());
+  // A clock at the gait's period (two single supports), for policies without memory.
+  const walk::WalkParams& p = *in.params;
+  const double period_s = 2.0 * (p.t_ss_s + p.t_ds_s);
+  const double t = static_cast<double>(in.tick) * kControlPeriodS;
+  put(std::sin(2.0 * M_PI * t / period_s));
+  put(std::cos(2.0 * M_PI * t / period_s));
+  put(static_cast<double>(in.tick) / static_cast<double>(in.episode_ticks));
+  if (!in.engine_part) return;
+  for (int i = 0; i < n; ++i) put((*in.engine_q_target)[i]);
+  const walk::EngineOutput& e = *in.engine;
+  const bool started = in.tick > 0;
+  const walk::WalkPhase phase = started ? e.phase : walk::WalkPhase::kIdle;
+  for (walk::WalkPhase q : {walk::WalkPhase::kIdle, walk::WalkPhase::kInitialize, walk::WalkPhase::kSingleSupport,
+                            walk::WalkPhase::kDoubleSupport})
+    put(phase == q ? 1.0 : 0.0);
+  put(started && phase == walk::WalkPhase::kSingleSupport ? (e.support_foot == walk::Foot::kLeft ? 1.0 : -1.0) : 0.0);
+  put(started ? e.phase_time_s / p.t_ss_s : 0.0);
+  if (!in.step_part) return;
+  // The engine's own odometry (its planned feet, from the episode's start): what the turn and
+  // sideways offsets have done so far, which the sensors above do not show.
+  put(started ? std::atan2(std::sin(e.left_foot_W.yaw_rad) + std::sin(e.right_foot_W.yaw_rad),
+                           std::cos(e.left_foot_W.yaw_rad) + std::cos(e.right_foot_W.yaw_rad))
+              : 0.0);
+  put(started ? 0.5 * (e.left_foot_W.y_m + e.right_foot_W.y_m) : 0.0);
+}
+
+}  // namespace naowalk::loop

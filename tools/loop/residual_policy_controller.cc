@@ -1,0 +1,91 @@
+#include "tools/loop/residual_policy_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "tools/loop/residual_observation.h"
+
+namespace naowalk::loop {
+
+ResidualPolicyController::ResidualPolicyController(const sim::RobotModel& model, const walk::WalkParams& params,
+                                                   std::shared_ptr<const MlpPolicy> policy)
+    : engine_(model, params), policy_(std::move(policy)), params_(params) {
+  const MlpPolicy& p = *policy_;
+  const int n = static_cast<int>(model.actuated_joints.size());
+  step_part_ = p.residual() != "joints";
+  if (p.residual() != "step") {
+    if (p.residual_joints().empty()) {
+      for (int i = 0; i < n; ++i) action_joint_.push_back(i);
+    } else {
+      for (const std::string& name : p.residual_joints()) {
+        const int i = model.FindActuated(name);
+        if (i < 0)
+          throw std::invalid_argument(p.source() + ": residual_joints: expected actuated joints of " + model.source +
+                                      ", got \"" + name + "\"");
+        action_joint_.push_back(i);
+      }
+    }
+  }
+  const int observation_size = ResidualObservationSize(n, true, step_part_);
+  const int action_size = (step_part_ ? 3 : 0) + static_cast<int>(action_joint_.size());
+  if (p.observation_size() != observation_size || p.action_size() != action_size)
+    throw std::invalid_argument(p.source() + ": expected a policy of " + std::to_string(observation_size) +
+                                " observations and " + std::to_string(action_size) + " actions for " + model.source +
+                                " with residual " + p.residual() + ", got " + std::to_string(p.observation_size()) +
+                                " and " + std::to_string(p.action_size()));
+  for (int j : model.actuated_joints) {
+    const sim::JointSpec& joint = model.joints[j];
+    const bool limited = joint.type == sim::JointType::kRevolute;
+    lower_rad_.push_back(limited ? joint.lower_rad : -M_PI);
+    upper_rad_.push_back(limited ? joint.upper_rad : M_PI);
+  }
+  episode_ticks_ = std::max(1L, std::lround(p.episode_seconds() / kControlPeriodS));
+  observation_.assign(static_cast<size_t>(observation_size), 0.0f);
+  action_.assign(static_cast<size_t>(action_size), 0.0f);
+  Reset();
+}
+
+void ResidualPolicyController::Reset() {
+  engine_.Reset();
+  tick_ = 0;
+  engine_q_ = engine_.InitialPose();
+}
+
+void ResidualPolicyController::Tick(const sim::SensorReadings& sensors, const StepCommand& command,
+                                    ControllerOutput& out) {
+  ResidualObservationInput in;
+  in.sensors = &sensors;
+  in.engine = &engine_.last_output();
+  in.engine_q_target = &engine_q_;
+  in.params = &params_;
+  in.tick = tick_;
+  in.episode_ticks = episode_ticks_;
+  in.engine_part = true;
+  in.step_part = step_part_;
+  WriteResidualObservation(in, observation_.data());
+  policy_->Evaluate(observation_.data(), action_.data());
+  StepCommand walked = command;
+  const MlpPolicy& p = *policy_;
+  int k = 0;
+  if (step_part_) {
+    double a[3];
+    for (int c = 0; c < 3; ++c) a[c] = std::clamp(static_cast<double>(action_[c]), -1.0, 1.0);
+    if (walked.walk) {  // a stop stays a stop
+      walked.step_x_m += p.step_scale_x_m() * a[0];
+      walked.step_y_m += p.step_scale_y_m() * a[1];
+      walked.step_theta_rad += p.step_scale_theta_rad() * a[2];
+    }
+    k = 3;
+  }
+  engine_.Tick(sensors, walked, out);
+  std::copy(out.q_target.begin(), out.q_target.end(), engine_q_.begin());
+  for (size_t j = 0; j < action_joint_.size(); ++j, ++k) {
+    const int i = action_joint_[j];
+    const double a = std::clamp(static_cast<double>(action_[k]), -1.0, 1.0);
+    out.q_target[i] = std::clamp(engine_q_[i] + p.residual_scale_rad() * a, lower_rad_[i], upper_rad_[i]);
+  }
+  ++tick_;
+}
+
+}  // namespace naowalk::loop
