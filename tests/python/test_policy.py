@@ -19,7 +19,7 @@ def test_cpp_evaluation_equals_torch(tmp_path, activation):
     std = rng.uniform(0.1, 3.0, size=85)
     path = tmp_path / "policy.yaml"
     write_policy(str(path), net, mean, std, task="push-residual", residual="step", episode_seconds=8.0,
-                 header="a test policy")
+                 header="a test policy", observation_clip=2.5)
     policy = naowalk.load_policy(str(path))
     assert (policy.observation_size, policy.action_size, policy.task, policy.residual) == (85, 3, "push-residual",
                                                                                           "step")
@@ -28,7 +28,7 @@ def test_cpp_evaluation_equals_torch(tmp_path, activation):
     worst64 = worst32 = 0.0
     for _ in range(50):
         obs = rng.normal(size=85) * 3.0
-        x = torch.from_numpy((obs - mean) / std)
+        x = torch.from_numpy(np.clip((obs - mean) / std, -2.5, 2.5))
         with torch.no_grad():
             expected64 = net64(x).numpy()
             expected32 = net.float()(x.float()).double().numpy()

@@ -36,6 +36,7 @@ MlpPolicy ReadMlpPolicy(const sim::YamlDocument& document) {
     if (!r.Has(key)) throw sim::ConfigError(r.Where(key) + ": expected a value, got nothing");
   r.Read("observation_mean", p.mean_, static_cast<size_t>(observation_size), -1e9, 1e9);
   r.Read("observation_std", p.std_, static_cast<size_t>(observation_size), 1e-12, 1e9);
+  r.Read("observation_clip", p.clip_, 0.0, 1e9);
   for (const char* key : {"observation_mean", "observation_std"})
     if (!r.Has(key))
       throw sim::ConfigError(r.Where(key) + ": expected " + std::to_string(observation_size) + " numbers, got nothing");
@@ -78,6 +79,11 @@ MlpPolicy MlpPolicy::Parse(const std::string& yaml_text, const std::string& sour
   return ReadMlpPolicy(sim::ParseYamlText(yaml_text, source_name));
 }
 
+double MlpPolicy::Normalise(double x, int i) const {
+  const double z = (x - mean_[i]) / std_[i];
+  return clip_ > 0.0 ? std::clamp(z, -clip_, clip_) : z;
+}
+
 const std::vector<double>& MlpPolicy::Forward() const {
   std::vector<double>* in = &a_;
   std::vector<double>* out = &b_;
@@ -97,13 +103,13 @@ const std::vector<double>& MlpPolicy::Forward() const {
 }
 
 void MlpPolicy::Evaluate(const double* observation, double* action) const {
-  for (int i = 0; i < observation_size(); ++i) a_[i] = (observation[i] - mean_[i]) / std_[i];
+  for (int i = 0; i < observation_size(); ++i) a_[i] = Normalise(observation[i], i);
   const std::vector<double>& y = Forward();
   std::copy(y.begin(), y.begin() + action_size(), action);
 }
 
 void MlpPolicy::Evaluate(const float* observation, float* action) const {
-  for (int i = 0; i < observation_size(); ++i) a_[i] = (static_cast<double>(observation[i]) - mean_[i]) / std_[i];
+  for (int i = 0; i < observation_size(); ++i) a_[i] = Normalise(static_cast<double>(observation[i]), i);
   const std::vector<double>& y = Forward();
   for (int k = 0; k < action_size(); ++k) action[k] = static_cast<float>(y[k]);
 }

@@ -14,6 +14,7 @@
 //   action_size: 3
 //   observation_mean: [...]        # observation_size numbers
 //   observation_std: [...]         # observation_size numbers, each > 0
+//   observation_clip: 10           # optional: the normalised observation clipped to +-this
 //   layers:                        # in order; the last one's outputs are the action
 //     - {inputs: 85, outputs: 64, activation: tanh, weights: [...], bias: [...]}
 //     - {inputs: 64, outputs: 3, activation: none, weights: [...], bias: [...]}
@@ -47,7 +48,7 @@ class MlpPolicy {
   static MlpPolicy Load(const std::string& path);
   static MlpPolicy Parse(const std::string& yaml_text, const std::string& source_name);
 
-  // action = MLP((observation - mean) / std), in double precision. No allocation.
+  // action = MLP(clip((observation - mean) / std)), in double precision. No allocation.
   void Evaluate(const float* observation, float* action) const;
   void Evaluate(const double* observation, double* action) const;
 
@@ -67,9 +68,11 @@ class MlpPolicy {
   friend MlpPolicy ReadMlpPolicy(const sim::YamlDocument& document);
   // The layers on the normalised observation in a_; returns the buffer holding the action.
   const std::vector<double>& Forward() const;
+  double Normalise(double x, int i) const;
 
   std::string source_, task_, residual_;
   double episode_seconds_ = 10.0;
+  double clip_ = 0.0;  // 0: none
   double step_scale_x_m_ = 0.03, step_scale_y_m_ = 0.03, step_scale_theta_rad_ = 0.1;
   double residual_scale_rad_ = 0.05;
   std::vector<std::string> residual_joints_;

@@ -40,7 +40,7 @@ def _numbers(values):
 
 def write_policy(path, net, mean, std, task="push-residual", residual="step", episode_seconds=10.0, header="",
                  residual_joints=None, step_scale_x_m=0.03, step_scale_y_m=0.03, step_scale_theta_rad=0.1,
-                 residual_scale_rad=0.05):
+                 residual_scale_rad=0.05, observation_clip=0.0):
     """Writes the policy file: the MLP's layers, the observation's normalisation and the task's
     residual settings (as naowalk.Env took them), so that C++ plays it as the Env did."""
     layers = mlp_layers(net)
@@ -57,7 +57,7 @@ def write_policy(path, net, mean, std, task="push-residual", residual="step", ep
               "residual_joints: [" + ", ".join(residual_joints or []) + "]",
               "observation_size: %d" % len(mean),
               "action_size: %d" % layers[-1][0].shape[0], "observation_mean: " + _numbers(mean),
-              "observation_std: " + _numbers(std), "layers:"]
+              "observation_std: " + _numbers(std), "observation_clip: %r" % float(observation_clip), "layers:"]
     for weight, bias, activation in layers:
         lines.append("  - {inputs: %d, outputs: %d, activation: %s, weights: %s, bias: %s}"
                      % (weight.shape[1], weight.shape[0], activation, _numbers(weight.reshape(-1)), _numbers(bias)))
