@@ -90,13 +90,13 @@ TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
 }
 
 // The forward walks tuned for the other robot types (naowalk tune; README "Tuning a walk": 20
-// fresh seeds each, no fall; 0.82 m/s for types 1 and 3, 0.79 for type 4): no fall without noise and on three noise
+// fresh seeds each, no fall; 0.82-0.84 m/s for types 1-3, 0.79 for type 4): no fall without noise and on three noise
 // seeds, above a floor below the validated mean.
 TEST(ScenarioTest, EachRobotTypesForwardWalkIsFastAndStable) {
   const struct {
     int robot_type;
     double floor_mps;  // the validated mean less 0.05
-  } sets[] = {{1, 0.77}, {3, 0.76}, {4, 0.73}};
+  } sets[] = {{1, 0.77}, {2, 0.78}, {3, 0.76}, {4, 0.73}};
   for (const auto& set : sets) {
     SCOPED_TRACE(set.robot_type);
     LoadedScenario r = Load("forward");
