@@ -23,47 +23,9 @@ import time
 
 import numpy as np
 import torch
-from torch import nn
 
 import naowalk
-
-
-class RunningNorm:
-    """Observation normalisation by running mean and variance (Welford, batched)."""
-
-    def __init__(self, size):
-        self.mean = np.zeros(size)
-        self.var = np.ones(size)
-        self.count = 1e-4
-
-    def update(self, batch):
-        mean, var, count = batch.mean(0), batch.var(0), batch.shape[0]
-        delta, total = mean - self.mean, self.count + count
-        self.mean = self.mean + delta * count / total
-        self.var = (self.var * self.count + var * count + delta ** 2 * self.count * count / total) / total
-        self.count = total
-
-    def __call__(self, obs):
-        return np.clip((obs - self.mean) / np.sqrt(self.var + 1e-8), -10.0, 10.0).astype(np.float32)
-
-
-class ActorCritic(nn.Module):
-    def __init__(self, obs_size, action_size, hidden=64, log_std=-1.0):
-        super().__init__()
-        self.actor = nn.Sequential(nn.Linear(obs_size, hidden), nn.Tanh(), nn.Linear(hidden, hidden), nn.Tanh(),
-                                   nn.Linear(hidden, action_size))
-        self.critic = nn.Sequential(nn.Linear(obs_size, hidden), nn.Tanh(), nn.Linear(hidden, hidden), nn.Tanh(),
-                                    nn.Linear(hidden, 1))
-        # Start as the engine alone: a zero mean residual with small exploration.
-        nn.init.zeros_(self.actor[-1].bias)
-        self.actor[-1].weight.data.mul_(0.01)
-        self.log_std = nn.Parameter(torch.full((action_size,), float(log_std)))
-
-    def distribution(self, obs):
-        return torch.distributions.Normal(self.actor(obs), self.log_std.exp())
-
-    def value(self, obs):
-        return self.critic(obs).squeeze(-1)
+from ppo_core import ActorCritic, RunningNorm, ppo_update
 
 
 def evaluate(policy, norm, seeds, seconds, env_options):
@@ -181,17 +143,7 @@ def main():
         ret = adv + buf_val[:T]
         b_obs, b_act = torch.from_numpy(buf_obs.reshape(T * N, -1)), torch.from_numpy(buf_act.reshape(T * N, -1))
         b_logp, b_adv, b_ret = (torch.from_numpy(x.reshape(-1)) for x in (buf_logp, adv, ret))
-        for _ in range(args.epochs):
-            for idx in torch.randperm(T * N).split(args.minibatch):
-                dist = model.distribution(b_obs[idx])
-                ratio = (dist.log_prob(b_act[idx]).sum(-1) - b_logp[idx]).exp()
-                a = (b_adv[idx] - b_adv[idx].mean()) / (b_adv[idx].std() + 1e-8)
-                policy_loss = -torch.min(ratio * a, ratio.clamp(1 - clip, 1 + clip) * a).mean()
-                value_loss = ((model.value(b_obs[idx]) - b_ret[idx]) ** 2).mean()
-                optimizer.zero_grad()
-                (policy_loss + 0.5 * value_loss).backward()
-                nn.utils.clip_grad_norm_(model.parameters(), 0.5)
-                optimizer.step()
+        ppo_update(model, optimizer, b_obs, b_act, b_logp, b_adv, b_ret, args.epochs, args.minibatch, clip)
         if recent_speeds:
             curve.append((iteration + 1, (iteration + 1) * T * N, float(np.mean(recent_speeds)),
                           float(np.mean(recent_returns)), len(recent_speeds)))

@@ -30,50 +30,12 @@ import time
 
 import numpy as np
 import torch
-from torch import nn
 
 import naowalk
+from ppo_core import ActorCritic, RunningNorm, ppo_update
 from naowalk.policy import write_policy
 
 CLIP = 10.0  # the normalised observation's clip, written into the policy file
-
-
-class RunningNorm:
-    """Observation normalisation by running mean and variance (Welford, batched)."""
-
-    def __init__(self, size):
-        self.mean, self.var, self.count = np.zeros(size), np.ones(size), 1e-4
-
-    def update(self, batch):
-        mean, var, count = batch.mean(0), batch.var(0), batch.shape[0]
-        delta, total = mean - self.mean, self.count + count
-        self.mean = self.mean + delta * count / total
-        self.var = (self.var * self.count + var * count + delta ** 2 * self.count * count / total) / total
-        self.count = total
-
-    def std(self):
-        return np.sqrt(self.var + 1e-8)
-
-    def __call__(self, obs):
-        return np.clip((obs - self.mean) / self.std(), -CLIP, CLIP).astype(np.float32)
-
-
-class ActorCritic(nn.Module):
-    def __init__(self, obs_size, action_size, hidden=64, log_std=-1.0):
-        super().__init__()
-        self.actor = nn.Sequential(nn.Linear(obs_size, hidden), nn.Tanh(), nn.Linear(hidden, hidden), nn.Tanh(),
-                                   nn.Linear(hidden, action_size))
-        self.critic = nn.Sequential(nn.Linear(obs_size, hidden), nn.Tanh(), nn.Linear(hidden, hidden), nn.Tanh(),
-                                    nn.Linear(hidden, 1))
-        nn.init.zeros_(self.actor[-1].bias)  # start as the engine alone
-        self.actor[-1].weight.data.mul_(0.01)
-        self.log_std = nn.Parameter(torch.full((action_size,), float(log_std)))
-
-    def distribution(self, obs):
-        return torch.distributions.Normal(self.actor(obs), self.log_std.exp())
-
-    def value(self, obs):
-        return self.critic(obs).squeeze(-1)
 
 
 def save_atomically(state, path):
@@ -88,7 +50,7 @@ def export(model, norm, args, path):
     write_policy(path, model.actor, norm.mean, norm.std(), task="push-residual", residual=args.residual,
                  episode_seconds=args.episode_seconds, header=header, step_scale_x_m=args.step_scales[0],
                  step_scale_y_m=args.step_scales[1], step_scale_theta_rad=args.step_scales[2],
-                 residual_scale_rad=args.residual_scale, observation_clip=CLIP)
+                 residual_scale_rad=args.residual_scale, observation_clip=norm.clip)
 
 
 def plot(curve, out):
@@ -162,7 +124,7 @@ def main():
     torch.manual_seed(args.seed)
     model = ActorCritic(obs_size, action_size)
     optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
-    norm = RunningNorm(obs_size)
+    norm = RunningNorm(obs_size, clip=CLIP)
     curve, first = [], 0
     checkpoint = os.path.join(args.out, "checkpoint.pt")
     if args.resume and os.path.exists(checkpoint):
@@ -218,17 +180,7 @@ def main():
         b_obs = torch.from_numpy(buf_obs.reshape(T * N, -1)[live])
         b_act = torch.from_numpy(buf_act.reshape(T * N, -1)[live])
         b_logp, b_adv, b_ret = (torch.from_numpy(x.reshape(-1)[live]) for x in (buf_logp, adv, ret))
-        for _ in range(args.epochs):
-            for idx in torch.randperm(len(b_obs)).split(args.minibatch):
-                dist = model.distribution(b_obs[idx])
-                ratio = (dist.log_prob(b_act[idx]).sum(-1) - b_logp[idx]).exp()
-                a = (b_adv[idx] - b_adv[idx].mean()) / (b_adv[idx].std() + 1e-8)
-                policy_loss = -torch.min(ratio * a, ratio.clamp(1 - clip, 1 + clip) * a).mean()
-                value_loss = ((model.value(b_obs[idx]) - b_ret[idx]) ** 2).mean()
-                optimizer.zero_grad()
-                (policy_loss + 0.5 * value_loss).backward()
-                nn.utils.clip_grad_norm_(model.parameters(), 0.5)
-                optimizer.step()
+        ppo_update(model, optimizer, b_obs, b_act, b_logp, b_adv, b_ret, args.epochs, args.minibatch, clip)
         curve.append((iteration + 1, (iteration + 1) * T * N, float(returns.mean()),
                       float(distance.mean() / args.episode_seconds), float(fell.mean())))
         print("iteration %4d  return %7.2f  speed %.3f m/s  fell %3.0f%%  (%.0f s)" %
