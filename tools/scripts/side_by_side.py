@@ -19,11 +19,16 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-# (scenario, parameter file): every walk_*.yaml in configs/ on the scenario it was made for.
+# (scenario, parameter file): every walk_*.yaml in configs/ on the scenario it was made for (the
+# robot type is the file's).
 SETS = [
     ("forward", "walk_default.yaml"),
     ("forward", "walk_forward.yaml"),
     ("forward", "walk_forward_ga.yaml"),
+    ("forward", "walk_forward_type1.yaml"),
+    ("forward", "walk_forward_type2.yaml"),
+    ("forward", "walk_forward_type3.yaml"),
+    ("forward", "walk_forward_type4.yaml"),
     ("omni", "walk_omni.yaml"),
     ("map-forward-left", "walk_map_forward_left.yaml"),
     ("map-forward-right", "walk_map_forward_right.yaml"),
