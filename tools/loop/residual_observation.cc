@@ -1,5 +1,6 @@
 #include "tools/loop/residual_observation.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tools/loop/controller.h"
@@ -49,6 +50,31 @@ void WriteResidualObservation(const ResidualObservationInput& in, float* obs) {
                            std::cos(e.left_foot_W.yaw_rad) + std::cos(e.right_foot_W.yaw_rad))
               : 0.0);
   put(started ? 0.5 * (e.left_foot_W.y_m + e.right_foot_W.y_m) : 0.0);
+}
+
+void AddStepResidual(const float* action, double scale_x_m, double scale_y_m, double scale_theta_rad,
+                     StepCommand& command, double& effort) {
+  double a[3];
+  for (int k = 0; k < 3; ++k) {
+    a[k] = std::clamp(static_cast<double>(action[k]), -1.0, 1.0);
+    effort += a[k] * a[k];
+  }
+  if (command.walk) {  // a zero action leaves the command bit for bit
+    command.step_x_m += scale_x_m * a[0];
+    command.step_y_m += scale_y_m * a[1];
+    command.step_theta_rad += scale_theta_rad * a[2];
+  }
+}
+
+void AddJointResidual(const float* action, const int* joints, int count, double scale_rad,
+                      const std::vector<double>& engine_q, const std::vector<double>& lower_rad,
+                      const std::vector<double>& upper_rad, std::vector<double>& q_target, double& effort) {
+  for (int k = 0; k < count; ++k) {
+    const int i = joints[k];
+    const double a = std::clamp(static_cast<double>(action[k]), -1.0, 1.0);
+    effort += a * a;
+    q_target[i] = std::clamp(engine_q[i] + scale_rad * a, lower_rad[i], upper_rad[i]);
+  }
 }
 
 }  // namespace naowalk::loop

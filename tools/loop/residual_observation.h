@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/sensor_model.h"
+#include "tools/loop/step_command.h"
 #include "walk/engine.h"
 #include "walk/walk_params.h"
 
@@ -33,5 +34,16 @@ struct ResidualObservationInput {
 int ResidualObservationSize(int joints, bool engine_part, bool step_part);
 // Writes ResidualObservationSize(...) floats. No allocation.
 void WriteResidualObservation(const ResidualObservationInput& in, float* obs);
+
+// How an action acts, for the environment and the controller alike. Each component is clamped
+// to [-1, 1] first; both add each clamped component's square to `effort` in order (the effort).
+// The step part, action[0..3): scale * a added to a walking command (a stop stays a stop).
+void AddStepResidual(const float* action, double scale_x_m, double scale_y_m, double scale_theta_rad,
+                     StepCommand& command, double& effort);
+// The joint part: for k < count, q_target[joints[k]] = engine_q[j] + scale_rad * action[k],
+// clamped to [lower_rad[j], upper_rad[j]]. No allocation.
+void AddJointResidual(const float* action, const int* joints, int count, double scale_rad,
+                      const std::vector<double>& engine_q, const std::vector<double>& lower_rad,
+                      const std::vector<double>& upper_rad, std::vector<double>& q_target, double& effort);
 
 }  // namespace naowalk::loop

@@ -67,24 +67,14 @@ void ResidualPolicyController::Tick(const sim::SensorReadings& sensors, const St
   policy_->Evaluate(observation_.data(), action_.data());
   StepCommand walked = command;
   const MlpPolicy& p = *policy_;
-  int k = 0;
-  if (step_part_) {
-    double a[3];
-    for (int c = 0; c < 3; ++c) a[c] = std::clamp(static_cast<double>(action_[c]), -1.0, 1.0);
-    if (walked.walk) {  // a stop stays a stop
-      walked.step_x_m += p.step_scale_x_m() * a[0];
-      walked.step_y_m += p.step_scale_y_m() * a[1];
-      walked.step_theta_rad += p.step_scale_theta_rad() * a[2];
-    }
-    k = 3;
-  }
+  const int step = step_part_ ? 3 : 0;
+  double effort = 0.0;  // the environment's reward term, unused here
+  if (step_part_)
+    AddStepResidual(action_.data(), p.step_scale_x_m(), p.step_scale_y_m(), p.step_scale_theta_rad(), walked, effort);
   engine_.Tick(sensors, walked, out);
   std::copy(out.q_target.begin(), out.q_target.end(), engine_q_.begin());
-  for (size_t j = 0; j < action_joint_.size(); ++j, ++k) {
-    const int i = action_joint_[j];
-    const double a = std::clamp(static_cast<double>(action_[k]), -1.0, 1.0);
-    out.q_target[i] = std::clamp(engine_q_[i] + p.residual_scale_rad() * a, lower_rad_[i], upper_rad_[i]);
-  }
+  AddJointResidual(action_.data() + step, action_joint_.data(), static_cast<int>(action_joint_.size()),
+                   p.residual_scale_rad(), engine_q_, lower_rad_, upper_rad_, out.q_target, effort);
   ++tick_;
 }
 

@@ -215,30 +215,14 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
   if (IsResidual(spec_.settings.task)) {
     const TaskSettings& s = spec_.settings;
     loop::StepCommand command = episode_.Command();
-    if (step_actions_ > 0) {
-      double a[3];
-      for (int k = 0; k < 3; ++k) {
-        a[k] = std::clamp(static_cast<double>(action[k]), -1.0, 1.0);
-        effort += a[k] * a[k];
-      }
-      // Only a walking command moves (a stop stays a stop); a zero action leaves it bit for bit.
-      if (command.walk) {
-        command.step_x_m += s.step_scale_x_m * a[0];
-        command.step_y_m += s.step_scale_y_m * a[1];
-        command.step_theta_rad += s.step_scale_theta_rad * a[2];
-      }
-    }
+    if (step_actions_ > 0)
+      loop::AddStepResidual(action, s.step_scale_x_m, s.step_scale_y_m, s.step_scale_theta_rad, command, effort);
     episode_.Think(command);
     const loop::ControllerOutput& engine = episode_.output();
     for (int i = 0; i < joint_count_; ++i) out_.q_target[i] = engine.q_target[i];
     out_.telemetry = engine.telemetry;
-    for (int k = step_actions_; k < action_size_; ++k) {
-      const int i = action_joint_[k];
-      const double a = std::clamp(static_cast<double>(action[k]), -1.0, 1.0);
-      effort += a * a;
-      q_target[i] = std::clamp(out_.q_target[i] + spec_.settings.residual_scale_rad * a, joint_lower_rad_[i],
-                               joint_upper_rad_[i]);
-    }
+    loop::AddJointResidual(action + step_actions_, action_joint_.data() + step_actions_, action_size_ - step_actions_,
+                           s.residual_scale_rad, out_.q_target, joint_lower_rad_, joint_upper_rad_, q_target, effort);
     effort /= action_size_;
   } else {
     for (int i = 0; i < action_size_; ++i)
