@@ -20,6 +20,7 @@
 #include "sim/world_config.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/fnv1a.h"
+#include "tools/loop/mlp_policy.h"
 #include "tools/loop/noise_file.h"
 #include "tools/loop/scenario.h"
 #include "tools/loop/walk_params_file.h"
@@ -51,6 +52,27 @@ std::string ScenarioText(const loop::Scenario& s) {
   return out.str();
 }
 
+// A policy's settings and what it answers to two fixed observations (policies have no writer).
+std::string PolicyText(const loop::MlpPolicy& p) {
+  std::ostringstream out;
+  out << "task: " << p.task() << "\nresidual: " << p.residual()
+      << "\nepisode_seconds: " << FormatDouble(p.episode_seconds())
+      << "\nstep_scales: " << FormatDouble(p.step_scale_x_m()) << " " << FormatDouble(p.step_scale_y_m()) << " "
+      << FormatDouble(p.step_scale_theta_rad()) << "\nresidual_scale_rad: " << FormatDouble(p.residual_scale_rad())
+      << "\nresidual_joints:";
+  for (const std::string& joint : p.residual_joints()) out << " " << joint;
+  out << "\nsizes: " << p.observation_size() << " " << p.action_size() << "\n";
+  for (const double fill : {0.0, 0.5}) {
+    const std::vector<double> observation(p.observation_size(), fill);
+    std::vector<double> action(p.action_size());
+    p.Evaluate(observation.data(), action.data());
+    out << "action at " << FormatDouble(fill) << ":";
+    for (const double a : action) out << " " << FormatDouble(a);
+    out << "\n";
+  }
+  return out.str();
+}
+
 // What a file's loader reads, written canonically; and what the text parser makes of the
 // same text. The reader is chosen by the file's folder and name.
 struct ReadBack {
@@ -68,6 +90,8 @@ ReadBack Read(const std::string& relative) {
     if (parsed.name.empty()) parsed.name = fs::path(path).stem().string();
     return {ScenarioText(loop::LoadScenario(path)), ScenarioText(parsed)};
   }
+  if (folder == "policies")
+    return {PolicyText(loop::MlpPolicy::Load(path)), PolicyText(loop::MlpPolicy::Parse(text, path))};
   if (name.rfind("walk_", 0) == 0)
     return {loop::WalkParamsToYaml(loop::LoadWalkParams(path)),
             loop::WalkParamsToYaml(loop::ParseWalkParams(text, path))};

@@ -186,3 +186,42 @@ def test_push_residual_pushes_once_per_episode_and_says_which():
     assert terminated  # 20 N s fells the engine alone
     with pytest.raises(ValueError, match="push_latest_s"):
         naowalk.Env("push-residual", episode_seconds=3.0)  # the default window ends at 5 s
+
+
+def test_balance_terms_subtract_the_torsos_tilt_and_roll_pitch_rate():
+    options = dict(episode_seconds=2.0, push_min_ns=3.0, push_max_ns=3.0, push_earliest_s=0.5, push_latest_s=0.5)
+    plain = naowalk.Env("push-residual", **options)
+    weighted = naowalk.Env("push-residual", tilt_weight=2.0, angular_rate_weight=0.02, **options)
+    plain.reset(seed=5)
+    weighted.reset(seed=5)
+    zero = np.zeros(plain.action_space.shape, dtype=np.float32)
+    largest = 0.0
+    for _ in range(100):
+        _, r_plain, done, truncated, _ = plain.step(zero)
+        _, r_weighted, _, _, _ = weighted.step(zero)
+        truth = weighted.world.ground_truth()
+        tilt = np.arccos(np.clip(truth["T_WT"][2, 2], -1.0, 1.0))
+        w = truth["w_WT"]
+        cost = 2.0 * tilt ** 2 + 0.02 * (w[0] ** 2 + w[1] ** 2)
+        assert r_plain - r_weighted == pytest.approx(cost, rel=1e-9, abs=1e-12)
+        largest = max(largest, cost)
+        if done or truncated:
+            break
+    assert largest > 0.05  # the push at 0.5 s tilts the torso: the terms are felt
+    with pytest.raises(ValueError, match="tilt_weight"):
+        naowalk.Env("push-residual", tilt_weight=-1.0)
+
+
+def test_push_direction_can_be_narrowed_to_one_side():
+    directions = []
+    for seed in range(20):
+        env = naowalk.Env("push-residual", episode_seconds=6.0, push_direction_deg=90.0, push_direction_spread_deg=45.0)
+        directions.append(env.reset(seed=seed)[1]["push"]["direction_deg"])
+    assert all(45.0 <= d <= 135.0 for d in directions) and max(directions) - min(directions) > 30.0
+    exact = naowalk.Env("push-residual", episode_seconds=6.0, push_direction_deg=-90.0, push_direction_spread_deg=0.0)
+    assert exact.reset(seed=1)[1]["push"]["direction_deg"] == pytest.approx(-90.0, abs=1e-9)
+    # The default spread (180) draws any direction, as before the setting existed.
+    assert naowalk.Env("push-residual", episode_seconds=6.0).reset(seed=3)[1]["push"] == \
+        naowalk.Env("push-residual", episode_seconds=6.0, push_direction_deg=45.0).reset(seed=3)[1]["push"]
+    with pytest.raises(ValueError, match="push_direction_spread_deg"):
+        naowalk.Env("push-residual", episode_seconds=6.0, push_direction_spread_deg=200.0)

@@ -1,10 +1,14 @@
-"""One short iteration of the PPO example (skipped, with the reason, without PyTorch)."""
+"""The learning examples in short: a PPO iteration, and the push-residual trainer (skipped, with the reason,
+without PyTorch)."""
 import json
 import os
 import subprocess
 import sys
 
+import numpy as np
 import pytest
+
+import naowalk
 
 torch = pytest.importorskip("torch", reason="PyTorch (Debian python3-torch) is not installed: the PPO example "
                                             "is not run")
@@ -24,15 +28,26 @@ def test_one_short_ppo_iteration(tmp_path):
 TRAIN = os.path.join(os.environ["NAOWALK_SOURCE_DIR"], "tools", "python", "examples", "train_push_residual.py")
 
 
-def test_push_residual_training_is_deterministic_resumes_exactly_and_plays_in_the_cli(tmp_path):
-    common = ["--envs", "2", "--episode-seconds", "6"]
-    subprocess.run([sys.executable, TRAIN, "--iterations", "2", *common, "--out", str(tmp_path / "a")], check=True)
-    subprocess.run([sys.executable, TRAIN, "--iterations", "1", *common, "--out", str(tmp_path / "b")], check=True)
-    subprocess.run([sys.executable, TRAIN, "--iterations", "2", *common, "--out", str(tmp_path / "b"), "--resume"],
-                   check=True)
+def test_push_residual_training_is_deterministic_for_any_threads_resumes_exactly_and_plays_in_the_cli(tmp_path):
+    common = ["--directions", "2", "--top", "1", "--episodes", "2", "--episode-seconds", "3"]
+
+    def train(out, iterations, *extra):
+        subprocess.run([sys.executable, TRAIN, "--iterations", str(iterations), *common, "--out", str(tmp_path / out),
+                        *extra], check=True)
+
+    train("a", 2)
+    train("b", 1, "--threads", "1")
+    train("b", 2, "--resume")
+    train("c", 2, "--threads", "3")
     for name in ("curve.csv", "policy.yaml"):
-        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
+        a = (tmp_path / "a" / name).read_bytes()
+        assert a == (tmp_path / "b" / name).read_bytes(), name
+        assert a == (tmp_path / "c" / name).read_bytes(), name
     assert (tmp_path / "a" / "curve.png").exists()
+    # The search moved the weights: the policy is not the zero residual it started as.
+    policy = naowalk.load_policy(str(tmp_path / "a" / "policy.yaml"))
+    assert policy.action_size == 10
+    assert np.any(policy.evaluate(np.linspace(-1.0, 1.0, policy.observation_size)) != 0.0)
     walk = subprocess.run([os.environ["NAOWALK_CLI"], "walk", "--scenario", "forward", "--seconds", "2", "--policy",
                            str(tmp_path / "a" / "policy.yaml"), "--quiet", "--json", "-"], capture_output=True,
                           text=True, check=True)

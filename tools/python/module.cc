@@ -566,6 +566,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("residual_scale_rad", &envs::TaskSettings::residual_scale_rad)
       .def_readwrite("effort_weight", &envs::TaskSettings::effort_weight)
       .def_readwrite("fall_penalty", &envs::TaskSettings::fall_penalty)
+      .def_readwrite("tilt_weight", &envs::TaskSettings::tilt_weight)
+      .def_readwrite("angular_rate_weight", &envs::TaskSettings::angular_rate_weight)
       .def_readwrite("residual_joints", &envs::TaskSettings::residual_joints)
       .def_readwrite("step_scale_x_m", &envs::TaskSettings::step_scale_x_m)
       .def_readwrite("step_scale_y_m", &envs::TaskSettings::step_scale_y_m)
@@ -573,6 +575,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("push_min_ns", &envs::TaskSettings::push_min_ns)
       .def_readwrite("push_max_ns", &envs::TaskSettings::push_max_ns)
       .def_readwrite("push_earliest_s", &envs::TaskSettings::push_earliest_s)
+      .def_readwrite("push_direction_deg", &envs::TaskSettings::push_direction_deg)
+      .def_readwrite("push_direction_spread_deg", &envs::TaskSettings::push_direction_spread_deg)
       .def_readwrite("push_latest_s", &envs::TaskSettings::push_latest_s)
       .def_readwrite("push_duration_s", &envs::TaskSettings::push_duration_s)
       .def_property(

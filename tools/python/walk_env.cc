@@ -69,6 +69,8 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   CheckRange("residual_scale_rad", s.residual_scale_rad, 0.0, 1.0);
   CheckRange("effort_weight", s.effort_weight, 0.0, 100.0);
   CheckRange("fall_penalty", s.fall_penalty, 0.0, 1e6);
+  CheckRange("tilt_weight", s.tilt_weight, 0.0, 100.0);
+  CheckRange("angular_rate_weight", s.angular_rate_weight, 0.0, 100.0);
   CheckRange("step_scale_x_m", s.step_scale_x_m, 0.0, 0.1);
   CheckRange("step_scale_y_m", s.step_scale_y_m, 0.0, 0.1);
   CheckRange("step_scale_theta_rad", s.step_scale_theta_rad, 0.0, 0.5);
@@ -76,6 +78,8 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
     CheckRange("push_min_ns", s.push_min_ns, 0.0, 20.0);
     CheckRange("push_max_ns", s.push_max_ns, s.push_min_ns, 20.0);
     CheckRange("push_duration_s", s.push_duration_s, 0.02, 1.0);
+    CheckRange("push_direction_deg", s.push_direction_deg, -360.0, 360.0);
+    CheckRange("push_direction_spread_deg", s.push_direction_spread_deg, 0.0, 180.0);
     CheckRange("push_earliest_s", s.push_earliest_s, 0.0, s.episode_seconds);
     CheckRange("push_latest_s", s.push_latest_s, s.push_earliest_s, s.episode_seconds - s.push_duration_s);
   }
@@ -189,7 +193,10 @@ void WalkEnv::DrawPush(uint64_t episode_seed) {
   push.at_s = std::round(uniform(s.push_earliest_s, s.push_latest_s) / loop::kControlPeriodS) * loop::kControlPeriodS;
   push.duration_s = s.push_duration_s;
   const double impulse_ns = uniform(s.push_min_ns, s.push_max_ns);
-  const double direction_rad = uniform(0.0, 2.0 * M_PI);
+  const double spread_rad = s.push_direction_spread_deg * M_PI / 180.0;
+  const double direction_rad = s.push_direction_spread_deg >= 180.0
+                                   ? uniform(0.0, 2.0 * M_PI)  // any direction (the default, as before)
+                                   : s.push_direction_deg * M_PI / 180.0 + uniform(-spread_rad, spread_rad);
   push.force_n = impulse_ns / s.push_duration_s * Eigen::Vector3d(std::cos(direction_rad), std::sin(direction_rad), 0);
   spec_.scenario.pushes.assign(1, push);
 }
@@ -244,12 +251,22 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
   x_previous_m_ = dead ? x_previous_m_ : x;
   distance_x_m_ += dx;
   result.reward = dx / step_s - spec_.settings.effort_weight * effort - (fell_ ? spec_.settings.fall_penalty : 0.0);
+  if (!dead) result.reward -= BalanceCost(backend_.truth());
   result.terminated = fell_;
   result.truncated = !fell_ && tick_ >= episode_ticks_;
   episode_over_ = result.terminated || result.truncated;
   episode_return_ += result.reward;
   WriteObservation(obs);
   return result;
+}
+
+double WalkEnv::BalanceCost(const sim::GroundTruth& truth) const {
+  const TaskSettings& s = spec_.settings;
+  if (s.tilt_weight == 0.0 && s.angular_rate_weight == 0.0) return 0.0;  // the reward bit for bit as before
+  const Eigen::Vector3d up_T = truth.T_WT.linear().col(2);
+  const double tilt_rad = std::acos(std::clamp(up_T.z(), -1.0, 1.0));
+  const Eigen::Vector3d& w = truth.w_WT;
+  return s.tilt_weight * tilt_rad * tilt_rad + s.angular_rate_weight * (w.x() * w.x() + w.y() * w.y());
 }
 
 void WalkEnv::WriteObservation(float* obs) const {

@@ -17,15 +17,18 @@
 //   push-residual  walk-residual with a push in every episode: at a time drawn in
 //                  [push_earliest_s, push_latest_s], for push_duration_s, a horizontal force on
 //                  the torso whose impulse is drawn in [push_min_ns, push_max_ns] N s and whose
-//                  direction is drawn in [0, 360) deg of the field frame, all from the episode
+//                  direction is drawn in [0, 360) deg of the field frame (or in
+//                  push_direction_deg +- push_direction_spread_deg), all from the episode
 //                  seed. The observation does not show the push: the policy must feel it.
 //   walk-direct    the action is the joint targets themselves (rad, within the joint limits).
 //
 // Reward per 0.02 s step: forward torso velocity (m/s, along field x)
 //   - effort_weight * effort - fall_penalty if the robot fell in this step, where effort is
 //   mean(a^2) for walk-residual and mean((v / v_limit)^2) of the sent joint velocities for
-//   walk-direct. An episode terminates when the robot falls (or the world dies) and is
-//   truncated after episode_seconds.
+//   walk-direct; - tilt_weight * tilt^2 - angular_rate_weight * (w_x^2 + w_y^2), the torso's
+//   tilt from upright (rad) and roll and pitch rate (rad/s) in the ground truth (0 by default).
+//   An episode terminates when the robot falls (or the world dies) and is truncated after
+//   episode_seconds.
 //
 // Step() never throws, prints or allocates; CheckAction() is the border that rejects bad input
 // before anything changes.
@@ -76,6 +79,10 @@ struct TaskSettings {
   double effort_weight = 0.05;
   // Subtracted once when the robot falls; ~ the reward of a few seconds of walking, 0 to 100.
   double fall_penalty = 5.0;
+  // Dense balance terms (ground truth, not in the observation): the torso's squared tilt from
+  // upright (rad^2) and squared roll and pitch rate (rad^2/s^2). Each 0 to 100; 0 leaves them out.
+  double tilt_weight = 0.0;
+  double angular_rate_weight = 0.0;
   // walk-residual with a joint residual: the joints the action moves, in action order (empty:
   // every actuated joint, model order). Fewer joints explore less and learn faster.
   std::vector<std::string> residual_joints;
@@ -86,6 +93,11 @@ struct TaskSettings {
   double push_earliest_s = 2.0;
   double push_latest_s = 5.0;
   double push_duration_s = 0.1;
+  // push-residual: the push's direction (deg, field frame: 0 pushes along +x, 90 along +y),
+  // drawn in push_direction_deg +- push_direction_spread_deg; a spread of 180 (the default) is
+  // any direction. So a trainer can give each side pushes of its own size.
+  double push_direction_deg = 0.0;
+  double push_direction_spread_deg = 180.0;
 };
 
 // Everything a WalkEnv needs, loaded and validated by the caller (the Python module).
@@ -154,6 +166,8 @@ class WalkEnv {
 
  private:
   void WriteObservation(float* obs) const;
+  // The dense balance terms of the reward (tilt_weight, angular_rate_weight).
+  double BalanceCost(const sim::GroundTruth& truth) const;
   void DrawPush(uint64_t episode_seed);
 
   EnvSpec spec_;

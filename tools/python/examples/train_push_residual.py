@@ -1,27 +1,46 @@
 #!/usr/bin/python3
-"""PPO (PyTorch) for a residual on the paper's walk engine that keeps it walking when pushed.
+"""Trains a residual on the paper's walk engine that keeps it walking when pushed.
 
-    /usr/bin/python3 tools/python/examples/train_push_residual.py [--iterations 200] [--out out/push_residual]
-        [--resume] [--seed 0] [--residual step]
+    /usr/bin/python3 tools/python/examples/train_push_residual.py [--iterations 600] [--out out/push_residual]
+        [--resume] [--seed 0] [--threads 2] [--evaluate SEEDS]
 
-Task push-residual (naowalk.VectorEnv on 2 threads, configs/noise_ga.yaml's noise): the engine
-walks forward with configs/walk_forward.yaml, and in every episode one push of 0.5-4 N s arrives
-from a random direction at 2-5 s. The policy adds its residual (default: the step command, so it
-can move where the feet land; --residual joints or step+joints). Reward: forward velocity minus
-effort, minus a fall penalty.
+Task push-residual (naowalk.Env, configs/noise_ga.yaml's noise): the engine walks forward with
+configs/walk_forward.yaml and, in every 6 s episode, one push arrives at 2-4 s from within 45 deg
+of the front, back, left or right (in turn), of 0.8-1.8 times the impulse the engine alone
+survives from that side (SIDES). The policy is linear in 14 features of the normalised observation (the
+torso's rates and accelerations, the feet's contacts and forces, the gait's clock, support foot
+and phase; FEATURES) and adds its action times
+0.1 rad to the engine's targets of the 10 leg joints (naowalk.LEG_JOINTS). Reward per tick:
+forward velocity, minus effort, minus 20 on a fall, minus the torso's squared tilt (x 2) and roll
+and pitch rate (x 0.02), which tell a recovering step from a falling one at once.
 
-Each iteration plays one episode on every environment, from seeds that the iteration's number
-fixes, then updates the policy. So the run is the same for a given --seed, and a run resumed
-from its checkpoint (--resume, after any interruption) continues exactly: OUT/checkpoint.pt is
-written after every iteration (atomically), with the model, the optimiser, the observation
-normalisation and the random generators' states.
+Why not PPO: this walk falls under 0.02 rad of white noise on its leg targets, so a Gaussian
+policy must explore with less than that, too little to change whether a push fells it. Two PPO
+runs on this task (16 and 32 environments, 349 and 456 iterations: 5 600 and 14 600 episodes of
+pushes of 1-5 N s, the second with the balance terms) left the share of episodes that fell where
+it started (69% in the first 100 iterations, 73% in the last 49; 66% and 68%). Augmented random
+search (Mania, Guy and Recht, 2018, "V2-t") perturbs the weights instead, each perturbation a
+whole feedback law, and plays the + and - versions of every one on the same episodes (common
+random numbers): a push that fells both or neither cancels, so only the pushes the policy
+decides count.
 
-OUT/ holds the learning curves (curve.csv, curve.png: return, speed and fall rate per
-iteration), the policy as a plain file (policy.yaml, naowalk-policy-1: naowalk walk / push /
-agent / tune --policy run it in C++), and with --evaluate the push-recovery table and the
-walking speed with and without the policy on fresh seeds (result.json), measured by the CLI.
+Each iteration: K = 8 directions in weight space, each played +-nu on the iteration's E = 8
+episodes (their seeds fixed by --seed and the iteration), and the current policy on the same
+episodes for the curve; the best b = 4 directions step the weights; the observation
+normalisation then takes in every state played. Episodes run on --threads Python threads
+(naowalk.Env releases the GIL), each episode's result depending only on its weights and seed: the
+same --seed gives the same run for any thread count, a shorter run is a longer one cut at its
+last iteration, and --resume continues OUT/checkpoint.npz (written atomically after every
+iteration) exactly.
+
+OUT/ holds the learning curve (curve.csv, curve.png: the current policy's return, speed and
+falls on each iteration's episodes), the policy as a plain file (policy.yaml, naowalk-policy-1:
+naowalk walk / push / agent / tune --policy run it in C++; policy_<iteration>.yaml every 50
+iterations), and with --evaluate the push-recovery table and the walking speed with and
+without the policy on fresh seeds (result.json), measured by the CLI.
 """
 import argparse
+import concurrent.futures
 import json
 import os
 import subprocess
@@ -30,30 +49,101 @@ import time
 
 import numpy as np
 import torch
+from torch import nn
 
 import naowalk
-from ppo_core import ActorCritic, RunningNorm, ppo_update
 from naowalk.policy import write_policy
 
+# The sides of naowalk push's table: the push's direction (deg, field frame) and the impulse the
+# engine alone survives from there (README, Push recovery: seeds 3001-3010). Each side gets
+# pushes of its own size, so that no side's falls outweigh another's.
+SIDES = (("front", 180.0, 1.77), ("back", 0.0, 3.16), ("left", -90.0, 1.21), ("right", 90.0, 1.84))
 CLIP = 10.0  # the normalised observation's clip, written into the policy file
+RESIDUAL_SCALE_RAD = 0.1
+# The features the policy sees: the torso's rates and accelerations, the feet's contacts and
+# forces, and where the gait is. The episode time is left out (the push may come at any time),
+# and so are the joints: 140 weights instead of 850, few enough for the search to find.
+FEATURES = ("gyro_T_radps:", "accel_T_mps2:", "foot_contact:", "foot_force_z_n:", "gait_clock:",
+            "engine_support_foot", "engine_phase_time_fraction")
+# curve.csv; the checkpoint's curve also keeps the wall time (column 3), which differs between runs.
+CURVE_COLUMNS = ("iteration", "episodes", "env_steps", "episode_return", "speed_mps", "fell_share",
+                 "perturbed_return", "perturbed_fell_share")
 
 
-def save_atomically(state, path):
-    tmp = path + ".tmp"
-    torch.save(state, tmp)
+class Normaliser:
+    """Running mean and variance of the observation (summed in a fixed order: deterministic)."""
+
+    def __init__(self, size):
+        self.count, self.sum, self.sum_sq = 0.0, np.zeros(size), np.zeros(size)
+
+    def add(self, count, total, total_sq):
+        self.count += count
+        self.sum += total
+        self.sum_sq += total_sq
+
+    def mean(self):
+        return self.sum / self.count if self.count > 0 else np.zeros_like(self.sum)
+
+    def std(self):
+        if self.count < 2:
+            return np.ones_like(self.sum)
+        var = np.maximum(self.sum_sq / self.count - self.mean() ** 2, 0.0)
+        return np.sqrt(var + 1e-8)
+
+    def frozen(self):
+        return self.mean(), self.std()
+
+
+def play(env, weights, mean, std, seed):
+    """One episode of the linear policy; returns its return, fall, distance, steps and state sums."""
+    obs, _ = env.reset(seed=seed)
+    total, total_sq, steps, ret = np.zeros_like(mean), np.zeros_like(mean), 0, 0.0
+    while True:
+        total += obs
+        total_sq += obs.astype(np.float64) ** 2
+        normalised = np.clip((obs - mean) / std, -CLIP, CLIP)
+        action = np.clip(weights @ normalised, -1.0, 1.0).astype(np.float32)
+        obs, reward, terminated, truncated, info = env.step(action)
+        ret += reward
+        steps += 1
+        if terminated or truncated:
+            return ret, bool(terminated), info["distance_x_m"], steps, total, total_sq
+
+
+def run_jobs(pool, envs, jobs, mean, std):
+    """jobs: (weights, seed, side); envs[thread][side]; results in job order, whatever the thread count."""
+    chunks = [jobs[t::len(envs)] for t in range(len(envs))]
+
+    def worker(t):
+        return [play(envs[t][side], w, mean, std, s) for w, s, side in chunks[t]]
+
+    done = list(pool.map(worker, range(len(envs))))
+    results = [None] * len(jobs)
+    for t, chunk_results in enumerate(done):
+        results[t::len(envs)] = chunk_results
+    return results
+
+
+def save_atomically(path, **arrays):
+    tmp = path + ".tmp.npz"
+    np.savez(tmp, **arrays)
     os.replace(tmp, path)
 
 
-def export(model, norm, args, path):
-    header = ("push-residual policy: tools/python/examples/train_push_residual.py --seed %d --residual %s, "
-              "%d iterations" % (args.seed, args.residual, args.done))
-    write_policy(path, model.actor, norm.mean, norm.std(), task="push-residual", residual=args.residual,
-                 episode_seconds=args.episode_seconds, header=header, step_scale_x_m=args.step_scales[0],
-                 step_scale_y_m=args.step_scales[1], step_scale_theta_rad=args.step_scales[2],
-                 residual_scale_rad=args.residual_scale, observation_clip=norm.clip)
+def export(weights, normaliser, args, iterations, path):
+    net = nn.Sequential(nn.Linear(weights.shape[1], weights.shape[0]))
+    with torch.no_grad():
+        net[0].weight.copy_(torch.from_numpy(weights))
+        net[0].bias.zero_()
+    header = ("push-residual policy: tools/python/examples/train_push_residual.py --seed %d, %d iterations "
+              "(linear, augmented random search)" % (args.seed, iterations))
+    mean, std = normaliser.frozen()
+    write_policy(path, net, mean, std, task="push-residual", residual="joints", episode_seconds=args.episode_seconds,
+                 header=header, residual_joints=naowalk.LEG_JOINTS, residual_scale_rad=RESIDUAL_SCALE_RAD,
+                 observation_clip=CLIP)
 
 
-def plot(curve, out):
+def plot(curve, out, args):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -62,14 +152,22 @@ def plot(curve, out):
         print("matplotlib not found: no curve.png", file=sys.stderr)
         return
     c = np.array(curve)
+    window = max(1, min(25, len(c) // 10))
+
+    def smooth(y):
+        return np.convolve(y, np.ones(window) / window, mode="valid") if len(y) >= window else y
+
+    x = smooth(c[:, 1])
     fig, axes = plt.subplots(3, 1, figsize=(6.4, 7.2), sharex=True)
-    for ax, column, label in ((axes[0], 2, "episode return"), (axes[1], 3, "forward speed (m/s)"),
-                              (axes[2], 4, "episodes that fell")):
-        ax.plot(c[:, 1], c[:, column])
+    for ax, column, label in ((axes[0], 4, "episode return"), (axes[1], 5, "forward speed (m/s)"),
+                              (axes[2], 6, "episodes that fell")):
+        ax.plot(c[:, 1], c[:, column], color="0.8", lw=0.8)
+        ax.plot(x, smooth(c[:, column]), color="C0", label="mean of %d iterations" % window)
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
-    axes[2].set_xlabel("environment steps (0.02 s)")
-    axes[0].set_title("PPO on push-residual (pushes of 0.5-4 N s)")
+    axes[0].legend(loc="lower right", fontsize=8)
+    axes[2].set_xlabel("episodes played")
+    axes[0].set_title("Random search on push-residual (pushes of %g-%gx the engine's limit)" % tuple(args.push_scale))
     fig.tight_layout()
     fig.savefig(os.path.join(out, "curve.png"), dpi=120)
     plt.close(fig)
@@ -83,123 +181,120 @@ def cli_json(*arguments):
     return json.loads(done.stdout)
 
 
-def evaluate(policy_path, seeds):
-    """naowalk push's table and the 10 s forward walk's speed, with and without the policy."""
+def evaluate(policy_path, seeds, threads):
+    """naowalk push's table and the 10 s forward walk's speed, with and without the policy, on
+    seeds the training never played (it plays seeds below 10^7)."""
     result = {}
     for name, extra in (("engine", []), ("policy", ["--policy", policy_path])):
-        table = cli_json("push", "--params", "walk_forward", "--seeds", str(seeds), "--first-seed", "5001", *extra)
+        table = cli_json("push", "--params", "walk_forward", "--seeds", str(seeds), "--first-seed", "90001",
+                         "--threads", str(threads), "--quiet", *extra)
         speeds = [cli_json("walk", "--scenario", "forward", "--noise", "noise_ga", "--seed", str(s), "--quiet",
-                           *extra)["progress_rate"] for s in range(7001, 7001 + seeds)]
-        result[name] = {"push": table, "mean_speed_mps": float(np.mean(speeds))}
+                           *extra)["progress_rate"] for s in range(91001, 91001 + seeds)]
+        result[name] = {"push": {side: table[side] for side in ("front", "back", "left", "right")},
+                        "mean_speed_mps": float(np.mean(speeds))}
     return result
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--iterations", type=int, default=200)
-    parser.add_argument("--envs", type=int, default=8)
+    parser.add_argument("--iterations", type=int, default=600)
+    parser.add_argument("--directions", type=int, default=8, help="K: weight-space directions per iteration")
+    parser.add_argument("--top", type=int, default=4, help="b: the best directions that step the weights")
+    parser.add_argument("--episodes", type=int, default=8, help="E: episodes each candidate plays per iteration")
+    parser.add_argument("--step-size", type=float, default=0.003, help="alpha")
+    parser.add_argument("--noise", type=float, default=0.01, help="nu: the perturbation's size")
     parser.add_argument("--threads", type=int, default=2)
-    parser.add_argument("--episode-seconds", type=float, default=8.0)
-    parser.add_argument("--residual", choices=naowalk.RESIDUALS, default="step")
-    parser.add_argument("--step-scales", type=float, nargs=3, default=[0.03, 0.04, 0.05],
-                        metavar=("X_M", "Y_M", "THETA_RAD"))
-    parser.add_argument("--residual-scale", type=float, default=0.1, help="joint residual: rad per unit action")
-    parser.add_argument("--epochs", type=int, default=4)
-    parser.add_argument("--minibatch", type=int, default=512)
-    parser.add_argument("--lr", type=float, default=3e-4)
+    parser.add_argument("--episode-seconds", type=float, default=6.0)
+    parser.add_argument("--push-scale", type=float, nargs=2, default=[0.8, 1.8], metavar=("MIN", "MAX"),
+                        help="each side's impulses, in units of the engine's limit on that side")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", default="out/push_residual")
-    parser.add_argument("--resume", action="store_true", help="continue OUT/checkpoint.pt exactly")
+    parser.add_argument("--resume", action="store_true", help="continue OUT/checkpoint.npz exactly")
     parser.add_argument("--evaluate", type=int, default=0, metavar="SEEDS",
                         help="at the end, measure the push table and speed with and without the policy on SEEDS seeds")
     args = parser.parse_args()
+    if not 1 <= args.top <= args.directions:
+        parser.error("--top: expected 1 to --directions (%d), got %d" % (args.directions, args.top))
     os.makedirs(args.out, exist_ok=True)
 
-    torch.set_num_threads(1)  # the simulator has the cores
-    env_options = dict(noise="noise_ga.yaml", residual=args.residual, residual_scale_rad=args.residual_scale,
-                       step_scale_x_m=args.step_scales[0], step_scale_y_m=args.step_scales[1],
-                       step_scale_theta_rad=args.step_scales[2], episode_seconds=args.episode_seconds)
-    vec = naowalk.VectorEnv(args.envs, "push-residual", threads=args.threads, **env_options)
-    obs_size, action_size = vec.single_observation_space.shape[0], vec.single_action_space.shape[0]
-    torch.manual_seed(args.seed)
-    model = ActorCritic(obs_size, action_size)
-    optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
-    norm = RunningNorm(obs_size, clip=CLIP)
+    env_options = dict(noise="noise_ga.yaml", residual="joints", residual_joints=naowalk.LEG_JOINTS,
+                       residual_scale_rad=RESIDUAL_SCALE_RAD, episode_seconds=args.episode_seconds,
+                       push_earliest_s=2.0, push_latest_s=min(4.0, args.episode_seconds - 0.5), fall_penalty=20.0,
+                       tilt_weight=2.0, angular_rate_weight=0.02, push_direction_spread_deg=45.0)
+    envs = [[naowalk.Env("push-residual", push_direction_deg=direction, push_min_ns=args.push_scale[0] * limit,
+                         push_max_ns=args.push_scale[1] * limit, **env_options) for _, direction, limit in SIDES]
+            for _ in range(max(1, args.threads))]
+    one = envs[0][0]
+    obs_size, action_size = one.observation_space.shape[0], one.action_space.shape[0]
+    mask = np.array([name.startswith(FEATURES) for name in one.observation_names], dtype=np.float64)
+    weights = np.zeros((action_size, obs_size))  # zero: the engine alone
+    normaliser = Normaliser(obs_size)
     curve, first = [], 0
-    checkpoint = os.path.join(args.out, "checkpoint.pt")
+    checkpoint = os.path.join(args.out, "checkpoint.npz")
     if args.resume and os.path.exists(checkpoint):
-        state = torch.load(checkpoint, weights_only=False)
-        model.load_state_dict(state["model"])
-        optimizer.load_state_dict(state["optimizer"])
-        norm.mean, norm.var, norm.count = state["norm"]
-        curve, first = state["curve"], state["iteration"]
-        torch.set_rng_state(state["torch_rng"])
+        state = np.load(checkpoint)
+        weights = state["weights"]
+        normaliser.count, normaliser.sum, normaliser.sum_sq = float(state["norm_count"]), state["norm_sum"], \
+            state["norm_sum_sq"]
+        curve = [tuple(row) for row in state["curve"]]
+        first = len(curve)
         print("resumed at iteration %d" % first, flush=True)
-    gamma, lam, clip = 0.99, 0.95, 0.2
-    T, N = int(round(args.episode_seconds / 0.02)), args.envs
+    episodes_played = int(curve[-1][1]) if curve else 0
+    steps_played = int(curve[-1][2]) if curve else 0
+    wall_before = float(curve[-1][3]) if curve else 0.0
     start = time.time()
+    pool = concurrent.futures.ThreadPoolExecutor(max_workers=len(envs))
+    if normaliser.count == 0:  # the states of the engine alone first, so the first perturbations are to scale
+        warm_seeds = [args.seed * 1_000_003 + 999_000 + e for e in range(16)]
+        for r in run_jobs(pool, envs, [(weights, s, k % len(SIDES)) for k, s in enumerate(warm_seeds)],
+                          *normaliser.frozen()):
+            normaliser.add(r[3], r[4], r[5])
     for iteration in range(first, args.iterations):
-        # One episode per environment, from the iteration's own seeds.
-        obs, _ = vec.reset(seed=args.seed * 1_000_003 + iteration * N)
-        norm.update(obs)
-        buf_obs = np.zeros((T, N, obs_size), np.float32)
-        buf_act = np.zeros((T, N, action_size), np.float32)
-        buf_logp, buf_rew, buf_live = (np.zeros((T, N), np.float32) for _ in range(3))
-        buf_val = np.zeros((T + 1, N), np.float32)
-        alive = np.ones(N, bool)
-        returns, distance, fell = np.zeros(N), np.zeros(N), np.zeros(N, bool)
-        for t in range(T):
-            o = norm(obs)
-            with torch.no_grad():
-                ot = torch.from_numpy(o)
-                dist = model.distribution(ot)
-                action = dist.sample()
-                buf_logp[t] = dist.log_prob(action).sum(-1).numpy()
-                buf_val[t] = model.value(ot).numpy()
-            buf_obs[t], buf_act[t], buf_live[t] = o, action.numpy(), alive
-            obs, reward, terminated, truncated, info = vec.step(action.clamp(-1, 1).numpy())
-            buf_rew[t] = np.where(alive, reward, 0.0)
-            returns += buf_rew[t]
-            ended = (terminated | truncated) & alive
-            if ended.any():
-                distance[ended] = info["episode_distance_x_m"][ended]
-                fell |= terminated & alive
-            alive &= ~(terminated | truncated)  # the vector auto-resets: what follows is not this episode
-            if alive.any():
-                norm.update(obs[alive])
-        # Generalised advantage estimation within each episode (no bootstrap: it ended or timed out at T).
-        adv = np.zeros((T, N), np.float32)
-        gae = np.zeros(N, np.float32)
-        for t in reversed(range(T)):
-            nxt = buf_val[t + 1] * (buf_live[t + 1] if t + 1 < T else 0.0)
-            delta = buf_rew[t] + gamma * nxt - buf_val[t]
-            gae = (delta + gamma * lam * gae * (buf_live[t + 1] if t + 1 < T else 0.0)) * buf_live[t]
-            adv[t] = gae
-        ret = adv + buf_val[:T]
-        live = buf_live.reshape(-1) > 0
-        b_obs = torch.from_numpy(buf_obs.reshape(T * N, -1)[live])
-        b_act = torch.from_numpy(buf_act.reshape(T * N, -1)[live])
-        b_logp, b_adv, b_ret = (torch.from_numpy(x.reshape(-1)[live]) for x in (buf_logp, adv, ret))
-        ppo_update(model, optimizer, b_obs, b_act, b_logp, b_adv, b_ret, args.epochs, args.minibatch, clip)
-        curve.append((iteration + 1, (iteration + 1) * T * N, float(returns.mean()),
-                      float(distance.mean() / args.episode_seconds), float(fell.mean())))
-        print("iteration %4d  return %7.2f  speed %.3f m/s  fell %3.0f%%  (%.0f s)" %
-              (iteration + 1, curve[-1][2], curve[-1][3], 100 * curve[-1][4], time.time() - start), flush=True)
-        save_atomically({"model": model.state_dict(), "optimizer": optimizer.state_dict(),
-                         "norm": (norm.mean, norm.var, norm.count), "curve": curve, "iteration": iteration + 1,
-                         "torch_rng": torch.get_rng_state(), "args": vars(args)}, checkpoint)
+        rng = np.random.default_rng([args.seed, iteration])  # the iteration's own stream: resumes exactly
+        deltas = rng.standard_normal((args.directions, action_size, obs_size)) * mask
+        seeds = [args.seed * 1_000_003 + iteration * args.episodes + e for e in range(args.episodes)]
+        mean, std = normaliser.frozen()
+        candidates = [weights] + [weights + sign * args.noise * d for d in deltas for sign in (1.0, -1.0)]
+        jobs = [(w, s, e % len(SIDES)) for w in candidates for e, s in enumerate(seeds)]
+        results = run_jobs(pool, envs, jobs, mean, std)
+        returns = np.array([r[0] for r in results]).reshape(len(candidates), args.episodes).mean(1)
+        falls = np.array([r[1] for r in results]).reshape(len(candidates), args.episodes)
+        distances = np.array([r[2] for r in results]).reshape(len(candidates), args.episodes)
+        # The step: the best directions by max(r+, r-), weighted by r+ - r-, over the std of their returns.
+        plus, minus = returns[1::2], returns[2::2]
+        best = np.argsort(-np.maximum(plus, minus), kind="stable")[:args.top]
+        sigma = np.concatenate([plus[best], minus[best]]).std()
+        if sigma > 0:
+            weights = weights + args.step_size / (args.top * sigma) * np.tensordot(plus[best] - minus[best],
+                                                                                    deltas[best], axes=1)
+        for r in results:
+            normaliser.add(r[3], r[4], r[5])
+        episodes_played += len(results)
+        steps_played += sum(r[3] for r in results)
+        wall = wall_before + time.time() - start
+        curve.append((iteration + 1, episodes_played, steps_played, wall, returns[0],
+                      distances[0].mean() / args.episode_seconds, falls[0].mean(), returns[1:].mean(),
+                      falls[1:].mean()))
+        print("iteration %4d  return %7.2f  speed %.3f m/s  fell %3.0f%%  perturbed: return %7.2f fell %3.0f%%  "
+              "(%.0f s)" % (iteration + 1, curve[-1][4], curve[-1][5], 100 * curve[-1][6], curve[-1][7],
+                            100 * curve[-1][8], wall), flush=True)
+        save_atomically(checkpoint, weights=weights, norm_count=normaliser.count, norm_sum=normaliser.sum,
+                        norm_sum_sq=normaliser.sum_sq, curve=np.array(curve))
+        if (iteration + 1) % 50 == 0:
+            export(weights, normaliser, args, iteration + 1,
+                   os.path.join(args.out, "policy_%05d.yaml" % (iteration + 1)))
+    pool.shutdown()
 
-    args.done = len(curve)
     with open(os.path.join(args.out, "curve.csv"), "w") as f:
-        f.write("iteration,env_steps,episode_return,speed_mps,fell_share\n")
+        f.write(",".join(CURVE_COLUMNS) + "\n")
         for row in curve:
-            f.write("%d,%d,%.6f,%.6f,%.6f\n" % row)
-    plot(curve, args.out)
+            f.write("%d,%d,%d,%.6f,%.6f,%.6f,%.6f,%.6f\n" % (row[:3] + row[4:]))
+    plot(curve, args.out, args)
     policy_path = os.path.join(args.out, "policy.yaml")
-    export(model, norm, args, policy_path)
+    export(weights, normaliser, args, len(curve), policy_path)
     print("policy: %s" % policy_path)
     if args.evaluate > 0:
-        result = evaluate(policy_path, args.evaluate)
+        result = evaluate(policy_path, args.evaluate, args.threads)
         with open(os.path.join(args.out, "result.json"), "w") as f:
             json.dump(result, f, indent=2)
         print(json.dumps(result, indent=1))

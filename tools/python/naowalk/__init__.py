@@ -169,7 +169,7 @@ def run_agent(scenario="forward", controller=None, params=None, host="127.0.0.1"
                            unum, require_ground_truth, walks, robot_type, _policy_path(policy))
 
 
-from .env import Env, VectorEnv, TASKS, RESIDUALS, SAGITTAL_LEG_JOINTS  # noqa: E402,F401
+from .env import Env, VectorEnv, TASKS, RESIDUALS, SAGITTAL_LEG_JOINTS, LEG_JOINTS  # noqa: E402,F401
 
 try:  # Gymnasium's registry, when gymnasium is installed (Debian has none).
     import gymnasium as _gymnasium

@@ -5,7 +5,7 @@ Tasks (observation, action, reward, termination: see TASKS and the README):
   walk-residual  the paper's engine walks (params from configs/walk_forward.yaml by default);
                  the action in [-1, 1]^k is a bounded residual, chosen by `residual`:
                  "joints" (default): residual_scale_rad * action is added to the targets of its k
-                   residual_joints (default: all 22; SAGITTAL_LEG_JOINTS are 6);
+                   residual_joints (default: all 22; SAGITTAL_LEG_JOINTS are 6, LEG_JOINTS 10);
                  "step": the 3 components times (step_scale_x_m, step_scale_y_m,
                    step_scale_theta_rad) = (0.03 m, 0.03 m, 0.1 rad) are added to the step command
                    (step_x_m, step_y_m, step_theta_rad) the engine gets each tick;
@@ -37,11 +37,14 @@ TASKS = {
 }
 
 _SETTINGS = ("episode_seconds", "residual", "residual_scale_rad", "step_scale_x_m", "step_scale_y_m",
-             "step_scale_theta_rad", "effort_weight", "fall_penalty", "residual_joints", "push_min_ns", "push_max_ns",
-             "push_earliest_s", "push_latest_s", "push_duration_s")
+             "step_scale_theta_rad", "effort_weight", "fall_penalty", "tilt_weight", "angular_rate_weight", "residual_joints", "push_min_ns", "push_max_ns",
+             "push_earliest_s", "push_latest_s", "push_duration_s", "push_direction_deg", "push_direction_spread_deg")
 RESIDUALS = ("joints", "step", "step+joints")
 # The sagittal leg joints: a residual there changes the stride, not the lateral balance.
 SAGITTAL_LEG_JOINTS = ["LHipPitch", "LKneePitch", "LAnklePitch", "RHipPitch", "RKneePitch", "RAnklePitch"]
+# Every leg joint but the shared hip yaw-pitch: sagittal and lateral balance (ankle, hip and step).
+LEG_JOINTS = ["LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll",
+              "RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll"]
 
 
 def _spec(task, robot=None, params="walk_forward.yaml", scenario="forward", config=None, timing=None, noise=None,
@@ -84,7 +87,7 @@ class Env(_EnvBase):
     Env(task, robot=None, params="walk_forward.yaml", scenario="forward", config=None, timing=None,
         noise=None, episode_seconds=10, residual="joints", residual_scale_rad=0.05,
         step_scale_x_m=0.03, step_scale_y_m=0.03, step_scale_theta_rad=0.1, effort_weight=0.05,
-        fall_penalty=5, residual_joints=None,
+        fall_penalty=5, tilt_weight=0, angular_rate_weight=0, residual_joints=None,
         render_mode=None, render_size=(320, 240), camera="follow")
 
     reset(seed=None, options=None) -> (obs, info); step(action) -> (obs, reward, terminated,
