@@ -86,6 +86,57 @@ def test_the_policy_controller_walks_what_the_environment_walks(tmp_path, residu
         naowalk.run_scenario("forward", controller="stand", seconds=0.1, policy=str(path))
 
 
+def test_a_gated_policy_acts_only_after_a_fast_roll_or_pitch(tmp_path):
+    """With a gate, C++ plays the residual for gate_hold_s from each tick whose gyro roll or pitch
+    rate exceeds its threshold, and zero otherwise: a Python loop doing the same in naowalk.Env
+    walks the same trajectory bit for bit; a gate that never opens is the engine alone."""
+    joints = naowalk.LEG_JOINTS
+    env = naowalk.Env("walk-residual", residual="joints", residual_joints=joints, episode_seconds=3.0,
+                      noise="noise_ga.yaml")
+    n_obs = env.observation_space.shape[0]
+    gyro = env.observation_names.index("gyro_T_radps:x")
+    torch.manual_seed(3)
+    net = torch.nn.Sequential(torch.nn.Linear(n_obs, len(joints)))
+    with torch.no_grad():
+        net[0].weight.mul_(0.2)
+
+    def write(path, roll, pitch, hold):
+        write_policy(str(path), net, np.zeros(n_obs), np.full(n_obs, 5.0), task="walk-residual", residual="joints",
+                     episode_seconds=3.0, residual_joints=joints, residual_scale_rad=0.05, gate_roll_rate_radps=roll,
+                     gate_pitch_rate_radps=pitch, gate_hold_s=hold)
+
+    gated = tmp_path / "gated.yaml"
+    write(gated, 0.6, 1.2, 0.1)  # the walk alone passes these now and then
+    policy = naowalk.load_policy(str(gated))
+    obs, _ = env.reset(seed=8)
+    open_ticks, acted, idle = 0, 0, 0
+    while True:
+        if abs(float(obs[gyro])) > 0.6 or abs(float(obs[gyro + 1])) > 1.2:
+            open_ticks = 5
+        if open_ticks > 0:
+            open_ticks -= 1
+            action = policy.evaluate(obs).astype(np.float32)
+            acted += 1
+        else:
+            action = np.zeros(len(joints), dtype=np.float32)
+            idle += 1
+        obs, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            break
+    assert acted > 5 and idle > 5  # the gate opened and closed
+    played = naowalk.run_scenario("forward", seed=8, seconds=3.0, noise="noise_ga.yaml", policy=str(gated))
+    assert played["trajectory_hash"] == "%016x" % env.world.trajectory_hash
+    shut = tmp_path / "shut.yaml"
+    write(shut, 90.0, 90.0, 1.0)
+    alone = naowalk.run_scenario("forward", seed=8, seconds=3.0, noise="noise_ga.yaml")
+    assert naowalk.run_scenario("forward", seed=8, seconds=3.0, noise="noise_ga.yaml",
+                                policy=str(shut))["trajectory_hash"] == alone["trajectory_hash"]
+    bad = tmp_path / "bad.yaml"
+    write(bad, 1.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match="gate_hold_s: expected at least one tick"):
+        naowalk.load_policy(str(bad))
+
+
 def test_the_cli_takes_the_policy(tmp_path):
     """naowalk walk --policy plays it as run_scenario(policy=) does; naowalk push --policy measures
     its table; a file that is no policy is one line naming it."""

@@ -29,6 +29,12 @@ MlpPolicy ReadMlpPolicy(const sim::YamlDocument& document) {
   r.Read("step_scale_theta_rad", p.step_scale_theta_rad_, 0.0, 0.5, "rad");
   r.Read("residual_scale_rad", p.residual_scale_rad_, 0.0, 1.0, "rad");
   r.Read("residual_joints", p.residual_joints_);
+  r.Read("gate_roll_rate_radps", p.gate_roll_rate_radps_, 0.0, 100.0, "rad/s");
+  r.Read("gate_pitch_rate_radps", p.gate_pitch_rate_radps_, 0.0, 100.0, "rad/s");
+  r.Read("gate_hold_s", p.gate_hold_s_, 0.0, 3600.0, "s");
+  if (p.gated() && p.gate_hold_s_ < 0.02)
+    throw sim::ConfigError(r.Where("gate_hold_s") + ": expected at least one tick (0.02 s) with a gate, got " +
+                           std::to_string(p.gate_hold_s_));
   int observation_size = 0, action_size = 0;
   r.Read("observation_size", observation_size, 1, kMaxWidth);
   r.Read("action_size", action_size, 1, kMaxWidth);

@@ -10,6 +10,9 @@
 //   step_scale_theta_rad: 0.1
 //   residual_scale_rad: 0.05
 //   residual_joints: []
+//   gate_roll_rate_radps: 0        # optional gate: the residual acts only from a tick whose gyro
+//   gate_pitch_rate_radps: 0       #   roll or pitch rate exceeds its threshold (0: none) for
+//   gate_hold_s: 0                 #   gate_hold_s; otherwise the engine walks alone. No gate: always
 //   observation_size: 85
 //   action_size: 3
 //   observation_mean: [...]        # observation_size numbers
@@ -63,6 +66,11 @@ class MlpPolicy {
   double step_scale_theta_rad() const { return step_scale_theta_rad_; }
   double residual_scale_rad() const { return residual_scale_rad_; }
   const std::vector<std::string>& residual_joints() const { return residual_joints_; }
+  // The gate (0, 0: none, the residual always acts).
+  bool gated() const { return gate_roll_rate_radps_ > 0.0 || gate_pitch_rate_radps_ > 0.0; }
+  double gate_roll_rate_radps() const { return gate_roll_rate_radps_; }
+  double gate_pitch_rate_radps() const { return gate_pitch_rate_radps_; }
+  double gate_hold_s() const { return gate_hold_s_; }
 
  private:
   friend MlpPolicy ReadMlpPolicy(const sim::YamlDocument& document);
@@ -76,6 +84,7 @@ class MlpPolicy {
   double step_scale_x_m_ = 0.03, step_scale_y_m_ = 0.03, step_scale_theta_rad_ = 0.1;
   double residual_scale_rad_ = 0.05;
   std::vector<std::string> residual_joints_;
+  double gate_roll_rate_radps_ = 0.0, gate_pitch_rate_radps_ = 0.0, gate_hold_s_ = 0.0;
   std::vector<double> mean_, std_;
   std::vector<MlpLayer> layers_;
   mutable std::vector<double> a_, b_;  // the two layer buffers, sized once

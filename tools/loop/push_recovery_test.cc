@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "tools/loop/controller_registry.h"
+#include "tools/loop/mlp_policy.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/walk_params_file.h"
 
@@ -25,13 +27,14 @@ struct Measured {
   std::vector<PushTrial> trials;
 };
 
-Measured Measure(const PushRecoveryOptions& options) {
+// The table of the paper's engine on configs/walk_forward.yaml, with a policy on top if given.
+Measured Measure(const PushRecoveryOptions& options, const std::shared_ptr<const MlpPolicy>& policy = nullptr) {
   const walk::WalkParams params = LoadWalkParams(kConfigs + "/walk_forward.yaml");
   const PushRecoverySetup setup = LoadPushRecoverySetup(kConfigs, params);
   Measured run;
   run.table = MeasurePushRecovery(
-      Nao(), setup.world, setup.scenario, [&] { return std::make_unique<PaperWalkController>(*Nao(), params); },
-      options, [&](const PushTrial& trial) { run.trials.push_back(trial); });
+      Nao(), setup.world, setup.scenario, [&] { return MakeController("paper", *Nao(), params, policy); }, options,
+      [&](const PushTrial& trial) { run.trials.push_back(trial); });
   return run;
 }
 
@@ -127,6 +130,28 @@ TEST(PushRecovery, AWalkThatFallsWithoutAPushHasNoTable) {
     ADD_FAILURE() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "the walk falls without a push on seed 17");
+  }
+}
+
+// The shipped policy (configs/policies/push_residual.yaml, README "Push recovery with a learned
+// residual") against the engine alone on two of the seeds the README's table uses (95001-95010,
+// which the training never played), bisected to 0.05 N s. Measured: front 2.16 -> 3.47, back
+// 3.56 -> 3.80, left 1.69 -> 2.44, right 1.88 -> 2.30 N s. On all ten seeds the back side loses
+// (README); on these two each side gains, and the test holds each gain.
+TEST(PushRecovery, ShippedPolicyHoldsItsGain) {
+  auto policy = std::make_shared<const MlpPolicy>(MlpPolicy::Load(kConfigs + "/policies/push_residual.yaml"));
+  PushRecoveryOptions options;
+  options.seeds = 2;
+  options.first_seed = 95001;
+  options.resolution_ns = 0.05;
+  options.threads = 2;
+  const PushRecoveryTable engine = Measure(options).table;
+  const PushRecoveryTable learned = Measure(options, policy).table;
+  const double least_gain[] = {1.5, 1.05, 1.4, 1.2};  // front, back, left, right
+  for (int i = 0; i < 4; ++i) {
+    SCOPED_TRACE(ToString(engine.limits[i].side));
+    EXPECT_GE(learned.limits[i].survived_ns, least_gain[i] * engine.limits[i].survived_ns)
+        << "engine " << engine.limits[i].survived_ns << " N s";
   }
 }
 

@@ -7,6 +7,15 @@
 #include "tools/loop/residual_observation.h"
 
 namespace naowalk::loop {
+namespace {
+
+// gyro: the observation's roll and pitch rate (rad/s, as float32 in the observation).
+bool GateOpens(const MlpPolicy& p, const float* gyro) {
+  return (p.gate_roll_rate_radps() > 0.0 && std::abs(static_cast<double>(gyro[0])) > p.gate_roll_rate_radps()) ||
+         (p.gate_pitch_rate_radps() > 0.0 && std::abs(static_cast<double>(gyro[1])) > p.gate_pitch_rate_radps());
+}
+
+}  // namespace
 
 ResidualPolicyController::ResidualPolicyController(const sim::RobotModel& model, const walk::WalkParams& params,
                                                    std::shared_ptr<const MlpPolicy> policy)
@@ -41,6 +50,8 @@ ResidualPolicyController::ResidualPolicyController(const sim::RobotModel& model,
     upper_rad_.push_back(limited ? joint.upper_rad : M_PI);
   }
   episode_ticks_ = std::max(1L, std::lround(p.episode_seconds() / kControlPeriodS));
+  gyro_index_ = 2 * n;  // after the joint angles and rates (residual_observation.h)
+  gate_hold_ticks_ = std::lround(p.gate_hold_s() / kControlPeriodS);
   observation_.assign(static_cast<size_t>(observation_size), 0.0f);
   action_.assign(static_cast<size_t>(action_size), 0.0f);
   Reset();
@@ -49,6 +60,7 @@ ResidualPolicyController::ResidualPolicyController(const sim::RobotModel& model,
 void ResidualPolicyController::Reset() {
   engine_.Reset();
   tick_ = 0;
+  gate_open_ticks_ = 0;
   engine_q_ = engine_.InitialPose();
 }
 
@@ -64,9 +76,15 @@ void ResidualPolicyController::Tick(const sim::SensorReadings& sensors, const St
   in.engine_part = true;
   in.step_part = step_part_;
   WriteResidualObservation(in, observation_.data());
-  policy_->Evaluate(observation_.data(), action_.data());
-  StepCommand walked = command;
   const MlpPolicy& p = *policy_;
+  if (p.gated() && GateOpens(p, observation_.data() + gyro_index_)) gate_open_ticks_ = gate_hold_ticks_;
+  if (!p.gated() || gate_open_ticks_ > 0) {
+    policy_->Evaluate(observation_.data(), action_.data());
+    if (gate_open_ticks_ > 0) --gate_open_ticks_;
+  } else {
+    std::fill(action_.begin(), action_.end(), 0.0f);  // a zero residual: the engine alone, bit for bit
+  }
+  StepCommand walked = command;
   const int step = step_part_ ? 3 : 0;
   double effort = 0.0;  // the environment's reward term, unused here
   if (step_part_)

@@ -4,6 +4,8 @@
 // observation (residual_observation.h) from the perception and the engine's last tick, the
 // policy's action clamped to [-1, 1], its step part added to the walking command before the
 // engine ticks, its joint part added to the engine's targets (clamped to the joint limits).
+// A gated policy acts only for gate_hold_s from each tick whose gyro roll or pitch rate exceeds
+// the policy's threshold; in between the engine walks alone, bit for bit.
 // With the same episode seed it walks bit for bit what the environment walks with that policy.
 #pragma once
 
@@ -37,6 +39,9 @@ class ResidualPolicyController : public Controller {
   std::vector<double> lower_rad_, upper_rad_;
   long episode_ticks_ = 1;
   int tick_ = 0;
+  int gyro_index_ = 0;            // the observation's gyro x (roll rate); y follows
+  long gate_hold_ticks_ = 0;      // ticks the gate stays open once a rate exceeds its threshold
+  long gate_open_ticks_ = 0;      // ticks it is still open (0: closed)
   std::vector<double> engine_q_;  // the engine's targets of the last tick, before the residual
   std::vector<float> observation_, action_;
 };

@@ -7,22 +7,26 @@
 Task push-residual (naowalk.Env, configs/noise_ga.yaml's noise): the engine walks forward with
 configs/walk_forward.yaml and, in every 6 s episode, one push arrives at 2-4 s from within 45 deg
 of the front, back, left or right (in turn), of 0.8-1.8 times the impulse the engine alone
-survives from that side (SIDES). The policy is linear in 14 features of the normalised observation (the
-torso's rates and accelerations, the feet's contacts and forces, the gait's clock, support foot
-and phase; FEATURES) and adds its action times
-0.1 rad to the engine's targets of the 10 leg joints (naowalk.LEG_JOINTS). Reward per tick:
-forward velocity, minus effort, minus 20 on a fall, minus the torso's squared tilt (x 2) and roll
-and pitch rate (x 0.02), which tell a recovering step from a falling one at once.
+survives from that side (SIDES). The residual acts only once the push shows (the gate: for
+GATE_HOLD_S from each tick whose gyro roll or pitch rate exceeds GATE_*, which the walk alone
+stays below), so the walk without a push is the engine's. The policy is linear in 14 features
+of the normalised observation (the torso's rates and accelerations, the feet's contacts and
+forces, the gait's clock, support foot and phase; FEATURES), mirror-symmetric (it meets a push
+from the left as one from the right, mirrored), and adds its action times 0.2 rad to the
+engine's targets of the 10 leg joints (naowalk.LEG_JOINTS). Reward per tick: forward velocity,
+minus effort, minus 20 on a fall, minus the torso's squared tilt (x 2) and roll and pitch rate
+(x 0.02), which tell a recovering step from a falling one at once.
 
-Why not PPO: this walk falls under 0.02 rad of white noise on its leg targets, so a Gaussian
-policy must explore with less than that, too little to change whether a push fells it. Two PPO
-runs on this task (16 and 32 environments, 349 and 456 iterations: 5 600 and 14 600 episodes of
-pushes of 1-5 N s, the second with the balance terms) left the share of episodes that fell where
-it started (69% in the first 100 iterations, 73% in the last 49; 66% and 68%). Augmented random
-search (Mania, Guy and Recht, 2018, "V2-t") perturbs the weights instead, each perturbation a
-whole feedback law, and plays the + and - versions of every one on the same episodes (common
-random numbers): a push that fells both or neither cancels, so only the pushes the policy
-decides count.
+Why the gate and the search: this walk falls under 0.02 rad of white noise on its leg targets,
+and a residual that acts all the time changes every later step, so that a change of 0.0003 in
+one weight flips whether a push 2-4 s later fells it. Without the gate, two PPO runs (16 and 32
+environments, 349 and 456 iterations: 5 600 and 14 600 episodes of pushes of 1-5 N s) and four
+runs of this search (150-450 iterations) left the share of episodes that fell where it started
+(PPO: 69% in the first 100 iterations, 73% in the last 49; 66% and 68%). With the gate, every
+candidate meets the push in the same state. Augmented random search (Mania, Guy and Recht, 2018,
+"V2-t") perturbs the weights, each perturbation a whole feedback law, and plays the + and -
+versions of every one on the same episodes (common random numbers): a push that fells both or
+neither cancels, so only the pushes the policy decides count.
 
 Each iteration: K = 8 directions in weight space, each played +-nu on the iteration's E = 8
 episodes (their seeds fixed by --seed and the iteration), and the current policy on the same
@@ -58,8 +62,30 @@ from naowalk.policy import write_policy
 # engine alone survives from there (README, Push recovery: seeds 3001-3010). Each side gets
 # pushes of its own size, so that no side's falls outweigh another's.
 SIDES = (("front", 180.0, 1.77), ("back", 0.0, 3.16), ("left", -90.0, 1.21), ("right", 90.0, 1.84))
+# Mirror symmetry (the sagittal plane): what a feature or joint becomes when left and right trade
+# places, as (its counterpart, sign). Roll rates and axes, yaw and sideways terms change sign;
+# the gait clock moves half a period. The policy is kept symmetric, so a push from the left is
+# met as a push from the right is, mirrored.
+MIRRORED_FEATURES = {"gyro_T_radps:x": ("gyro_T_radps:x", -1), "gyro_T_radps:y": ("gyro_T_radps:y", 1),
+                     "gyro_T_radps:z": ("gyro_T_radps:z", -1), "accel_T_mps2:x": ("accel_T_mps2:x", 1),
+                     "accel_T_mps2:y": ("accel_T_mps2:y", -1), "accel_T_mps2:z": ("accel_T_mps2:z", 1),
+                     "foot_contact:left": ("foot_contact:right", 1), "foot_contact:right": ("foot_contact:left", 1),
+                     "foot_force_z_n:left": ("foot_force_z_n:right", 1),
+                     "foot_force_z_n:right": ("foot_force_z_n:left", 1), "gait_clock:sin": ("gait_clock:sin", -1),
+                     "gait_clock:cos": ("gait_clock:cos", -1), "engine_support_foot": ("engine_support_foot", -1),
+                     "engine_phase_time_fraction": ("engine_phase_time_fraction", 1)}
+MIRRORED_JOINTS = {"LHipRoll": ("RHipRoll", -1), "LHipPitch": ("RHipPitch", 1), "LKneePitch": ("RKneePitch", 1),
+                   "LAnklePitch": ("RAnklePitch", 1), "LAnkleRoll": ("RAnkleRoll", -1)}
+MIRRORED_JOINTS.update({b: (a, sign) for a, (b, sign) in list(MIRRORED_JOINTS.items())})
+# The gate: the residual acts for GATE_HOLD_S from each tick whose gyro roll or pitch rate
+# exceeds these (rad/s; the walk alone stays below 0.97 and 1.91 on 10 seeds), and is zero
+# otherwise. So the walk without a push is the engine's, bit for bit, and every candidate of an
+# iteration meets the push in the same state: only what it does after the push differs.
+GATE_ROLL_RATE_RADPS, GATE_PITCH_RATE_RADPS, GATE_HOLD_S = 1.2, 2.2, 1.0
+GATE_HOLD_TICKS = int(round(GATE_HOLD_S / 0.02))
+GYRO_X = "gyro_T_radps:x"
 CLIP = 10.0  # the normalised observation's clip, written into the policy file
-RESIDUAL_SCALE_RAD = 0.1
+RESIDUAL_SCALE_RAD = 0.2
 # The features the policy sees: the torso's rates and accelerations, the feet's contacts and
 # forces, and where the gait is. The episode time is left out (the push may come at any time),
 # and so are the joints: 140 weights instead of 850, few enough for the search to find.
@@ -94,15 +120,34 @@ class Normaliser:
         return self.mean(), self.std()
 
 
+def mirror_matrix(names, mirrored):
+    """The signed permutation that maps a vector of `names` to its mirror image (others: zero)."""
+    m = np.zeros((len(names), len(names)))
+    for i, name in enumerate(names):
+        if name in mirrored:
+            other, sign = mirrored[name]
+            m[names.index(other), i] = sign
+    return m
+
+
 def play(env, weights, mean, std, seed):
-    """One episode of the linear policy; returns its return, fall, distance, steps and state sums."""
+    """One episode of the gated linear policy, as loop::ResidualPolicyController plays it; returns
+    its return, fall, distance, steps and state sums."""
     obs, _ = env.reset(seed=seed)
-    total, total_sq, steps, ret = np.zeros_like(mean), np.zeros_like(mean), 0, 0.0
+    gyro = env.observation_names.index(GYRO_X)
+    total, total_sq, steps, ret, open_ticks = np.zeros_like(mean), np.zeros_like(mean), 0, 0.0, 0
+    zero = np.zeros(weights.shape[0], dtype=np.float32)
     while True:
         total += obs
         total_sq += obs.astype(np.float64) ** 2
-        normalised = np.clip((obs - mean) / std, -CLIP, CLIP)
-        action = np.clip(weights @ normalised, -1.0, 1.0).astype(np.float32)
+        if abs(float(obs[gyro])) > GATE_ROLL_RATE_RADPS or abs(float(obs[gyro + 1])) > GATE_PITCH_RATE_RADPS:
+            open_ticks = GATE_HOLD_TICKS
+        if open_ticks > 0:
+            open_ticks -= 1
+            normalised = np.clip((obs - mean) / std, -CLIP, CLIP)
+            action = np.clip(weights @ normalised, -1.0, 1.0).astype(np.float32)
+        else:
+            action = zero
         obs, reward, terminated, truncated, info = env.step(action)
         ret += reward
         steps += 1
@@ -140,7 +185,8 @@ def export(weights, normaliser, args, iterations, path):
     mean, std = normaliser.frozen()
     write_policy(path, net, mean, std, task="push-residual", residual="joints", episode_seconds=args.episode_seconds,
                  header=header, residual_joints=naowalk.LEG_JOINTS, residual_scale_rad=RESIDUAL_SCALE_RAD,
-                 observation_clip=CLIP)
+                 observation_clip=CLIP, gate_roll_rate_radps=GATE_ROLL_RATE_RADPS,
+                 gate_pitch_rate_radps=GATE_PITCH_RATE_RADPS, gate_hold_s=GATE_HOLD_S)
 
 
 def plot(curve, out, args):
@@ -167,7 +213,8 @@ def plot(curve, out, args):
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="lower right", fontsize=8)
     axes[2].set_xlabel("episodes played")
-    axes[0].set_title("Random search on push-residual (pushes of %g-%gx the engine's limit)" % tuple(args.push_scale))
+    axes[0].set_title("Random search on push-residual: pushes of %g-%g x the engine's limit" % tuple(args.push_scale),
+                      fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "curve.png"), dpi=120)
     plt.close(fig)
@@ -201,8 +248,8 @@ def main():
     parser.add_argument("--directions", type=int, default=8, help="K: weight-space directions per iteration")
     parser.add_argument("--top", type=int, default=4, help="b: the best directions that step the weights")
     parser.add_argument("--episodes", type=int, default=8, help="E: episodes each candidate plays per iteration")
-    parser.add_argument("--step-size", type=float, default=0.003, help="alpha")
-    parser.add_argument("--noise", type=float, default=0.01, help="nu: the perturbation's size")
+    parser.add_argument("--step-size", type=float, default=0.01, help="alpha")
+    parser.add_argument("--noise", type=float, default=0.02, help="nu: the perturbation's size")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--episode-seconds", type=float, default=6.0)
     parser.add_argument("--push-scale", type=float, nargs=2, default=[0.8, 1.8], metavar=("MIN", "MAX"),
@@ -227,6 +274,13 @@ def main():
     one = envs[0][0]
     obs_size, action_size = one.observation_space.shape[0], one.action_space.shape[0]
     mask = np.array([name.startswith(FEATURES) for name in one.observation_names], dtype=np.float64)
+    mirror_obs = mirror_matrix(list(one.observation_names), MIRRORED_FEATURES)
+    mirror_act = mirror_matrix(list(one.action_names), MIRRORED_JOINTS)
+    assert np.array_equal(np.diag(mirror_obs @ mirror_obs) != 0, mask != 0), "FEATURES and MIRRORED_FEATURES differ"
+
+    def symmetric(w):  # the part of w that acts alike on mirrored states: pi(mirror o) = mirror pi(o)
+        return 0.5 * (w + mirror_act @ w @ mirror_obs)
+
     weights = np.zeros((action_size, obs_size))  # zero: the engine alone
     normaliser = Normaliser(obs_size)
     curve, first = [], 0
@@ -251,7 +305,7 @@ def main():
             normaliser.add(r[3], r[4], r[5])
     for iteration in range(first, args.iterations):
         rng = np.random.default_rng([args.seed, iteration])  # the iteration's own stream: resumes exactly
-        deltas = rng.standard_normal((args.directions, action_size, obs_size)) * mask
+        deltas = np.array([symmetric(d) for d in rng.standard_normal((args.directions, action_size, obs_size)) * mask])
         seeds = [args.seed * 1_000_003 + iteration * args.episodes + e for e in range(args.episodes)]
         mean, std = normaliser.frozen()
         candidates = [weights] + [weights + sign * args.noise * d for d in deltas for sign in (1.0, -1.0)]

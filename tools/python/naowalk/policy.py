@@ -40,9 +40,13 @@ def _numbers(values):
 
 def write_policy(path, net, mean, std, task="push-residual", residual="step", episode_seconds=10.0, header="",
                  residual_joints=None, step_scale_x_m=0.03, step_scale_y_m=0.03, step_scale_theta_rad=0.1,
-                 residual_scale_rad=0.05, observation_clip=0.0):
+                 residual_scale_rad=0.05, observation_clip=0.0, gate_roll_rate_radps=0.0, gate_pitch_rate_radps=0.0,
+                 gate_hold_s=0.0):
     """Writes the policy file: the MLP's layers, the observation's normalisation and the task's
-    residual settings (as naowalk.Env took them), so that C++ plays it as the Env did."""
+    residual settings (as naowalk.Env took them), so that C++ plays it as the Env did. With a gate
+    (gate_roll_rate_radps or gate_pitch_rate_radps > 0) C++ plays the residual only for
+    gate_hold_s from each tick whose |gyro roll| or |pitch rate| exceeds its threshold, and a zero
+    residual otherwise: a trainer must act alike (tools/python/examples/train_push_residual.py)."""
     layers = mlp_layers(net)
     mean = [float(v) for v in mean]
     std = [float(v) for v in std]
@@ -55,6 +59,8 @@ def write_policy(path, net, mean, std, task="push-residual", residual="step", ep
               "step_scale_y_m: %r" % float(step_scale_y_m), "step_scale_theta_rad: %r" % float(step_scale_theta_rad),
               "residual_scale_rad: %r" % float(residual_scale_rad),
               "residual_joints: [" + ", ".join(residual_joints or []) + "]",
+              "gate_roll_rate_radps: %r" % float(gate_roll_rate_radps),
+              "gate_pitch_rate_radps: %r" % float(gate_pitch_rate_radps), "gate_hold_s: %r" % float(gate_hold_s),
               "observation_size: %d" % len(mean),
               "action_size: %d" % layers[-1][0].shape[0], "observation_mean: " + _numbers(mean),
               "observation_std: " + _numbers(std), "observation_clip: %r" % float(observation_clip), "layers:"]
