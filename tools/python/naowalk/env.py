@@ -13,7 +13,10 @@ Tasks (observation, action, reward, termination: see TASKS and the README):
   push-residual  walk-residual with one push per episode: a horizontal force on the torso for
                  push_duration_s (0.1 s), at a time in [push_earliest_s, push_latest_s] (2-5 s),
                  of an impulse in [push_min_ns, push_max_ns] (0.5-4 N s) and a direction in
-                 [0, 360) deg, all drawn from the episode seed; info()["push"] says which.
+                 [0, 360) deg (or push_direction_deg +- push_direction_spread_deg), all drawn from
+                 the episode seed; info()["push"] says which.
+Reward options of both residual tasks: effort_weight, fall_penalty, and the dense balance terms
+tilt_weight and angular_rate_weight (the torso's squared tilt and roll and pitch rate; 0).
   walk-direct    the action is the 22 joint targets (rad, within the joint limits).
 """
 
@@ -37,8 +40,9 @@ TASKS = {
 }
 
 _SETTINGS = ("episode_seconds", "residual", "residual_scale_rad", "step_scale_x_m", "step_scale_y_m",
-             "step_scale_theta_rad", "effort_weight", "fall_penalty", "tilt_weight", "angular_rate_weight", "residual_joints", "push_min_ns", "push_max_ns",
-             "push_earliest_s", "push_latest_s", "push_duration_s", "push_direction_deg", "push_direction_spread_deg")
+             "step_scale_theta_rad", "effort_weight", "fall_penalty", "tilt_weight", "angular_rate_weight",
+             "residual_joints", "push_min_ns", "push_max_ns", "push_earliest_s", "push_latest_s", "push_duration_s",
+             "push_direction_deg", "push_direction_spread_deg")
 RESIDUALS = ("joints", "step", "step+joints")
 # The sagittal leg joints: a residual there changes the stride, not the lateral balance.
 SAGITTAL_LEG_JOINTS = ["LHipPitch", "LKneePitch", "LAnklePitch", "RHipPitch", "RKneePitch", "RAnklePitch"]
