@@ -229,11 +229,12 @@ def cli_json(*arguments):
 
 
 def evaluate(policy_path, seeds, threads):
-    """naowalk push's table and the 10 s forward walk's speed, with and without the policy, on
-    seeds the training never played (it plays seeds below 10^7)."""
+    """naowalk push's table (seeds 95001-) and the 10 s forward walk's speed (seeds 91001-), with
+    and without the policy: the README's figures, on seeds that --seed 0's training never plays
+    (600 iterations play 0-4 799, and 999 000-999 015 first)."""
     result = {}
     for name, extra in (("engine", []), ("policy", ["--policy", policy_path])):
-        table = cli_json("push", "--params", "walk_forward", "--seeds", str(seeds), "--first-seed", "90001",
+        table = cli_json("push", "--params", "walk_forward", "--seeds", str(seeds), "--first-seed", "95001",
                          "--threads", str(threads), "--quiet", *extra)
         speeds = [cli_json("walk", "--scenario", "forward", "--noise", "noise_ga", "--seed", str(s), "--quiet",
                            *extra)["progress_rate"] for s in range(91001, 91001 + seeds)]
