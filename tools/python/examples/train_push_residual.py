@@ -2,7 +2,7 @@
 """Trains a residual on the paper's walk engine that keeps it walking when pushed.
 
     /usr/bin/python3 tools/python/examples/train_push_residual.py [--iterations 600] [--out out/push_residual]
-        [--resume] [--seed 0] [--threads 2] [--evaluate SEEDS]
+        [--resume] [--seed 0] [--threads 2] [--evaluate SEEDS] [--split-after N] [--push-scale MIN MAX]
 
 Task push-residual (naowalk.Env, configs/noise_ga.yaml's noise): the engine walks forward with
 configs/walk_forward.yaml and, in every 6 s episode, one push arrives at 2-4 s from within 45 deg
@@ -36,6 +36,11 @@ normalisation then takes in every state played. Episodes run on --threads Python
 same --seed gives the same run for any thread count, a shorter run is a longer one cut at its
 last iteration, and --resume continues OUT/checkpoint.npz (written atomically after every
 iteration) exactly.
+
+--split-after N (0: never) keeps the policy linear to iteration N and from then on weighs each
+feature's positive and negative part apart (relu(x) and relu(-x)), so that it may answer a fall
+forward otherwise than a fall backward; README, "Push recovery with a learned residual", has
+what that gave.
 
 OUT/ holds the learning curve (curve.csv, curve.png: the current policy's return, speed and
 falls on each iteration's episodes), the policy as a plain file (policy.yaml, naowalk-policy-1:
@@ -130,6 +135,24 @@ def mirror_matrix(names, mirrored):
     return m
 
 
+def split_features(x):
+    """The split policy's inputs: [relu(x), relu(-x)], so a feature's two signs get weights of their own."""
+    return np.concatenate([np.maximum(x, 0.0), np.maximum(-x, 0.0)])
+
+
+def split_mirror_matrix(mirror):
+    """The permutation that mirrors split_features(x), given the signed permutation that mirrors x:
+    a feature whose mirror changes sign trades its positive and negative parts."""
+    n = mirror.shape[0]
+    m = np.zeros((2 * n, 2 * n))
+    for j, i in zip(*np.nonzero(mirror)):
+        if mirror[j, i] > 0:
+            m[j, i] = m[n + j, n + i] = 1.0
+        else:
+            m[n + j, i] = m[j, n + i] = 1.0
+    return m
+
+
 def play(env, weights, mean, std, seed):
     """One episode of the gated linear policy, as loop::ResidualPolicyController plays it; returns
     its return, fall, distance, steps and state sums."""
@@ -145,6 +168,8 @@ def play(env, weights, mean, std, seed):
         if open_ticks > 0:
             open_ticks -= 1
             normalised = np.clip((obs - mean) / std, -CLIP, CLIP)
+            if weights.shape[1] != normalised.shape[0]:  # split: each feature's two signs apart
+                normalised = split_features(normalised)
             action = np.clip(weights @ normalised, -1.0, 1.0).astype(np.float32)
         else:
             action = zero
@@ -175,13 +200,29 @@ def save_atomically(path, **arrays):
     os.replace(tmp, path)
 
 
-def export(weights, normaliser, args, iterations, path):
-    net = nn.Sequential(nn.Linear(weights.shape[1], weights.shape[0]))
-    with torch.no_grad():
-        net[0].weight.copy_(torch.from_numpy(weights))
-        net[0].bias.zero_()
+def export(weights, normaliser, args, iterations, path, features):
+    """Writes the policy file. A split policy is two layers: +-1 on each feature with a ReLU (its
+    positive and negative parts), then its weights on those."""
+    if weights.shape[1] == len(features):
+        net = nn.Sequential(nn.Linear(weights.shape[1], weights.shape[0]))
+        with torch.no_grad():
+            net[0].weight.copy_(torch.from_numpy(weights))
+            net[0].bias.zero_()
+        kind = "linear"
+    else:
+        n, used = len(features), np.flatnonzero(features)
+        net = nn.Sequential(nn.Linear(n, 2 * len(used)), nn.ReLU(), nn.Linear(2 * len(used), weights.shape[0]))
+        parts = np.zeros((2 * len(used), n))
+        parts[np.arange(len(used)), used] = 1.0
+        parts[len(used) + np.arange(len(used)), used] = -1.0
+        with torch.no_grad():
+            net[0].weight.copy_(torch.from_numpy(parts))
+            net[2].weight.copy_(torch.from_numpy(np.concatenate([weights[:, used], weights[:, n + used]], axis=1)))
+            net[0].bias.zero_()
+            net[2].bias.zero_()
+        kind = "linear to iteration %d, then split by sign" % args.split_after
     header = ("push-residual policy: tools/python/examples/train_push_residual.py --seed %d, %d iterations "
-              "(linear, augmented random search)" % (args.seed, iterations))
+              "(%s, augmented random search)" % (args.seed, iterations, kind))
     mean, std = normaliser.frozen()
     write_policy(path, net, mean, std, task="push-residual", residual="joints", episode_seconds=args.episode_seconds,
                  header=header, residual_joints=naowalk.LEG_JOINTS, residual_scale_rad=RESIDUAL_SCALE_RAD,
@@ -251,6 +292,8 @@ def main():
     parser.add_argument("--episodes", type=int, default=8, help="E: episodes each candidate plays per iteration")
     parser.add_argument("--step-size", type=float, default=0.01, help="alpha")
     parser.add_argument("--noise", type=float, default=0.02, help="nu: the perturbation's size")
+    parser.add_argument("--split-after", type=int, default=0, metavar="N",
+                        help="from iteration N on, weigh each feature's positive and negative part apart (0: never)")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--episode-seconds", type=float, default=6.0)
     parser.add_argument("--push-scale", type=float, nargs=2, default=[0.8, 1.8], metavar=("MIN", "MAX"),
@@ -279,8 +322,10 @@ def main():
     mirror_act = mirror_matrix(list(one.action_names), MIRRORED_JOINTS)
     assert np.array_equal(np.diag(mirror_obs @ mirror_obs) != 0, mask != 0), "FEATURES and MIRRORED_FEATURES differ"
 
+    mirror_split = split_mirror_matrix(mirror_obs)
+
     def symmetric(w):  # the part of w that acts alike on mirrored states: pi(mirror o) = mirror pi(o)
-        return 0.5 * (w + mirror_act @ w @ mirror_obs)
+        return 0.5 * (w + mirror_act @ w @ (mirror_obs if w.shape[1] == obs_size else mirror_split))
 
     weights = np.zeros((action_size, obs_size))  # zero: the engine alone
     normaliser = Normaliser(obs_size)
@@ -305,8 +350,12 @@ def main():
                           *normaliser.frozen()):
             normaliser.add(r[3], r[4], r[5])
     for iteration in range(first, args.iterations):
+        if 0 < args.split_after <= iteration and weights.shape[1] == obs_size:
+            weights = np.concatenate([weights, -weights], axis=1)  # the same policy, split
+        split = weights.shape[1] != obs_size
         rng = np.random.default_rng([args.seed, iteration])  # the iteration's own stream: resumes exactly
-        deltas = np.array([symmetric(d) for d in rng.standard_normal((args.directions, action_size, obs_size)) * mask])
+        deltas = np.array([symmetric(d) for d in rng.standard_normal((args.directions, *weights.shape)) *
+                           (np.concatenate([mask, mask]) if split else mask)])
         seeds = [args.seed * 1_000_003 + iteration * args.episodes + e for e in range(args.episodes)]
         mean, std = normaliser.frozen()
         candidates = [weights] + [weights + sign * args.noise * d for d in deltas for sign in (1.0, -1.0)]
@@ -337,7 +386,7 @@ def main():
                         norm_sum_sq=normaliser.sum_sq, curve=np.array(curve))
         if (iteration + 1) % 50 == 0:
             export(weights, normaliser, args, iteration + 1,
-                   os.path.join(args.out, "policy_%05d.yaml" % (iteration + 1)))
+                   os.path.join(args.out, "policy_%05d.yaml" % (iteration + 1)), mask)
     pool.shutdown()
 
     with open(os.path.join(args.out, "curve.csv"), "w") as f:
@@ -346,7 +395,7 @@ def main():
             f.write("%d,%d,%d,%.6f,%.6f,%.6f,%.6f,%.6f\n" % (row[:3] + row[4:]))
     plot(curve, args.out, args)
     policy_path = os.path.join(args.out, "policy.yaml")
-    export(weights, normaliser, args, len(curve), policy_path)
+    export(weights, normaliser, args, len(curve), policy_path, mask)
     print("policy: %s" % policy_path)
     if args.evaluate > 0:
         result = evaluate(policy_path, args.evaluate, args.threads)
