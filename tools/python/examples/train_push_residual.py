@@ -154,8 +154,9 @@ def split_mirror_matrix(mirror):
 
 
 def play(env, weights, mean, std, seed):
-    """One episode of the gated linear policy, as loop::ResidualPolicyController plays it; returns
-    its return, fall, distance, steps and state sums."""
+    """One episode of the gated policy (linear, or split: weights on split_features), as
+    loop::ResidualPolicyController plays it; returns its return, fall, distance, steps and state
+    sums."""
     obs, _ = env.reset(seed=seed)
     gyro = env.observation_names.index(GYRO_X)
     total, total_sq, steps, ret, open_ticks = np.zeros_like(mean), np.zeros_like(mean), 0, 0.0, 0
@@ -304,6 +305,8 @@ def main():
     parser.add_argument("--evaluate", type=int, default=0, metavar="SEEDS",
                         help="at the end, measure the push table and speed with and without the policy on SEEDS seeds")
     args = parser.parse_args()
+    if args.split_after < 0:
+        parser.error("--split-after: expected an iteration >= 0 (0: never), got %d" % args.split_after)
     if not 1 <= args.top <= args.directions:
         parser.error("--top: expected 1 to --directions (%d), got %d" % (args.directions, args.top))
     os.makedirs(args.out, exist_ok=True)
