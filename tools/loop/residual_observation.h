@@ -40,8 +40,8 @@ void WriteResidualObservation(const ResidualObservationInput& in, float* obs);
 // The step part, action[0..3): scale * a added to a walking command (a stop stays a stop).
 void AddStepResidual(const float* action, double scale_x_m, double scale_y_m, double scale_theta_rad,
                      StepCommand& command, double& effort);
-// The joint part: for k < count, q_target[joints[k]] = engine_q[j] + scale_rad * action[k],
-// clamped to [lower_rad[j], upper_rad[j]]. No allocation.
+// The joint part: for k < count and j = joints[k], q_target[j] = engine_q[j] + scale_rad *
+// action[k], clamped to [lower_rad[j], upper_rad[j]]. No allocation.
 void AddJointResidual(const float* action, const int* joints, int count, double scale_rad,
                       const std::vector<double>& engine_q, const std::vector<double>& lower_rad,
                       const std::vector<double>& upper_rad, std::vector<double>& q_target, double& effort);
