@@ -15,9 +15,9 @@ Tasks (observation, action, reward, termination: see TASKS and the README):
                  of an impulse in [push_min_ns, push_max_ns] (0.5-4 N s) and a direction in
                  [0, 360) deg (or push_direction_deg +- push_direction_spread_deg), all drawn from
                  the episode seed; info()["push"] says which.
-Reward options of both residual tasks: effort_weight, fall_penalty, and the dense balance terms
-tilt_weight and angular_rate_weight (the torso's squared tilt and roll and pitch rate; 0).
   walk-direct    the action is the 22 joint targets (rad, within the joint limits).
+Reward options of the residual tasks: effort_weight, fall_penalty, and the dense balance terms
+tilt_weight and angular_rate_weight (the torso's squared tilt and roll and pitch rate; 0).
 """
 
 import numpy as np
@@ -92,6 +92,8 @@ class Env(_EnvBase):
         noise=None, episode_seconds=10, residual="joints", residual_scale_rad=0.05,
         step_scale_x_m=0.03, step_scale_y_m=0.03, step_scale_theta_rad=0.1, effort_weight=0.05,
         fall_penalty=5, tilt_weight=0, angular_rate_weight=0, residual_joints=None,
+        push_min_ns=0.5, push_max_ns=4, push_earliest_s=2, push_latest_s=5, push_duration_s=0.1,
+        push_direction_deg=0, push_direction_spread_deg=180 (push-residual),
         render_mode=None, render_size=(320, 240), camera="follow")
 
     reset(seed=None, options=None) -> (obs, info); step(action) -> (obs, reward, terminated,
