@@ -65,7 +65,8 @@ std::string PolicyText(const loop::MlpPolicy& p) {
   for (const double fill : {0.0, 0.5}) {
     const std::vector<double> observation(p.observation_size(), fill);
     std::vector<double> action(p.action_size());
-    p.Evaluate(observation.data(), action.data());
+    loop::MlpWorkspace workspace = p.MakeWorkspace();
+    p.Evaluate(observation.data(), action.data(), workspace);
     out << "action at " << FormatDouble(fill) << ":";
     for (const double a : action) out << " " << FormatDouble(a);
     out << "\n";

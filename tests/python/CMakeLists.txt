@@ -15,7 +15,7 @@ if(NOT _pytest_rc EQUAL 0)
   message(STATUS "naowalk Python tests: skipped (needs python3-pytest)")
   return()
 endif()
-foreach(name api agent policy env step_residual vector_env benchmark ppo_example world_state)
+foreach(name api agent policy env step_residual vector_env benchmark ppo_example world_state run)
   add_test(NAME python_${name}_test
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${NAOWALK_PYTHON_BUILD_DIR} PYTHONDONTWRITEBYTECODE=1
                    NAOWALK_SOURCE_DIR=${PROJECT_SOURCE_DIR} NAOWALK_CLI=$<TARGET_FILE:naowalk> NAOWALK_REPLAY_SERVER=$<TARGET_FILE:agent_replay_server>

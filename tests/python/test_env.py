@@ -127,8 +127,8 @@ def test_bad_actions_raise_and_leave_the_world_untouched():
 
 
 def test_bad_options_raise():
-    with pytest.raises(ValueError, match="walk-residual, push-residual, walk-direct"):
-        naowalk.Env("run")
+    with pytest.raises(ValueError, match="walk-residual, push-residual, walk-direct, run"):
+        naowalk.Env("fly")
     with pytest.raises(TypeError, match="unknown option 'speed'"):
         naowalk.Env(speed=2)
     with pytest.raises(ValueError, match="residual_scale_rad"):

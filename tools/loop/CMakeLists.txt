@@ -13,6 +13,7 @@ add_library(naowalk_loop
   residual_policy_controller.cc
   run_log.cc
   run_report.cc
+  run_task.cc
   scenario.cc
   simspark_recording.cc
   walk_params_file.cc
@@ -43,3 +44,5 @@ if(TARGET loop_run_log_test AND TARGET naowalk_render)
   target_compile_definitions(loop_run_log_test PRIVATE NAOWALK_HAVE_RENDER)
 endif()
 naowalk_add_test(loop_mlp_policy_test SOURCES mlp_policy_test.cc LIBS naowalk_loop naowalk_config)
+# The run task: its player and action path walk alike, its tick allocates nothing.
+naowalk_add_test(loop_run_task_test SOURCES run_task_test.cc LIBS naowalk_loop naowalk_config)

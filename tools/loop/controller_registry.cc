@@ -5,6 +5,7 @@
 
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/residual_policy_controller.h"
+#include "tools/loop/run_task.h"
 
 namespace naowalk::loop {
 namespace {
@@ -61,14 +62,48 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const sim::R
   return it->second(model, params);
 }
 
+namespace {
+
+// The player of each task's policies: a controller that plays the policy as its task trained it.
+struct PolicyPlayer {
+  const char* task;
+  const char* under;  // the controller name a policy of this task plays on
+  std::unique_ptr<Controller> (*make)(const sim::RobotModel&, const walk::WalkParams&,
+                                      std::shared_ptr<const MlpPolicy>);
+};
+
+std::unique_ptr<Controller> MakeResidualPlayer(const sim::RobotModel& model, const walk::WalkParams& params,
+                                               std::shared_ptr<const MlpPolicy> policy) {
+  return std::make_unique<ResidualPolicyController>(model, params, std::move(policy));
+}
+
+std::unique_ptr<Controller> MakeRunPlayer(const sim::RobotModel& model, const walk::WalkParams& params,
+                                          std::shared_ptr<const MlpPolicy> policy) {
+  const RunSettings settings = RunSettingsOf(*policy);
+  return std::make_unique<RunController>(model, params, settings, std::move(policy));
+}
+
+constexpr PolicyPlayer kPlayers[] = {
+    {"walk-residual", "paper", MakeResidualPlayer},
+    {"push-residual", "paper", MakeResidualPlayer},
+    {"run", "paper", MakeRunPlayer},
+};
+
+}  // namespace
+
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::RobotModel& model,
                                            const walk::WalkParams& params,
                                            const std::shared_ptr<const MlpPolicy>& policy) {
   if (!policy) return MakeController(name, model, params);
-  if (name != "paper")
-    throw std::invalid_argument(
-        "controller: expected paper with a policy (it is a residual on the paper's engine), got \"" + name + "\"");
-  return std::make_unique<ResidualPolicyController>(model, params, std::make_shared<const MlpPolicy>(*policy));
+  for (const PolicyPlayer& player : kPlayers) {
+    if (policy->task() != player.task) continue;
+    if (name != player.under)
+      throw std::invalid_argument(std::string("controller: expected ") + player.under + " with a policy (a " +
+                                  player.task + " policy's player starts from the paper engine's stand), got \"" +
+                                  name + "\"");
+    return player.make(model, params, policy);
+  }
+  throw std::invalid_argument(policy->source() + ": task: expected a task with a player, got " + policy->task());
 }
 
 void RegisterController(const std::string& name, ControllerFactory factory) { Registry()[name] = std::move(factory); }

@@ -29,10 +29,11 @@ std::vector<std::string> ControllerNames();
 // stand, got \"x\"" for an unknown name.
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::RobotModel& model,
                                            const walk::WalkParams& params);
-// The named controller with a learned residual on top (residual_policy_controller.h), or the
-// named one alone for a null policy. A policy wraps the paper's engine: any other name throws
-// std::invalid_argument. Each call copies the policy, so controllers on different threads
-// share nothing.
+// The player of a policy's task (residual tasks: residual_policy_controller.h; run: run_task.h),
+// or the named controller alone for a null policy. Each task's player starts from the paper
+// engine's stand, so any name but "paper" throws std::invalid_argument. A policy is read-only
+// while it plays (each controller has its own workspace), so controllers on different threads
+// may share one.
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::RobotModel& model,
                                            const walk::WalkParams& params,
                                            const std::shared_ptr<const MlpPolicy>& policy);

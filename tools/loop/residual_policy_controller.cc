@@ -54,6 +54,7 @@ ResidualPolicyController::ResidualPolicyController(const sim::RobotModel& model,
   gate_hold_ticks_ = std::lround(p.gate_hold_s() / kControlPeriodS);
   observation_.assign(static_cast<size_t>(observation_size), 0.0f);
   action_.assign(static_cast<size_t>(action_size), 0.0f);
+  workspace_ = p.MakeWorkspace();
   Reset();
 }
 
@@ -79,7 +80,7 @@ void ResidualPolicyController::Tick(const sim::SensorReadings& sensors, const St
   const MlpPolicy& p = *policy_;
   if (p.gated() && GateOpens(p, observation_.data() + gyro_index_)) gate_open_ticks_ = gate_hold_ticks_;
   if (!p.gated() || gate_open_ticks_ > 0) {
-    policy_->Evaluate(observation_.data(), action_.data());
+    policy_->Evaluate(observation_.data(), action_.data(), workspace_);
     if (gate_open_ticks_ > 0) --gate_open_ticks_;
   } else {
     std::fill(action_.begin(), action_.end(), 0.0f);  // a zero residual: the engine alone, bit for bit

@@ -44,6 +44,7 @@ class ResidualPolicyController : public Controller {
   long gate_open_ticks_ = 0;      // ticks it is still open (0: closed)
   std::vector<double> engine_q_;  // the engine's targets of the last tick, before the residual
   std::vector<float> observation_, action_;
+  MlpWorkspace workspace_;
 };
 
 }  // namespace naowalk::loop

@@ -473,6 +473,15 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("task", &loop::MlpPolicy::task)
       .def_property_readonly("residual", &loop::MlpPolicy::residual)
       .def_property_readonly("episode_seconds", &loop::MlpPolicy::episode_seconds)
+      .def_property_readonly("format_version", &loop::MlpPolicy::format_version)
+      .def_property_readonly(
+          "task_settings",
+          [](const loop::MlpPolicy& p) {
+            py::dict settings;
+            for (const auto& [name, value] : p.task_settings()) settings[py::str(name)] = value;
+            return settings;
+          },
+          "naowalk-policy-2: the task's settings by name.")
       .def(
           "evaluate",
           [](const loop::MlpPolicy& p, const py::array_t<double, py::array::c_style | py::array::forcecast>& obs) {
@@ -481,14 +490,15 @@ PYBIND11_MODULE(_core, m) {
                                     std::to_string(p.observation_size()) + " numbers, got shape (" +
                                     std::to_string(obs.ndim() ? obs.shape(0) : 0) + (obs.ndim() > 1 ? ", ...)" : ")"));
             py::array_t<double> action(p.action_size());
-            p.Evaluate(obs.data(), action.mutable_data());
+            loop::MlpWorkspace workspace = p.MakeWorkspace();
+            p.Evaluate(obs.data(), action.mutable_data(), workspace);
             return action;
           },
           py::arg("observation"), "The action for one observation, in double precision.");
   m.def(
       "load_policy",
       [](const std::string& path) { return std::make_shared<loop::MlpPolicy>(loop::MlpPolicy::Load(path)); },
-      py::arg("path"), "Reads a policy file (naowalk-policy-1 YAML).");
+      py::arg("path"), "Reads a policy file (naowalk-policy-1 or -2 YAML).");
 
   m.def(
       "run_agent",
@@ -584,7 +594,36 @@ PYBIND11_MODULE(_core, m) {
           [](envs::TaskSettings& s, const std::string& r) { s.residual = envs::ParseResidual(r); })
       .def_property(
           "task", [](const envs::TaskSettings& s) { return std::string(envs::ToString(s.task)); },
-          [](envs::TaskSettings& s, const std::string& t) { s.task = envs::ParseTask(t); });
+          [](envs::TaskSettings& s, const std::string& t) { s.task = envs::ParseTask(t); })
+      .def(
+          "set_run_setting",
+          [](envs::TaskSettings& s, const std::string& name, double value) {
+            loop::SetRunSetting(s.run, name, value);
+            loop::CheckRunSettings(s.run);
+          },
+          py::arg("name"), py::arg("value"), "Sets one of the run task's settings (run_setting_table()).")
+      .def(
+          "run_setting",
+          [](const envs::TaskSettings& s, const std::string& name) { return loop::GetRunSetting(s.run, name); },
+          py::arg("name"));
+  m.def(
+      "run_setting_table",
+      [] {
+        py::list table;
+        const loop::RunSettings defaults;
+        for (const loop::TaskSetting& s : loop::RunSettingTable()) {
+          py::dict row;
+          row["name"] = s.name;
+          row["default"] = defaults.*s.member;
+          row["min"] = s.min;
+          row["max"] = s.max;
+          row["unit"] = s.unit;
+          row["meaning"] = s.meaning;
+          table.append(row);
+        }
+        return table;
+      },
+      "The run task's settings (tools/loop/run_task.h): name, default, min, max, unit, meaning.");
 
   auto make_spec = [](const ModelPtr& model, const sim::WorldConfig& world, const loop::Scenario& scenario,
                       const walk::WalkParams& params, const envs::TaskSettings& settings) {

@@ -30,8 +30,9 @@ Task ParseTask(const std::string& name) {
   if (name == "walk-residual") return Task::kWalkResidual;
   if (name == "walk-direct") return Task::kWalkDirect;
   if (name == "push-residual") return Task::kPushResidual;
-  throw std::invalid_argument("naowalk env: task: expected walk-residual, push-residual or walk-direct, got \"" + name +
-                              "\"");
+  if (name == "run") return Task::kRun;
+  throw std::invalid_argument("naowalk env: task: expected walk-residual, push-residual, walk-direct or run, got \"" +
+                              name + "\"");
 }
 
 const char* ToString(Task task) {
@@ -39,6 +40,7 @@ const char* ToString(Task task) {
     case Task::kWalkResidual: return "walk-residual";
     case Task::kWalkDirect: return "walk-direct";
     case Task::kPushResidual: return "push-residual";
+    case Task::kRun: return "run";
   }
   return "?";
 }
@@ -63,7 +65,10 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
     : spec_(Resolved(spec)),
       backend_(spec_.model, spec_.world),
       controller_(*spec_.model, spec_.params),
-      episode_(backend_, spec_.scenario, controller_, *spec_.model) {
+      run_controller_(*spec_.model, spec_.params, spec_.settings.run),
+      episode_(backend_, spec_.scenario,
+               spec_.settings.task == Task::kRun ? static_cast<loop::Controller&>(run_controller_) : controller_,
+               *spec_.model) {
   const TaskSettings& s = spec_.settings;
   CheckRange("episode_seconds", s.episode_seconds, 0.02, 3600.0);
   CheckRange("residual_scale_rad", s.residual_scale_rad, 0.0, 1.0);
@@ -86,10 +91,9 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   const sim::RobotModel& model = *spec_.model;
   const int n = static_cast<int>(model.actuated_joints.size());
   joint_count_ = n;
-  if (s.task == Task::kWalkDirect && s.residual != Residual::kJoints)
-    throw std::invalid_argument(std::string("naowalk env: residual: expected joints for walk-direct (its action is "
-                                            "every joint's target), got ") +
-                                ToString(s.residual));
+  if (!IsResidual(s.task) && s.residual != Residual::kJoints)
+    throw std::invalid_argument(std::string("naowalk env: residual: expected joints for ") + ToString(s.task) +
+                                " (no residual on the engine), got " + ToString(s.residual));
   if (s.residual != Residual::kJoints) {
     step_actions_ = 3;
     action_joint_ = {-1, -1, -1};
@@ -98,10 +102,9 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   const bool joint_actions = s.residual != Residual::kStep;
   if (!s.residual_joints.empty()) {
     if (!IsResidual(s.task))
-      throw std::invalid_argument(
-          "naowalk env: residual_joints: expected none for walk-direct (its action is every "
-          "joint's target), got " +
-          std::to_string(s.residual_joints.size()));
+      throw std::invalid_argument(std::string("naowalk env: residual_joints: expected none for ") + ToString(s.task) +
+                                  " (its action names its own joints), got " +
+                                  std::to_string(s.residual_joints.size()));
     if (!joint_actions)
       throw std::invalid_argument(
           "naowalk env: residual_joints: expected none with residual=step (use step+joints), "
@@ -114,13 +117,16 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
                                     ", got \"" + name + "\"");
       action_joint_.push_back(i);
     }
+  } else if (s.task == Task::kRun) {
+    action_joint_ = run_controller_.action_joints();
   } else if (joint_actions) {
     for (int i = 0; i < n; ++i) action_joint_.push_back(i);
   }
   for (size_t k = step_actions_; k < action_joint_.size(); ++k)
     action_names_.push_back(model.joints[model.actuated_joints[action_joint_[k]]].name);
   action_size_ = static_cast<int>(action_joint_.size());
-  observation_size_ = loop::ResidualObservationSize(n, IsResidual(s.task), step_actions_ > 0);
+  observation_size_ = s.task == Task::kRun ? run_controller_.observation_size()
+                                           : loop::ResidualObservationSize(n, IsResidual(s.task), step_actions_ > 0);
   episode_ticks_ = std::lround(s.episode_seconds / loop::kControlPeriodS);
   for (int i = 0; i < n; ++i) {
     const sim::JointSpec& joint = model.joints[model.actuated_joints[i]];
@@ -130,8 +136,9 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
     velocity_limit_radps_.push_back(joint.velocity_limit_radps > 0 ? joint.velocity_limit_radps : 1.0);
   }
   for (int i : action_joint_) {
-    action_low_.push_back(IsResidual(s.task) ? -1.0f : static_cast<float>(joint_lower_rad_[i]));
-    action_high_.push_back(IsResidual(s.task) ? 1.0f : static_cast<float>(joint_upper_rad_[i]));
+    const bool unit = s.task != Task::kWalkDirect;  // a residual or the run's [-1, 1]
+    action_low_.push_back(unit ? -1.0f : static_cast<float>(joint_lower_rad_[i]));
+    action_high_.push_back(unit ? 1.0f : static_cast<float>(joint_upper_rad_[i]));
   }
   // A world from the start, so that world(), render and info work before the first Reset().
   backend_.BuildWorld(0);
@@ -141,6 +148,7 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
 
 std::vector<std::string> WalkEnv::ObservationNames() const {
   const sim::RobotModel& model = *spec_.model;
+  if (spec_.settings.task == Task::kRun) return loop::RunObservationNames(model);
   std::vector<std::string> names;
   for (int j : model.actuated_joints) names.push_back("joint_angle_rad:" + model.joints[j].name);
   for (int j : model.actuated_joints) names.push_back("joint_rate_radps:" + model.joints[j].name);
@@ -219,7 +227,13 @@ StepResult WalkEnv::Step(const float* action, float* obs) {
   const double step_s = loop::kControlPeriodS;
   double effort = 0.0;
   std::vector<double>& q_target = episode_.output().q_target;  // what goes to the servo stage
-  if (IsResidual(spec_.settings.task)) {
+  if (spec_.settings.task == Task::kRun) {
+    run_controller_.SetAction(action);
+    episode_.Think(episode_.Command());
+    const std::vector<double>& a = run_controller_.smoothed_action();
+    for (double v : a) effort += v * v / static_cast<double>(a.size());
+    for (int i = 0; i < joint_count_; ++i) out_.q_target[i] = q_target[i];
+  } else if (IsResidual(spec_.settings.task)) {
     const TaskSettings& s = spec_.settings;
     loop::StepCommand command = episode_.Command();
     if (step_actions_ > 0)
@@ -270,6 +284,10 @@ double WalkEnv::BalanceCost(const sim::GroundTruth& truth) const {
 }
 
 void WalkEnv::WriteObservation(float* obs) const {
+  if (spec_.settings.task == Task::kRun) {
+    run_controller_.WriteObservation(backend_.sensors(), obs);
+    return;
+  }
   loop::ResidualObservationInput in;
   in.sensors = &backend_.sensors();
   in.engine = &controller_.last_output();

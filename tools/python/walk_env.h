@@ -21,10 +21,14 @@
 //                  push_direction_deg +- push_direction_spread_deg), all from the episode
 //                  seed. The observation does not show the push: the policy must feel it.
 //   walk-direct    the action is the joint targets themselves (rad, within the joint limits).
+//   run            loop::RunController (tools/loop/run_task.h): from the stand pose, the action in
+//                  [-1, 1]^k moves the k arm and leg joints from it on a clock; the observation
+//                  is what an agent perceives (no ground truth) and the clock. Its settings are
+//                  TaskSettings::run, by the one table loop::RunSettingTable().
 //
 // Reward per 0.02 s step: forward torso velocity (m/s, along field x)
 //   - effort_weight * effort - fall_penalty if the robot fell in this step, where effort is
-//   mean(a^2) for walk-residual and mean((v / v_limit)^2) of the sent joint velocities for
+//   mean(a^2) for walk-residual and run and mean((v / v_limit)^2) of the sent joint velocities for
 //   walk-direct; - tilt_weight * tilt^2 - angular_rate_weight * (w_x^2 + w_y^2), the torso's
 //   tilt from upright (rad) and roll and pitch rate (rad/s) in the ground truth (0 by default).
 //   An episode terminates when the robot falls (or the world dies) and is truncated after
@@ -43,16 +47,17 @@
 #include "sim/world.h"
 #include "tools/loop/episode.h"
 #include "tools/loop/paper_controller.h"
+#include "tools/loop/run_task.h"
 #include "tools/loop/scenario.h"
 
 namespace naowalk::envs {
 
-enum class Task { kWalkResidual, kWalkDirect, kPushResidual };
+enum class Task { kWalkResidual, kWalkDirect, kPushResidual, kRun };
 // The tasks whose action is a residual on the paper's engine (walk-residual, push-residual).
-inline bool IsResidual(Task task) { return task != Task::kWalkDirect; }
+inline bool IsResidual(Task task) { return task == Task::kWalkResidual || task == Task::kPushResidual; }
 // What a walk-residual action moves (see the file comment).
 enum class Residual { kJoints, kStep, kStepAndJoints };
-// "walk-residual", "push-residual" or "walk-direct"; throws std::invalid_argument naming the
+// "walk-residual", "push-residual", "walk-direct" or "run"; throws std::invalid_argument naming the
 // known tasks.
 Task ParseTask(const std::string& name);
 const char* ToString(Task task);
@@ -98,6 +103,8 @@ struct TaskSettings {
   // any direction. So a trainer can give each side pushes of its own size.
   double push_direction_deg = 0.0;
   double push_direction_spread_deg = 180.0;
+  // run: the clock, the action's scale and smoothing and the servo (loop::RunSettingTable()).
+  loop::RunSettings run;
 };
 
 // Everything a WalkEnv needs, loaded and validated by the caller (the Python module).
@@ -182,8 +189,9 @@ class WalkEnv {
   std::vector<double> joint_lower_rad_, joint_upper_rad_, velocity_limit_radps_;
   loop::WorldBackend backend_;
   loop::PaperWalkController controller_;
-  loop::Episode episode_;       // the loop: world, beam noise, servo stage, pushes
-  loop::ControllerOutput out_;  // the engine's reply, before the residual's offsets
+  loop::RunController run_controller_;  // the run task's action and observation
+  loop::Episode episode_;               // the loop: world, beam noise, servo stage, pushes
+  loop::ControllerOutput out_;          // the engine's reply, before the residual's offsets
   uint64_t seed_stream_ = 0;
   uint64_t episode_seed_ = 0;
   int tick_ = 0;

@@ -16,6 +16,11 @@ Tasks (observation, action, reward, termination: see TASKS and the README):
                  [0, 360) deg (or push_direction_deg +- push_direction_spread_deg), all drawn from
                  the episode seed; info()["push"] says which.
   walk-direct    the action is the 22 joint targets (rad, within the joint limits).
+  run            from the stand pose (scenario "run", walk_forward_ga.yaml's stand), go as far
+                 forward as possible in 10 s: the action in [-1, 1]^18 moves the arm and leg
+                 joints but the hip yaw-pitch from the stand, action_scale_rad per unit, on a
+                 clock of stride_period_s; the observation is what an agent perceives from a stock
+                 server and the clock (tools/loop/run_task.h). Its settings: RUN_SETTINGS.
 Reward options of the residual tasks: effort_weight, fall_penalty, and the dense balance terms
 tilt_weight and angular_rate_weight (the torso's squared tilt and roll and pitch rate; 0).
 """
@@ -37,7 +42,11 @@ TASKS = {
     "walk-residual": "the paper's engine walks forward; action = bounded offsets of its joint targets",
     "push-residual": "walk-residual with a random push in every episode; recover and keep walking",
     "walk-direct": "action = the joint targets themselves (rad)",
+    "run": "from standing, as far forward as possible in 10 s; action = joint offsets from the stand on a clock",
 }
+# The run task's settings, from its one table in C++ (tools/loop/run_task.h): name -> row with
+# default, min, max, unit and meaning.
+RUN_SETTINGS = {row["name"]: row for row in _core.run_setting_table()}
 
 _SETTINGS = ("episode_seconds", "residual", "residual_scale_rad", "step_scale_x_m", "step_scale_y_m",
              "step_scale_theta_rad", "effort_weight", "fall_penalty", "tilt_weight", "angular_rate_weight",
@@ -51,17 +60,28 @@ LEG_JOINTS = ["LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll"
               "RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll"]
 
 
-def _spec(task, robot=None, params="walk_forward.yaml", scenario="forward", config=None, timing=None, noise=None,
-          **settings):
+def _spec(task, robot=None, params=None, scenario=None, config=None, timing=None, noise=None, **settings):
     """Loads everything a WalkEnv needs; unknown options are errors."""
     import naowalk
 
+    if params is None:
+        params = "walk_forward_ga.yaml" if task == "run" else "walk_forward.yaml"
+    if scenario is None:
+        scenario = "run" if task == "run" else "forward"
     task_settings = _core.TaskSettings()
     task_settings.task = task
     for key, value in settings.items():
+        if key in RUN_SETTINGS:
+            if task != "run":
+                raise TypeError("naowalk: Env: %s: expected it with task='run' only, got task=%r" % (key, task))
+            try:
+                task_settings.set_run_setting(key, float(value))
+            except ValueError as e:
+                raise ValueError("naowalk: Env: " + str(e)) from None
+            continue
         if key not in _SETTINGS:
             raise TypeError("naowalk: Env: unknown option %r; expected one of robot, params, scenario, config, "
-                            "timing, noise, render_mode, render_size, camera, %s" % (key, ", ".join(_SETTINGS)))
+                            "timing, noise, render_mode, render_size, camera, %s" % (key, ", ".join(_SETTINGS + tuple(RUN_SETTINGS))))
         if key == "residual_joints":
             if value is None:
                 continue

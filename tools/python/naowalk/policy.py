@@ -69,3 +69,39 @@ def write_policy(path, net, mean, std, task="push-residual", residual="step", ep
                      % (weight.shape[1], weight.shape[0], activation, _numbers(weight.reshape(-1)), _numbers(bias)))
     with open(path, "w") as out:
         out.write("\n".join(lines) + "\n")
+
+
+def write_task_policy(path, task, task_settings, layers, mean, std, observation_clip=0.0, header=""):
+    """Writes a naowalk-policy-2 file: the task's header (its settings, by the task's table:
+    naowalk.env.RUN_SETTINGS for "run"), then the network. `layers` is mlp_layers(net) of a torch
+    network or a list of (weight (outputs x inputs), bias, activation) numpy arrays, activation
+    "none", "tanh" or "relu"."""
+    from .env import RUN_SETTINGS
+
+    if task != "run":
+        raise ValueError("naowalk.policy: task: expected run (format 2), got %r" % (task,))
+    for key in task_settings:
+        if key not in RUN_SETTINGS:
+            raise ValueError("naowalk.policy: task_settings: expected keys of %s, got %r"
+                             % (", ".join(RUN_SETTINGS), key))
+    mean = [float(v) for v in mean]
+    std = [float(v) for v in std]
+    if len(mean) != layers[0][0].shape[1] or len(std) != len(mean):
+        raise ValueError("naowalk.policy: expected mean and std of the network's %d inputs, got %d and %d"
+                         % (layers[0][0].shape[1], len(mean), len(std)))
+    settings = ", ".join("%s: %r" % (key, float(task_settings[key])) for key in RUN_SETTINGS if key in task_settings)
+    lines = ["# " + line for line in header.splitlines()]
+    lines += ["format: naowalk-policy-2", "task: " + task, "task_settings: {" + settings + "}", "network:",
+              "  observation_size: %d" % len(mean), "  action_size: %d" % layers[-1][0].shape[0],
+              "  observation_mean: " + _numbers(mean), "  observation_std: " + _numbers(std),
+              "  observation_clip: %r" % float(observation_clip), "  layers:"]
+    for weight, bias, activation in layers:
+        if activation not in ("none", "tanh", "relu"):
+            raise ValueError("naowalk.policy: activation: expected none, tanh or relu, got %r" % (activation,))
+        lines.append("    - {inputs: %d, outputs: %d, activation: %s, weights: %s, bias: %s}"
+                     % (weight.shape[1], weight.shape[0], activation, _numbers(weight.reshape(-1)), _numbers(bias)))
+    tmp = path + ".tmp"
+    with open(tmp, "w") as out:
+        out.write("\n".join(lines) + "\n")
+    import os
+    os.replace(tmp, path)

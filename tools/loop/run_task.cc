@@ -1,0 +1,186 @@
+#include "tools/loop/run_task.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "tools/loop/paper_controller.h"
+
+namespace naowalk::loop {
+namespace {
+
+std::string Number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", value);
+  return text;
+}
+
+const TaskSetting* FindSetting(const std::string& name) {
+  for (const TaskSetting& s : RunSettingTable())
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+std::string KnownSettings() {
+  std::string known;
+  for (const TaskSetting& s : RunSettingTable()) known += (known.empty() ? "" : ", ") + std::string(s.name);
+  return known;
+}
+
+bool IsRunJoint(const std::string& name) {
+  return name != "HeadYaw" && name != "HeadPitch" && name.find("HipYawPitch") == std::string::npos;
+}
+
+}  // namespace
+
+const std::vector<TaskSetting>& RunSettingTable() {
+  static const std::vector<TaskSetting> table = {
+      {"stride_period_s", &RunSettings::stride_period_s, 0.08, 2.0, "s",
+       "the clock's period: one left and one right step (FCP's run: 0.32 s)"},
+      {"ramp_s", &RunSettings::ramp_s, 0.0, 5.0, "s", "the action's scale rises from 0 to 1 over this time"},
+      {"action_scale_rad", &RunSettings::action_scale_rad, 0.0, 2.0, "rad",
+       "an action of +-1 moves a joint's target this far from the stand pose"},
+      {"action_smoothing", &RunSettings::action_smoothing, 0.0, 0.99, "",
+       "s in a = s a_previous + (1 - s) a_new (0: none)"},
+      {"servo_kp_per_s", &RunSettings::servo_kp_per_s, 1.0, 99.0, "1/s",
+       "the servo stage's gain (velocity per rad of error, with latency compensation)"},
+  };
+  return table;
+}
+
+void CheckRunSettings(const RunSettings& settings) {
+  for (const TaskSetting& s : RunSettingTable()) {
+    const double value = settings.*s.member;
+    if (!(value >= s.min && value <= s.max))
+      throw std::invalid_argument("run: " + std::string(s.name) + ": expected a number in [" + Number(s.min) + ", " +
+                                  Number(s.max) + "]" + (*s.unit ? std::string(" ") + s.unit : "") + ", got " +
+                                  Number(value));
+  }
+}
+
+void SetRunSetting(RunSettings& settings, const std::string& name, double value) {
+  const TaskSetting* s = FindSetting(name);
+  if (!s) throw std::invalid_argument("run: expected a setting of " + KnownSettings() + ", got \"" + name + "\"");
+  settings.*s->member = value;
+}
+
+double GetRunSetting(const RunSettings& settings, const std::string& name) {
+  const TaskSetting* s = FindSetting(name);
+  if (!s) throw std::invalid_argument("run: expected a setting of " + KnownSettings() + ", got \"" + name + "\"");
+  return settings.*s->member;
+}
+
+RunSettings RunSettingsOf(const MlpPolicy& policy) {
+  RunSettings settings;
+  for (const auto& [name, value] : policy.task_settings()) SetRunSetting(settings, name, value);
+  return settings;
+}
+
+std::vector<int> RunJoints(const sim::RobotModel& model) {
+  std::vector<int> joints;
+  for (size_t i = 0; i < model.actuated_joints.size(); ++i)
+    if (IsRunJoint(model.joints[model.actuated_joints[i]].name)) joints.push_back(static_cast<int>(i));
+  return joints;
+}
+
+int RunObservationSize(const sim::RobotModel& model) {
+  return 2 * static_cast<int>(model.actuated_joints.size()) + 3 + 3 + 2 * 6 + 5;
+}
+
+std::vector<std::string> RunObservationNames(const sim::RobotModel& model) {
+  std::vector<std::string> names;
+  for (int j : model.actuated_joints) names.push_back("joint_angle_rad:" + model.joints[j].name);
+  for (int j : model.actuated_joints) names.push_back("joint_rate_radps:" + model.joints[j].name);
+  for (const char* name :
+       {"gyro_T_radps:x", "gyro_T_radps:y", "gyro_T_radps:z", "accel_T_mps2:x", "accel_T_mps2:y", "accel_T_mps2:z"})
+    names.push_back(name);
+  for (const char* side : {"left", "right"})
+    for (const char* name : {"foot_contact:", "foot_force_n:x:", "foot_force_n:y:", "foot_force_n:z:",
+                             "foot_force_point_m:x:", "foot_force_point_m:y:"})
+      names.push_back(name + std::string(side));
+  for (const char* name : {"clock:sin_phase", "clock:cos_phase", "clock:sin_2phase", "clock:cos_2phase", "ramp"})
+    names.push_back(name);
+  return names;
+}
+
+RunController::RunController(const sim::RobotModel& model, const walk::WalkParams& params, const RunSettings& settings,
+                             std::shared_ptr<const MlpPolicy> policy)
+    : settings_(settings), policy_(std::move(policy)) {
+  CheckRunSettings(settings_);
+  stand_ = PaperWalkController(model, params).InitialPose();
+  action_joint_ = RunJoints(model);
+  observation_size_ = RunObservationSize(model);
+  for (int j : model.actuated_joints) {
+    const sim::JointSpec& joint = model.joints[j];
+    const bool limited = joint.type == sim::JointType::kRevolute;
+    lower_rad_.push_back(limited ? joint.lower_rad : -M_PI);
+    upper_rad_.push_back(limited ? joint.upper_rad : M_PI);
+  }
+  if (policy_) {
+    if (policy_->task() != "run")
+      throw std::invalid_argument(policy_->source() + ": task: expected run, got " + policy_->task());
+    if (policy_->observation_size() != observation_size_ || policy_->action_size() != action_size())
+      throw std::invalid_argument(
+          policy_->source() + ": expected a run policy of " + std::to_string(observation_size_) + " observations and " +
+          std::to_string(action_size()) + " actions for " + model.source + ", got " +
+          std::to_string(policy_->observation_size()) + " and " + std::to_string(policy_->action_size()));
+  }
+  observation_.assign(static_cast<size_t>(observation_size_), 0.0f);
+  action_.assign(static_cast<size_t>(action_size()), 0.0f);
+  smoothed_.assign(static_cast<size_t>(action_size()), 0.0);
+  if (policy_) workspace_ = policy_->MakeWorkspace();
+  Reset();
+}
+
+void RunController::Reset() {
+  tick_ = 0;
+  std::fill(smoothed_.begin(), smoothed_.end(), 0.0);
+  std::fill(action_.begin(), action_.end(), 0.0f);
+}
+
+void RunController::SetAction(const float* action) { std::copy(action, action + action_size(), action_.begin()); }
+
+void RunController::WriteObservation(const sim::SensorReadings& sensors, float* obs) const {
+  auto put = [&obs](double value) { *obs++ = std::isfinite(value) ? static_cast<float>(value) : 0.0f; };
+  for (double q : sensors.joint_angle_rad) put(q);
+  for (double v : sensors.joint_rate_radps) put(v);
+  for (int k = 0; k < 3; ++k) put(sensors.gyro_T[k]);
+  for (int k = 0; k < 3; ++k) put(sensors.accel_T[k]);
+  for (const sim::FootSensor& foot : sensors.feet) {
+    put(foot.in_contact ? 1.0 : 0.0);
+    for (int k = 0; k < 3; ++k) put(foot.force_F[k]);
+    put(foot.in_contact ? foot.cop_F.x() : 0.0);
+    put(foot.in_contact ? foot.cop_F.y() : 0.0);
+  }
+  const double t = static_cast<double>(tick_) * kControlPeriodS;
+  const double phase = 2.0 * M_PI * std::fmod(t / settings_.stride_period_s, 1.0);
+  put(std::sin(phase));
+  put(std::cos(phase));
+  put(std::sin(2.0 * phase));
+  put(std::cos(2.0 * phase));
+  put(settings_.ramp_s > 0.0 ? std::min(1.0, t / settings_.ramp_s) : 1.0);
+}
+
+void RunController::Tick(const sim::SensorReadings& sensors, const StepCommand& /*command*/, ControllerOutput& out) {
+  if (policy_) {
+    WriteObservation(sensors, observation_.data());
+    policy_->Evaluate(observation_.data(), action_.data(), workspace_);
+  }
+  const double t = static_cast<double>(tick_) * kControlPeriodS;
+  const double ramp = settings_.ramp_s > 0.0 ? std::min(1.0, t / settings_.ramp_s) : 1.0;
+  const double s = settings_.action_smoothing;
+  std::copy(stand_.begin(), stand_.end(), out.q_target.begin());
+  for (size_t k = 0; k < action_joint_.size(); ++k) {
+    const double a = std::isfinite(action_[k]) ? std::clamp(static_cast<double>(action_[k]), -1.0, 1.0) : 0.0;
+    smoothed_[k] = s * smoothed_[k] + (1.0 - s) * a;
+    const int j = action_joint_[k];
+    out.q_target[j] =
+        std::clamp(stand_[j] + ramp * settings_.action_scale_rad * smoothed_[k], lower_rad_[j], upper_rad_[j]);
+  }
+  out.sends_velocities = false;
+  out.telemetry = ControllerTelemetry{};
+  out.telemetry.phase = "run";
+  ++tick_;
+}
+
+}  // namespace naowalk::loop
