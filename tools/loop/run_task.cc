@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tools/loop/paper_controller.h"
+#include "walk/nao_joints.h"
 
 namespace naowalk::loop {
 namespace {
@@ -44,6 +45,19 @@ const std::vector<TaskSetting>& RunSettingTable() {
        "s in a = s a_previous + (1 - s) a_new (0: none)"},
       {"servo_kp_per_s", &RunSettings::servo_kp_per_s, 1.0, 99.0, "1/s",
        "the servo stage's gain (velocity per rad of error, with latency compensation)"},
+      {"primitive", &RunSettings::primitive, 0.0, 1.0, "", "the action's base: 0 the stand pose, 1 the step primitive"},
+      {"duty", &RunSettings::duty, 0.2, 0.8, "", "step primitive: the share of its stride a sole stands"},
+      {"step_length_m", &RunSettings::step_length_m, 0.0, 0.3, "m", "step primitive: a sole's sweep while it stands"},
+      {"lift_m", &RunSettings::lift_m, 0.0, 0.12, "m", "step primitive: the swing's height"},
+      {"stance_height_m", &RunSettings::stance_height_m, 0.12, 0.27, "m",
+       "step primitive: the sole below the hip anchor while it stands"},
+      {"push_m", &RunSettings::push_m, 0.0, 0.06, "m", "step primitive: the leg's extension at mid-stance"},
+      {"foot_x_m", &RunSettings::foot_x_m, -0.1, 0.1, "m", "step primitive: the middle of the sweep, ahead of the hip"},
+      {"foot_width_m", &RunSettings::foot_width_m, -0.05, 0.08, "m",
+       "step primitive: each sole out from its hip anchor"},
+      {"lean_rad", &RunSettings::lean_rad, -0.3, 0.6, "rad", "step primitive: the torso's forward lean"},
+      {"arm_swing_rad", &RunSettings::arm_swing_rad, -1.0, 1.0, "rad",
+       "step primitive: the shoulders' pitch swing against the legs"},
   };
   return table;
 }
@@ -109,6 +123,13 @@ RunController::RunController(const sim::RobotModel& model, const walk::WalkParam
   CheckRunSettings(settings_);
   stand_ = PaperWalkController(model, params).InitialPose();
   action_joint_ = RunJoints(model);
+  geometry_ = LegGeometryOfModel(model, params.robot_type);
+  for (int side = 0; side < 2; ++side) {
+    const int first = walk::FirstLegJoint(side == 0 ? walk::Foot::kLeft : walk::Foot::kRight);
+    for (int k = 0; k < 6; ++k) leg_index_[side][k] = model.FindActuated(walk::kJointNames[first + k]);
+    shoulder_pitch_index_[side] = model.FindActuated(side == 0 ? "LShoulderPitch" : "RShoulderPitch");
+  }
+  primitive_q_ = stand_;
   observation_size_ = RunObservationSize(model);
   for (int j : model.actuated_joints) {
     const sim::JointSpec& joint = model.joints[j];
@@ -170,17 +191,52 @@ void RunController::Tick(const sim::SensorReadings& sensors, const StepCommand& 
   const double ramp = settings_.ramp_s > 0.0 ? std::min(1.0, t / settings_.ramp_s) : 1.0;
   const double s = settings_.action_smoothing;
   std::copy(stand_.begin(), stand_.end(), out.q_target.begin());
+  if (settings_.primitive > 0.5) {
+    StepPrimitive(t, primitive_q_);
+    for (size_t j = 0; j < stand_.size(); ++j) out.q_target[j] = (1.0 - ramp) * stand_[j] + ramp * primitive_q_[j];
+  }
   for (size_t k = 0; k < action_joint_.size(); ++k) {
     const double a = std::isfinite(action_[k]) ? std::clamp(static_cast<double>(action_[k]), -1.0, 1.0) : 0.0;
     smoothed_[k] = s * smoothed_[k] + (1.0 - s) * a;
     const int j = action_joint_[k];
     out.q_target[j] =
-        std::clamp(stand_[j] + ramp * settings_.action_scale_rad * smoothed_[k], lower_rad_[j], upper_rad_[j]);
+        std::clamp(out.q_target[j] + ramp * settings_.action_scale_rad * smoothed_[k], lower_rad_[j], upper_rad_[j]);
   }
   out.sends_velocities = false;
   out.telemetry = ControllerTelemetry{};
   out.telemetry.phase = "run";
   ++tick_;
+}
+
+void RunController::StepPrimitive(double t, std::vector<double>& q) const {
+  const RunSettings& p = settings_;
+  const double stride = std::fmod(t / p.stride_period_s, 1.0);
+  const Eigen::Matrix3d lean = Eigen::AngleAxisd(p.lean_rad, Eigen::Vector3d::UnitY()).toRotationMatrix().transpose();
+  for (int side = 0; side < 2; ++side) {
+    const walk::Foot foot = side == 0 ? walk::Foot::kLeft : walk::Foot::kRight;
+    const double psi = std::fmod(stride + 0.5 * side, 1.0);  // this leg's phase: stance from 0
+    double x = 0.0, z = -p.stance_height_m;
+    if (psi < p.duty) {
+      const double u = psi / p.duty;
+      x = p.foot_x_m + p.step_length_m * (0.5 - u);
+      z -= p.push_m * std::sin(M_PI * u);
+    } else {
+      const double u = (psi - p.duty) / (1.0 - p.duty);
+      const double smooth = u * u * (3.0 - 2.0 * u);
+      x = p.foot_x_m + p.step_length_m * (smooth - 0.5);
+      z += p.lift_m * std::sin(M_PI * u);
+    }
+    const double y = side == 0 ? p.foot_width_m : -p.foot_width_m;
+    walk::Pose3 sole;
+    sole.p = geometry_.HipAnchor(foot) + lean * Eigen::Vector3d(x, y, z);
+    sole.R = lean;
+    const walk::LegIkResult ik = walk::LegInverseKinematics(geometry_, foot, sole);
+    for (int k = 0; k < 6; ++k)
+      if (leg_index_[side][k] >= 0) q[leg_index_[side][k]] = ik.q[k];
+    // The arm swings with the other leg: forward (negative pitch) while that leg swings forward.
+    const int arm = shoulder_pitch_index_[side];
+    if (arm >= 0) q[arm] = stand_[arm] + p.arm_swing_rad * std::cos(2.0 * M_PI * stride + M_PI * side);
+  }
 }
 
 }  // namespace naowalk::loop

@@ -9,20 +9,28 @@
 //                its point (x, y, foot frame, m); the clock: sin and cos of the stride phase
 //                phi = 2 pi t / stride_period_s and of 2 phi; the ramp r = min(1, t / ramp_s).
 //   action       one component per joint of the arms and legs but the hip yaw-pitch (RunJoints):
-//                target = stand pose + r * action_scale_rad * a, with a the action clamped to
-//                [-1, 1] and smoothed (a = s a_previous + (1 - s) a), clamped to the joint's
-//                limits; the head and hip yaw-pitch hold the stand pose.
+//                target = base + r * action_scale_rad * a, with a the action clamped to [-1, 1]
+//                and smoothed (a = s a_previous + (1 - s) a), clamped to the joint's limits.
+//   base         primitive 0: the stand pose. primitive 1: (1 - r) stand + r step(phi), a step
+//                primitive by leg inverse kinematics: each sole, in the hip frame leaned forward
+//                by lean_rad, stands for duty of its stride (the left from phi = 0, the right half
+//                a stride later), sweeping back over step_length_m from foot_x_m + step_length_m
+//                / 2 at stance_height_m below the hip, pushed push_m further down at mid-stance;
+//                then swings forward (a smoothstep), lift_m up at mid-swing; foot_width_m out
+//                from the hip; the arms swing arm_swing_rad against the legs. The head holds.
 // The targets go through the loop's servo stage (servo_kp_per_s, latency compensation) and act
 // one cycle later, as every controller's do. The stand pose is the paper engine's, from the run's
 // walk parameters (the run scenario's walk_forward_ga.yaml).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "tools/loop/controller.h"
 #include "tools/loop/mlp_policy.h"
+#include "walk/leg_kinematics.h"
 #include "walk/walk_params.h"
 
 namespace naowalk::loop {
@@ -35,6 +43,17 @@ struct RunSettings {
   double action_scale_rad = 1.0;
   double action_smoothing = 0.0;
   double servo_kp_per_s = 60.0;
+  // The step primitive (primitive = 1; see the file comment).
+  double primitive = 0.0;
+  double duty = 0.5;
+  double step_length_m = 0.08;
+  double lift_m = 0.03;
+  double stance_height_m = 0.2;
+  double push_m = 0.0;
+  double foot_x_m = 0.0;
+  double foot_width_m = 0.0;
+  double lean_rad = 0.1;
+  double arm_swing_rad = 0.2;
 };
 
 // One numeric setting of a learning task.
@@ -86,12 +105,19 @@ class RunController : public Controller {
   const RunSettings& settings() const { return settings_; }
   // The action of the last tick, clamped and smoothed (for the effort term).
   const std::vector<double>& smoothed_action() const { return smoothed_; }
+  // primitive 1: the step primitive's joint targets at time t (s), without the ramp; into q
+  // (actuated joints, model order; the joints it does not move keep their value). No allocation.
+  void StepPrimitive(double t, std::vector<double>& q) const;
 
  private:
   RunSettings settings_;
   std::shared_ptr<const MlpPolicy> policy_;
   std::vector<double> stand_, lower_rad_, upper_rad_, smoothed_;
   std::vector<int> action_joint_;
+  walk::LegGeometry geometry_;
+  std::array<std::array<int, 6>, 2> leg_index_{};  // [left, right] leg joints, LegAngles order
+  std::array<int, 2> shoulder_pitch_index_{};      // [left, right]
+  std::vector<double> primitive_q_;
   int observation_size_ = 0;
   long tick_ = 0;
   std::vector<float> observation_, action_;

@@ -15,7 +15,10 @@
 #include "tools/loop/controller_registry.h"
 #include "tools/loop/episode.h"
 #include "tools/loop/loop_test_util.h"
+#include "tools/loop/paper_controller.h"
 #include "tools/loop/walk_params_file.h"
+#include "walk/leg_kinematics.h"
+#include "walk/nao_joints.h"
 
 namespace {
 std::atomic<bool> g_counting{false};
@@ -165,6 +168,44 @@ TEST(RunTask, SettingsAndPoliciesThatDoNotFitAreRefused) {
   EXPECT_THROW(RunController(*Nao(), params, RunSettings{}, residual), std::invalid_argument);
   const auto run_policy = std::make_shared<const MlpPolicy>(MlpPolicy::Parse(LinearRunPolicy(*Nao()), "linear.yaml"));
   EXPECT_THROW(MakeController("stand", *Nao(), params, run_policy), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace naowalk::loop
+
+namespace naowalk::loop {
+namespace {
+
+TEST(RunTask, TheStepPrimitivePutsTheSolesWhereItSays) {
+  const walk::WalkParams params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");
+  RunSettings settings;
+  settings.primitive = 1.0;
+  settings.lean_rad = 0.2;
+  settings.step_length_m = 0.1;
+  settings.lift_m = 0.02;
+  settings.stance_height_m = 0.21;
+  settings.foot_width_m = 0.01;
+  RunController run(*Nao(), params, settings);
+  const walk::LegGeometry geometry = LegGeometryOfModel(*Nao(), 0);
+  const Eigen::Matrix3d lean = Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  std::vector<double> q = run.InitialPose();
+  // t = 0: the left sole starts its stance at the front of the sweep, the right its swing.
+  run.StepPrimitive(0.0, q);
+  walk::LegAngles left{};
+  for (int k = 0; k < 6; ++k)
+    left[k] = q[Nao()->FindActuated(walk::kJointNames[walk::FirstLegJoint(walk::Foot::kLeft) + k])];
+  const walk::Pose3 sole = walk::LegForwardKinematics(geometry, walk::Foot::kLeft, left);
+  const Eigen::Vector3d expected = geometry.HipAnchor(walk::Foot::kLeft) + lean * Eigen::Vector3d(0.05, 0.01, -0.21);
+  EXPECT_LT((sole.p - expected).norm(), 1e-6);
+  EXPECT_LT((sole.R - lean).norm(), 1e-6);  // level on the ground when the torso leans 0.2 rad
+  // A quarter stride on, the right sole is at the top of its swing.
+  run.StepPrimitive(0.25 * settings.stride_period_s, q);
+  walk::LegAngles right{};
+  for (int k = 0; k < 6; ++k)
+    right[k] = q[Nao()->FindActuated(walk::kJointNames[walk::FirstLegJoint(walk::Foot::kRight) + k])];
+  const walk::Pose3 swing = walk::LegForwardKinematics(geometry, walk::Foot::kRight, right);
+  const Eigen::Vector3d top = geometry.HipAnchor(walk::Foot::kRight) + lean * Eigen::Vector3d(0.0, -0.01, -0.19);
+  EXPECT_LT((swing.p - top).norm(), 1e-6);
 }
 
 }  // namespace

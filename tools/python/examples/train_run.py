@@ -63,9 +63,34 @@ TIMING_GENES = (("stride_period_s", 0.2, 0.2, 0.6), ("servo_kp_per_s", 0.3, 20.0
 GENES = len(LEFT_JOINTS) * 5 + len(FEEDBACK) + len(TIMING_GENES)
 
 
-def settings_of(genes, settings):
-    """The task settings a candidate plays with: the given ones, its timing genes applied."""
+# --gait primitive: the step primitive's settings (run_task.h) as genes, each value = start +
+# scale * gene within [low, high] (servo_kp_per_s: start * exp(scale * gene)), then the linear
+# layer's feedback (FEEDBACK) and a bias per left leg joint (POSTURE, mirrored on the right).
+PRIMITIVE_GENES = (("stride_period_s", 0.32, 0.04, 0.16, 0.6), ("duty", 0.5, 0.05, 0.25, 0.75),
+                   ("step_length_m", 0.08, 0.02, 0.0, 0.3), ("lift_m", 0.03, 0.01, 0.0, 0.12),
+                   ("stance_height_m", 0.21, 0.01, 0.13, 0.265), ("push_m", 0.005, 0.005, 0.0, 0.06),
+                   ("foot_x_m", 0.0, 0.01, -0.1, 0.1), ("foot_width_m", 0.0, 0.01, -0.05, 0.08),
+                   ("lean_rad", 0.1, 0.05, -0.3, 0.6), ("arm_swing_rad", 0.2, 0.1, -1.0, 1.0),
+                   ("servo_kp_per_s", 60.0, 0.3, 20.0, 99.0))
+POSTURE = ("LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll")
+POSTURE_SCALE = 0.05  # rad per unit gene
+PRIMITIVE_GENE_COUNT = len(PRIMITIVE_GENES) + len(FEEDBACK) + len(POSTURE)
+
+
+def gene_count(gait):
+    return PRIMITIVE_GENE_COUNT if gait == "primitive" else GENES
+
+
+def settings_of(genes, settings, gait="harmonics"):
+    """The task settings a candidate plays with: the given ones, its timing or primitive genes
+    applied."""
     out = dict(settings)
+    if gait == "primitive":
+        out["primitive"] = 1.0
+        for k, (name, start, scale, low, high) in enumerate(PRIMITIVE_GENES):
+            value = start * math.exp(scale * genes[k]) if name == "servo_kp_per_s" else start + scale * genes[k]
+            out[name] = float(np.clip(value, low, high))
+        return out
     base = GENES - len(TIMING_GENES)
     for k, (name, scale, low, high) in enumerate(TIMING_GENES):
         out[name] = float(np.clip(settings[name] * math.exp(scale * genes[base + k]), low, high))
@@ -100,7 +125,9 @@ class Layout:
                 raise ValueError("train_run: expected the action to move %s and its mirror, got %s"
                                  % (joint, ", ".join(action_names)))
 
-    def weights(self, genes):
+    def weights(self, genes, gait="harmonics"):
+        if gait == "primitive":
+            return self.primitive_weights(genes)
         w = np.zeros(self.shape)
         b = np.zeros(self.shape[0])
         for j, joint in enumerate(LEFT_JOINTS):
@@ -119,6 +146,23 @@ class Layout:
             gain = FEEDBACK_SCALE * genes[base + k]
             w[self.act[joint], self.obs[feature]] = gain
             w[self.act["R" + joint[1:]], self.obs[feature]] = gain
+        return w, b
+
+
+    def primitive_weights(self, genes):
+        """On the step primitive: the feedback and a mirrored bias per leg joint."""
+        w = np.zeros(self.shape)
+        b = np.zeros(self.shape[0])
+        base = len(PRIMITIVE_GENES)
+        for k, (feature, joint) in enumerate(FEEDBACK):
+            gain = FEEDBACK_SCALE * genes[base + k]
+            w[self.act[joint], self.obs[feature]] = gain
+            w[self.act["R" + joint[1:]], self.obs[feature]] = gain
+        base += len(FEEDBACK)
+        for k, joint in enumerate(POSTURE):
+            bias = POSTURE_SCALE * genes[base + k]
+            b[self.act[joint]] = bias
+            b[self.act["R" + joint[1:]]] = MIRROR_SIGN[joint[1:]] * bias
         return w, b
 
 
@@ -186,10 +230,10 @@ def fitness_of(summary, seconds):
             - (1.0 if summary["fell"] else 0.0))
 
 
-def write_policy(path, layout, genes, settings, header):
-    w, b = layout.weights(genes)
+def write_policy(path, layout, genes, settings, header, gait="harmonics"):
+    w, b = layout.weights(genes, gait)
     n = layout.shape[1]
-    write_task_policy(path, "run", settings_of(genes, settings), [(w, b, "none")], np.zeros(n), np.ones(n),
+    write_task_policy(path, "run", settings_of(genes, settings, gait), [(w, b, "none")], np.zeros(n), np.ones(n),
                       header=header)
 
 
@@ -250,11 +294,15 @@ def main():
     ap.add_argument("--episodes", type=int, default=2, help="episodes (seeds) per candidate")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--sigma", type=float, default=0.1, help="CMA-ES's initial step (rad)")
+    ap.add_argument("--sigma", type=float, default=None,
+                    help="CMA-ES's initial step, in gene units (default 0.5 for primitive, 0.1 rad for harmonics)")
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--noise", default="noise_ga.yaml")
     ap.add_argument("--robot", type=int, default=0)
     ap.add_argument("--validate-every", type=int, default=10)
+    ap.add_argument("--gait", choices=("primitive", "harmonics"), default="primitive",
+                    help="primitive: genes set the step primitive (PRIMITIVE_GENES); harmonics: the clock's "
+                         "harmonics per joint on the stand pose (GENES)")
     ap.add_argument("--resume", action="store_true")
     ap.add_argument("--evaluate", type=int, default=0, metavar="N",
                     help="only play OUT/policy.yaml on seeds 1001..1000+N and print the table")
@@ -273,7 +321,9 @@ def main():
     env = naowalk.Env("run", robot=args.robot, **settings)
     layout = Layout(env.observation_names, env.action_names)
     checkpoint = os.path.join(args.out, "checkpoint.json")
-    es = Cmaes(initial_genes(), args.sigma, args.population, args.seed)
+    start_genes = initial_genes() if args.gait == "harmonics" else np.zeros(PRIMITIVE_GENE_COUNT)
+    sigma = args.sigma if args.sigma is not None else (0.5 if args.gait == "primitive" else 0.1)
+    es = Cmaes(start_genes, sigma, args.population, args.seed)
     best = {"validated_distance_m": -1e9, "generation": -1, "genes": None}
     totals = {"episodes": 0, "steps": 0, "wall_s": 0.0}
     if args.resume:
@@ -281,7 +331,7 @@ def main():
             sys.exit("train_run.py: --resume: expected %s, got no such file" % checkpoint)
         state = json.load(open(checkpoint))
         if state["settings"] != settings or state["args"] != [args.population, args.episodes, args.seed,
-                                                               args.seconds, args.noise, args.robot]:
+                                                               args.seconds, args.noise, args.robot, args.gait]:
             sys.exit("train_run.py: --resume: expected the checkpoint's settings %s, got %s"
                      % (state["settings"], settings))
         es.restore(state["cmaes"])
@@ -302,8 +352,8 @@ def main():
             f.write("generation,wall_s\n")
     scratch = os.path.join(args.out, "candidates")
     os.makedirs(scratch, exist_ok=True)
-    header = ("train_run.py --seed %d --population %d --episodes %d --seconds %g --noise %s; settings %s"
-              % (args.seed, args.population, args.episodes, args.seconds, args.noise, settings))
+    header = ("train_run.py --gait %s --seed %d --population %d --episodes %d --seconds %g --noise %s; settings %s"
+              % (args.gait, args.seed, args.population, args.episodes, args.seconds, args.noise, settings))
     with concurrent.futures.ThreadPoolExecutor(args.threads) as pool:
         while es.generation < args.generations:
             start = time.time()
@@ -312,7 +362,7 @@ def main():
             seeds = np.random.Generator(np.random.PCG64([args.seed, g])).integers(10 ** 5, 10 ** 9, args.episodes)
             paths = [os.path.join(scratch, "c%02d.yaml" % i) for i in range(len(candidates))]
             for path, genes in zip(paths, candidates):
-                write_policy(path, layout, genes, settings, header)
+                write_policy(path, layout, genes, settings, header, args.gait)
             runs = play_all(pool, [(p, s) for p in paths for s in seeds], args)
             fit = np.array([fitness_of(r, args.seconds) for r in runs]).reshape(len(candidates), args.episodes)
             dist = np.array([r["distance_x_m"] for r in runs]).reshape(len(candidates), args.episodes)
@@ -324,7 +374,7 @@ def main():
             validated_falls = ""
             if es.generation % args.validate_every == 0 or es.generation == args.generations:
                 mean_path = os.path.join(scratch, "mean.yaml")
-                write_policy(mean_path, layout, es.mean, settings, header)
+                write_policy(mean_path, layout, es.mean, settings, header, args.gait)
                 checks = play_all(pool, [(mean_path, s) for s in VALIDATION_SEEDS], args)
                 totals["episodes"] += len(checks)
                 totals["steps"] += int(sum(round(r["sim_time_s"] / CONTROL_PERIOD_S) for r in checks))
@@ -338,7 +388,7 @@ def main():
                             "falls": falls, "distance_m": score}
                     write_policy(policy_path, layout, es.mean, settings,
                                  header + "\ngeneration %d: %.3f m mean on validation seeds %d-%d, %d falls"
-                                 % (es.generation, score, VALIDATION_SEEDS[0], VALIDATION_SEEDS[-1], falls))
+                                 % (es.generation, score, VALIDATION_SEEDS[0], VALIDATION_SEEDS[-1], falls), args.gait)
             totals["wall_s"] += time.time() - start
             with open(os.path.join(args.out, "curve.csv"), "a") as f:
                 f.write("%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.6g,%s,%s\n" % (
@@ -348,7 +398,8 @@ def main():
             with open(os.path.join(args.out, "wall_times.csv"), "a") as f:
                 f.write("%d,%.2f\n" % (es.generation, totals["wall_s"]))
             state = {"cmaes": es.state(), "best": best, "totals": totals, "settings": settings,
-                     "args": [args.population, args.episodes, args.seed, args.seconds, args.noise, args.robot]}
+                     "args": [args.population, args.episodes, args.seed, args.seconds, args.noise, args.robot,
+                              args.gait]}
             with open(checkpoint + ".tmp", "w") as f:
                 json.dump(state, f)
             os.replace(checkpoint + ".tmp", checkpoint)
