@@ -28,6 +28,35 @@ std::string KnownSettings() {
   return known;
 }
 
+// The leg's joint angles that put its sole at `sole` (T frame), level with the ground when the
+// torso leans forward by lean_rad: the hip yaw-pitch at 0, the hip roll towards the ankle, the
+// knee and hip pitch by the law of cosines in the leg's plane, the ankle pitch for the sole's
+// pitch and the ankle roll against the hip roll; each within its limits. Closed form (the
+// step primitive's tick cannot afford iterations): it leaves out the small coupling of the hip
+// roll with the pitch chain, within a few millimetres of the sole asked for.
+walk::LegAngles PrimitiveLegAngles(const walk::LegGeometry& g, walk::Foot foot, const Eigen::Vector3d& sole,
+                                   double lean_rad) {
+  const Eigen::Matrix3d sole_R = Eigen::AngleAxisd(-lean_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Vector3d ankle = sole - sole_R * (g.roll_to_sole + g.ankle_to_roll);
+  const Eigen::Vector3d d = ankle - g.HipAnchor(foot);
+  const double hip_roll = std::atan2(d.y(), -d.z());
+  const double down = std::hypot(d.y(), d.z());  // in the rolled leg's plane
+  const double thigh = std::hypot(g.hip_to_knee.x(), g.hip_to_knee.z());
+  const double shank = -g.knee_to_ankle.z();
+  const double thigh_offset = std::atan2(g.hip_to_knee.x(), -g.hip_to_knee.z());
+  const double reach_sq = d.x() * d.x() + down * down;
+  const double cos_inner = std::clamp((reach_sq - thigh * thigh - shank * shank) / (2.0 * thigh * shank), -1.0, 1.0);
+  const double bend = std::acos(cos_inner);  // knee + thigh_offset
+  const double knee = bend - thigh_offset;
+  const double hip_pitch =
+      thigh_offset - std::atan2(d.x(), down) - std::atan2(shank * std::sin(bend), thigh + shank * std::cos(bend));
+  const double ankle_pitch = -lean_rad - hip_pitch - knee;
+  walk::LegAngles q = {0.0, hip_roll, hip_pitch, knee, ankle_pitch, -hip_roll};
+  const walk::LegAngles low = g.QMin(foot), high = g.QMax(foot);
+  for (int k = 0; k < 6; ++k) q[k] = std::clamp(q[k], low[k], high[k]);
+  return q;
+}
+
 bool IsRunJoint(const std::string& name) {
   return name != "HeadYaw" && name != "HeadPitch" && name.find("HipYawPitch") == std::string::npos;
 }
@@ -227,12 +256,10 @@ void RunController::StepPrimitive(double t, std::vector<double>& q) const {
       z += p.lift_m * std::sin(M_PI * u);
     }
     const double y = side == 0 ? p.foot_width_m : -p.foot_width_m;
-    walk::Pose3 sole;
-    sole.p = geometry_.HipAnchor(foot) + lean * Eigen::Vector3d(x, y, z);
-    sole.R = lean;
-    const walk::LegIkResult ik = walk::LegInverseKinematics(geometry_, foot, sole);
+    const Eigen::Vector3d sole = geometry_.HipAnchor(foot) + lean * Eigen::Vector3d(x, y, z);
+    const walk::LegAngles angles = PrimitiveLegAngles(geometry_, foot, sole, p.lean_rad);
     for (int k = 0; k < 6; ++k)
-      if (leg_index_[side][k] >= 0) q[leg_index_[side][k]] = ik.q[k];
+      if (leg_index_[side][k] >= 0) q[leg_index_[side][k]] = angles[k];
     // The arm swings with the other leg: forward (negative pitch) while that leg swings forward.
     const int arm = shoulder_pitch_index_[side];
     if (arm >= 0) q[arm] = stand_[arm] + p.arm_swing_rad * std::cos(2.0 * M_PI * stride + M_PI * side);

@@ -71,7 +71,7 @@ PRIMITIVE_GENES = (("stride_period_s", 0.32, 0.04, 0.16, 0.6), ("duty", 0.5, 0.0
                    ("stance_height_m", 0.21, 0.01, 0.13, 0.265), ("push_m", 0.005, 0.005, 0.0, 0.06),
                    ("foot_x_m", 0.0, 0.01, -0.1, 0.1), ("foot_width_m", 0.0, 0.01, -0.05, 0.08),
                    ("lean_rad", 0.1, 0.05, -0.3, 0.6), ("arm_swing_rad", 0.2, 0.1, -1.0, 1.0),
-                   ("servo_kp_per_s", 60.0, 0.3, 20.0, 99.0))
+                   ("servo_kp_per_s", 40.0, 0.3, 5.0, 99.0))
 POSTURE = ("LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll")
 POSTURE_SCALE = 0.05  # rad per unit gene
 PRIMITIVE_GENE_COUNT = len(PRIMITIVE_GENES) + len(FEEDBACK) + len(POSTURE)
@@ -237,13 +237,26 @@ def write_policy(path, layout, genes, settings, header, gait="harmonics"):
                       header=header)
 
 
-def play_all(pool, jobs, args):
-    """Summaries of (policy path, seed) jobs, in order."""
-    def one(job):
+class Player:
+    """naowalk.run_scenario("run", policy=..., noise=..., seed=...) with the model, world and
+    scenario loaded once: each job is one episode of the C++ player, GIL released."""
+
+    def __init__(self, args):
+        scenario = naowalk.load_scenario("run")
+        self.params = naowalk.load_walk_params(scenario.params_path(os.path.join(naowalk.data_dir(), "configs")))
+        self.model = naowalk.load_robot(args.robot)
+        self.world, self.scenario = naowalk._apply_noise(args.noise, naowalk.load_world_config(None, None), scenario)
+        self.seconds = args.seconds
+
+    def __call__(self, job):
         path, seed = job
-        return naowalk.run_scenario("run", policy=path, noise=args.noise, seed=int(seed), seconds=args.seconds,
-                                    robot=args.robot)
-    return list(pool.map(one, jobs))
+        return naowalk._core.run_scenario(self.model, self.world, self.scenario, self.params, None, int(seed),
+                                          self.seconds, path)
+
+
+def play_all(pool, jobs, player):
+    """Summaries of (policy path, seed) jobs, in order."""
+    return list(pool.map(player, jobs))
 
 
 def plot(out):
@@ -350,6 +363,7 @@ def main():
                     "fell_fraction,sigma,validated_distance_m,validated_falls\n")
         with open(os.path.join(args.out, "wall_times.csv"), "w") as f:
             f.write("generation,wall_s\n")
+    player = Player(args)
     scratch = os.path.join(args.out, "candidates")
     os.makedirs(scratch, exist_ok=True)
     header = ("train_run.py --gait %s --seed %d --population %d --episodes %d --seconds %g --noise %s; settings %s"
@@ -363,7 +377,7 @@ def main():
             paths = [os.path.join(scratch, "c%02d.yaml" % i) for i in range(len(candidates))]
             for path, genes in zip(paths, candidates):
                 write_policy(path, layout, genes, settings, header, args.gait)
-            runs = play_all(pool, [(p, s) for p in paths for s in seeds], args)
+            runs = play_all(pool, [(p, s) for p in paths for s in seeds], player)
             fit = np.array([fitness_of(r, args.seconds) for r in runs]).reshape(len(candidates), args.episodes)
             dist = np.array([r["distance_x_m"] for r in runs]).reshape(len(candidates), args.episodes)
             fitness = fit.mean(axis=1)
@@ -375,7 +389,7 @@ def main():
             if es.generation % args.validate_every == 0 or es.generation == args.generations:
                 mean_path = os.path.join(scratch, "mean.yaml")
                 write_policy(mean_path, layout, es.mean, settings, header, args.gait)
-                checks = play_all(pool, [(mean_path, s) for s in VALIDATION_SEEDS], args)
+                checks = play_all(pool, [(mean_path, s) for s in VALIDATION_SEEDS], player)
                 totals["episodes"] += len(checks)
                 totals["steps"] += int(sum(round(r["sim_time_s"] / CONTROL_PERIOD_S) for r in checks))
                 score = float(np.mean([r["distance_x_m"] for r in checks]))
