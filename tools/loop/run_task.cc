@@ -232,8 +232,11 @@ void RunController::Tick(const sim::SensorReadings& sensors, const StepCommand& 
         std::clamp(out.q_target[j] + ramp * settings_.action_scale_rad * smoothed_[k], lower_rad_[j], upper_rad_[j]);
   }
   out.sends_velocities = false;
+  // The phase as the feet perceive it, for logs: flight, single support on one foot, double.
   out.telemetry = ControllerTelemetry{};
-  out.telemetry.phase = "run";
+  const bool left = sensors.feet[0].in_contact, right = sensors.feet[1].in_contact;
+  out.telemetry.phase = left && right ? "double" : left ? "left" : right ? "right" : "flight";
+  out.telemetry.support_foot = left && !right ? 0 : right && !left ? 1 : -1;
   ++tick_;
 }
 

@@ -20,7 +20,8 @@
 //                from the hip; the arms swing arm_swing_rad against the legs. The head holds.
 // The targets go through the loop's servo stage (servo_kp_per_s, latency compensation) and act
 // one cycle later, as every controller's do. The stand pose is the paper engine's, from the run's
-// walk parameters (the run scenario's walk_forward_ga.yaml).
+// walk parameters (the run scenario's walk_forward_ga.yaml). The telemetry's phase names the
+// feet's perceived contact (flight, left, right, double), so a run log shows the flight phases.
 #pragma once
 
 #include <array>
