@@ -340,5 +340,27 @@ TEST(AgentSession, RequireGroundTruthRefusesTheStockScene) {
   EXPECT_TRUE(gt.results[0].ground_truth_from_server);
 }
 
+// A server takes no pushes from its agents: a scenario with pushes is refused before anything
+// is sent, in one line naming the scenario and the backend, instead of a walk that "survived" a
+// push it never had (issue 33, item 1).
+TEST(AgentSession, RefusesAScenarioWithPushesItCannotGive) {
+  const auto robot = LoadRobot(0);
+  const loop::Scenario scenario = loop::LoadScenario(kRoot + "/configs/scenarios/push.yaml");
+  ASSERT_FALSE(scenario.pushes.empty());
+  const walk::WalkParams params = loop::LoadWalkParams(kRoot + "/configs/walk_forward.yaml");
+  loop::PaperWalkController controller(*robot.model, params);
+  AgentOptions options;
+  options.port = 1;  // nobody listens: the refusal comes before any connection
+  AgentSession session(*robot.model, robot.joints, options);
+  try {
+    session.Run(loop::ResolveParamsSteps(scenario, params), controller);
+    FAIL() << "a push scenario was played on a server";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("scenario " + scenario.name + ": pushes:"), std::string::npos) << what;
+    EXPECT_NE(what.find("the server 127.0.0.1:1"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace naowalk::agent

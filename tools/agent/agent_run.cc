@@ -240,7 +240,11 @@ class ServerBackend : public loop::Backend {
     }
     velocity_ = &velocity_radps;
   }
-  void Push(const Eigen::Vector3d&) override {}  // a server takes no pushes from its agents
+  // A server takes no forces from its agents: an episode refuses a scenario with pushes here.
+  void Push(const Eigen::Vector3d&) override {}
+  std::string name() const override {
+    return "the server " + options_.host + ":" + std::to_string(options_.port) + " (an agent cannot push its robot)";
+  }
 
   sim::StepStatus Step() override {
     if (!Send(c_.effectors.Write(*velocity_), "effectors") || !Receive()) return sim::StepStatus::kOk;

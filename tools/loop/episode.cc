@@ -63,6 +63,10 @@ Episode::Episode(Backend& backend, const Scenario& scenario, Controller& control
     throw std::invalid_argument("scenario " + scenario.name +
                                 ": commands: expected concrete steps, got \"params\" entries; resolve them "
                                 "with loop::ResolveParamsSteps first");
+  if (!scenario.pushes.empty() && !backend.can_push())
+    throw std::invalid_argument("scenario " + scenario.name + ": pushes: expected a backend that can push, got " +
+                                backend.name() + ", which cannot (" + std::to_string(scenario.pushes.size()) +
+                                " push(es) would not be given)");
 }
 
 bool Episode::Reset(uint64_t seed, const EpisodeOptions& options) {

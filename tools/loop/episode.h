@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "sim/world.h"
@@ -83,9 +84,13 @@ class Backend {
   // The controller's reply and the velocities the servo stage made of it; a server backend may
   // estimate the truth from the reply's telemetry (odometry).
   virtual void Send(const ControllerOutput& out, const std::vector<double>& velocity_radps) = 0;
-  // A force on the torso COM (world frame, N) during the next step only; backends without
-  // pushes ignore it.
+  // A force on the torso COM (world frame, N) during the next step only. Called only on a
+  // backend that can_push(): an episode refuses a scenario with pushes on any other.
   virtual void Push(const Eigen::Vector3d& force_n) = 0;
+  // Whether Push() acts (naowalk's world) or cannot (a server takes no forces from its agents).
+  virtual bool can_push() const { return false; }
+  // What the backend is, for messages: "naowalk's world", "the server HOST:PORT".
+  virtual std::string name() const = 0;
   // One cycle: the sent velocities go out, the next perception comes in.
   virtual sim::StepStatus Step() = 0;
   // Ground truth of the last perception (after Send for the first tick, before any Step).
@@ -110,7 +115,8 @@ struct EpisodeOptions {
 class Episode {
  public:
   // Throws std::invalid_argument naming the scenario if it still has "params" step entries
-  // (ResolveParamsSteps gives them their values first).
+  // (ResolveParamsSteps gives them their values first), if it has pushes and the backend cannot
+  // push (naming the backend).
   Episode(Backend& backend, const Scenario& scenario, Controller& controller, const sim::RobotModel& model);
 
   // Draws the beam noise from `seed`, resets the controller and the servo stage and starts the
@@ -171,6 +177,8 @@ class WorldBackend : public Backend {
   const sim::SensorReadings& sensors() const override { return world_->sensors(); }
   void Send(const ControllerOutput& out, const std::vector<double>& velocity_radps) override;
   void Push(const Eigen::Vector3d& force_n) override { world_->ApplyTorsoForce(force_n); }
+  bool can_push() const override { return true; }
+  std::string name() const override { return "naowalk's world"; }
   sim::StepStatus Step() override;
   const sim::GroundTruth& truth() const override { return truth_; }
   double heading_rad() const override;

@@ -70,6 +70,7 @@ class FailingBackend : public Backend {
   const sim::SensorReadings& sensors() const override { return sensors_; }
   void Send(const ControllerOutput&, const std::vector<double>& velocity) override { last_velocity_ = velocity; }
   void Push(const Eigen::Vector3d&) override {}
+  std::string name() const override { return "a failing backend"; }
   sim::StepStatus Step() override {
     ++steps_;
     sensors_.time_s = 0.02 * steps_;
