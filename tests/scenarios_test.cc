@@ -321,6 +321,24 @@ TEST(ScenarioBadInputTest, ObjectiveNeedsOneDirectionOrTurn) {
                     "s.yaml: objective.speed: expected one of the keys {direction_deg, turn}");
 }
 
+// A push lasts a whole number of 0.02 s ticks, or its impulse would not be force * duration
+// (the episode gives the force on every tick that starts inside it): a range error naming the
+// file and the key.
+TEST(ScenarioBadInputTest, APushDurationIsAWholeNumberOfTicks) {
+  const std::string commands = "commands:\n  - {at_s: 0, walk: true}\n";
+  ExpectConfigError(
+      [&] { ParseScenario(commands + "pushes:\n  - {at_s: 1, force_n: [5, 0, 0], duration_s: 0.03}\n", "s.yaml"); },
+      "s.yaml: pushes[0].duration_s: expected a whole number of 0.02 s control ticks (0.02, 0.04, ...) up to 10 s, "
+      "got \"0.03\"");
+  ExpectConfigError(
+      [&] { ParseScenario(commands + "pushes:\n  - {at_s: 1, force_n: [5, 0, 0], duration_s: 0.01}\n", "s.yaml"); },
+      "s.yaml: pushes[0].duration_s: expected a whole number");
+  const Scenario s =
+      ParseScenario(commands + "pushes:\n  - {at_s: 1, force_n: [5, 0, 0], duration_s: 0.1}\n", "s.yaml");
+  ASSERT_EQ(s.pushes.size(), 1u);
+  EXPECT_EQ(s.pushes[0].duration_s, 0.1);
+}
+
 // "params" steps take the given step, component by component, before a run; a run refuses a
 // scenario that still has them, so a controller never gets a step that stands for nothing.
 TEST(ScenarioCommandTest, ParamsStepsAreResolvedBeforeTheRun) {

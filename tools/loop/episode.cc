@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/format_double.h"
 #include "sim/splitmix64.h"
 
 namespace naowalk::loop {
@@ -67,6 +68,11 @@ Episode::Episode(Backend& backend, const Scenario& scenario, Controller& control
     throw std::invalid_argument("scenario " + scenario.name + ": pushes: expected a backend that can push, got " +
                                 backend.name() + ", which cannot (" + std::to_string(scenario.pushes.size()) +
                                 " push(es) would not be given)");
+  for (size_t i = 0; i < scenario.pushes.size(); ++i)
+    if (!IsWholeTicks(scenario.pushes[i].duration_s))
+      throw std::invalid_argument("scenario " + scenario.name + ": pushes[" + std::to_string(i) +
+                                  "].duration_s: expected " + WholeTicksExpected() + ", got " +
+                                  FormatDouble(scenario.pushes[i].duration_s));
 }
 
 bool Episode::Reset(uint64_t seed, const EpisodeOptions& options) {

@@ -116,7 +116,7 @@ class Episode {
  public:
   // Throws std::invalid_argument naming the scenario if it still has "params" step entries
   // (ResolveParamsSteps gives them their values first), if it has pushes and the backend cannot
-  // push (naming the backend).
+  // push (naming the backend), or if a push's duration is not a whole number of ticks.
   Episode(Backend& backend, const Scenario& scenario, Controller& controller, const sim::RobotModel& model);
 
   // Draws the beam noise from `seed`, resets the controller and the servo stage and starts the

@@ -61,6 +61,66 @@ TEST(Episode, RefusesAScenarioWithUnresolvedParamsSteps) {
   EXPECT_THROW(Episode(world, unresolved, controller, *Nao()), std::invalid_argument);
 }
 
+// A push's impulse measured from the whole robot's momentum: in a world without gravity, drag
+// or ground contact (the feet start 0.5 mm up and the push lifts the robot), the only external
+// force is the push, so M (v_COM after - v_COM before) = force * duration, exactly as reported.
+// The joints' forces are internal and leave the momentum alone.
+TEST(Episode, APushGivesTheImpulseOfForceTimesDuration) {
+  sim::WorldConfig config;
+  config.physics.gravity_mps2 = 0.0;
+  config.physics.linear_drag = config.physics.angular_drag = 0.0;
+  config.physics.auto_disable = false;
+  const walk::WalkParams params = LoadWalkParams(kConfigs + "/walk_forward.yaml");
+  const std::unique_ptr<Controller> stand = MakeController("stand", *Nao(), params);
+  double mass_kg = 0.0;
+  for (const sim::LinkSpec& link : Nao()->links) mass_kg += link.mass_kg;
+  for (const double duration_s : {0.02, 0.04, 0.1, 0.3}) {
+    Scenario scenario = Forward(params);
+    const Eigen::Vector3d force_n(1.5, -0.5, 12.0);
+    scenario.pushes = {Push{0.2, force_n, duration_s}};
+    WorldBackend world(Nao(), config);
+    Episode episode(world, scenario, *stand, *Nao());
+    std::vector<Eigen::Vector3d> p_WCom;
+    EpisodeOptions options;
+    options.seconds = 0.7;
+    options.on_tick = [&](const TickView& v) { p_WCom.push_back(v.truth.p_WCom); };
+    episode.Run(3, options);
+    ASSERT_EQ(p_WCom.size(), 35u);
+    // COM velocities from whole ticks before the push (t = 0.1 s) and after it (the last).
+    const Eigen::Vector3d v_before = (p_WCom[5] - p_WCom[4]) / kControlPeriodS;
+    const Eigen::Vector3d v_after = (p_WCom[34] - p_WCom[33]) / kControlPeriodS;
+    const Eigen::Vector3d impulse_ns = mass_kg * (v_after - v_before);
+    // ODE keeps the momentum to rounding; a tick more or less would be off by force * 0.02.
+    constexpr double kImpulseToleranceNs = 1e-6;
+    EXPECT_NEAR((impulse_ns - force_n * duration_s).norm(), 0.0, kImpulseToleranceNs)
+        << "duration " << duration_s << " s: measured " << impulse_ns.transpose() << " N s";
+  }
+}
+
+// A push of a duration that is no whole number of ticks would get the force on every tick that
+// starts inside it (0.03 s: two ticks, 4/3 of force * duration): refused, naming the key.
+TEST(Episode, RefusesAPushOfNoWholeNumberOfTicks) {
+  const walk::WalkParams params = LoadWalkParams(kConfigs + "/walk_forward.yaml");
+  const std::unique_ptr<Controller> stand = MakeController("stand", *Nao(), params);
+  Scenario scenario = Forward(params);
+  scenario.pushes = {Push{1.0, Eigen::Vector3d(10, 0, 0), 0.03}};
+  WorldBackend world(Nao(), sim::WorldConfig{});
+  try {
+    Episode episode(world, scenario, *stand, *Nao());
+    FAIL() << "a 0.03 s push was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pushes[0].duration_s: expected a whole number of 0.02 s control ticks"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("got 0.03"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(IsWholeTicks(0.1));
+  EXPECT_TRUE(IsWholeTicks(0.02 * 7));
+  EXPECT_FALSE(IsWholeTicks(0.01));
+  EXPECT_FALSE(IsWholeTicks(0.0));
+  EXPECT_FALSE(IsWholeTicks(std::nan("")));
+}
+
 // A robot that stands still, perceives nothing new and fails on its fourth step: the episode
 // ends there and scores the three steps it had.
 class FailingBackend : public Backend {

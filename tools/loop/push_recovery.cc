@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "sim/format_double.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/noise_file.h"
 #include "tools/loop/walk_params_file.h"
@@ -89,7 +90,8 @@ void CheckOptions(const PushRecoveryOptions& o) {
   if (o.seeds < 1) fail("seeds: expected at least 1, got " + std::to_string(o.seeds));
   if (o.threads < 1) fail("threads: expected at least 1, got " + std::to_string(o.threads));
   if (!(o.push_at_s >= 0)) fail("push_at_s: expected a time >= 0 s");
-  if (!(o.push_duration_s > 0)) fail("push_duration_s: expected a duration > 0 s");
+  if (!IsWholeTicks(o.push_duration_s))
+    fail("push_duration_s: expected " + WholeTicksExpected() + ", got " + FormatDouble(o.push_duration_s));
   if (!(o.largest_ns > 0)) fail("largest_ns: expected an impulse > 0 N s");
   if (!(o.resolution_ns > 0)) fail("resolution_ns: expected an impulse > 0 N s");
 }

@@ -6,12 +6,22 @@
 #include <sstream>
 
 #include "sim/strict_yaml.h"
+#include "sim/world_config.h"
 #include "tools/common/summary.h"
 
 namespace naowalk::loop {
 
 using sim::ConfigError;
 using sim::YamlReader;
+
+bool IsWholeTicks(double seconds) {
+  const double ticks = seconds / sim::kControlPeriodS;
+  return ticks >= 1.0 - 1e-7 && std::abs(ticks - std::round(ticks)) * sim::kControlPeriodS <= 1e-9;
+}
+
+std::string WholeTicksExpected() {
+  return "a whole number of " + common::FormatDouble(sim::kControlPeriodS) + " s control ticks (0.02, 0.04, ...)";
+}
 
 bool Scenario::HasParamsSteps() const {
   for (const CommandSegment& c : commands)
@@ -101,7 +111,8 @@ Scenario ReadScenario(const sim::YamlDocument& document) {
     std::vector<double> force{0, 0, 0};
     p.Read("at_s", push.at_s, 0, 3600, "s");
     p.Read("force_n", force, 3, -1e4, 1e4);
-    p.Read("duration_s", push.duration_s, 0.02, 10, "s");
+    p.Read("duration_s", push.duration_s, WholeTicksExpected() + " up to 10 s",
+           [](double d) { return d <= 10.0 && IsWholeTicks(d); });
     push.force_n = Eigen::Vector3d(force[0], force[1], force[2]);
     s.pushes.push_back(push);
   });

@@ -21,7 +21,10 @@ struct CommandSegment {
   bool x_from_params = false, y_from_params = false, theta_from_params = false;
 };
 
-// A constant force on the torso for `duration_s` (an impulse of force * duration).
+// A constant force on the torso for `duration_s` (an impulse of force * duration). The episode
+// applies it on every control tick that starts in [at_s, at_s + duration_s), so duration_s must
+// be a whole number of ticks (IsWholeTicks) for the impulse to be force * duration; the readers
+// and the episode refuse any other.
 struct Push {
   double at_s = 0.0;
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();
@@ -60,6 +63,13 @@ struct Scenario {
   // been resolved (ClosedLoop::Run throws otherwise).
   StepCommand CommandAt(double t_s) const;
 };
+
+// Whether `seconds` is a positive whole number of control ticks (sim::kControlPeriodS, 0.02 s),
+// to 1e-9 s: a push of that duration gets exactly seconds / 0.02 ticks of its force.
+bool IsWholeTicks(double seconds);
+// What a push duration is expected to be, for error messages: "a whole number of 0.02 s
+// control ticks (0.02, 0.04, ...)".
+std::string WholeTicksExpected();
 
 // The scenario with every "params" step component replaced by the given step (m, m, rad) and
 // no longer marked: what ClosedLoop::Run and agent::RunAgent take. Other segments and keys are

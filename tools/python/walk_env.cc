@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/format_double.h"
 #include "sim/splitmix64.h"
 #include "tools/loop/residual_observation.h"
 
@@ -78,6 +79,9 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
     CheckRange("push_min_ns", s.push_min_ns, 0.0, 20.0);
     CheckRange("push_max_ns", s.push_max_ns, s.push_min_ns, 20.0);
     CheckRange("push_duration_s", s.push_duration_s, 0.02, 1.0);
+    if (!loop::IsWholeTicks(s.push_duration_s))  // the episode gives a push whole ticks only
+      throw std::invalid_argument("naowalk env: push_duration_s: expected " + loop::WholeTicksExpected() + ", got " +
+                                  FormatDouble(s.push_duration_s));
     CheckRange("push_direction_deg", s.push_direction_deg, -360.0, 360.0);
     CheckRange("push_direction_spread_deg", s.push_direction_spread_deg, 0.0, 180.0);
     CheckRange("push_earliest_s", s.push_earliest_s, 0.0, s.episode_seconds);

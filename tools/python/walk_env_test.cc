@@ -235,5 +235,22 @@ TEST(WalkEnv, PushResidualPushesOncePerEpisodeFromTheSeed) {
   EXPECT_THROW(WalkEnv{bad}, std::invalid_argument);
 }
 
+// The push task's duration is a whole number of ticks, else the episode would give more
+// impulse than info()["push"] reports (issue 33, item 2).
+TEST(WalkEnv, PushDurationIsAWholeNumberOfTicks) {
+  EnvSpec bad = ForwardSpec(Task::kPushResidual, 6.0);
+  bad.settings.push_duration_s = 0.03;
+  try {
+    WalkEnv env(bad);
+    FAIL() << "a 0.03 s push was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("push_duration_s: expected a whole number of 0.02 s control ticks"),
+              std::string::npos)
+        << e.what();
+  }
+  bad.settings.push_duration_s = 0.04;
+  EXPECT_NO_THROW(WalkEnv{bad});
+}
+
 }  // namespace
 }  // namespace naowalk::envs
