@@ -129,13 +129,13 @@ void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const wa
     run.seconds = s.problem.seconds;
     const loop::RunSummary predicted = world.Run(scenario, *controller, run);
     const agent::AgentResult on_server = session.Run(scenario, *controller);
-    world_sum += predicted.progress_rate;
-    world_falls += predicted.fell;
-    if (agent::IsFault(on_server.status)) {
+    if (agent::IsFault(on_server.status)) {  // the start counts on neither side
       error = on_server.error;
       break;
     }
     ++played;
+    world_sum += predicted.progress_rate;
+    world_falls += predicted.fell;
     server_sum += on_server.summary.progress_rate;
     server_falls += on_server.summary.fell;
     const std::string gt = on_server.ground_truth_from_server ? "server" : "odometry";

@@ -133,6 +133,23 @@ EOF3
   for f in walk.yaml curve.csv search/history.csv; do
     cmp -s <(strip t2 "$f") <(strip srv "$f") && pass "--server: $f as without it" || fail "--server changed $f"
   done
+  # A server that fails in the second walk: both means are over the one start played on both.
+  "$REPLAY_SERVER" transcript_type0_gt.txt 0 disconnect 250 trainer >replay2.port 2>replay2.err &
+  replay=$!
+  for _ in $(seq 100); do grep -q monitor replay2.port 2>/dev/null && break; sleep 0.05; done
+  port=$(awk '{print $2}' replay2.port); monitor=$(awk '{print $4}' replay2.port)
+  "$NAOWALK" tune "${TINY[@]}" --threads 2 --out srv_fault --server 127.0.0.1:$port --monitor-port $monitor \
+    --server-starts 2 >srv_fault.out 2>srv_fault.err && fail "--server fault: exit status 0"
+  wait $replay
+  $PY - srv_fault <<'EOF4' && pass "--server fault: means over the starts played" || fail "--server fault means"
+import csv, json, sys
+d = sys.argv[1]
+s = json.load(open(f"{d}/report.json"))["server"]
+rows = list(csv.DictReader(open(f"{d}/server.csv")))
+assert s["starts"] == 1 and len(rows) == 1 and len(s["walks"]) == 1 and "error" in s, s
+assert s["naowalk_mean_speed_mps"] == float(rows[0]["naowalk_progress_rate"]), (s, rows)
+assert s["server_mean_speed_mps"] == float(rows[0]["server_progress_rate"]), (s, rows)
+EOF4
   expect_error bad_server 2 "--server: expected HOST:PORT" "${TINY[@]}" --out bad_server --server nocolon
   expect_error absent_server 1 "--server: 127.0.0.1:1: expected an rcssserver3d accepting agents" "${TINY[@]}" \
     --out absent_server --server 127.0.0.1:1
