@@ -225,3 +225,18 @@ def test_push_direction_can_be_narrowed_to_one_side():
         naowalk.Env("push-residual", episode_seconds=6.0, push_direction_deg=45.0).reset(seed=3)[1]["push"]
     with pytest.raises(ValueError, match="push_direction_spread_deg"):
         naowalk.Env("push-residual", episode_seconds=6.0, push_direction_spread_deg=200.0)
+
+
+def test_info_fell_counts_a_dead_world(tmp_path):
+    # QuickStep diverges on this model: the episode ends because the world died, and info says
+    # it fell, as terminated does (not only when the world's fall detector fired).
+    config = tmp_path / "quick_step.yaml"
+    config.write_text("physics: {stepper: quick_step}\n")
+    env = naowalk.Env("walk-residual", config=str(config), episode_seconds=10.0)
+    env.reset(seed=1)
+    action = np.zeros(env.action_space.shape, dtype=np.float32)
+    for _ in range(500):
+        _, _, terminated, truncated, info = env.step(action)
+        if terminated or truncated:
+            break
+    assert terminated and info["fell"] is True

@@ -156,9 +156,9 @@ void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const wa
   server.Add("server", c.host + ":" + std::to_string(c.port));
   server.Add("starts", played);
   if (played > 0) {
-    server.Add("naowalk_mean_speed_mps", world_sum / played);
+    server.Add("naowalk_mean_progress_rate", world_sum / played);
     server.Add("naowalk_falls", world_falls);
-    server.Add("server_mean_speed_mps", server_sum / played);
+    server.Add("server_mean_progress_rate", server_sum / played);
     server.Add("server_falls", server_falls);
   }
   if (!error.empty()) server.Add("error", error);
@@ -170,10 +170,10 @@ void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const wa
   report = report.substr(0, close) + ", \"server\": " + server.ToJson() + "}\n";
   common::WriteFileAtomically(report_path, report);
   if (played > 0) {
-    summary.Add("server_mean_speed_mps", server_sum / played);
+    summary.Add("server_mean_progress_rate", server_sum / played);
     summary.Add("server_falls", server_falls);
     summary.Add("server_starts", played);
-    summary.Add("naowalk_mean_speed_mps_same_starts", world_sum / played);
+    summary.Add("naowalk_mean_progress_rate_same_starts", world_sum / played);
   }
   if (!error.empty()) throw std::runtime_error("--server: " + error + " (the tuned walk is in " + s.out_dir + ")");
 }
@@ -353,8 +353,8 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
   const tuning::TuneResult r = tuning::Tune(s);
   common::Summary summary;
   summary.Add("scenario", scenario.name);
-  summary.Add("validated_mean_speed_mps", r.validation.mean_progress_rate);
-  summary.Add("validated_min_speed_mps", r.validation.min_progress_rate);
+  summary.Add("validated_mean_progress_rate", r.validation.mean_progress_rate);
+  summary.Add("validated_min_progress_rate", r.validation.min_progress_rate);
   summary.Add("validation_falls", r.validation.falls);
   summary.Add("validation_seeds", r.validation.seeds);
   summary.Add("picked_generation", r.picked_generation);

@@ -362,7 +362,7 @@ TuneResult Tune(const TuneSettings& s) {
 
   // curve.csv: per candidate, and the best selected speed (no fall) so far against walks.
   std::string csv =
-      "generation,walks,wall_s,selection_mean_speed,selection_min_speed,selection_falls,best_selected_speed\n";
+      "generation,walks,wall_s,selection_mean_progress_rate,selection_min_progress_rate,selection_falls,best_selected_progress_rate\n";
   double best_so_far = -std::numeric_limits<double>::infinity();
   for (const auto& p : picks) {
     if (p.selection.falls == 0) best_so_far = std::max(best_so_far, p.selection.mean_progress_rate);
@@ -377,15 +377,15 @@ TuneResult Tune(const TuneSettings& s) {
   common::Summary r;
   r.Add("scenario", name);
   r.Add("robot_type", s.problem.base_params.robot_type);
-  r.Add("speed_unit", unit);
-  r.Add("validated_mean_speed_mps", v.mean_progress_rate);
-  r.Add("validated_min_speed_mps", v.min_progress_rate);
+  r.Add("progress_rate_unit", unit);
+  r.Add("validated_mean_progress_rate", v.mean_progress_rate);
+  r.Add("validated_min_progress_rate", v.min_progress_rate);
   r.Add("validation_falls", v.falls);
   r.Add("validation_seeds", v.seeds);
   r.Add("validation_first_seed", static_cast<long long>(kFirstValidationSeed));
   r.Add("validated_mean_abs_deviation_y_m", v.mean_abs_deviation_y_m);
   r.Add("picked_generation", result.picked_generation);
-  r.Add("selection_mean_speed_mps", picks[chosen].selection.mean_progress_rate);
+  r.Add("selection_mean_progress_rate", picks[chosen].selection.mean_progress_rate);
   r.Add("selection_falls", picks[chosen].selection.falls);
   r.Add("selection_seeds", s.selection_seeds);
   r.Add("selection_first_seed", static_cast<long long>(kFirstSelectionSeed));

@@ -157,6 +157,8 @@ class WalkEnv {
   // push-residual: this episode's push (empty for the other tasks).
   const std::vector<loop::Push>& pushes() const { return spec_.scenario.pushes; }
   uint64_t episode_seed() const { return episode_seed_; }
+  // The episode ended in a fall: the world's, or a world that died (non-finite, an ODE error).
+  bool fell() const { return fell_; }
   double episode_return() const { return episode_return_; }
   // Torso x displacement since the episode's start (m), up to the fall if it fell.
   double distance_x_m() const { return distance_x_m_; }

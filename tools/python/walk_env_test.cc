@@ -252,5 +252,21 @@ TEST(WalkEnv, PushDurationIsAWholeNumberOfTicks) {
   EXPECT_NO_THROW(WalkEnv{bad});
 }
 
+// An episode that ends because the world died (QuickStep diverges on this model) ended in a
+// fall, as its termination says, whether or not the dead world reads as fallen (issue 33, item 5).
+TEST(WalkEnv, ADeadWorldIsAFall) {
+  EnvSpec spec = ForwardSpec(Task::kWalkResidual, 10.0);
+  spec.world.physics.stepper = sim::Stepper::kQuickStep;
+  WalkEnv env(spec);
+  std::vector<float> obs(env.observation_size()), action(env.action_size(), 0.0f);
+  env.Reset(1, obs.data());
+  StepResult r;
+  while (!r.terminated && !r.truncated) r = env.Step(action.data(), obs.data());
+  ASSERT_TRUE(r.status == sim::StepStatus::kNonFinite || r.status == sim::StepStatus::kOdeError)
+      << sim::ToString(r.status);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_TRUE(env.fell());
+}
+
 }  // namespace
 }  // namespace naowalk::envs

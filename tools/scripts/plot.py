@@ -396,19 +396,20 @@ def plot_tune(args):
     import json
     curve = os.path.join(args.dir, "curve.csv")
     log = Log(curve)
-    log.require("generation", "walks", "wall_s", "selection_mean_speed", "selection_falls", "best_selected_speed")
+    log.require("generation", "walks", "wall_s", "selection_mean_progress_rate", "selection_falls",
+                "best_selected_progress_rate")
     walks = log.numbers("walks")
     wall = log.numbers("wall_s", empty_is_nan=True)  # empty: a generation of an older session
-    mean = log.numbers("selection_mean_speed")
+    mean = log.numbers("selection_mean_progress_rate")
     falls = log.numbers("selection_falls")
-    best = log.numbers("best_selected_speed", empty_is_nan=True)  # empty: no candidate without a fall yet
+    best = log.numbers("best_selected_progress_rate", empty_is_nan=True)  # empty: no candidate without a fall yet
     report_path = os.path.join(args.dir, "report.json")
     try:
         with open(report_path) as f:
             report = json.load(f)
     except (OSError, ValueError) as e:
         raise PlotError(f"{report_path}: expected a naowalk tune report, got {e}")
-    unit = report.get("speed_unit", "m/s")
+    unit = report.get("progress_rate_unit", "m/s")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
     for ax, x, label, total in ((axes[0], walks, "walks [-]", report.get("walks")),
                                 (axes[1], wall, "wall time [s]", report.get("wall_time_s"))):
@@ -421,9 +422,9 @@ def plot_tune(args):
         steps = [(a, b) for a, b in zip(x, best) if b == b]  # NaN: nothing without a fall yet
         if steps:
             ax.step(*zip(*steps), where="post", color="tab:green", lw=1.8, label="best selected so far")
-        if total is not None and "validated_mean_speed_mps" in report:
-            ax.plot([total], [report["validated_mean_speed_mps"]], "*", color="black", ms=12,
-                    label="validated: mean %.3f %s, %d/%d falls" % (report["validated_mean_speed_mps"], unit,
+        if total is not None and "validated_mean_progress_rate" in report:
+            ax.plot([total], [report["validated_mean_progress_rate"]], "*", color="black", ms=12,
+                    label="validated: mean %.3f %s, %d/%d falls" % (report["validated_mean_progress_rate"], unit,
                                                                      report["validation_falls"],
                                                                      report["validation_seeds"]))
         ax.set_xlabel(label)

@@ -53,16 +53,18 @@ $PY - t1 <<'EOF' && pass "report.json keys and budget" || fail "report.json keys
 import json, sys
 d = sys.argv[1]
 r = json.load(open(f"{d}/report.json"))
-for k in ["validated_mean_speed_mps", "validated_min_speed_mps", "validation_falls", "validation_seeds", "walks",
+for k in ["validated_mean_progress_rate", "validated_min_progress_rate", "validation_falls", "validation_seeds", "walks",
           "wall_time_s", "search_walks", "pick_walks", "validation_walks", "picked_generation", "generations"]:
     assert k in r, k
 assert r["validation_seeds"] == 2 and r["selection_seeds"] == 2, r
 assert r["walks"] == r["search_walks"] + r["pick_walks"] + r["validation_walks"] <= 60, r
 assert r["search_walks"] == 48 and r["generations"] == 2 and r["pick_walks"] == 4, r
-assert r["validated_min_speed_mps"] <= r["validated_mean_speed_mps"], r
+assert r["validated_min_progress_rate"] <= r["validated_mean_progress_rate"], r
+# A progress rate is m/s or rad/s (the turns): no key says m/s for what may be rad/s.
+assert r["progress_rate_unit"] == "m/s" and not [k for k in r if k.endswith("speed_mps")], r
 header = [l for l in open(f"{d}/walk.yaml") if l.startswith("#")]
 assert header[0].startswith("# naowalk tune: ") and "--budget-walks 60" in header[0], header[0]
-figures = "mean %.4f m/s, min %.4f, %d falls" % (r["validated_mean_speed_mps"], r["validated_min_speed_mps"],
+figures = "mean %.4f m/s, min %.4f, %d falls" % (r["validated_mean_progress_rate"], r["validated_min_progress_rate"],
                                                  r["validation_falls"])
 assert any(figures in l for l in header), (figures, header)
 genome = r["genome"]
@@ -124,11 +126,11 @@ if [ -n "${REPLAY_SERVER:-}" ]; then
 import json, sys
 d = sys.argv[1]
 s = json.load(open(f"{d}/report.json"))["server"]
-assert s["starts"] == 2 and len(s["walks"]) == 2 and "server_mean_speed_mps" in s and s["server_falls"] == 0, s
+assert s["starts"] == 2 and len(s["walks"]) == 2 and "server_mean_progress_rate" in s and s["server_falls"] == 0, s
 assert all(w["server_ground_truth"] == "server" for w in s["walks"]), s
 rows = open(f"{d}/server.csv").read().splitlines()
 assert len(rows) == 3 and rows[0].startswith("start,dx_m,dy_m,dyaw_rad,naowalk_progress_rate"), rows
-assert "server_mean_speed_mps: " in open(f"{d}.out").read()
+assert "server_mean_progress_rate: " in open(f"{d}.out").read()
 EOF3
   for f in walk.yaml curve.csv search/history.csv; do
     cmp -s <(strip t2 "$f") <(strip srv "$f") && pass "--server: $f as without it" || fail "--server changed $f"
@@ -147,8 +149,8 @@ d = sys.argv[1]
 s = json.load(open(f"{d}/report.json"))["server"]
 rows = list(csv.DictReader(open(f"{d}/server.csv")))
 assert s["starts"] == 1 and len(rows) == 1 and len(s["walks"]) == 1 and "error" in s, s
-assert s["naowalk_mean_speed_mps"] == float(rows[0]["naowalk_progress_rate"]), (s, rows)
-assert s["server_mean_speed_mps"] == float(rows[0]["server_progress_rate"]), (s, rows)
+assert s["naowalk_mean_progress_rate"] == float(rows[0]["naowalk_progress_rate"]), (s, rows)
+assert s["server_mean_progress_rate"] == float(rows[0]["server_progress_rate"]), (s, rows)
 EOF4
   expect_error bad_server 2 "--server: expected HOST:PORT" "${TINY[@]}" --out bad_server --server nocolon
   expect_error absent_server 1 "--server: 127.0.0.1:1: expected an rcssserver3d accepting agents" "${TINY[@]}" \
