@@ -99,7 +99,11 @@ WalkEngine::WalkEngine(const WalkParams& params, const LegGeometry& geometry)
   q << params_.lqr_q_x, params_.lqr_q_xdot, params_.lqr_q_theta, params_.lqr_q_thetadot, params_.lqr_q_int_x,
       params_.lqr_q_int_theta;
   const Eigen::Vector2d r(params_.lqr_r_zmp, params_.lqr_r_thetaddot);
-  lqr_ = SolveDiscreteLqr(aug.A, aug.B, q.asDiagonal(), r.asDiagonal());
+  try {
+    lqr_ = SolveDiscreteLqr(aug.A, aug.B, q.asDiagonal(), r.asDiagonal());
+  } catch (const std::invalid_argument& e) {  // the weights are walk parameters
+    throw InvalidWalkParams(std::string("walk params: lqr_q_*, lqr_r_*: ") + e.what());
+  }
   Reset();
 }
 

@@ -70,8 +70,9 @@ struct EngineOutput {
 
 class WalkEngine {
  public:
-  // Validates the parameters (throws std::invalid_argument, e.g. "walk params: t_ss_s: ...")
-  // and designs the LQR; throws if geometry.robot_type differs from params.robot_type.
+  // Validates the parameters and designs the LQR: throws InvalidWalkParams for a set it cannot
+  // walk (e.g. "walk params: t_ss_s: ...", or LQR weights without a stabilising gain), and
+  // std::invalid_argument if geometry.robot_type differs from params.robot_type.
   WalkEngine(const WalkParams& params, const LegGeometry& geometry);
 
   // One 0.02 s control tick. Never throws; no heap allocation.

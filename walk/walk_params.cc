@@ -119,12 +119,12 @@ void WalkParams::Validate() const {
   for (const ParamField& f : WalkParamFields()) {
     const double v = f.Get(*this);
     if (!std::isfinite(v) || v < f.min || v > f.max) {
-      throw std::invalid_argument(std::string("walk params: ") + f.name + ": expected a number in [" + Format(f.min) +
+      throw InvalidWalkParams(std::string("walk params: ") + f.name + ": expected a number in [" + Format(f.min) +
                                   ", " + Format(f.max) + "] " + f.unit + ", got " + Format(v));
     }
   }
   if (min_foot_separation_m > foot_separation_m || foot_separation_m > max_foot_separation_m) {
-    throw std::invalid_argument(
+    throw InvalidWalkParams(
         "walk params: foot_separation_m: expected a number in [min_foot_separation_m, "
         "max_foot_separation_m] = [" +
         Format(min_foot_separation_m) + ", " + Format(max_foot_separation_m) + "] m, got " + Format(foot_separation_m));
@@ -132,14 +132,14 @@ void WalkParams::Validate() const {
   // Without the prediction, a command acts one cycle late: e' = e - kp dt e_(k-1) oscillates
   // unboundedly from kp dt = 1 (50 /s) on.
   if (!servo_latency_compensation && servo_kp_per_s >= 50.0)
-    throw std::invalid_argument(
+    throw InvalidWalkParams(
         "walk params: servo_kp_per_s: expected below 50 /s without servo_latency_compensation "
         "(the one-cycle-late servo loop is unstable from there), got " +
         Format(servo_kp_per_s));
   // Leave the knee at least 1 cm short of straight at the top of the height oscillation.
   const double straight = LegGeometry::ForRobotType(robot_type).StandingHeight();
   if (z0_torso_m + a_z_m > straight - 0.01) {
-    throw std::invalid_argument("walk params: z0_torso_m: expected z0_torso_m + a_z_m <= " + Format(straight - 0.01) +
+    throw InvalidWalkParams("walk params: z0_torso_m: expected z0_torso_m + a_z_m <= " + Format(straight - 0.01) +
                                 " m for robot_type " + std::to_string(robot_type) + ", got " +
                                 Format(z0_torso_m + a_z_m));
   }

@@ -4,10 +4,19 @@
 // accessors and any config loader, so the list of names exists only once.
 
 #include <optional>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
 namespace naowalk::walk {
+
+// A parameter set the walk cannot use: a field out of its range, an unreachable height, gains
+// the LQR design refuses (WalkParams::Validate, WalkEngine). The one error an optimiser turns
+// into an invalid candidate; every other error is a fault of the run.
+class InvalidWalkParams : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
 
 struct WalkParams {
   // --- The paper's eight GA parameters (names fixed) ---
@@ -130,7 +139,7 @@ struct WalkParams {
   // SimSpark robot type 0..4 (integer); selects the leg geometry. [0, 4]
   int robot_type = 0;
 
-  // Throws std::invalid_argument naming the first field out of range, e.g.
+  // Throws InvalidWalkParams naming the first field out of range, e.g.
   // "walk params: t_ss_s: expected a number in [0.04, 1] s, got 0.02". Also checks that the
   // walking height is reachable for the robot type.
   void Validate() const;

@@ -1,6 +1,7 @@
 #include "tools/optimize/walk_tune.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdarg>
@@ -56,9 +57,13 @@ optimize::EvaluatorFactory MakeSeedScoreFactory(const WalkProblem& problem) {
     auto closed_loop = std::make_shared<loop::ClosedLoop>(shared->model, shared->world);
     return [shared, closed_loop](const std::vector<double>& genome, uint64_t seed) {
       const std::optional<loop::RunSummary> r = WalkGenome(*shared, *closed_loop, genome, seed);
-      if (!r) return optimize::EvaluationResult{kInvalidFitness, {1.0, 0.0, 0.0}};
-      return optimize::EvaluationResult{r->fitness,
-                                        {r->fell ? 1.0 : 0.0, r->progress_rate, std::abs(r->deviation_y_m)}};
+      std::vector<double> metrics(kSeedMetricCount, 0.0);
+      metrics[kSeedFell] = 1.0;
+      if (!r) return optimize::EvaluationResult{kInvalidFitness, metrics};
+      metrics[kSeedFell] = r->fell ? 1.0 : 0.0;
+      metrics[kSeedProgressRate] = r->progress_rate;
+      metrics[kSeedAbsDeviationY] = std::abs(r->deviation_y_m);
+      return optimize::EvaluationResult{r->fitness, metrics};
     };
   };
 }
@@ -84,10 +89,11 @@ std::vector<SeedScore> Score(optimize::BatchEvaluator& evaluator, const std::vec
     double sum = 0.0, deviation = 0.0;
     for (int i = 0; i < seeds; ++i) {
       const std::vector<double>& m = results[k * seeds + i].metrics;
-      s.falls += m[0] > 0.5 ? 1 : 0;
-      sum += m[1];
-      deviation += m[2];
-      s.min_progress_rate = i == 0 ? m[1] : std::min(s.min_progress_rate, m[1]);
+      const double rate = m[kSeedProgressRate];
+      s.falls += m[kSeedFell] > 0.5 ? 1 : 0;
+      sum += rate;
+      deviation += m[kSeedAbsDeviationY];
+      s.min_progress_rate = i == 0 ? rate : std::min(s.min_progress_rate, rate);
     }
     s.mean_progress_rate = sum / seeds;
     s.mean_abs_deviation_y_m = deviation / seeds;
@@ -95,18 +101,12 @@ std::vector<SeedScore> Score(optimize::BatchEvaluator& evaluator, const std::vec
   return scores;
 }
 
-// The search's cumulative wall time per generation (all sessions): search/wall_times.csv.
-std::vector<double> ReadWallTimes(const std::string& path) {
-  std::vector<double> times;
-  if (!fs::exists(path)) return times;
-  std::istringstream in(common::ReadFile(path));
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    const size_t comma = line.find(',');
-    if (comma != std::string::npos) times.push_back(std::stod(line.substr(comma + 1)));
-  }
-  return times;
+// The whole of `text` as a number (std::from_chars: no sign of a locale, no trailing bytes).
+template <typename T>
+bool ParseWhole(const std::string& text, T& value) {
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, value);
+  return r.ec == std::errc() && r.ptr == end;
 }
 
 std::string WallTimesCsv(const std::vector<double>& times) {
@@ -120,6 +120,35 @@ std::string ObjectiveUnit(const loop::Scenario& scenario) {
 }
 
 }  // namespace
+
+std::vector<double> ReadWallTimes(const std::string& path) {
+  std::vector<double> times;
+  if (!fs::exists(path)) return times;
+  std::istringstream in(common::ReadFile(path));
+  std::string line;
+  std::getline(in, line);  // header
+  for (int number = 2; std::getline(in, line); ++number) {
+    const size_t comma = line.find(',');
+    double seconds = 0.0;
+    if (comma == std::string::npos || !ParseWhole(line.substr(comma + 1), seconds) || !(seconds >= 0.0))
+      throw std::runtime_error(path + ":" + std::to_string(number) +
+                               ": wall_s: expected \"GENERATION,SECONDS\" with a number of seconds >= 0, got " +
+                               common::QuoteInput(line));
+    times.push_back(seconds);
+  }
+  return times;
+}
+
+int ReadStopGeneration(const std::string& path) {
+  std::string text = common::ReadFile(path);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  int generations = 0;
+  if (!ParseWhole(text, generations) || generations < 1)
+    throw std::runtime_error(path + ":1: expected the generation count the time budget stopped at (a whole number "
+                             ">= 1), got " +
+                             common::QuoteInput(text));
+  return generations;
+}
 
 optimize::OptimizerConfig DefaultTuneConfig(const std::string& configs_dir, const std::string& scenario_name,
                                             std::string* source) {
@@ -232,7 +261,7 @@ TuneResult Tune(const TuneSettings& s) {
   const std::string stop_path = search_dir + "/time_budget_stop.txt";
   std::vector<double> wall_times = s.resume ? ReadWallTimes(wall_times_path) : std::vector<double>{};
   if (s.resume && s.budget_s > 0.0 && fs::exists(stop_path))
-    config.generations = std::stoi(common::ReadFile(stop_path));  // the search had ended
+    config.generations = ReadStopGeneration(stop_path);  // the search had ended
   const double previous_wall_s = wall_times.empty() ? 0.0 : wall_times.back();
 
   // effective.yaml once the optimiser has accepted the directory, so a refused run leaves it as it was.

@@ -67,8 +67,19 @@ optimize::OptimizerConfig WithStart(optimize::OptimizerConfig config, const walk
 // so that MPI ranks other than 0 can serve the same two in turn. Empty: a thread pool.
 using EvaluatorMaker = std::function<std::unique_ptr<optimize::BatchEvaluator>(optimize::EvaluatorFactory)>;
 
-// The pick's and validation's evaluator: metrics fell (0/1), progress rate, |deviation y| (m).
+// The pick's and validation's evaluator: metrics fell (0/1), progress rate (m/s or rad/s along
+// the objective), |deviation y| (m), at the indices of SeedMetric. An invalid set scores as a
+// fall with no progress.
+enum SeedMetric : size_t { kSeedFell, kSeedProgressRate, kSeedAbsDeviationY, kSeedMetricCount };
 optimize::EvaluatorFactory MakeSeedScoreFactory(const WalkProblem& problem);
+
+// The search's cumulative wall time per generation (s), from search/wall_times.csv
+// ("generation,wall_s" and a row per generation); none if the file does not exist. A row that
+// is not "G,SECONDS" throws std::runtime_error "<path>:<line>: wall_s: expected ..., got ...".
+std::vector<double> ReadWallTimes(const std::string& path);
+// The generation count a time budget stopped the search at (search/time_budget_stop.txt, one
+// whole number); std::runtime_error "<path>:1: expected ..., got ..." otherwise.
+int ReadStopGeneration(const std::string& path);
 
 struct TuneSettings {
   WalkProblem problem;               // noise applied; base_params = the start parameters

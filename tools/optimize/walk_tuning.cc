@@ -1,6 +1,5 @@
 #include "tools/optimize/walk_tuning.h"
 
-#include <exception>
 #include <stdexcept>
 
 #include "tools/common/summary.h"
@@ -58,7 +57,7 @@ std::optional<loop::RunSummary> WalkGenome(const WalkProblem& problem, loop::Clo
   try {
     params.Validate();
     controller = loop::MakeController(problem.controller, *problem.model, params, problem.policy);
-  } catch (const std::exception&) {
+  } catch (const walk::InvalidWalkParams&) {  // only this means "invalid genome"
     return std::nullopt;
   }
   loop::RunOptions options;
@@ -71,9 +70,13 @@ std::optional<loop::RunSummary> WalkGenome(const WalkProblem& problem, loop::Clo
 optimize::EvaluationResult EvaluateWalk(const WalkProblem& problem, loop::ClosedLoop& closed_loop,
                                         const std::vector<double>& genome, uint64_t evaluation_seed) {
   const std::optional<loop::RunSummary> r = WalkGenome(problem, closed_loop, genome, evaluation_seed);
-  if (!r) return optimize::EvaluationResult{kInvalidFitness, std::vector<double>(MetricNames().size(), 0.0)};
-  return optimize::EvaluationResult{r->fitness,
-                                    {r->distance_x_m, r->deviation_y_m, r->fell ? 1.0 : 0.0, r->mean_speed_x_mps}};
+  std::vector<double> metrics(kWalkMetricCount, 0.0);
+  if (!r) return optimize::EvaluationResult{kInvalidFitness, metrics};
+  metrics[kMetricDistanceX] = r->distance_x_m;
+  metrics[kMetricDeviationY] = r->deviation_y_m;
+  metrics[kMetricFell] = r->fell ? 1.0 : 0.0;
+  metrics[kMetricSpeedX] = r->mean_speed_x_mps;
+  return optimize::EvaluationResult{r->fitness, metrics};
 }
 
 optimize::EvaluatorFactory MakeWalkEvaluatorFactory(const WalkProblem& problem) {

@@ -39,6 +39,8 @@ inline constexpr double kInvalidFitness = 1000.0;
 // (m), 1 if the robot fell else 0, mean forward speed until the end or the fall (m/s).
 // history.csv holds best.<name>, median.<name> and mean.<name> of each per generation.
 const std::vector<std::string>& MetricNames();
+// The index of each of them in the metrics.
+enum WalkMetric : size_t { kMetricDistanceX, kMetricDeviationY, kMetricFell, kMetricSpeedX, kWalkMetricCount };
 
 // The continuous WalkParams fields, the names a gene (a ga.yaml bound) may take; the integer
 // robot_type cannot be a gene.
@@ -74,16 +76,18 @@ struct WalkProblem {
 
 // Walks one genome on `closed_loop` (a world built for problem.model and problem.world) with
 // every random draw seeded by evaluation_seed, stopping at a fall: the run's summary, or
-// nullopt for a parameter set that WalkParams::Validate() or the controller refuses. A genome
-// of the wrong length throws std::invalid_argument.
+// nullopt for a parameter set the walk cannot use (walk::InvalidWalkParams, from
+// WalkParams::Validate() or the engine). Every other error propagates: a genome of the wrong
+// length (std::invalid_argument), an unknown controller, a policy that does not fit the robot,
+// out of memory; they are faults of the run, not of the candidate.
 std::optional<loop::RunSummary> WalkGenome(const WalkProblem& problem, loop::ClosedLoop& closed_loop,
                                            const std::vector<double>& genome, uint64_t evaluation_seed);
 
 // Evaluates one genome on `closed_loop` (a world built for problem.model and problem.world),
 // seeding every random draw with evaluation_seed: fitness and the metrics of MetricNames(),
 // or kInvalidFitness and zero metrics for an invalid parameter set. Does not throw for bad
-// parameters (a failing simulation is a status the fitness already counts); a genome of the
-// wrong length throws std::invalid_argument.
+// parameters (a failing simulation is a status the fitness already counts); throws what
+// WalkGenome throws.
 optimize::EvaluationResult EvaluateWalk(const WalkProblem& problem, loop::ClosedLoop& closed_loop,
                                         const std::vector<double>& genome, uint64_t evaluation_seed);
 

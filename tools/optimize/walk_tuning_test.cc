@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "tools/common/atomic_file.h"
 #include "tools/loop/noise_file.h"
 #include "tools/loop/paper_controller.h"
+#include "tools/optimize/walk_tune.h"
 
 namespace naowalk::tuning {
 namespace {
@@ -104,6 +106,53 @@ TEST(WalkTuning, AnEvaluationIsDeterministicBySeedAndEqualsTheClosedLoopRun) {
   const loop::RunSummary r = closed_loop.Run(loop::ResolveParamsSteps(p.scenario, params), controller, options);
   EXPECT_EQ(a.fitness, r.fitness);
   EXPECT_EQ(a.metrics, (std::vector<double>{r.distance_x_m, r.deviation_y_m, r.fell ? 1.0 : 0.0, r.mean_speed_x_mps}));
+}
+
+// Only a parameter set the walk cannot use is an invalid candidate; any other error is a fault
+// of the run and stops it, instead of every candidate scoring kInvalidFitness while the search
+// goes on (issue 33, item 6).
+TEST(WalkTuning, OnlyInvalidParametersAreAnInvalidCandidate) {
+  WalkProblem p = ForwardProblem();
+  loop::ClosedLoop closed_loop(p.model, p.world);
+  p.gene_names = {"step_x_m", "z0_torso_m"};
+  EXPECT_FALSE(WalkGenome(p, closed_loop, {0.02, 0.42}, 1).has_value());  // the torso out of reach
+  p.gene_names = {"step_x_m", "z_swing_m"};
+  p.controller = "moonwalk";  // a fault of the run, whatever the genome
+  try {
+    WalkGenome(p, closed_loop, {0.05, 0.025}, 1);
+    FAIL() << "an unknown controller became an invalid genome";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("controller: expected one of"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(EvaluateWalk(p, closed_loop, {0.05, 0.025}, 1), std::invalid_argument);
+}
+
+// The files a resumed tune reads: a row that does not parse names the file and the line.
+TEST(WalkTune, ResumeFilesThatDoNotParseNameTheFileAndLine) {
+  const std::string dir = ::testing::TempDir();
+  const std::string times = dir + "/wall_times.csv", stop = dir + "/time_budget_stop.txt";
+  common::WriteFileAtomically(times, "generation,wall_s\n0,1.5\n1,3.25\n");
+  EXPECT_EQ(ReadWallTimes(times), (std::vector<double>{1.5, 3.25}));
+  common::WriteFileAtomically(times, "generation,wall_s\n0,1.5\n1,soon\n");
+  try {
+    ReadWallTimes(times);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              times + ":3: wall_s: expected \"GENERATION,SECONDS\" with a number of seconds >= 0, got \"1,soon\"");
+  }
+  EXPECT_TRUE(ReadWallTimes(dir + "/absent.csv").empty());
+  common::WriteFileAtomically(stop, "12\n");
+  EXPECT_EQ(ReadStopGeneration(stop), 12);
+  common::WriteFileAtomically(stop, "12 generations\n");
+  try {
+    ReadStopGeneration(stop);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), stop +
+                                         ":1: expected the generation count the time budget stopped at (a whole "
+                                         "number >= 1), got \"12 generations\"");
+  }
 }
 
 }  // namespace
