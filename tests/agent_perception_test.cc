@@ -353,6 +353,36 @@ TEST(AgentPerception, ParsingAndConvertingAllocateNothingOnceWarm) {
   EXPECT_GT(s.feet[0].force_F.z() + s.feet[1].force_F.z(), 0.0);  // the loop did run to the end
 }
 
+// The side comes from the game state, (GS ... (team left|right)), read by the parser: a team
+// named "right" in a See, (P (team right) ...), says nothing about the agent's side (issue 33,
+// item 8).
+TEST(AgentPerception, ReadsTheTeamsSideFromTheGameState) {
+  const auto robot = LoadRobot(0);
+  PerceptionParser parser(robot.joints, robot.has_toes);
+  const auto messages = ServerMessages(LoadTranscript("transcript_type0_gt.txt"));
+  const std::string& named = messages[2];  // the only one with (GS (unum 1) (team left) ...)
+  ASSERT_NE(named.find("(team left)"), std::string::npos);
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string m = named;
+    return m.replace(m.find(from), from.size(), to);
+  };
+  Perception p;
+  ASSERT_TRUE(parser.Parse(named, p)) << parser.error();
+  EXPECT_EQ(p.side, TeamSide::kLeft);
+  ASSERT_TRUE(parser.Parse(messages[1], p)) << parser.error();
+  EXPECT_EQ(p.side, TeamSide::kUnknown);
+  ASSERT_TRUE(parser.Parse(replaced("(team left)", "(team right)"), p)) << parser.error();
+  EXPECT_EQ(p.side, TeamSide::kRight);
+  ASSERT_TRUE(parser.Parse(replaced("(P (team naowalk)", "(P (team right)"), p)) << parser.error();
+  EXPECT_EQ(p.side, TeamSide::kLeft);
+  EXPECT_FALSE(parser.Parse(replaced("(team left)", "(team middle)"), p));
+  EXPECT_NE(parser.error().find("GS team: expected (team left) or (team right), found \"(team middle)"),
+            std::string::npos)
+      << parser.error();
+  EXPECT_STREQ(TrainerTeamName(TeamSide::kRight), "Right");
+  EXPECT_STREQ(TrainerTeamName(TeamSide::kUnknown), "Left");
+}
+
 TEST(AgentEffectors, SendsEveryEffectorFiniteWithinItsLimitInSimSparksSign) {
   const auto robot = LoadRobot(0);
   EffectorWriter writer(robot.joints);
@@ -376,6 +406,21 @@ TEST(AgentEffectors, SendsEveryEffectorFiniteWithinItsLimitInSimSparksSign) {
   EXPECT_FALSE(testing::CheckEffectorReply(m.substr(0, m.size() - 5), robot.joints).empty());
   EXPECT_FALSE(testing::CheckEffectorReply("(nosuchjoint 1.0)" + m, robot.joints).empty());
   EXPECT_FALSE(testing::CheckEffectorReply("(he1 7.0)" + m.substr(m.find(")") + 1), robot.joints).empty());
+}
+
+// The settle sends a trainer move every cycle: the same text as TrainerMoveMessage, written
+// into one buffer without allocating once warm.
+TEST(AgentEffectors, TrainerMovesAreWrittenWithoutAllocating) {
+  TrainerMoveWriter writer;
+  EXPECT_EQ(std::string(writer.Write(1, TeamSide::kLeft, -10, 0, 0.4, 0)),
+            TrainerMoveMessage(1, "Left", -10, 0, 0.4, 0));
+  EXPECT_EQ(std::string(writer.Write(3, TeamSide::kRight, 1.5, -2.25, 0.35, 45)),
+            "(agent (unum 3) (team Right) (move 1.5000 -2.2500 0.3500 -45.0000))");
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 0; k < 100; ++k) writer.Write(1, TeamSide::kLeft, -1e6 * k, 1e6, 1e6, -1e6);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
 }
 
 TEST(AgentEffectors, HandshakeMessagesHaveTheRecordedShape) {

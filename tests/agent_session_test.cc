@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "tests/agent_support.h"
 #include "tools/agent/agent_run.h"
@@ -44,13 +46,15 @@ struct Session {
   double first_pelvis_est_x = 0, last_pelvis_est_x = 0;
 };
 
-Session Play(const std::string& transcript, Fault fault = Fault::kNone, size_t fault_at = 0, double seconds = -1,
-             double timeout_s = 5.0, bool trainer = false) {
+// The forward scenario played against a replay server of `messages` (a transcript's, maybe
+// edited).
+Session PlayMessages(std::vector<std::string> messages, Fault fault = Fault::kNone, size_t fault_at = 0,
+                     double seconds = -1, double timeout_s = 5.0, bool trainer = false) {
   const auto robot = LoadRobot(0);
   const loop::Scenario scenario = loop::LoadScenario(kRoot + "/configs/scenarios/forward.yaml");
   const walk::WalkParams params = loop::LoadWalkParams(kRoot + "/configs/walk_forward.yaml");
   loop::PaperWalkController controller(*robot.model, params);
-  ReplayServer server(ServerMessages(LoadTranscript(transcript)), robot.joints, 0, fault, fault_at, trainer);
+  ReplayServer server(std::move(messages), robot.joints, 0, fault, fault_at, trainer);
   AgentOptions options;
   options.port = server.port();
   options.trainer = trainer;  // the recorded sessions beamed
@@ -66,6 +70,11 @@ Session Play(const std::string& transcript, Fault fault = Fault::kNone, size_t f
   s.result = RunAgent(*robot.model, robot.joints, loop::ResolveParamsSteps(scenario, params), controller, options);
   s.report = server.Finish();
   return s;
+}
+
+Session Play(const std::string& transcript, Fault fault = Fault::kNone, size_t fault_at = 0, double seconds = -1,
+             double timeout_s = 5.0, bool trainer = false) {
+  return PlayMessages(ServerMessages(LoadTranscript(transcript)), fault, fault_at, seconds, timeout_s, trainer);
 }
 
 std::string Problems(const testing::ReplayReport& r) {
@@ -338,6 +347,28 @@ TEST(AgentSession, RequireGroundTruthRefusesTheStockScene) {
   const Walks gt = PlayWalks("transcript_type0_gt.txt", 1, /*trainer=*/false, /*require=*/true);
   EXPECT_EQ(gt.results[0].status, AgentStatus::kOk) << gt.results[0].error;
   EXPECT_TRUE(gt.results[0].ground_truth_from_server);
+}
+
+// The side is the game state's (team left|right), read by the parser: another team named
+// "right" in sight, (P (team right) ...), is no reason to refuse (the old raw text search was),
+// and a game state that puts the agent on the right is (issue 33, item 8).
+TEST(AgentSession, TheSideIsTheGameStatesNotAnyTextThatLooksLikeIt) {
+  std::vector<std::string> messages = ServerMessages(LoadTranscript("transcript_type0_gt.txt"));
+  std::string& named = messages[2];
+  const size_t player = named.find("(P (team naowalk)");
+  ASSERT_NE(player, std::string::npos);
+  std::vector<std::string> seen = messages;
+  seen[2].replace(player, 17, "(P (team right)");
+  const Session played = PlayMessages(seen, Fault::kNone, 0, 1.0, 5.0, /*trainer=*/true);
+  EXPECT_EQ(played.result.status, AgentStatus::kOk) << played.result.error;
+  EXPECT_TRUE(played.report.problems.empty()) << Problems(played.report);
+  ASSERT_FALSE(played.report.trainer_commands.empty());
+  EXPECT_NE(played.report.trainer_commands[0].command.find("(team Left)"), std::string::npos);
+
+  named.replace(named.find("(team left)"), 11, "(team right)");
+  const Session right = PlayMessages(messages, Fault::kNone, 0, 1.0, 5.0, /*trainer=*/true);
+  EXPECT_EQ(right.result.status, AgentStatus::kNotPlaced);
+  EXPECT_NE(right.result.error.find("on the right side"), std::string::npos) << right.result.error;
 }
 
 // A server takes no pushes from its agents: a scenario with pushes is refused before anything

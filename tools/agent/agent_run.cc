@@ -202,7 +202,8 @@ struct AgentSession::Connection {
   long messages_received = 0;
   bool handshake_done = false;
   bool broken = false;  // a fault ended it: no later walk
-  std::string side = "Left";
+  TeamSide side = TeamSide::kUnknown;  // as the server's game state names it after init
+  TrainerMoveWriter move;
 };
 
 namespace {
@@ -284,7 +285,8 @@ class ServerBackend : public loop::Backend {
     c_.handshake_done = true;
     if (!options_.trainer) return true;
     if (!HoldCycle(nullptr)) return false;
-    if (c_.message.find("(team right)") != std::string::npos) {
+    c_.side = c_.perception.side;
+    if (c_.side == TeamSide::kRight) {
       failed_ = AgentStatus::kNotPlaced;
       result_.error = c_.link->peer() + ": the server put team " + options_.team +
                       " on the right side; the agent plays the left side's field frame (connect it first)";
@@ -314,12 +316,13 @@ class ServerBackend : public loop::Backend {
     const Eigen::Vector2d ball = BallPlace(beam.x_m, beam.y_m);
     char ball_command[96];
     std::snprintf(ball_command, sizeof(ball_command), "(ball (pos %.2f %.2f 0.0420) (vel 0 0 0))", ball.x(), ball.y());
-    return SendTrainer(TrainerPlayOnMessage() + ball_command + HangMessage()) && HoldCycle(nullptr);
+    return SendTrainer(TrainerPlayOnMessage() + ball_command + std::string(HangMessage())) && HoldCycle(nullptr);
   }
-  // The robot kept kHangM above naowalk's beam pose, at rest, by a trainer move every cycle.
-  std::string HangMessage() const {
-    return TrainerMoveMessage(options_.unum, c_.side, beam_torso_.x(), beam_torso_.y(), beam_torso_.z() + kHangM,
-                              heading_deg_);
+  // The robot kept kHangM above naowalk's beam pose, at rest, by a trainer move every cycle
+  // (in the connection's reused buffer: the settle allocates nothing per cycle).
+  std::string_view HangMessage() {
+    return c_.move.Write(options_.unum, c_.side, beam_torso_.x(), beam_torso_.y(), beam_torso_.z() + kHangM,
+                         heading_deg_);
   }
 
   // Settle: the servo stage ramps from the perceived joint angles to the initial pose, then
@@ -350,7 +353,7 @@ class ServerBackend : public loop::Backend {
       // The move acts in the cycle of the next agent message (the server reads its agents,
       // then its monitors) and shows in the perception after the one answering it.
       const Eigen::Vector3d& p = beam_torso_;
-      if (!SendTrainer(TrainerMoveMessage(options_.unum, c_.side, p.x(), p.y(), p.z(), heading_deg_))) return false;
+      if (!SendTrainer(c_.move.Write(options_.unum, c_.side, p.x(), p.y(), p.z(), heading_deg_))) return false;
       for (int k = 0; k < 2; ++k) {
         servo.Compute(sensors_.joint_angle_rad, stand_pose, velocity);
         if (!HoldCycle(&velocity)) return false;
@@ -423,11 +426,12 @@ class ServerBackend : public loop::Backend {
     result_.error = c_.link->peer() + ": sending " + what + ": " + c_.link->error();
     return false;
   }
-  bool SendTrainer(const std::string& command) {
+  bool SendTrainer(std::string_view command) {
     const LinkStatus status = c_.trainer->Send(command);
     if (status == LinkStatus::kOk) return true;
     failed_ = FromLink(status);
-    result_.error = c_.trainer->peer() + ": sending the trainer command " + command + ": " + c_.trainer->error();
+    result_.error = c_.trainer->peer() + ": sending the trainer command " + std::string(command) + ": " +
+                    c_.trainer->error();
     return false;
   }
   bool Receive() {

@@ -9,6 +9,15 @@ namespace {
 
 // "(lle4 -6.13950)": the longest effector name is 4 bytes, the longest value 9.
 constexpr size_t kBytesPerEffector = 24;
+// A trainer move: 49 bytes of text and six numbers of at most 24 bytes (%.4f of |x| < 1e18).
+constexpr size_t kMoveBytes = 200;
+
+// The move's text into text[kMoveBytes]; returns its length.
+size_t FormatMove(char* text, int unum, const char* side, double x_m, double y_m, double z_m, double heading_deg) {
+  const int n = std::snprintf(text, kMoveBytes, "(agent (unum %d) (team %s) (move %.4f %.4f %.4f %.4f))", unum, side,
+                              x_m, y_m, z_m, heading_deg - 90.0);
+  return n < 0 ? 0 : std::min(static_cast<size_t>(n), kMoveBytes - 1);
+}
 
 }  // namespace
 
@@ -30,10 +39,17 @@ std::string TrainerPlayOnMessage() { return "(playMode PlayOn)"; }
 
 std::string TrainerMoveMessage(int unum, const std::string& side, double x_m, double y_m, double z_m,
                                double heading_deg) {
-  char text[160];
-  std::snprintf(text, sizeof(text), "(agent (unum %d) (team %s) (move %.4f %.4f %.4f %.4f))", unum, side.c_str(), x_m,
-                y_m, z_m, heading_deg - 90.0);
-  return text;
+  char text[kMoveBytes];
+  return std::string(text, FormatMove(text, unum, side.c_str(), x_m, y_m, z_m, heading_deg));
+}
+
+TrainerMoveWriter::TrainerMoveWriter() { buffer_.reserve(kMoveBytes); }
+
+std::string_view TrainerMoveWriter::Write(int unum, TeamSide side, double x_m, double y_m, double z_m,
+                                          double heading_deg) {
+  char text[kMoveBytes];
+  buffer_.assign(text, FormatMove(text, unum, TrainerTeamName(side), x_m, y_m, z_m, heading_deg));
+  return buffer_;
 }
 
 EffectorWriter::EffectorWriter(std::vector<AgentJoint> joints)

@@ -29,6 +29,17 @@ std::string TrainerPlayOnMessage();
 std::string TrainerMoveMessage(int unum, const std::string& side, double x_m, double y_m, double z_m,
                                double heading_deg);
 
+// TrainerMoveMessage into one reused buffer, for a move every cycle (the settle's): the same
+// text, no allocation after the first call. The view stays valid until the next call.
+class TrainerMoveWriter {
+ public:
+  TrainerMoveWriter();
+  std::string_view Write(int unum, TeamSide side, double x_m, double y_m, double z_m, double heading_deg);
+
+ private:
+  std::string buffer_;
+};
+
 // An effector message per cycle into one reused buffer.
 class EffectorWriter {
  public:

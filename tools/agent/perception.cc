@@ -29,6 +29,8 @@ double Quantize(double value) { return std::round(value * 100.0) / 100.0; }
 
 }  // namespace
 
+const char* TrainerTeamName(TeamSide side) { return side == TeamSide::kRight ? "Right" : "Left"; }
+
 std::vector<AgentJoint> MapJoints(const sim::RobotModel& model, const std::vector<loop::JointMapEntry>& map,
                                   const std::string& map_source) {
   std::vector<AgentJoint> joints;
@@ -79,6 +81,7 @@ bool PerceptionParser::Parse(std::string_view message, Perception& out) {
   for (FrpReading& f : out.frp) f = FrpReading{};
   out.has_pose = false;
   out.pose_on_torso = false;
+  out.side = TeamSide::kUnknown;
   std::fill(hj_seen_.begin(), hj_seen_.end(), 0);
   bool seen_time = false, seen_gyr = false, seen_acc = false, seen_hj = false;
   for (int i = sexp_.first_top(); i >= 0; i = sexp_.node(i).next) {
@@ -128,6 +131,19 @@ bool PerceptionParser::ParseElement(const SexpNode& list, Perception& out, bool*
       out.pose_on_torso = !*seen_hj;
       out.mypos_m = pos;
       out.myorien_deg = orien;
+    }
+    return true;
+  }
+  if (name == "GS") {
+    // The game state; only the team's side is read: (team left) or (team right).
+    for (int item = first_item; item >= 0; item = sexp_.node(item).next) {
+      const SexpNode& sub = sexp_.node(item);
+      if (ListName(sexp_, sub) != "team") continue;
+      const int side = sexp_.node(sub.first_child).next;
+      const std::string_view atom =
+          side >= 0 && !sexp_.node(side).is_list && sexp_.node(side).next < 0 ? sexp_.node(side).atom : "";
+      if (atom != "left" && atom != "right") return Fail(sub, "GS", "team", "(team left) or (team right)");
+      out.side = atom == "left" ? TeamSide::kLeft : TeamSide::kRight;
     }
     return true;
   }

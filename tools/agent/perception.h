@@ -45,6 +45,12 @@ struct FrpReading {
 };
 enum FrpIndex { kFrpLeftFoot = 0, kFrpRightFoot = 1, kFrpLeftToe = 2, kFrpRightToe = 3 };
 
+// The side of the field a team plays, as the server's game state names it.
+enum class TeamSide { kUnknown, kLeft, kRight };
+// "Left" or "Right", as the trainer's (agent (team ...)) command spells it ("Left" for kUnknown:
+// the side an agent plays until told otherwise).
+const char* TrainerTeamName(TeamSide side);
+
 // One perception in SimSpark's units and frames.
 struct Perception {
   double now_s = 0.0;                                   // server time (time (now X))
@@ -59,6 +65,8 @@ struct Perception {
   bool pose_on_torso = false;
   Eigen::Vector3d mypos_m = Eigen::Vector3d::Zero();
   double myorien_deg = 0.0;
+  // (GS ... (team left|right) ...): the agent's side, sent once, in the perception after init.
+  TeamSide side = TeamSide::kUnknown;
 };
 
 class PerceptionParser {
@@ -70,8 +78,9 @@ class PerceptionParser {
   // and parser stop allocating after the first messages. Returns false on a malformed message
   // (numbers must be finite, |x| <= 1e9) or one that lacks time, GYR, ACC or an HJ of the
   // model; error() then names the element,
-  // what was expected and what was found. Unknown top-level elements (GS, hear, ...) are
-  // skipped once they are well formed.
+  // what was expected and what was found. GS is read for the team's side ((team left) or
+  // (team right), anything else is malformed); other unknown top-level elements (hear, ...)
+  // are skipped once they are well formed.
   bool Parse(std::string_view message, Perception& out);
   const std::string& error() const { return error_; }
 
