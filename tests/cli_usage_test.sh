@@ -107,6 +107,35 @@ sed 's/^t_ss_s: .*/t_ss_s: 0.2/' "$(dirname "$0")/../configs/walk_forward.yaml" 
   --log l.csv >/dev/null 2>&1) && grep -qx "  t_ss_s: 0.2" "$tmp/elsewhere/l.csv.config.yaml" &&
   pass "a config in the working directory wins" || fail "walk --params walk_forward.yaml did not read ./walk_forward.yaml"
 
+# ---- The policy in every record of a run: its path and the FNV-1a digest of its bytes ----
+# (issue 33, item 4). Without --policy: policy: none and no digest.
+policy_file="$(cd "$(dirname "$0")/.." && pwd)/configs/policies/push_residual.yaml"
+if "$naowalk" walk --scenario forward --seconds 0.1 --quiet --policy "$policy_file" --log "$tmp/p.csv" \
+     --json "$tmp/p.json" >/dev/null 2>"$tmp/err" &&
+   "$naowalk" walk --scenario forward --seconds 0.1 --quiet --log "$tmp/n.csv" --json "$tmp/n.json" >/dev/null 2>&1; then
+  if /usr/bin/python3 - "$tmp" "$policy_file" <<'PY'; then
+import json, sys
+d, path = sys.argv[1], sys.argv[2]
+h = 0xcbf29ce484222325
+for b in open(path, "rb").read():
+    h = ((h ^ b) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+digest = "%016x" % h
+p, n = json.load(open(f"{d}/p.json")), json.load(open(f"{d}/n.json"))
+assert p["policy"] == path and p["policy_digest"] == digest, p
+assert n["policy"] == "none" and "policy_digest" not in n, n
+config = open(f"{d}/p.csv.config.yaml").read().splitlines()
+assert f"policy: {path}" in config and f"policy_digest: {digest}" in config, config
+none = open(f"{d}/n.csv.config.yaml").read().splitlines()
+assert "policy: none" in none and not [l for l in none if l.startswith("policy_digest")], none
+PY
+    pass "walk --policy: the policy's path and digest in the summary and the effective configuration"
+  else
+    fail "walk --policy: the policy is not recorded"
+  fi
+else
+  fail "walk --policy: $(cat "$tmp/err")"
+fi
+
 # ---- naowalk push: the table as JSON, progress one line per impulse ----
 # The stand controller on one seed (a few seconds): a bare --params name from another directory,
 # --robot-type over the parameters' robot_type, and every side with both ends of its bracket.
@@ -116,8 +145,8 @@ if (cd "$tmp/elsewhere" && "$naowalk" push --params walk_forward --controller st
 import json, sys
 t = json.load(open(sys.argv[1]))
 sides = ["front", "back", "left", "right"]
-settings = {"params": None, "controller": "stand", "robot_type": 1, "seeds": 1, "first_seed": 3001}
-assert list(t)[:9] == sides + list(settings), list(t)
+settings = {"params": None, "controller": "stand", "policy": "none", "robot_type": 1, "seeds": 1, "first_seed": 3001}
+assert list(t)[:10] == sides + list(settings), list(t)
 assert t["params"].endswith("/configs/walk_forward.yaml"), t["params"]
 for key, value in settings.items():
     assert value is None or t[key] == value, (key, t[key])

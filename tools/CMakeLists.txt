@@ -34,6 +34,7 @@ add_executable(naowalk
   cli/cmd_tune.cc
   cli/cmd_agent.cc
   cli/command_support.cc
+  cli/run_records.cc
   cli/walk_outputs.cc
 )
 # The CLI finds its data at <exe>/../share/naowalk (tools/common/data_dir.h): installed, that is

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
+#include "sim/strict_yaml.h"
 #include "tools/agent/agent_run.h"
 #include "tools/agent/messages.h"
 #include "tools/cli/commands.h"
@@ -21,25 +21,33 @@
 namespace naowalk::cli {
 namespace {
 
-// <log>.config.yaml: what this run asked of which server, and the walk parameters.
+// <log>.config.yaml: what this run asked of which server, the controller and its policy, and
+// the walk parameters.
 void WriteAgentConfig(const std::string& log_path, const agent::AgentOptions& o, const loop::Scenario& scenario,
-                      const walk::WalkParams& params, double seconds) {
+                      const walk::WalkParams& params, double seconds, const std::string& controller,
+                      const std::optional<loop::PolicyRecord>& policy) {
   if (log_path.empty()) return;
-  std::string walk_yaml;
-  for (char c : loop::WalkParamsToYaml(params)) {
-    if (walk_yaml.empty() || walk_yaml.back() == '\n') walk_yaml += "  ";
-    walk_yaml += c;
-  }
-  std::ostringstream out;
-  out << "# effective configuration of this naowalk agent run\nserver: {host: " << o.host << ", port: " << o.port
-      << ", team: " << o.team << ", unum: " << o.unum << ", scene: " << o.scene << ", robot_type: " << o.robot_type
-      << "}\nscenario: " << scenario.name << "\nseconds: " << common::FormatDouble(seconds)
-      << "\nsettle_s: " << common::FormatDouble(o.settle_s) << "\ntimeout_s: " << common::FormatDouble(o.timeout_s)
-      << "\nbeam: {x_m: " << common::FormatDouble(scenario.start_x_m)
-      << ", y_m: " << common::FormatDouble(scenario.start_y_m)
-      << ", yaw_rad: " << common::FormatDouble(scenario.start_yaw_rad) << "}\nwalk_params:\n"
-      << walk_yaml;
-  common::WriteFileAtomically(log_path + ".config.yaml", out.str());
+  sim::YamlWriter w;
+  w.BeginMap("server")
+      .Key("host", o.host)
+      .Key("port", o.port)
+      .Key("team", o.team)
+      .Key("unum", o.unum)
+      .Key("scene", o.scene)
+      .Key("robot_type", o.robot_type)
+      .EndMap()
+      .Key("scenario", scenario.name)
+      .Key("controller", controller);
+  AddPolicyKeys(policy, w);
+  w.Key("seconds", seconds).Key("settle_s", o.settle_s).Key("timeout_s", o.timeout_s);
+  w.BeginMap("beam")
+      .Key("x_m", scenario.start_x_m)
+      .Key("y_m", scenario.start_y_m)
+      .Key("yaw_rad", scenario.start_yaw_rad)
+      .EndMap()
+      .Document("walk_params", loop::WalkParamsToYaml(params));
+  common::WriteFileAtomically(log_path + ".config.yaml",
+                              "# effective configuration of this naowalk agent run\n" + w.Finish());
 }
 
 }  // namespace
@@ -113,7 +121,9 @@ int RunAgent(const CommandLine& a) {
   }
 
   WalkOutputs outputs(a, *model, options.seconds);  // --log, checked before connecting
-  WriteAgentConfig(a.String("log", ""), options, scenario, params, options.seconds);
+  const std::optional<loop::PolicyRecord> policy = PolicyRecordOption(a);
+  WriteAgentConfig(a.String("log", ""), options, scenario, params, options.seconds, a.String("controller", "paper"),
+                   policy);
   options.on_tick = outputs.Observer(progress, "agent", scenario.name, options.seconds);
   agent::AgentSession session(*model, joints, options);
   std::string json_walks;
@@ -135,7 +145,8 @@ int RunAgent(const CommandLine& a) {
                    "that send the pose; --require-ground-truth makes this an error)\n");
       warned_odometry = true;
     }
-    const common::Summary s = agent::AgentReport(result, options, wall);
+    common::Summary s = agent::AgentReport(result, options, wall);
+    AddPolicyKeys(policy, s);
     if (k == 0) outputs.Finish(result.summary, TextOutput(a));  // the log of the ticks played, even after a fault
     if (walks == 1) {
       PrintSummary(a, s);

@@ -112,6 +112,7 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
   problem.controller = a.String("controller", "paper");
   problem.policy = PolicyOption(a);
   ControllerOption(a, *problem.model, base_params);  // a controller that refuses the start set fails here, not silently
+  const std::optional<loop::PolicyRecord> policy = loop::RecordPolicy(problem.policy.get());
   const optimize::EvaluatorFactory factory = tuning::MakeWalkEvaluatorFactory(problem);
 
   // The MPI session is declared first so that it finalises after the evaluator is gone.
@@ -144,7 +145,9 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
         .Key("params_file", params_path)
         .Key("noise_file", noise_path)
         .Key("seed", static_cast<unsigned long long>(config.seed))
-        .Document("base_params", loop::WalkParamsToYaml(base_params))
+        .Key("controller", problem.controller);
+    AddPolicyKeys(policy, w);
+    w.Document("base_params", loop::WalkParamsToYaml(base_params))
         .Document("world", sim::WorldConfigToYaml(world_config))
         .Document("noise", loop::NoiseConfigToYaml(noise));
     common::WriteFileAtomically(
@@ -183,6 +186,8 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
   common::Summary s;
   s.Add("scenario", scenario.name);
   s.Add("algorithm", optimize::AlgorithmName(config.algorithm));
+  s.Add("controller", problem.controller);
+  AddPolicyKeys(policy, s);
   s.Add("best_fitness", result.best_fitness);
   std::string genome_json = "{";
   for (size_t i = 0; i < config.bounds.size(); ++i) {

@@ -77,6 +77,7 @@ int RunPush(const CommandLine& a) {
   for (const loop::PushLimit& limit : table.limits) s.AddRaw(loop::ToString(limit.side), LimitJson(limit));
   s.Add("params", params_path);
   s.Add("controller", controller);
+  AddPolicyKeys(PolicyRecordOption(a), s);
   s.Add("robot_type", params.robot_type);
   s.Add("seeds", options.seeds);
   s.Add("first_seed", static_cast<long long>(options.first_seed));

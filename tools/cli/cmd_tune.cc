@@ -325,8 +325,9 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
       .Key("validation_seeds", s.validation_seeds)
       .Key("validation_first_seed", static_cast<unsigned long long>(tuning::kFirstValidationSeed))
       .Key("pick_candidates", s.pick_candidates)
-      .Key("controller", s.problem.controller)
-      .Document("start_params", loop::WalkParamsToYaml(start))
+      .Key("controller", s.problem.controller);
+  AddPolicyKeys(loop::RecordPolicy(s.problem.policy.get()), w);
+  w.Document("start_params", loop::WalkParamsToYaml(start))
       .Document("world", sim::WorldConfigToYaml(world_config))
       .Document("noise", loop::NoiseConfigToYaml(noise));
   s.effective_yaml =
@@ -353,6 +354,7 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
   const tuning::TuneResult r = tuning::Tune(s);
   common::Summary summary;
   summary.Add("scenario", scenario.name);
+  AddPolicyKeys(loop::RecordPolicy(s.problem.policy.get()), summary);
   summary.Add("validated_mean_progress_rate", r.validation.mean_progress_rate);
   summary.Add("validated_min_progress_rate", r.validation.min_progress_rate);
   summary.Add("validation_falls", r.validation.falls);

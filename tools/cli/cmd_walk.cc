@@ -58,19 +58,21 @@ int RunWalk(const CommandLine& a) {
 
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
   const std::unique_ptr<loop::Controller> controller = ControllerOption(a, *model, params);
+  const std::optional<loop::PolicyRecord> policy = PolicyRecordOption(a);
   loop::ClosedLoop closed_loop(model, world_config);
 
   WalkOutputs outputs(a, *model, options.seconds);  // log, golden/check, video, frame
   outputs.WriteEffectiveConfig(run_scenario, options.seconds, a.String("controller", "paper"), params, world_config,
-                               noise, options.seed);
+                               noise, options.seed, policy);
   options.on_tick = outputs.Observer(progress, "walk", scenario.name, options.seconds);
   const auto start = std::chrono::steady_clock::now();
   const loop::RunSummary r = closed_loop.Run(loop::ResolveParamsSteps(run_scenario, params), *controller, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();
 
-  const common::Summary s = loop::RunReport(r, static_cast<long long>(r.seed), sim::ToString(world_config.timing),
-                                            sim::ToString(r.final_status), wall);
+  common::Summary s = loop::RunReport(r, static_cast<long long>(r.seed), sim::ToString(world_config.timing),
+                                      sim::ToString(r.final_status), wall);
+  AddPolicyKeys(policy, s);
   const int status = outputs.Finish(r, TextOutput(a));
   PrintSummary(a, s);
   return status;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <initializer_list>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "sim/world_config.h"
@@ -14,7 +15,12 @@
 #include "tools/common/summary.h"
 #include "tools/loop/controller.h"
 #include "tools/loop/mlp_policy.h"
+#include "tools/loop/policy_record.h"
 #include "walk/walk_params.h"
+
+namespace naowalk::sim {
+class YamlWriter;
+}
 
 namespace naowalk::cli {
 
@@ -57,6 +63,12 @@ void AddControllerOption(CommandLine& c);
 std::shared_ptr<const loop::MlpPolicy> PolicyOption(const CommandLine& a);
 std::unique_ptr<loop::Controller> ControllerOption(const CommandLine& a, const sim::RobotModel& model,
                                                    const walk::WalkParams& params);
+// The record of --policy (tools/cli/run_records.cc): the file PolicyOption loads and its
+// digest, nullopt without the option. Every record of the run carries it (AddPolicyKeys):
+// policy (the path, or "none") and, with a policy, policy_digest.
+std::optional<loop::PolicyRecord> PolicyRecordOption(const CommandLine& a);
+void AddPolicyKeys(const std::optional<loop::PolicyRecord>& record, common::Summary& summary);
+void AddPolicyKeys(const std::optional<loop::PolicyRecord>& record, sim::YamlWriter& writer);
 // Declares --timing simspark|ideal, with its help.
 void AddTimingOption(CommandLine& c);
 // --timing, when given, overrides the world's agent timing (sim::Timing).

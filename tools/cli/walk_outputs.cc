@@ -105,7 +105,8 @@ WalkOutputs::~WalkOutputs() = default;
 
 void WalkOutputs::WriteEffectiveConfig(const loop::Scenario& scenario, double seconds, const std::string& controller,
                                        const walk::WalkParams& params, const sim::WorldConfig& world,
-                                       const loop::NoiseConfig& noise, uint64_t seed) {
+                                       const loop::NoiseConfig& noise, uint64_t seed,
+                                       const std::optional<loop::PolicyRecord>& policy) {
   std::string first;
   for (const std::string* p : {&log_path_, &golden_path_, &video_path_, &frame_path_})
     if (first.empty() && !p->empty()) first = *p;
@@ -115,6 +116,7 @@ void WalkOutputs::WriteEffectiveConfig(const loop::Scenario& scenario, double se
       .Key("scenario", scenario.name)
       .Key("seconds", seconds)
       .Key("controller", controller);
+  AddPolicyKeys(policy, w);
   w.BeginMap("start")
       .Key("x_m", scenario.start_x_m)
       .Key("y_m", scenario.start_y_m)

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/golden_run.h"
 #include "tools/loop/noise_file.h"
+#include "tools/loop/policy_record.h"
 #include "tools/loop/run_log.h"
 #include "tools/loop/walk_params_file.h"
 
@@ -32,11 +34,12 @@ class WalkOutputs {
   WalkOutputs(const common::CommandLine& args, const sim::RobotModel& model, double seconds);
   ~WalkOutputs();
 
-  // Writes <first output>.config.yaml: seed, scenario, the seconds run, the controller, walk
-  // params, world and noise.
+  // Writes <first output>.config.yaml: seed, scenario, the seconds run, the controller and its
+  // policy (loop::PolicyKeys), walk params, world and noise.
   void WriteEffectiveConfig(const loop::Scenario& scenario, double seconds, const std::string& controller,
                             const walk::WalkParams& params, const sim::WorldConfig& world,
-                            const loop::NoiseConfig& noise, uint64_t seed);
+                            const loop::NoiseConfig& noise, uint64_t seed,
+                            const std::optional<loop::PolicyRecord>& policy);
   void OnTick(const loop::TickView& view);
   // The on_tick of a run: OnTick, and a progress line ("[<tag> <scenario>] t=... x=... y=...
   // phase=...") ten times on a terminal, once per simulated second in a log.

@@ -8,6 +8,7 @@ add_library(naowalk_loop
   mlp_policy.cc
   noise_file.cc
   paper_controller.cc
+  policy_record.cc
   push_recovery.cc
   residual_observation.cc
   residual_policy_controller.cc
@@ -34,6 +35,7 @@ naowalk_add_test(loop_golden_run_test SOURCES golden_run_test.cc LIBS naowalk_lo
 naowalk_add_test(loop_robot_description_test SOURCES robot_description_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_fork_test SOURCES fork_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_episode_test SOURCES episode_test.cc LIBS naowalk_loop)
+naowalk_add_test(loop_policy_record_test SOURCES policy_record_test.cc LIBS naowalk_loop)
 # The push-recovery table on a coarse bisection: the old tool's brackets, for any thread count.
 naowalk_add_test(loop_push_recovery_test SOURCES push_recovery_test.cc LIBS naowalk_loop)
 # The run log written, read back and drawn the same both ways (with the renderer: the HUD text too).

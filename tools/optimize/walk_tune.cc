@@ -15,6 +15,7 @@
 #include "tools/common/atomic_file.h"
 #include "tools/common/progress.h"
 #include "tools/common/summary.h"
+#include "tools/loop/policy_record.h"
 #include "tools/loop/walk_params_file.h"
 #include "tools/optimize/batch_evaluator.h"
 #include "tools/optimize/optimizer.h"
@@ -426,6 +427,8 @@ TuneResult Tune(const TuneSettings& s) {
   r.Add("validation_walks", static_cast<long long>(result.validation_walks));
   if (s.budget_walks > 0) r.Add("budget_walks", static_cast<long long>(s.budget_walks));
   if (s.budget_s > 0.0) r.Add("budget_s", s.budget_s);
+  r.Add("controller", s.problem.controller);
+  for (const auto& [key, value] : loop::PolicyKeys(loop::RecordPolicy(s.problem.policy.get()))) r.Add(key, value);
   r.Add("algorithm", optimize::AlgorithmName(config.algorithm));
   r.Add("seed", static_cast<long long>(config.seed));
   std::string genome_json = "{";

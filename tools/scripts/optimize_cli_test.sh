@@ -66,6 +66,7 @@ s = json.load(open(f"{d}/summary.json"))
 for key in ("best_fitness", "best_genome", "best_mean_speed_x_mps", "evaluations", "generations",
             "wall_time_s", "evaluations_per_second", "threads"):
     assert key in s, key
+assert s["controller"] == "paper" and s["policy"] == "none" and "policy_digest" not in s, s  # no --policy
 best = dict(l.split(":", 1) for l in open(f"{d}/best.yaml") if ":" in l)
 for name, value in s["best_genome"].items():
     assert float(best[name]) == value, (name, best[name], value)

@@ -62,6 +62,9 @@ assert r["search_walks"] == 48 and r["generations"] == 2 and r["pick_walks"] == 
 assert r["validated_min_progress_rate"] <= r["validated_mean_progress_rate"], r
 # A progress rate is m/s or rad/s (the turns): no key says m/s for what may be rad/s.
 assert r["progress_rate_unit"] == "m/s" and not [k for k in r if k.endswith("speed_mps")], r
+# The run's controller and policy (none here: no digest).
+assert r["controller"] == "paper" and r["policy"] == "none" and "policy_digest" not in r, r
+assert "policy: none" in open(f"{d}/effective.yaml").read().splitlines()
 header = [l for l in open(f"{d}/walk.yaml") if l.startswith("#")]
 assert header[0].startswith("# naowalk tune: ") and "--budget-walks 60" in header[0], header[0]
 figures = "mean %.4f m/s, min %.4f, %d falls" % (r["validated_mean_progress_rate"], r["validated_min_progress_rate"],
