@@ -54,6 +54,8 @@ for key in scenario seed timing sim_time_s fell fall_time_s distance_x_m deviati
   grep -q "^$key: " "$dir/forward.txt" || fail "forward: summary lacks naowalk walk's key $key"
   grep -q "\"$key\":" "$dir/forward.json" || fail "forward: JSON lacks $key"
 done
+/usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['status'] == 'ok' and s['policy'] == 'none', s" \
+  "$dir/forward.json" || fail "forward: the JSON does not parse or lacks status ok and policy none"
 [ "$(rows "$dir/forward.csv")" = 500 ] || fail "forward: $(rows "$dir/forward.csv") log rows, expected 500"
 whole_csv "$dir/forward.csv" || fail "forward: ragged log"
 [ -s "$dir/forward.csv.config.yaml" ] || fail "forward: no effective configuration beside the log"

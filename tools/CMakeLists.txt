@@ -5,6 +5,13 @@ if(NOT CLI11_FOUND)
   message(FATAL_ERROR "naowalk needs CLI11 2.1 or later for its command line (CLI/CLI.hpp): on Debian 12 "
                       "run tools/scripts/install_deps.sh or apt-get install libcli11-dev")
 endif()
+# nlohmann/json (header-only, Debian nlohmann-json3-dev) writes and reads every JSON, inside
+# common/summary.cc.
+find_package(nlohmann_json 3.10 CONFIG QUIET)
+if(NOT nlohmann_json_FOUND)
+  message(FATAL_ERROR "naowalk needs nlohmann/json 3.10 or later for its JSON (nlohmann/json.hpp): on Debian 12 "
+                      "run tools/scripts/install_deps.sh or apt-get install nlohmann-json3-dev")
+endif()
 add_library(naowalk_common
   common/atomic_file.cc
   common/command_line.cc
@@ -14,7 +21,8 @@ add_library(naowalk_common
 )
 target_include_directories(naowalk_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # Build-only: header-only, so the installed naowalk_common asks nothing of its users.
-target_link_libraries(naowalk_common PRIVATE $<BUILD_INTERFACE:CLI11::CLI11> naowalk_warnings)
+target_link_libraries(naowalk_common PRIVATE $<BUILD_INTERFACE:CLI11::CLI11>
+                                             $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> naowalk_warnings)
 naowalk_add_test(common_atomic_file_test SOURCES common/atomic_file_test.cc LIBS naowalk_common)
 naowalk_add_test(common_progress_test SOURCES common/progress_test.cc LIBS naowalk_common)
 naowalk_add_test(common_summary_test SOURCES common/summary_test.cc LIBS naowalk_common)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "sim/strict_yaml.h"
 #include "tools/agent/agent_run.h"
@@ -126,7 +127,7 @@ int RunAgent(const CommandLine& a) {
                    policy);
   options.on_tick = outputs.Observer(progress, "agent", scenario.name, options.seconds);
   agent::AgentSession session(*model, joints, options);
-  std::string json_walks;
+  std::vector<common::Summary> json_walks;
   int status = 0;
   bool warned_odometry = false;
   for (long k = 0; k < walks; ++k) {
@@ -152,7 +153,7 @@ int RunAgent(const CommandLine& a) {
       PrintSummary(a, s);
     } else {
       if (!JsonToStdout(a)) std::printf("%s# walk %ld of %ld\n%s", k ? "\n" : "", k + 1, walks, s.ToText().c_str());
-      json_walks += (k ? ",\n" : "[\n") + s.ToJson();
+      json_walks.push_back(s);
     }
     if (agent::IsFault(result.status)) {
       std::fprintf(stderr, "naowalk agent: %s\n", result.error.c_str());
@@ -160,7 +161,7 @@ int RunAgent(const CommandLine& a) {
     }
   }
   if (walks > 1)
-    if (auto json = a.OptionalString("json")) WriteOutput(*json, json_walks + "\n]\n");
+    if (auto json = a.OptionalString("json")) WriteOutput(*json, common::JsonArray(json_walks));
   return status;
 }
 

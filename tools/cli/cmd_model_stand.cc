@@ -1,6 +1,7 @@
 // naowalk model, naowalk stand.
 #include <chrono>
 #include <cstdio>
+#include <vector>
 #include <memory>
 
 #include "sim/world.h"
@@ -83,8 +84,7 @@ int RunModel(const CommandLine& a) {
   s.Add("joints", static_cast<long long>(model.joints.size()));
   s.Add("actuated_joints", static_cast<long long>(model.actuated_joints.size()));
   s.Add("total_mass_kg", model.total_mass_kg);
-  s.AddRaw("com_zero_pose_m", "[" + common::FormatDouble(com.x()) + ", " + common::FormatDouble(com.y()) + ", " +
-                                  common::FormatDouble(com.z()) + "]");
+  s.Add("com_zero_pose_m", std::vector<double>{com.x(), com.y(), com.z()});
   s.Add("torso_height_standing_m", -lowest);
   PrintSummary(a, s);
   return 0;

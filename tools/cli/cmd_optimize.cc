@@ -189,14 +189,12 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
   s.Add("controller", problem.controller);
   AddPolicyKeys(policy, s);
   s.Add("best_fitness", result.best_fitness);
-  std::string genome_json = "{";
+  common::Summary genome;
   for (size_t i = 0; i < config.bounds.size(); ++i) {
     s.Add("best." + config.bounds[i].name, result.best_genome[i]);
-    genome_json += (i ? ", " : "") + common::JsonEscape(config.bounds[i].name) + ": " +
-                   common::FormatDouble(result.best_genome[i]);
+    genome.Add(config.bounds[i].name, result.best_genome[i]);
   }
-  genome_json += "}";
-  s.AddRaw("best_genome", genome_json);
+  s.Add("best_genome", genome);
   // best_mean_distance_x_m, best_mean_deviation_y_m, best_mean_fell (fraction of the
   // repetitions), best_mean_speed_x_mps.
   for (size_t m = 0; m < result.best_metrics.size() && m < tuning::MetricNames().size(); ++m)

@@ -2,6 +2,7 @@
 // the torso that a walk survives from the front, back, left and right, as a summary.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <thread>
 
@@ -14,10 +15,13 @@
 namespace naowalk::cli {
 namespace {
 
-// {"survived_ns": x, "fell_ns": y}, y null when nothing up to the largest impulse fell.
-std::string LimitJson(const loop::PushLimit& limit) {
-  return "{\"survived_ns\": " + common::FormatDouble(limit.survived_ns) +
-         ", \"fell_ns\": " + (limit.fell_ns ? common::FormatDouble(*limit.fell_ns) : "null") + "}";
+// {"survived_ns": x, "fell_ns": y}, y null when nothing up to the largest impulse fell (a NaN is
+// written as null).
+common::Summary LimitSummary(const loop::PushLimit& limit) {
+  common::Summary s;
+  s.Add("survived_ns", limit.survived_ns);
+  s.Add("fell_ns", limit.fell_ns ? *limit.fell_ns : std::nan(""));
+  return s;
 }
 
 }  // namespace
@@ -74,7 +78,7 @@ int RunPush(const CommandLine& a) {
   progress.Finish();
 
   common::Summary s;
-  for (const loop::PushLimit& limit : table.limits) s.AddRaw(loop::ToString(limit.side), LimitJson(limit));
+  for (const loop::PushLimit& limit : table.limits) s.Add(loop::ToString(limit.side), LimitSummary(limit));
   s.Add("params", params_path);
   s.Add("controller", controller);
   AddPolicyKeys(PolicyRecordOption(a), s);

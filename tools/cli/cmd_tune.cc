@@ -112,7 +112,7 @@ void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const wa
   std::string csv =
       "start,dx_m,dy_m,dyaw_rad,naowalk_progress_rate,naowalk_fell,server_progress_rate,server_fell,"
       "server_status,server_ground_truth\n";
-  std::string starts_json = "[";
+  std::vector<common::Summary> walks;
   double world_sum = 0, server_sum = 0;
   int world_falls = 0, server_falls = 0, played = 0;
   std::string error;
@@ -144,12 +144,13 @@ void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const wa
            common::FormatDouble(predicted.progress_rate) + "," + (predicted.fell ? "true" : "false") + "," +
            common::FormatDouble(on_server.summary.progress_rate) + "," + (on_server.summary.fell ? "true" : "false") +
            "," + agent::ToString(on_server.status) + "," + gt + "\n";
-    starts_json += std::string(k ? ", " : "") +
-                   "{\"naowalk_progress_rate\": " + common::FormatDouble(predicted.progress_rate) +
-                   ", \"naowalk_fell\": " + (predicted.fell ? "true" : "false") +
-                   ", \"server_progress_rate\": " + common::FormatDouble(on_server.summary.progress_rate) +
-                   ", \"server_fell\": " + (on_server.summary.fell ? "true" : "false") +
-                   ", \"server_ground_truth\": \"" + gt + "\"}";
+    common::Summary walk;
+    walk.Add("naowalk_progress_rate", predicted.progress_rate);
+    walk.Add("naowalk_fell", predicted.fell);
+    walk.Add("server_progress_rate", on_server.summary.progress_rate);
+    walk.Add("server_fell", on_server.summary.fell);
+    walk.Add("server_ground_truth", gt);
+    walks.push_back(walk);
   }
   common::WriteFileAtomically(s.out_dir + "/server.csv", csv);
   common::Summary server;
@@ -162,13 +163,12 @@ void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const wa
     server.Add("server_falls", server_falls);
   }
   if (!error.empty()) server.Add("error", error);
-  server.AddRaw("walks", starts_json + "]");
+  server.Add("walks", walks);
   // report.json gains the "server" object.
   const std::string report_path = s.out_dir + "/report.json";
-  std::string report = common::ReadFile(report_path);
-  const size_t close = report.rfind('}');
-  report = report.substr(0, close) + ", \"server\": " + server.ToJson() + "}\n";
-  common::WriteFileAtomically(report_path, report);
+  common::Summary report = common::Summary::FromJson(common::ReadFile(report_path), report_path);
+  report.Add("server", server);
+  common::WriteFileAtomically(report_path, report.ToJson());
   if (played > 0) {
     summary.Add("server_mean_progress_rate", server_sum / played);
     summary.Add("server_falls", server_falls);

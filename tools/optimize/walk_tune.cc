@@ -431,11 +431,9 @@ TuneResult Tune(const TuneSettings& s) {
   for (const auto& [key, value] : loop::PolicyKeys(loop::RecordPolicy(s.problem.policy.get()))) r.Add(key, value);
   r.Add("algorithm", optimize::AlgorithmName(config.algorithm));
   r.Add("seed", static_cast<long long>(config.seed));
-  std::string genome_json = "{";
-  for (size_t i = 0; i < s.problem.gene_names.size(); ++i)
-    genome_json +=
-        (i ? ", " : "") + common::JsonEscape(s.problem.gene_names[i]) + ": " + common::FormatDouble(result.genome[i]);
-  r.AddRaw("genome", genome_json + "}");
+  common::Summary genome;
+  for (size_t i = 0; i < s.problem.gene_names.size(); ++i) genome.Add(s.problem.gene_names[i], result.genome[i]);
+  r.Add("genome", genome);
   r.Add("threads", s.threads);
   r.Add("wall_time_s", result.wall_time_s);
   r.Add("search_wall_time_s", result.search_wall_time_s);

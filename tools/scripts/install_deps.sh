@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 demo=(build-essential cmake pkg-config libode-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev
-      libosmesa6-dev libpng-dev ffmpeg)
+      nlohmann-json3-dev libosmesa6-dev libpng-dev ffmpeg)
 rest=(python3 python3-matplotlib python3-yaml liburdfdom-tools libgtest-dev libgmock-dev libbenchmark-dev
       openmpi-bin libopenmpi-dev pybind11-dev python3-numpy python3-pytest python3-torch strace clang-format)
 case "${1:-all}" in
