@@ -14,8 +14,6 @@ double Quantize(double value, double scale, bool enabled) {
   return std::round(value * scale * 100.0) / 100.0 / scale;
 }
 
-constexpr double kRadToDeg = 180.0 / M_PI;
-
 }  // namespace
 
 NoiseSource::NoiseSource(uint64_t seed) : state_(SplitMix64(seed) | 1ull) {}

@@ -10,12 +10,19 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "sim/world_config.h"
 
 namespace naowalk::sim {
+
+// SimSpark's angles are degrees: a value in rad times this is the server's value; an agent
+// reading the server divides by it, so that a value the world rounds to SimSpark's 2 decimals
+// and the same value read from a message are equal bit for bit. The one constant of both ends
+// (sim/sensor_model.cc, tools/agent/perception.cc, the tests' replay server).
+inline constexpr double kRadToDeg = 180.0 / M_PI;
 
 // What the robot's own sensors report, SI units (SimSpark reports degrees; naowalk converts).
 struct FootSensor {

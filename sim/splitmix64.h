@@ -25,4 +25,10 @@ inline uint64_t NextSplitMix64(uint64_t& state) {
   return value;
 }
 
+// A uniform draw in [0, 1) from the stream: the top 53 bits of its next value, scaled exactly.
+// The one uniform of the seeded streams (the beam noise, the push task's pushes).
+inline double UniformFromSplitMix64(uint64_t& state) {
+  return static_cast<double>(NextSplitMix64(state) >> 11) * 0x1.0p-53;
+}
+
 }  // namespace naowalk::sim

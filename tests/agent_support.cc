@@ -16,13 +16,14 @@
 #include <set>
 #include <stdexcept>
 
+#include "tools/agent/messages.h"
 #include "tools/agent/sexp.h"
 #include "tools/loop/simspark_recording.h"
 
 namespace naowalk::agent::testing {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+using sim::kRadToDeg;  // SimSpark's degrees, as the world rounds them
 constexpr int kSessionTimeoutMs = 60000;
 
 std::string Unescape(const std::string& text, const std::string& where) {
@@ -223,7 +224,7 @@ RobotFixture LoadRobot(int robot_type) {
   f.model = std::make_shared<const sim::RobotModel>(
       sim::LoadRobotModel(root + "/models/nao_type" + std::to_string(robot_type) + ".urdf"));
   f.joints = MapJoints(*f.model, loop::LoadJointMap(root + "/models/nao_joint_map.csv"), "models/nao_joint_map.csv");
-  for (const AgentJoint& j : f.joints) f.has_toes = f.has_toes || j.perceptor == "llj7";
+  f.has_toes = HasToes(f.joints);
   return f;
 }
 
@@ -404,7 +405,7 @@ void ReplayServer::Serve() {
   }
   if (fd < 0) return;
   report_.accepted = true;
-  const std::string scene = "(scene rsg/agent/nao/nao_hetero.rsg " + std::to_string(robot_type_) + ")";
+  const std::string scene = SceneMessage(kNaoScene, robot_type_);
   bool first = true;
   for (size_t next = 0; first || ReadMessage(fd, reply); ++next, first = false) {
     ReadTrainer(next);  // the commands sent before this reply

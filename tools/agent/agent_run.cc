@@ -17,7 +17,6 @@
 namespace naowalk::agent {
 namespace {
 
-constexpr double kStepS = 0.02;          // SimSpark's cycle
 constexpr int kTiltWindow = 25;          // accelerometer ticks averaged for the up direction (0.5 s)
 constexpr double kMinGravityMps2 = 1.0;  // a mean specific force below this gives no direction
 
@@ -92,7 +91,7 @@ class TruthEstimate {
           T_W_start_ * Eigen::Translation3d(f.x_m, f.y_m, 0.0) * Eigen::AngleAxisd(f.yaw_rad, Eigen::Vector3d::UnitZ());
     }
     truth.time_s = s.time_s;
-    truth.v_WT = started_ ? Eigen::Vector3d((truth.T_WT.translation() - previous) / kStepS) : Eigen::Vector3d::Zero();
+    truth.v_WT = started_ ? Eigen::Vector3d((truth.T_WT.translation() - previous) / loop::kControlPeriodS) : Eigen::Vector3d::Zero();
     truth.w_WT = truth.T_WT.linear() * s.gyro_T;
     started_ = true;
   }
@@ -186,12 +185,6 @@ Eigen::Vector2d BallPlace(double start_x, double start_y) {
 struct AgentSession::Connection {
   Connection(const std::vector<AgentJoint>& joints, const sim::RobotModel& model)
       : parser(joints, HasToes(joints)), conversion(model, joints), effectors(joints) {}
-
-  static bool HasToes(const std::vector<AgentJoint>& joints) {
-    for (const AgentJoint& j : joints)
-      if (j.perceptor == "llj7" || j.perceptor == "rlj7") return true;
-    return false;
-  }
 
   std::unique_ptr<ServerLink> link, trainer;
   PerceptionParser parser;
@@ -338,7 +331,7 @@ class ServerBackend : public loop::Backend {
     estimate_->Observe(c_.perception, sensors_);
     const std::vector<double> from = sensors_.joint_angle_rad;
     std::vector<double> target(from.size()), velocity(from.size(), 0.0);
-    const long settle_ticks = std::lround(std::max(0.0, options_.settle_s) / kStepS);
+    const long settle_ticks = std::lround(std::max(0.0, options_.settle_s) / loop::kControlPeriodS);
     const long ramp_ticks = std::max(1L, settle_ticks / 2);
     for (long k = 0; k < settle_ticks; ++k) {
       const double a = std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(ramp_ticks));
@@ -399,7 +392,7 @@ class ServerBackend : public loop::Backend {
     if (!p.has_pose) return false;
     const Eigen::Vector3d now(p.mypos_m.x(), p.mypos_m.y(), 0.0);
     if (have_last_pose_) {
-      const double dt = std::max(kStepS, p.now_s - last_pose_now_);
+      const double dt = std::max(loop::kControlPeriodS, p.now_s - last_pose_now_);
       const double jump = (now - last_pose_).norm();
       if (jump > kMaxTorsoSpeedMps * dt + kPoseResolutionM) {
         failed_ = AgentStatus::kRelocated;

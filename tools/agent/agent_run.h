@@ -38,6 +38,7 @@
 
 #include "sim/robot_model.h"
 #include "sim/world_config.h"
+#include "tools/agent/messages.h"
 #include "tools/agent/perception.h"
 #include "tools/common/summary.h"
 #include "tools/loop/closed_loop.h"
@@ -51,7 +52,7 @@ struct AgentOptions {
   int port = 3100;
   std::string team = "naowalk";
   int unum = 1;
-  std::string scene = "rsg/agent/nao/nao_hetero.rsg";  // sent with the model's robot type
+  std::string scene = kNaoScene;  // sent with the model's robot type
   int robot_type = 0;
   // After the placing: half moving to the initial pose, half holding it, with the loop's servo
   // stage at the controller's settings (so the settle holds the pose as its walk will).

@@ -10,6 +10,8 @@
 
 namespace naowalk::agent {
 
+// The scene of a heterogeneous Nao (robot types 0..4) on rcssserver3d 0.7.x.
+inline constexpr const char* kNaoScene = "rsg/agent/nao/nao_hetero.rsg";
 // "(scene PATH TYPE)", sent without (syn): the server builds the robot and answers by itself.
 std::string SceneMessage(const std::string& rsg_path, int robot_type);
 // "(init (unum N)(teamname NAME))(syn)".

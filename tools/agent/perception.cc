@@ -8,10 +8,10 @@
 namespace naowalk::agent {
 namespace {
 
-// As sim::World: SimSpark's degrees become radians by dividing by this, so that a value the
-// world rounds to SimSpark's 2 decimals and the same value read from a message are equal bit
-// for bit.
-constexpr double kRadToDeg = 180.0 / M_PI;
+// As sim::World: SimSpark's degrees become radians by dividing by sim::kRadToDeg, so that a
+// value the world rounds to SimSpark's 2 decimals and the same value read from a message are
+// equal bit for bit.
+using sim::kRadToDeg;
 
 constexpr std::string_view kFrpNames[4] = {"lf", "rf", "lf1", "rf1"};
 
@@ -28,6 +28,12 @@ bool ToNumber(std::string_view text, double* value) {
 double Quantize(double value) { return std::round(value * 100.0) / 100.0; }
 
 }  // namespace
+
+bool HasToes(const std::vector<AgentJoint>& joints) {
+  for (const AgentJoint& j : joints)
+    if (j.perceptor == "llj7" || j.perceptor == "rlj7") return true;
+  return false;
+}
 
 const char* TrainerTeamName(TeamSide side) { return side == TeamSide::kRight ? "Right" : "Left"; }
 

@@ -37,6 +37,9 @@ struct AgentJoint {
 std::vector<AgentJoint> MapJoints(const sim::RobotModel& model, const std::vector<loop::JointMapEntry>& map,
                                   const std::string& map_source);
 
+// Whether the joints include the toes (type 4's llj7 and rlj7): its FRPs then include lf1 and rf1.
+bool HasToes(const std::vector<AgentJoint>& joints);
+
 // An FRP as sent: centre c (m) and force f (N) in its body's SimSpark frame.
 struct FrpReading {
   bool present = false;  // SimSpark sends an FRP only while its body touches something
@@ -105,7 +108,8 @@ class SensorConversion {
  public:
   // Throws std::invalid_argument when the model lacks a foot link of `sensors.foot_links`.
   SensorConversion(const sim::RobotModel& model, const std::vector<AgentJoint>& joints,
-                   const sim::SensorConfig& sensors = {}, double step_s = 0.02);
+                   const sim::SensorConfig& sensors = {},
+                   double step_s = sim::kControlPeriodS);
 
   // `time_s` becomes out.time_s. The joint rate is (this angle - the angle converted before) /
   // step, as the world computes it; after ResetRates() the previous angles are `angles_rad`.

@@ -11,8 +11,7 @@ namespace {
 
 // Uniform in [-half_width, half_width) from a SplitMix64 stream.
 double Uniform(uint64_t& state, double half_width) {
-  const double u = static_cast<double>(sim::NextSplitMix64(state) >> 11) * 0x1.0p-53;  // [0, 1)
-  return (2.0 * u - 1.0) * half_width;
+  return (2.0 * sim::UniformFromSplitMix64(state) - 1.0) * half_width;
 }
 
 double Yaw(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), T.linear()(0, 0)); }

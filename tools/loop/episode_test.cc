@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "sim/splitmix64.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/controller_registry.h"
 #include "tools/loop/paper_controller.h"
@@ -119,6 +120,19 @@ TEST(Episode, RefusesAPushOfNoWholeNumberOfTicks) {
   EXPECT_FALSE(IsWholeTicks(0.01));
   EXPECT_FALSE(IsWholeTicks(0.0));
   EXPECT_FALSE(IsWholeTicks(std::nan("")));
+}
+
+// The one uniform draw of the seeded streams (the beam noise here, the push task's pushes): the
+// top 53 bits of SplitMix64's next value, scaled exactly into [0, 1).
+TEST(SplitMix64, TheUniformDrawIsTheTop53BitsOfTheNextValue) {
+  uint64_t state = 0;
+  EXPECT_EQ(sim::UniformFromSplitMix64(state), static_cast<double>(0xe220a8397b1dcdafull >> 11) * 0x1.0p-53);
+  uint64_t a = 7, b = 7;
+  for (int k = 0; k < 1000; ++k) {
+    const double u = sim::UniformFromSplitMix64(a);
+    EXPECT_EQ(u, static_cast<double>(sim::NextSplitMix64(b) >> 11) * 0x1.0p-53);
+    EXPECT_TRUE(u >= 0.0 && u < 1.0) << u;
+  }
 }
 
 // A robot that stands still, perceives nothing new and fails on its fourth step: the episode

@@ -703,8 +703,8 @@ PYBIND11_MODULE(_core, m) {
           },
           py::arg("actions"));
 
-#ifdef NAOWALK_HAVE_RENDER
   m.attr("__version__") = NAOWALK_VERSION;
+#ifdef NAOWALK_HAVE_RENDER
   m.attr("has_renderer") = true;
   py::class_<render::Renderer>(m, "Renderer", "Off-screen OSMesa renderer (sim/render/renderer.h).")
       .def(py::init([](int width, int height, const std::string& camera, bool overlays) {
@@ -735,7 +735,6 @@ PYBIND11_MODULE(_core, m) {
           py::arg("world"), py::arg("phase") = "", py::arg("speed_x_mps") = 0.0,
           "The world as an (height, width, 3) uint8 RGB array, top row first.");
 #else
-  m.attr("__version__") = NAOWALK_VERSION;
   m.attr("has_renderer") = false;
 #endif
 }

@@ -190,7 +190,7 @@ void WalkEnv::DrawPush(uint64_t episode_seed) {
   const TaskSettings& s = spec_.settings;
   uint64_t rng = episode_seed ^ 0x5055534850555348ull;  // "PUSHPUSH"
   auto uniform = [&rng](double low, double high) {
-    return low + (high - low) * static_cast<double>(NextSeed(rng) >> 11) * 0x1.0p-53;
+    return low + (high - low) * sim::UniformFromSplitMix64(rng);
   };
   loop::Push push;
   // At a tick, so the push spans whole steps.
