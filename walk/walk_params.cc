@@ -120,7 +120,7 @@ void WalkParams::Validate() const {
     const double v = f.Get(*this);
     if (!std::isfinite(v) || v < f.min || v > f.max) {
       throw InvalidWalkParams(std::string("walk params: ") + f.name + ": expected a number in [" + Format(f.min) +
-                                  ", " + Format(f.max) + "] " + f.unit + ", got " + Format(v));
+                              ", " + Format(f.max) + "] " + f.unit + ", got " + Format(v));
     }
   }
   if (min_foot_separation_m > foot_separation_m || foot_separation_m > max_foot_separation_m) {
@@ -140,8 +140,7 @@ void WalkParams::Validate() const {
   const double straight = LegGeometry::ForRobotType(robot_type).StandingHeight();
   if (z0_torso_m + a_z_m > straight - 0.01) {
     throw InvalidWalkParams("walk params: z0_torso_m: expected z0_torso_m + a_z_m <= " + Format(straight - 0.01) +
-                                " m for robot_type " + std::to_string(robot_type) + ", got " +
-                                Format(z0_torso_m + a_z_m));
+                            " m for robot_type " + std::to_string(robot_type) + ", got " + Format(z0_torso_m + a_z_m));
   }
 }
 

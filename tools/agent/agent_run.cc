@@ -91,7 +91,8 @@ class TruthEstimate {
           T_W_start_ * Eigen::Translation3d(f.x_m, f.y_m, 0.0) * Eigen::AngleAxisd(f.yaw_rad, Eigen::Vector3d::UnitZ());
     }
     truth.time_s = s.time_s;
-    truth.v_WT = started_ ? Eigen::Vector3d((truth.T_WT.translation() - previous) / loop::kControlPeriodS) : Eigen::Vector3d::Zero();
+    truth.v_WT = started_ ? Eigen::Vector3d((truth.T_WT.translation() - previous) / loop::kControlPeriodS)
+                          : Eigen::Vector3d::Zero();
     truth.w_WT = truth.T_WT.linear() * s.gyro_T;
     started_ = true;
   }
@@ -194,7 +195,7 @@ struct AgentSession::Connection {
   std::string message;
   long messages_received = 0;
   bool handshake_done = false;
-  bool broken = false;  // a fault ended it: no later walk
+  bool broken = false;                 // a fault ended it: no later walk
   TeamSide side = TeamSide::kUnknown;  // as the server's game state names it after init
   TrainerMoveWriter move;
 };
@@ -423,8 +424,8 @@ class ServerBackend : public loop::Backend {
     const LinkStatus status = c_.trainer->Send(command);
     if (status == LinkStatus::kOk) return true;
     failed_ = FromLink(status);
-    result_.error = c_.trainer->peer() + ": sending the trainer command " + std::string(command) + ": " +
-                    c_.trainer->error();
+    result_.error =
+        c_.trainer->peer() + ": sending the trainer command " + std::string(command) + ": " + c_.trainer->error();
     return false;
   }
   bool Receive() {

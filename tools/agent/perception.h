@@ -108,8 +108,7 @@ class SensorConversion {
  public:
   // Throws std::invalid_argument when the model lacks a foot link of `sensors.foot_links`.
   SensorConversion(const sim::RobotModel& model, const std::vector<AgentJoint>& joints,
-                   const sim::SensorConfig& sensors = {},
-                   double step_s = sim::kControlPeriodS);
+                   const sim::SensorConfig& sensors = {}, double step_s = sim::kControlPeriodS);
 
   // `time_s` becomes out.time_s. The joint rate is (this angle - the angle converted before) /
   // step, as the world computes it; after ResetRates() the previous angles are `angles_rad`.

@@ -1,8 +1,8 @@
 // naowalk model, naowalk stand.
 #include <chrono>
 #include <cstdio>
-#include <vector>
 #include <memory>
+#include <vector>
 
 #include "sim/world.h"
 #include "tools/cli/commands.h"

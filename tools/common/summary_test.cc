@@ -54,8 +54,8 @@ TEST(Summary, WritesJsonThatParsesBackWithNonFiniteNumbersAsNull) {
 }
 
 TEST(Summary, FromJsonRefusesWhatIsNoObjectNamingTheSource) {
-  for (const std::string& bad : {std::string("{\"a\": nan}"), std::string("[1, 2]"), std::string("{\"a\": 1"),
-                                 std::string("")}) {
+  for (const std::string& bad :
+       {std::string("{\"a\": nan}"), std::string("[1, 2]"), std::string("{\"a\": 1"), std::string("")}) {
     try {
       Summary::FromJson(bad, "run/report.json");
       FAIL() << "accepted " << bad;

@@ -145,7 +145,8 @@ int ReadStopGeneration(const std::string& path) {
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   int generations = 0;
   if (!ParseWhole(text, generations) || generations < 1)
-    throw std::runtime_error(path + ":1: expected the generation count the time budget stopped at (a whole number "
+    throw std::runtime_error(path +
+                             ":1: expected the generation count the time budget stopped at (a whole number "
                              ">= 1), got " +
                              common::QuoteInput(text));
   return generations;
@@ -392,7 +393,8 @@ TuneResult Tune(const TuneSettings& s) {
 
   // curve.csv: per candidate, and the best selected speed (no fall) so far against walks.
   std::string csv =
-      "generation,walks,wall_s,selection_mean_progress_rate,selection_min_progress_rate,selection_falls,best_selected_progress_rate\n";
+      "generation,walks,wall_s,selection_mean_progress_rate,selection_min_progress_rate,selection_falls,best_selected_"
+      "progress_rate\n";
   double best_so_far = -std::numeric_limits<double>::infinity();
   for (const auto& p : picks) {
     if (p.selection.falls == 0) best_so_far = std::max(best_so_far, p.selection.mean_progress_rate);

@@ -220,7 +220,7 @@ py::dict EnvInfo(const envs::WalkEnv& env) {
   d["episode_seed"] = env.episode_seed();
   d["distance_x_m"] = env.distance_x_m();
   d["episode_return"] = env.episode_return();
-  d["fell"] = env.fell();  // the world's fall, or a dead world: what ends the episode
+  d["fell"] = env.fell();       // the world's fall, or a dead world: what ends the episode
   if (!env.pushes().empty()) {  // push-residual: this episode's push
     const loop::Push& p = env.pushes().front();
     py::dict push;

@@ -189,9 +189,7 @@ void WalkEnv::Reset(std::optional<uint64_t> seed, float* obs) {
 void WalkEnv::DrawPush(uint64_t episode_seed) {
   const TaskSettings& s = spec_.settings;
   uint64_t rng = episode_seed ^ 0x5055534850555348ull;  // "PUSHPUSH"
-  auto uniform = [&rng](double low, double high) {
-    return low + (high - low) * sim::UniformFromSplitMix64(rng);
-  };
+  auto uniform = [&rng](double low, double high) { return low + (high - low) * sim::UniformFromSplitMix64(rng); };
   loop::Push push;
   // At a tick, so the push spans whole steps.
   push.at_s = std::round(uniform(s.push_earliest_s, s.push_latest_s) / loop::kControlPeriodS) * loop::kControlPeriodS;
