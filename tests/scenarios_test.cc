@@ -70,23 +70,30 @@ TEST(ScenarioTest, ForwardIsFastAndStraight) {
 // configs/walk_forward_ga.yaml, the GA's result in SimSpark's timing (README): without noise,
 // and on three noise seeds of the GA's noise, it walks without falling, faster than the
 // hand-tuned set; the README's figures come from 20 fresh seeds (tools/scripts/validate_walk.sh).
-TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
-  LoadedScenario r = Load("forward");
-  r.params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");
-  PaperWalkController controller(*Nao(), r.params);
-  ClosedLoop quiet(Nao(), sim::WorldConfig{});
+// The walk of `r` on `model`: no fall and above `quiet_floor_mps` without noise, no fall and
+// above `noisy_floor_mps` on the GA's noise seeds 1001-1003.
+void ExpectFastAndStable(const std::shared_ptr<const sim::RobotModel>& model, const LoadedScenario& r,
+                         double quiet_floor_mps, double noisy_floor_mps) {
+  PaperWalkController controller(*model, r.params);
+  ClosedLoop quiet(model, sim::WorldConfig{});
   const RunSummary s = quiet.Run(ResolveParamsSteps(r.scenario, r.params), controller, RunOptions{});
   EXPECT_FALSE(s.fell);
-  EXPECT_GT(s.mean_speed_x_mps, 0.78);  // measured 0.820
-  ClosedLoop noisy(Nao(), NoisyWorld(r.scenario));
+  EXPECT_GT(s.mean_speed_x_mps, quiet_floor_mps);
+  ClosedLoop noisy(model, NoisyWorld(r.scenario));
   for (uint64_t seed : {1001u, 1002u, 1003u}) {
     SCOPED_TRACE(seed);
     RunOptions options;
     options.seed = seed;
     const RunSummary n = noisy.Run(ResolveParamsSteps(r.scenario, r.params), controller, options);
     EXPECT_FALSE(n.fell);
-    EXPECT_GT(n.mean_speed_x_mps, 0.75);  // measured 0.80-0.84
+    EXPECT_GT(n.mean_speed_x_mps, noisy_floor_mps);
   }
+}
+
+TEST(ScenarioTest, GaTunedForwardWalkIsFasterAndStable) {
+  LoadedScenario r = Load("forward");
+  r.params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");
+  ExpectFastAndStable(Nao(), r, 0.78, 0.75);  // measured 0.820 without noise, 0.80-0.84 with it
 }
 
 // The forward walks tuned for the other robot types (naowalk tune; README "Tuning a walk": 20
@@ -104,20 +111,7 @@ TEST(ScenarioTest, EachRobotTypesForwardWalkIsFastAndStable) {
     ASSERT_EQ(r.params.robot_type, set.robot_type);
     const auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(
         std::string(NAOWALK_SOURCE_DIR) + "/models/nao_type" + std::to_string(set.robot_type) + ".urdf"));
-    PaperWalkController controller(*model, r.params);
-    ClosedLoop quiet(model, sim::WorldConfig{});
-    const RunSummary s = quiet.Run(ResolveParamsSteps(r.scenario, r.params), controller, RunOptions{});
-    EXPECT_FALSE(s.fell);
-    EXPECT_GT(s.mean_speed_x_mps, set.floor_mps);
-    ClosedLoop noisy(model, NoisyWorld(r.scenario));
-    for (uint64_t seed : {1001u, 1002u, 1003u}) {
-      SCOPED_TRACE(seed);
-      RunOptions options;
-      options.seed = seed;
-      const RunSummary n = noisy.Run(ResolveParamsSteps(r.scenario, r.params), controller, options);
-      EXPECT_FALSE(n.fell);
-      EXPECT_GT(n.mean_speed_x_mps, set.floor_mps);
-    }
+    ExpectFastAndStable(model, r, set.floor_mps, set.floor_mps);
   }
 }
 

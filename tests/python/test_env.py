@@ -22,6 +22,17 @@ def rollout(env, seed, steps, action_seed=0):
     return np.concatenate(trace)
 
 
+def step_until_done(env, steps):
+    """Zero actions until the episode ends or `steps` were taken: (terminated, the last info)."""
+    zero = np.zeros(env.action_space.shape, dtype=np.float32)
+    terminated, info = False, {}
+    for _ in range(steps):
+        _, _, terminated, truncated, info = env.step(zero)
+        if terminated or truncated:
+            break
+    return terminated, info
+
+
 @pytest.mark.parametrize("task", TASKS)
 def test_spaces_and_step_types(task):
     env = naowalk.Env(task)
@@ -178,11 +189,7 @@ def test_push_residual_pushes_once_per_episode_and_says_which():
     assert env.reset(seed=3)[1]["push"] == push and env.reset(seed=4)[1]["push"] != push
     strong = naowalk.Env("push-residual", episode_seconds=6.0, push_min_ns=20.0, push_max_ns=20.0)
     strong.reset(seed=3)
-    zero = np.zeros(strong.action_space.shape, dtype=np.float32)
-    for _ in range(300):
-        _, _, terminated, truncated, _ = strong.step(zero)
-        if terminated or truncated:
-            break
+    terminated, _ = step_until_done(strong, 300)
     assert terminated  # 20 N s fells the engine alone
     with pytest.raises(ValueError, match="push_latest_s"):
         naowalk.Env("push-residual", episode_seconds=3.0)  # the default window ends at 5 s
@@ -234,9 +241,5 @@ def test_info_fell_counts_a_dead_world(tmp_path):
     config.write_text("physics: {stepper: quick_step}\n")
     env = naowalk.Env("walk-residual", config=str(config), episode_seconds=10.0)
     env.reset(seed=1)
-    action = np.zeros(env.action_space.shape, dtype=np.float32)
-    for _ in range(500):
-        _, _, terminated, truncated, info = env.step(action)
-        if terminated or truncated:
-            break
+    terminated, info = step_until_done(env, 500)
     assert terminated and info["fell"] is True

@@ -29,24 +29,13 @@ void WriteAgentConfig(const std::string& log_path, const agent::AgentOptions& o,
                       const std::optional<loop::PolicyRecord>& policy) {
   if (log_path.empty()) return;
   sim::YamlWriter w;
-  w.BeginMap("server")
-      .Key("host", o.host)
-      .Key("port", o.port)
-      .Key("team", o.team)
-      .Key("unum", o.unum)
-      .Key("scene", o.scene)
-      .Key("robot_type", o.robot_type)
-      .EndMap()
-      .Key("scenario", scenario.name)
-      .Key("controller", controller);
+  w.BeginMap("server").Key("host", o.host).Key("port", o.port).Key("team", o.team).Key("unum", o.unum);
+  w.Key("scene", o.scene).Key("robot_type", o.robot_type).EndMap();
+  w.Key("scenario", scenario.name).Key("controller", controller);
   AddPolicyKeys(policy, w);
   w.Key("seconds", seconds).Key("settle_s", o.settle_s).Key("timeout_s", o.timeout_s);
-  w.BeginMap("beam")
-      .Key("x_m", scenario.start_x_m)
-      .Key("y_m", scenario.start_y_m)
-      .Key("yaw_rad", scenario.start_yaw_rad)
-      .EndMap()
-      .Document("walk_params", loop::WalkParamsToYaml(params));
+  w.BeginMap("beam").Key("x_m", scenario.start_x_m).Key("y_m", scenario.start_y_m);
+  w.Key("yaw_rad", scenario.start_yaw_rad).EndMap().Document("walk_params", loop::WalkParamsToYaml(params));
   common::WriteFileAtomically(log_path + ".config.yaml",
                               "# effective configuration of this naowalk agent run\n" + w.Finish());
 }

@@ -35,7 +35,6 @@ naowalk_add_test(loop_golden_run_test SOURCES golden_run_test.cc LIBS naowalk_lo
 naowalk_add_test(loop_robot_description_test SOURCES robot_description_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_fork_test SOURCES fork_test.cc LIBS naowalk_loop)
 naowalk_add_test(loop_episode_test SOURCES episode_test.cc LIBS naowalk_loop)
-naowalk_add_test(loop_policy_record_test SOURCES policy_record_test.cc LIBS naowalk_loop)
 # The push-recovery table on a coarse bisection: the old tool's brackets, for any thread count.
 naowalk_add_test(loop_push_recovery_test SOURCES push_recovery_test.cc LIBS naowalk_loop)
 # The run log written, read back and drawn the same both ways (with the renderer: the HUD text too).
@@ -45,3 +44,5 @@ if(TARGET loop_run_log_test AND TARGET naowalk_render)
   target_compile_definitions(loop_run_log_test PRIVATE NAOWALK_HAVE_RENDER)
 endif()
 naowalk_add_test(loop_mlp_policy_test SOURCES mlp_policy_test.cc LIBS naowalk_loop naowalk_config)
+# The policy file and its digest, as every record of a run names them.
+naowalk_add_test(loop_policy_record_test SOURCES policy_record_test.cc LIBS naowalk_loop naowalk_common)
