@@ -105,6 +105,18 @@ def test_run_scenario_returns_the_cli_json_key_for_key_and_digit_for_digit():
     assert got["status"] == "ok" and isinstance(got["progress"], float) and len(got["trajectory_hash"]) == 16
 
 
+def test_run_scenario_records_the_policy_as_the_cli_does():
+    # The policy file and the FNV-1a digest of its bytes, in the CLI's summary and in Python's.
+    path = os.path.join(naowalk.data_dir(), "configs", "policies", "push_residual.yaml")
+    cli = subprocess.run([os.environ["NAOWALK_CLI"], "walk", "--scenario", "forward", "--seconds", "0.2",
+                          "--policy", path, "--quiet", "--json", "-"], check=True, capture_output=True, text=True)
+    expected = json.loads(cli.stdout)
+    got = naowalk.run_scenario("forward", seconds=0.2, policy=path)
+    assert got["policy_digest"] == expected["policy_digest"] and len(got["policy_digest"]) == 16
+    assert os.path.realpath(got["policy"]) == os.path.realpath(expected["policy"]) == os.path.realpath(path)
+    assert naowalk.run_scenario("forward", seconds=0.2)["policy"] == "none"
+
+
 def test_run_scenario_takes_a_controller_by_name_as_the_cli_does():
     assert {"paper", "stand"} <= set(naowalk.controller_names())
     cli = subprocess.run([os.environ["NAOWALK_CLI"], "walk", "--scenario", "stand", "--seconds", "1",

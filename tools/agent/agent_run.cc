@@ -527,10 +527,11 @@ AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>
   return session.Run(scenario, controller);
 }
 
-common::Summary AgentReport(const AgentResult& result, const AgentOptions& options, double wall_time_s) {
+common::Summary AgentReport(const AgentResult& result, const AgentOptions& options, double wall_time_s,
+                            const std::optional<loop::PolicyRecord>& policy) {
   const loop::RunSummary& r = result.summary;
   // seed 0: the server owns its randomness (beam noise); the timing is the server's own.
-  common::Summary s = loop::RunReport(r, 0, "server", ToString(result.status), wall_time_s);
+  common::Summary s = loop::RunReport(r, 0, "server", ToString(result.status), wall_time_s, policy);
   s.Add("ground_truth", result.ground_truth_from_server ? "server" : "odometry");
   s.Add("server", options.host + ":" + std::to_string(options.port));
   s.Add("trainer", options.trainer ? options.host + ":" + std::to_string(options.monitor_port) : std::string("none"));

@@ -33,6 +33,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,7 @@
 #include "tools/common/summary.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/controller.h"
+#include "tools/loop/policy_record.h"
 #include "tools/loop/scenario.h"
 
 namespace naowalk::agent {
@@ -100,10 +102,11 @@ struct AgentResult {
   int walk_index = 0;  // 0 for the connection's first walk
 };
 
-// The summary of `naowalk agent --json`: naowalk walk's keys (seed 0, timing "server"), then
-// ground_truth, server, trainer, robot_type, messages_received, walk_ticks, walk_index, and
-// error (the one line) after a fault.
-common::Summary AgentReport(const AgentResult& result, const AgentOptions& options, double wall_time_s);
+// The summary of `naowalk agent --json`: naowalk walk's keys (seed 0, timing "server", the
+// controller's policy record), then ground_truth, server, trainer, robot_type,
+// messages_received, walk_ticks, walk_index, and error (the one line) after a fault.
+common::Summary AgentReport(const AgentResult& result, const AgentOptions& options, double wall_time_s,
+                            const std::optional<loop::PolicyRecord>& policy);
 
 // One connection to a server, on which walks are played one after the other. The first Run()
 // connects; every later one re-places the robot through the trainer. A fault other than a fall

@@ -135,8 +135,7 @@ int RunAgent(const CommandLine& a) {
                    "that send the pose; --require-ground-truth makes this an error)\n");
       warned_odometry = true;
     }
-    common::Summary s = agent::AgentReport(result, options, wall);
-    AddPolicyKeys(policy, s);
+    const common::Summary s = agent::AgentReport(result, options, wall, policy);
     if (k == 0) outputs.Finish(result.summary, TextOutput(a));  // the log of the ticks played, even after a fault
     if (walks == 1) {
       PrintSummary(a, s);

@@ -70,9 +70,8 @@ int RunWalk(const CommandLine& a) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();
 
-  common::Summary s = loop::RunReport(r, static_cast<long long>(r.seed), sim::ToString(world_config.timing),
-                                      sim::ToString(r.final_status), wall);
-  AddPolicyKeys(policy, s);
+  const common::Summary s = loop::RunReport(r, static_cast<long long>(r.seed), sim::ToString(world_config.timing),
+                                            sim::ToString(r.final_status), wall, policy);
   const int status = outputs.Finish(r, TextOutput(a));
   PrintSummary(a, s);
   return status;

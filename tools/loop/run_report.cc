@@ -3,7 +3,7 @@
 namespace naowalk::loop {
 
 common::Summary RunReport(const RunSummary& r, long long seed, const std::string& timing, const std::string& status,
-                          double wall) {
+                          double wall, const std::optional<PolicyRecord>& policy) {
   common::Summary s;
   s.Add("scenario", r.scenario);
   s.Add("seed", seed);
@@ -23,6 +23,7 @@ common::Summary RunReport(const RunSummary& r, long long seed, const std::string
   s.Add("steps", r.steps);
   s.Add("status", status);
   s.Add("controller_fault", r.controller_fault);
+  for (const auto& [key, value] : PolicyKeys(policy)) s.Add(key, value);
   s.Add("fitness", r.fitness);
   s.Add("wall_time_s", wall);
   s.Add("realtime_factor", wall > 0 ? r.sim_time_s / wall : 0.0);

@@ -146,9 +146,11 @@ py::array_t<float, py::array::c_style | py::array::forcecast> FloatArray(const p
 
 // The run's report (tools/loop/run_report.h) as the dict json.loads makes of `naowalk walk
 // --json`: the CLI's keys, values and spellings.
-py::object SummaryDict(const loop::RunSummary& s, const sim::WorldConfig& config, double wall_time_s) {
-  const common::Summary report = loop::RunReport(s, static_cast<long long>(s.seed), sim::ToString(config.timing),
-                                                 sim::ToString(s.final_status), wall_time_s);
+py::object SummaryDict(const loop::RunSummary& s, const sim::WorldConfig& config, double wall_time_s,
+                       const loop::MlpPolicy* policy) {
+  const common::Summary report =
+      loop::RunReport(s, static_cast<long long>(s.seed), sim::ToString(config.timing), sim::ToString(s.final_status),
+                      wall_time_s, loop::RecordPolicy(policy));
   return py::module_::import("json").attr("loads")(report.ToJson());
 }
 
@@ -457,7 +459,8 @@ PYBIND11_MODULE(_core, m) {
           summary = closed_loop.Run(resolved, python, options);
         }
         return SummaryDict(summary, config,
-                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                           policy.get());
       },
       py::arg("model"), py::arg("config"), py::arg("scenario"), py::arg("params"), py::arg("controller") = py::none(),
       py::arg("seed") = 1, py::arg("seconds") = -1.0, py::arg("policy") = "",
@@ -547,8 +550,8 @@ PYBIND11_MODULE(_core, m) {
           const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           if (result.status == agent::AgentStatus::kNotConnected && k == 0)
             throw py::value_error("naowalk: run_agent: " + result.error);
-          summaries.append(
-              py::module_::import("json").attr("loads")(agent::AgentReport(result, options, wall).ToJson()));
+          summaries.append(py::module_::import("json").attr("loads")(
+              agent::AgentReport(result, options, wall, loop::RecordPolicy(policy.get())).ToJson()));
         }
         return walks == 1 ? py::object(summaries[0]) : py::object(summaries);
       },
