@@ -72,8 +72,8 @@ TEST(ScenarioTest, ForwardIsFastAndStraight) {
 // hand-tuned set; the README's figures come from 20 fresh seeds (tools/scripts/validate_walk.sh).
 // The walk of `r` on `model`: no fall and above `quiet_floor_mps` without noise, no fall and
 // above `noisy_floor_mps` on the GA's noise seeds 1001-1003.
-void ExpectFastAndStable(const std::shared_ptr<const sim::RobotModel>& model, const LoadedScenario& r,
-                         double quiet_floor_mps, double noisy_floor_mps) {
+void ExpectFastAndStable(const std::shared_ptr<const sim::RobotModel>& model, LoadedScenario r, double quiet_floor_mps,
+                         double noisy_floor_mps) {
   PaperWalkController controller(*model, r.params);
   ClosedLoop quiet(model, sim::WorldConfig{});
   const RunSummary s = quiet.Run(ResolveParamsSteps(r.scenario, r.params), controller, RunOptions{});
