@@ -236,9 +236,9 @@ def test_push_direction_can_be_narrowed_to_one_side():
 
 def test_info_fell_counts_a_dead_world(tmp_path):
     # QuickStep diverges on this model: the episode ends because the world died, and info says
-    # it fell, as terminated does (not only when the world's fall detector fired).
+    # it fell, as terminated does, though the world's fall detector (off here) never fired.
     config = tmp_path / "quick_step.yaml"
-    config.write_text("physics: {stepper: quick_step}\n")
+    config.write_text("physics: {stepper: quick_step}\nfall: {min_torso_height_m: 0, min_torso_up_z: -1}\n")
     env = naowalk.Env("walk-residual", config=str(config), episode_seconds=10.0)
     env.reset(seed=1)
     terminated, info = step_until_done(env, 500)

@@ -252,11 +252,14 @@ TEST(WalkEnv, PushDurationIsAWholeNumberOfTicks) {
   EXPECT_NO_THROW(WalkEnv{bad});
 }
 
-// An episode that ends because the world died (QuickStep diverges on this model) ended in a
-// fall, as its termination says, whether or not the dead world reads as fallen (issue 33, item 5).
+// An episode that ends because the world died (QuickStep diverges on this model; the fall
+// detector is off, so the dead world does not read as fallen) ended in a fall, as its
+// termination says (issue 33, item 5).
 TEST(WalkEnv, ADeadWorldIsAFall) {
   EnvSpec spec = ForwardSpec(Task::kWalkResidual, 10.0);
   spec.world.physics.stepper = sim::Stepper::kQuickStep;
+  spec.world.fall.min_torso_height_m = 0.0;
+  spec.world.fall.min_torso_up_z = -1.0;
   WalkEnv env(spec);
   std::vector<float> obs(env.observation_size()), action(env.action_size(), 0.0f);
   env.Reset(1, obs.data());
@@ -265,6 +268,7 @@ TEST(WalkEnv, ADeadWorldIsAFall) {
   ASSERT_TRUE(r.status == sim::StepStatus::kNonFinite || r.status == sim::StepStatus::kOdeError)
       << sim::ToString(r.status);
   EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(env.world().fallen());  // what info()["fell"] said before
   EXPECT_TRUE(env.fell());
 }
 
