@@ -17,7 +17,6 @@
 namespace naowalk::agent {
 namespace {
 
-constexpr double kStepS = 0.02;          // SimSpark's cycle
 constexpr int kTiltWindow = 25;          // accelerometer ticks averaged for the up direction (0.5 s)
 constexpr double kMinGravityMps2 = 1.0;  // a mean specific force below this gives no direction
 
@@ -92,7 +91,8 @@ class TruthEstimate {
           T_W_start_ * Eigen::Translation3d(f.x_m, f.y_m, 0.0) * Eigen::AngleAxisd(f.yaw_rad, Eigen::Vector3d::UnitZ());
     }
     truth.time_s = s.time_s;
-    truth.v_WT = started_ ? Eigen::Vector3d((truth.T_WT.translation() - previous) / kStepS) : Eigen::Vector3d::Zero();
+    truth.v_WT = started_ ? Eigen::Vector3d((truth.T_WT.translation() - previous) / loop::kControlPeriodS)
+                          : Eigen::Vector3d::Zero();
     truth.w_WT = truth.T_WT.linear() * s.gyro_T;
     started_ = true;
   }
@@ -187,12 +187,6 @@ struct AgentSession::Connection {
   Connection(const std::vector<AgentJoint>& joints, const sim::RobotModel& model)
       : parser(joints, HasToes(joints)), conversion(model, joints), effectors(joints) {}
 
-  static bool HasToes(const std::vector<AgentJoint>& joints) {
-    for (const AgentJoint& j : joints)
-      if (j.perceptor == "llj7" || j.perceptor == "rlj7") return true;
-    return false;
-  }
-
   std::unique_ptr<ServerLink> link, trainer;
   PerceptionParser parser;
   SensorConversion conversion;
@@ -201,8 +195,9 @@ struct AgentSession::Connection {
   std::string message;
   long messages_received = 0;
   bool handshake_done = false;
-  bool broken = false;  // a fault ended it: no later walk
-  std::string side = "Left";
+  bool broken = false;                 // a fault ended it: no later walk
+  TeamSide side = TeamSide::kUnknown;  // as the server's game state names it after init
+  TrainerMoveWriter move;
 };
 
 namespace {
@@ -240,7 +235,11 @@ class ServerBackend : public loop::Backend {
     }
     velocity_ = &velocity_radps;
   }
-  void Push(const Eigen::Vector3d&) override {}  // a server takes no pushes from its agents
+  // A server takes no forces from its agents: an episode refuses a scenario with pushes here.
+  void Push(const Eigen::Vector3d&) override {}
+  std::string name() const override {
+    return "the server " + options_.host + ":" + std::to_string(options_.port) + " (an agent cannot push its robot)";
+  }
 
   sim::StepStatus Step() override {
     if (!Send(c_.effectors.Write(*velocity_), "effectors") || !Receive()) return sim::StepStatus::kOk;
@@ -280,7 +279,8 @@ class ServerBackend : public loop::Backend {
     c_.handshake_done = true;
     if (!options_.trainer) return true;
     if (!HoldCycle(nullptr)) return false;
-    if (c_.message.find("(team right)") != std::string::npos) {
+    c_.side = c_.perception.side;
+    if (c_.side == TeamSide::kRight) {
       failed_ = AgentStatus::kNotPlaced;
       result_.error = c_.link->peer() + ": the server put team " + options_.team +
                       " on the right side; the agent plays the left side's field frame (connect it first)";
@@ -310,12 +310,13 @@ class ServerBackend : public loop::Backend {
     const Eigen::Vector2d ball = BallPlace(beam.x_m, beam.y_m);
     char ball_command[96];
     std::snprintf(ball_command, sizeof(ball_command), "(ball (pos %.2f %.2f 0.0420) (vel 0 0 0))", ball.x(), ball.y());
-    return SendTrainer(TrainerPlayOnMessage() + ball_command + HangMessage()) && HoldCycle(nullptr);
+    return SendTrainer(TrainerPlayOnMessage() + ball_command + std::string(HangMessage())) && HoldCycle(nullptr);
   }
-  // The robot kept kHangM above naowalk's beam pose, at rest, by a trainer move every cycle.
-  std::string HangMessage() const {
-    return TrainerMoveMessage(options_.unum, c_.side, beam_torso_.x(), beam_torso_.y(), beam_torso_.z() + kHangM,
-                              heading_deg_);
+  // The robot kept kHangM above naowalk's beam pose, at rest, by a trainer move every cycle
+  // (in the connection's reused buffer: the settle allocates nothing per cycle).
+  std::string_view HangMessage() {
+    return c_.move.Write(options_.unum, c_.side, beam_torso_.x(), beam_torso_.y(), beam_torso_.z() + kHangM,
+                         heading_deg_);
   }
 
   // Settle: the servo stage ramps from the perceived joint angles to the initial pose, then
@@ -331,7 +332,7 @@ class ServerBackend : public loop::Backend {
     estimate_->Observe(c_.perception, sensors_);
     const std::vector<double> from = sensors_.joint_angle_rad;
     std::vector<double> target(from.size()), velocity(from.size(), 0.0);
-    const long settle_ticks = std::lround(std::max(0.0, options_.settle_s) / kStepS);
+    const long settle_ticks = std::lround(std::max(0.0, options_.settle_s) / loop::kControlPeriodS);
     const long ramp_ticks = std::max(1L, settle_ticks / 2);
     for (long k = 0; k < settle_ticks; ++k) {
       const double a = std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(ramp_ticks));
@@ -346,7 +347,7 @@ class ServerBackend : public loop::Backend {
       // The move acts in the cycle of the next agent message (the server reads its agents,
       // then its monitors) and shows in the perception after the one answering it.
       const Eigen::Vector3d& p = beam_torso_;
-      if (!SendTrainer(TrainerMoveMessage(options_.unum, c_.side, p.x(), p.y(), p.z(), heading_deg_))) return false;
+      if (!SendTrainer(c_.move.Write(options_.unum, c_.side, p.x(), p.y(), p.z(), heading_deg_))) return false;
       for (int k = 0; k < 2; ++k) {
         servo.Compute(sensors_.joint_angle_rad, stand_pose, velocity);
         if (!HoldCycle(&velocity)) return false;
@@ -392,7 +393,7 @@ class ServerBackend : public loop::Backend {
     if (!p.has_pose) return false;
     const Eigen::Vector3d now(p.mypos_m.x(), p.mypos_m.y(), 0.0);
     if (have_last_pose_) {
-      const double dt = std::max(kStepS, p.now_s - last_pose_now_);
+      const double dt = std::max(loop::kControlPeriodS, p.now_s - last_pose_now_);
       const double jump = (now - last_pose_).norm();
       if (jump > kMaxTorsoSpeedMps * dt + kPoseResolutionM) {
         failed_ = AgentStatus::kRelocated;
@@ -419,11 +420,12 @@ class ServerBackend : public loop::Backend {
     result_.error = c_.link->peer() + ": sending " + what + ": " + c_.link->error();
     return false;
   }
-  bool SendTrainer(const std::string& command) {
+  bool SendTrainer(std::string_view command) {
     const LinkStatus status = c_.trainer->Send(command);
     if (status == LinkStatus::kOk) return true;
     failed_ = FromLink(status);
-    result_.error = c_.trainer->peer() + ": sending the trainer command " + command + ": " + c_.trainer->error();
+    result_.error =
+        c_.trainer->peer() + ": sending the trainer command " + std::string(command) + ": " + c_.trainer->error();
     return false;
   }
   bool Receive() {
@@ -525,10 +527,11 @@ AgentResult RunAgent(const sim::RobotModel& model, const std::vector<AgentJoint>
   return session.Run(scenario, controller);
 }
 
-common::Summary AgentReport(const AgentResult& result, const AgentOptions& options, double wall_time_s) {
+common::Summary AgentReport(const AgentResult& result, const AgentOptions& options, double wall_time_s,
+                            const std::optional<loop::PolicyRecord>& policy) {
   const loop::RunSummary& r = result.summary;
   // seed 0: the server owns its randomness (beam noise); the timing is the server's own.
-  common::Summary s = loop::RunReport(r, 0, "server", ToString(result.status), wall_time_s);
+  common::Summary s = loop::RunReport(r, 0, "server", ToString(result.status), wall_time_s, policy);
   s.Add("ground_truth", result.ground_truth_from_server ? "server" : "odometry");
   s.Add("server", options.host + ":" + std::to_string(options.port));
   s.Add("trainer", options.trainer ? options.host + ":" + std::to_string(options.monitor_port) : std::string("none"));

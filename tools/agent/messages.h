@@ -10,6 +10,8 @@
 
 namespace naowalk::agent {
 
+// The scene of a heterogeneous Nao (robot types 0..4) on rcssserver3d 0.7.x.
+inline constexpr const char* kNaoScene = "rsg/agent/nao/nao_hetero.rsg";
 // "(scene PATH TYPE)", sent without (syn): the server builds the robot and answers by itself.
 std::string SceneMessage(const std::string& rsg_path, int robot_type);
 // "(init (unum N)(teamname NAME))(syn)".
@@ -28,6 +30,17 @@ std::string TrainerPlayOnMessage();
 // (a beam adds the same -90 for the left team).
 std::string TrainerMoveMessage(int unum, const std::string& side, double x_m, double y_m, double z_m,
                                double heading_deg);
+
+// TrainerMoveMessage into one reused buffer, for a move every cycle (the settle's): the same
+// text, no allocation after the first call. The view stays valid until the next call.
+class TrainerMoveWriter {
+ public:
+  TrainerMoveWriter();
+  std::string_view Write(int unum, TeamSide side, double x_m, double y_m, double z_m, double heading_deg);
+
+ private:
+  std::string buffer_;
+};
 
 // An effector message per cycle into one reused buffer.
 class EffectorWriter {

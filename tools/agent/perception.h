@@ -37,6 +37,9 @@ struct AgentJoint {
 std::vector<AgentJoint> MapJoints(const sim::RobotModel& model, const std::vector<loop::JointMapEntry>& map,
                                   const std::string& map_source);
 
+// Whether the joints include the toes (type 4's llj7 and rlj7): its FRPs then include lf1 and rf1.
+bool HasToes(const std::vector<AgentJoint>& joints);
+
 // An FRP as sent: centre c (m) and force f (N) in its body's SimSpark frame.
 struct FrpReading {
   bool present = false;  // SimSpark sends an FRP only while its body touches something
@@ -44,6 +47,12 @@ struct FrpReading {
   Eigen::Vector3d f_n = Eigen::Vector3d::Zero();
 };
 enum FrpIndex { kFrpLeftFoot = 0, kFrpRightFoot = 1, kFrpLeftToe = 2, kFrpRightToe = 3 };
+
+// The side of the field a team plays, as the server's game state names it.
+enum class TeamSide { kUnknown, kLeft, kRight };
+// "Left" or "Right", as the trainer's (agent (team ...)) command spells it ("Left" for kUnknown:
+// the side an agent plays until told otherwise).
+const char* TrainerTeamName(TeamSide side);
 
 // One perception in SimSpark's units and frames.
 struct Perception {
@@ -59,6 +68,8 @@ struct Perception {
   bool pose_on_torso = false;
   Eigen::Vector3d mypos_m = Eigen::Vector3d::Zero();
   double myorien_deg = 0.0;
+  // (GS ... (team left|right) ...): the agent's side, sent once, in the perception after init.
+  TeamSide side = TeamSide::kUnknown;
 };
 
 class PerceptionParser {
@@ -70,8 +81,9 @@ class PerceptionParser {
   // and parser stop allocating after the first messages. Returns false on a malformed message
   // (numbers must be finite, |x| <= 1e9) or one that lacks time, GYR, ACC or an HJ of the
   // model; error() then names the element,
-  // what was expected and what was found. Unknown top-level elements (GS, hear, ...) are
-  // skipped once they are well formed.
+  // what was expected and what was found. GS is read for the team's side ((team left) or
+  // (team right), anything else is malformed); other unknown top-level elements (hear, ...)
+  // are skipped once they are well formed.
   bool Parse(std::string_view message, Perception& out);
   const std::string& error() const { return error_; }
 
@@ -96,7 +108,7 @@ class SensorConversion {
  public:
   // Throws std::invalid_argument when the model lacks a foot link of `sensors.foot_links`.
   SensorConversion(const sim::RobotModel& model, const std::vector<AgentJoint>& joints,
-                   const sim::SensorConfig& sensors = {}, double step_s = 0.02);
+                   const sim::SensorConfig& sensors = {}, double step_s = sim::kControlPeriodS);
 
   // `time_s` becomes out.time_s. The joint rate is (this angle - the angle converted before) /
   // step, as the world computes it; after ResetRates() the previous angles are `angles_rad`.

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
+#include <vector>
 
+#include "sim/strict_yaml.h"
 #include "tools/agent/agent_run.h"
 #include "tools/agent/messages.h"
 #include "tools/cli/commands.h"
@@ -21,25 +22,22 @@
 namespace naowalk::cli {
 namespace {
 
-// <log>.config.yaml: what this run asked of which server, and the walk parameters.
+// <log>.config.yaml: what this run asked of which server, the controller and its policy, and
+// the walk parameters.
 void WriteAgentConfig(const std::string& log_path, const agent::AgentOptions& o, const loop::Scenario& scenario,
-                      const walk::WalkParams& params, double seconds) {
+                      const walk::WalkParams& params, double seconds, const std::string& controller,
+                      const std::optional<loop::PolicyRecord>& policy) {
   if (log_path.empty()) return;
-  std::string walk_yaml;
-  for (char c : loop::WalkParamsToYaml(params)) {
-    if (walk_yaml.empty() || walk_yaml.back() == '\n') walk_yaml += "  ";
-    walk_yaml += c;
-  }
-  std::ostringstream out;
-  out << "# effective configuration of this naowalk agent run\nserver: {host: " << o.host << ", port: " << o.port
-      << ", team: " << o.team << ", unum: " << o.unum << ", scene: " << o.scene << ", robot_type: " << o.robot_type
-      << "}\nscenario: " << scenario.name << "\nseconds: " << common::FormatDouble(seconds)
-      << "\nsettle_s: " << common::FormatDouble(o.settle_s) << "\ntimeout_s: " << common::FormatDouble(o.timeout_s)
-      << "\nbeam: {x_m: " << common::FormatDouble(scenario.start_x_m)
-      << ", y_m: " << common::FormatDouble(scenario.start_y_m)
-      << ", yaw_rad: " << common::FormatDouble(scenario.start_yaw_rad) << "}\nwalk_params:\n"
-      << walk_yaml;
-  common::WriteFileAtomically(log_path + ".config.yaml", out.str());
+  sim::YamlWriter w;
+  w.BeginMap("server").Key("host", o.host).Key("port", o.port).Key("team", o.team).Key("unum", o.unum);
+  w.Key("scene", o.scene).Key("robot_type", o.robot_type).EndMap();
+  w.Key("scenario", scenario.name).Key("controller", controller);
+  AddPolicyKeys(policy, w);
+  w.Key("seconds", seconds).Key("settle_s", o.settle_s).Key("timeout_s", o.timeout_s);
+  w.BeginMap("beam").Key("x_m", scenario.start_x_m).Key("y_m", scenario.start_y_m);
+  w.Key("yaw_rad", scenario.start_yaw_rad).EndMap().Document("walk_params", loop::WalkParamsToYaml(params));
+  common::WriteFileAtomically(log_path + ".config.yaml",
+                              "# effective configuration of this naowalk agent run\n" + w.Finish());
 }
 
 }  // namespace
@@ -113,10 +111,12 @@ int RunAgent(const CommandLine& a) {
   }
 
   WalkOutputs outputs(a, *model, options.seconds);  // --log, checked before connecting
-  WriteAgentConfig(a.String("log", ""), options, scenario, params, options.seconds);
+  const std::optional<loop::PolicyRecord> policy = PolicyRecordOption(a);
+  WriteAgentConfig(a.String("log", ""), options, scenario, params, options.seconds, a.String("controller", "paper"),
+                   policy);
   options.on_tick = outputs.Observer(progress, "agent", scenario.name, options.seconds);
   agent::AgentSession session(*model, joints, options);
-  std::string json_walks;
+  std::vector<common::Summary> json_walks;
   int status = 0;
   bool warned_odometry = false;
   for (long k = 0; k < walks; ++k) {
@@ -135,13 +135,13 @@ int RunAgent(const CommandLine& a) {
                    "that send the pose; --require-ground-truth makes this an error)\n");
       warned_odometry = true;
     }
-    const common::Summary s = agent::AgentReport(result, options, wall);
+    const common::Summary s = agent::AgentReport(result, options, wall, policy);
     if (k == 0) outputs.Finish(result.summary, TextOutput(a));  // the log of the ticks played, even after a fault
     if (walks == 1) {
       PrintSummary(a, s);
     } else {
       if (!JsonToStdout(a)) std::printf("%s# walk %ld of %ld\n%s", k ? "\n" : "", k + 1, walks, s.ToText().c_str());
-      json_walks += (k ? ",\n" : "[\n") + s.ToJson();
+      json_walks.push_back(s);
     }
     if (agent::IsFault(result.status)) {
       std::fprintf(stderr, "naowalk agent: %s\n", result.error.c_str());
@@ -149,7 +149,7 @@ int RunAgent(const CommandLine& a) {
     }
   }
   if (walks > 1)
-    if (auto json = a.OptionalString("json")) WriteOutput(*json, json_walks + "\n]\n");
+    if (auto json = a.OptionalString("json")) WriteOutput(*json, common::JsonArray(json_walks));
   return status;
 }
 

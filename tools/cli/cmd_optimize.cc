@@ -112,6 +112,7 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
   problem.controller = a.String("controller", "paper");
   problem.policy = PolicyOption(a);
   ControllerOption(a, *problem.model, base_params);  // a controller that refuses the start set fails here, not silently
+  const std::optional<loop::PolicyRecord> policy = loop::RecordPolicy(problem.policy.get());
   const optimize::EvaluatorFactory factory = tuning::MakeWalkEvaluatorFactory(problem);
 
   // The MPI session is declared first so that it finalises after the evaluator is gone.
@@ -144,7 +145,9 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
         .Key("params_file", params_path)
         .Key("noise_file", noise_path)
         .Key("seed", static_cast<unsigned long long>(config.seed))
-        .Document("base_params", loop::WalkParamsToYaml(base_params))
+        .Key("controller", problem.controller);
+    AddPolicyKeys(policy, w);
+    w.Document("base_params", loop::WalkParamsToYaml(base_params))
         .Document("world", sim::WorldConfigToYaml(world_config))
         .Document("noise", loop::NoiseConfigToYaml(noise));
     common::WriteFileAtomically(
@@ -183,15 +186,15 @@ int RunOptimize(const CommandLine& a, [[maybe_unused]] int argc, [[maybe_unused]
   common::Summary s;
   s.Add("scenario", scenario.name);
   s.Add("algorithm", optimize::AlgorithmName(config.algorithm));
+  s.Add("controller", problem.controller);
+  AddPolicyKeys(policy, s);
   s.Add("best_fitness", result.best_fitness);
-  std::string genome_json = "{";
+  common::Summary genome;
   for (size_t i = 0; i < config.bounds.size(); ++i) {
     s.Add("best." + config.bounds[i].name, result.best_genome[i]);
-    genome_json += (i ? ", " : "") + common::JsonEscape(config.bounds[i].name) + ": " +
-                   common::FormatDouble(result.best_genome[i]);
+    genome.Add(config.bounds[i].name, result.best_genome[i]);
   }
-  genome_json += "}";
-  s.AddRaw("best_genome", genome_json);
+  s.Add("best_genome", genome);
   // best_mean_distance_x_m, best_mean_deviation_y_m, best_mean_fell (fraction of the
   // repetitions), best_mean_speed_x_mps.
   for (size_t m = 0; m < result.best_metrics.size() && m < tuning::MetricNames().size(); ++m)

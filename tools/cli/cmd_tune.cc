@@ -112,7 +112,7 @@ void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const wa
   std::string csv =
       "start,dx_m,dy_m,dyaw_rad,naowalk_progress_rate,naowalk_fell,server_progress_rate,server_fell,"
       "server_status,server_ground_truth\n";
-  std::string starts_json = "[";
+  std::vector<common::Summary> walks;
   double world_sum = 0, server_sum = 0;
   int world_falls = 0, server_falls = 0, played = 0;
   std::string error;
@@ -129,13 +129,13 @@ void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const wa
     run.seconds = s.problem.seconds;
     const loop::RunSummary predicted = world.Run(scenario, *controller, run);
     const agent::AgentResult on_server = session.Run(scenario, *controller);
-    world_sum += predicted.progress_rate;
-    world_falls += predicted.fell;
-    if (agent::IsFault(on_server.status)) {
+    if (agent::IsFault(on_server.status)) {  // the start counts on neither side
       error = on_server.error;
       break;
     }
     ++played;
+    world_sum += predicted.progress_rate;
+    world_falls += predicted.fell;
     server_sum += on_server.summary.progress_rate;
     server_falls += on_server.summary.fell;
     const std::string gt = on_server.ground_truth_from_server ? "server" : "odometry";
@@ -144,36 +144,36 @@ void CheckOnServer(const ServerCheck& c, const tuning::TuneSettings& s, const wa
            common::FormatDouble(predicted.progress_rate) + "," + (predicted.fell ? "true" : "false") + "," +
            common::FormatDouble(on_server.summary.progress_rate) + "," + (on_server.summary.fell ? "true" : "false") +
            "," + agent::ToString(on_server.status) + "," + gt + "\n";
-    starts_json += std::string(k ? ", " : "") +
-                   "{\"naowalk_progress_rate\": " + common::FormatDouble(predicted.progress_rate) +
-                   ", \"naowalk_fell\": " + (predicted.fell ? "true" : "false") +
-                   ", \"server_progress_rate\": " + common::FormatDouble(on_server.summary.progress_rate) +
-                   ", \"server_fell\": " + (on_server.summary.fell ? "true" : "false") +
-                   ", \"server_ground_truth\": \"" + gt + "\"}";
+    common::Summary walk;
+    walk.Add("naowalk_progress_rate", predicted.progress_rate);
+    walk.Add("naowalk_fell", predicted.fell);
+    walk.Add("server_progress_rate", on_server.summary.progress_rate);
+    walk.Add("server_fell", on_server.summary.fell);
+    walk.Add("server_ground_truth", gt);
+    walks.push_back(walk);
   }
   common::WriteFileAtomically(s.out_dir + "/server.csv", csv);
   common::Summary server;
   server.Add("server", c.host + ":" + std::to_string(c.port));
   server.Add("starts", played);
   if (played > 0) {
-    server.Add("naowalk_mean_speed_mps", world_sum / played);
+    server.Add("naowalk_mean_progress_rate", world_sum / played);
     server.Add("naowalk_falls", world_falls);
-    server.Add("server_mean_speed_mps", server_sum / played);
+    server.Add("server_mean_progress_rate", server_sum / played);
     server.Add("server_falls", server_falls);
   }
   if (!error.empty()) server.Add("error", error);
-  server.AddRaw("walks", starts_json + "]");
+  server.Add("walks", walks);
   // report.json gains the "server" object.
   const std::string report_path = s.out_dir + "/report.json";
-  std::string report = common::ReadFile(report_path);
-  const size_t close = report.rfind('}');
-  report = report.substr(0, close) + ", \"server\": " + server.ToJson() + "}\n";
-  common::WriteFileAtomically(report_path, report);
+  common::Summary report = common::Summary::FromJson(common::ReadFile(report_path), report_path);
+  report.Add("server", server);
+  common::WriteFileAtomically(report_path, report.ToJson());
   if (played > 0) {
-    summary.Add("server_mean_speed_mps", server_sum / played);
+    summary.Add("server_mean_progress_rate", server_sum / played);
     summary.Add("server_falls", server_falls);
     summary.Add("server_starts", played);
-    summary.Add("naowalk_mean_speed_mps_same_starts", world_sum / played);
+    summary.Add("naowalk_mean_progress_rate_same_starts", world_sum / played);
   }
   if (!error.empty()) throw std::runtime_error("--server: " + error + " (the tuned walk is in " + s.out_dir + ")");
 }
@@ -325,8 +325,9 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
       .Key("validation_seeds", s.validation_seeds)
       .Key("validation_first_seed", static_cast<unsigned long long>(tuning::kFirstValidationSeed))
       .Key("pick_candidates", s.pick_candidates)
-      .Key("controller", s.problem.controller)
-      .Document("start_params", loop::WalkParamsToYaml(start))
+      .Key("controller", s.problem.controller);
+  AddPolicyKeys(loop::RecordPolicy(s.problem.policy.get()), w);
+  w.Document("start_params", loop::WalkParamsToYaml(start))
       .Document("world", sim::WorldConfigToYaml(world_config))
       .Document("noise", loop::NoiseConfigToYaml(noise));
   s.effective_yaml =
@@ -353,8 +354,9 @@ int RunTune(const CommandLine& a, int argc, char** argv) {
   const tuning::TuneResult r = tuning::Tune(s);
   common::Summary summary;
   summary.Add("scenario", scenario.name);
-  summary.Add("validated_mean_speed_mps", r.validation.mean_progress_rate);
-  summary.Add("validated_min_speed_mps", r.validation.min_progress_rate);
+  AddPolicyKeys(loop::RecordPolicy(s.problem.policy.get()), summary);
+  summary.Add("validated_mean_progress_rate", r.validation.mean_progress_rate);
+  summary.Add("validated_min_progress_rate", r.validation.min_progress_rate);
   summary.Add("validation_falls", r.validation.falls);
   summary.Add("validation_seeds", r.validation.seeds);
   summary.Add("picked_generation", r.picked_generation);

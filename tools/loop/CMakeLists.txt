@@ -8,6 +8,7 @@ add_library(naowalk_loop
   mlp_policy.cc
   noise_file.cc
   paper_controller.cc
+  policy_record.cc
   push_recovery.cc
   residual_observation.cc
   residual_policy_controller.cc
@@ -46,3 +47,5 @@ endif()
 naowalk_add_test(loop_mlp_policy_test SOURCES mlp_policy_test.cc LIBS naowalk_loop naowalk_config)
 # The run task: its player and action path walk alike, its tick allocates nothing.
 naowalk_add_test(loop_run_task_test SOURCES run_task_test.cc LIBS naowalk_loop naowalk_config)
+# The policy file and its digest, as every record of a run names them.
+naowalk_add_test(loop_policy_record_test SOURCES policy_record_test.cc LIBS naowalk_loop naowalk_common)

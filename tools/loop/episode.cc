@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/format_double.h"
 #include "sim/splitmix64.h"
 
 namespace naowalk::loop {
@@ -10,8 +11,7 @@ namespace {
 
 // Uniform in [-half_width, half_width) from a SplitMix64 stream.
 double Uniform(uint64_t& state, double half_width) {
-  const double u = static_cast<double>(sim::NextSplitMix64(state) >> 11) * 0x1.0p-53;  // [0, 1)
-  return (2.0 * u - 1.0) * half_width;
+  return (2.0 * sim::UniformFromSplitMix64(state) - 1.0) * half_width;
 }
 
 double Yaw(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), T.linear()(0, 0)); }
@@ -63,6 +63,15 @@ Episode::Episode(Backend& backend, const Scenario& scenario, Controller& control
     throw std::invalid_argument("scenario " + scenario.name +
                                 ": commands: expected concrete steps, got \"params\" entries; resolve them "
                                 "with loop::ResolveParamsSteps first");
+  if (!scenario.pushes.empty() && !backend.can_push())
+    throw std::invalid_argument("scenario " + scenario.name + ": pushes: expected a backend that can push, got " +
+                                backend.name() + ", which cannot (" + std::to_string(scenario.pushes.size()) +
+                                " push(es) would not be given)");
+  for (size_t i = 0; i < scenario.pushes.size(); ++i)
+    if (!IsWholeTicks(scenario.pushes[i].duration_s))
+      throw std::invalid_argument("scenario " + scenario.name + ": pushes[" + std::to_string(i) +
+                                  "].duration_s: expected " + WholeTicksExpected() + ", got " +
+                                  FormatDouble(scenario.pushes[i].duration_s));
 }
 
 bool Episode::Reset(uint64_t seed, const EpisodeOptions& options) {

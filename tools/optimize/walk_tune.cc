@@ -1,6 +1,7 @@
 #include "tools/optimize/walk_tune.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdarg>
@@ -14,6 +15,7 @@
 #include "tools/common/atomic_file.h"
 #include "tools/common/progress.h"
 #include "tools/common/summary.h"
+#include "tools/loop/policy_record.h"
 #include "tools/loop/walk_params_file.h"
 #include "tools/optimize/batch_evaluator.h"
 #include "tools/optimize/optimizer.h"
@@ -56,9 +58,13 @@ optimize::EvaluatorFactory MakeSeedScoreFactory(const WalkProblem& problem) {
     auto closed_loop = std::make_shared<loop::ClosedLoop>(shared->model, shared->world);
     return [shared, closed_loop](const std::vector<double>& genome, uint64_t seed) {
       const std::optional<loop::RunSummary> r = WalkGenome(*shared, *closed_loop, genome, seed);
-      if (!r) return optimize::EvaluationResult{kInvalidFitness, {1.0, 0.0, 0.0}};
-      return optimize::EvaluationResult{r->fitness,
-                                        {r->fell ? 1.0 : 0.0, r->progress_rate, std::abs(r->deviation_y_m)}};
+      std::vector<double> metrics(kSeedMetricCount, 0.0);
+      metrics[kSeedFell] = 1.0;
+      if (!r) return optimize::EvaluationResult{kInvalidFitness, metrics};
+      metrics[kSeedFell] = r->fell ? 1.0 : 0.0;
+      metrics[kSeedProgressRate] = r->progress_rate;
+      metrics[kSeedAbsDeviationY] = std::abs(r->deviation_y_m);
+      return optimize::EvaluationResult{r->fitness, metrics};
     };
   };
 }
@@ -84,10 +90,11 @@ std::vector<SeedScore> Score(optimize::BatchEvaluator& evaluator, const std::vec
     double sum = 0.0, deviation = 0.0;
     for (int i = 0; i < seeds; ++i) {
       const std::vector<double>& m = results[k * seeds + i].metrics;
-      s.falls += m[0] > 0.5 ? 1 : 0;
-      sum += m[1];
-      deviation += m[2];
-      s.min_progress_rate = i == 0 ? m[1] : std::min(s.min_progress_rate, m[1]);
+      const double rate = m[kSeedProgressRate];
+      s.falls += m[kSeedFell] > 0.5 ? 1 : 0;
+      sum += rate;
+      deviation += m[kSeedAbsDeviationY];
+      s.min_progress_rate = i == 0 ? rate : std::min(s.min_progress_rate, rate);
     }
     s.mean_progress_rate = sum / seeds;
     s.mean_abs_deviation_y_m = deviation / seeds;
@@ -95,18 +102,12 @@ std::vector<SeedScore> Score(optimize::BatchEvaluator& evaluator, const std::vec
   return scores;
 }
 
-// The search's cumulative wall time per generation (all sessions): search/wall_times.csv.
-std::vector<double> ReadWallTimes(const std::string& path) {
-  std::vector<double> times;
-  if (!fs::exists(path)) return times;
-  std::istringstream in(common::ReadFile(path));
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    const size_t comma = line.find(',');
-    if (comma != std::string::npos) times.push_back(std::stod(line.substr(comma + 1)));
-  }
-  return times;
+// The whole of `text` as a number (std::from_chars: no sign of a locale, no trailing bytes).
+template <typename T>
+bool ParseWhole(const std::string& text, T& value) {
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, value);
+  return r.ec == std::errc() && r.ptr == end;
 }
 
 std::string WallTimesCsv(const std::vector<double>& times) {
@@ -120,6 +121,36 @@ std::string ObjectiveUnit(const loop::Scenario& scenario) {
 }
 
 }  // namespace
+
+std::vector<double> ReadWallTimes(const std::string& path) {
+  std::vector<double> times;
+  if (!fs::exists(path)) return times;
+  std::istringstream in(common::ReadFile(path));
+  std::string line;
+  std::getline(in, line);  // header
+  for (int number = 2; std::getline(in, line); ++number) {
+    const size_t comma = line.find(',');
+    double seconds = 0.0;
+    if (comma == std::string::npos || !ParseWhole(line.substr(comma + 1), seconds) || !(seconds >= 0.0))
+      throw std::runtime_error(path + ":" + std::to_string(number) +
+                               ": wall_s: expected \"GENERATION,SECONDS\" with a number of seconds >= 0, got " +
+                               common::QuoteInput(line));
+    times.push_back(seconds);
+  }
+  return times;
+}
+
+int ReadStopGeneration(const std::string& path) {
+  std::string text = common::ReadFile(path);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  int generations = 0;
+  if (!ParseWhole(text, generations) || generations < 1)
+    throw std::runtime_error(path +
+                             ":1: expected the generation count the time budget stopped at (a whole number "
+                             ">= 1), got " +
+                             common::QuoteInput(text));
+  return generations;
+}
 
 optimize::OptimizerConfig DefaultTuneConfig(const std::string& configs_dir, const std::string& scenario_name,
                                             std::string* source) {
@@ -232,7 +263,7 @@ TuneResult Tune(const TuneSettings& s) {
   const std::string stop_path = search_dir + "/time_budget_stop.txt";
   std::vector<double> wall_times = s.resume ? ReadWallTimes(wall_times_path) : std::vector<double>{};
   if (s.resume && s.budget_s > 0.0 && fs::exists(stop_path))
-    config.generations = std::stoi(common::ReadFile(stop_path));  // the search had ended
+    config.generations = ReadStopGeneration(stop_path);  // the search had ended
   const double previous_wall_s = wall_times.empty() ? 0.0 : wall_times.back();
 
   // effective.yaml once the optimiser has accepted the directory, so a refused run leaves it as it was.
@@ -362,7 +393,8 @@ TuneResult Tune(const TuneSettings& s) {
 
   // curve.csv: per candidate, and the best selected speed (no fall) so far against walks.
   std::string csv =
-      "generation,walks,wall_s,selection_mean_speed,selection_min_speed,selection_falls,best_selected_speed\n";
+      "generation,walks,wall_s,selection_mean_progress_rate,selection_min_progress_rate,selection_falls,best_selected_"
+      "progress_rate\n";
   double best_so_far = -std::numeric_limits<double>::infinity();
   for (const auto& p : picks) {
     if (p.selection.falls == 0) best_so_far = std::max(best_so_far, p.selection.mean_progress_rate);
@@ -377,15 +409,15 @@ TuneResult Tune(const TuneSettings& s) {
   common::Summary r;
   r.Add("scenario", name);
   r.Add("robot_type", s.problem.base_params.robot_type);
-  r.Add("speed_unit", unit);
-  r.Add("validated_mean_speed_mps", v.mean_progress_rate);
-  r.Add("validated_min_speed_mps", v.min_progress_rate);
+  r.Add("progress_rate_unit", unit);
+  r.Add("validated_mean_progress_rate", v.mean_progress_rate);
+  r.Add("validated_min_progress_rate", v.min_progress_rate);
   r.Add("validation_falls", v.falls);
   r.Add("validation_seeds", v.seeds);
   r.Add("validation_first_seed", static_cast<long long>(kFirstValidationSeed));
   r.Add("validated_mean_abs_deviation_y_m", v.mean_abs_deviation_y_m);
   r.Add("picked_generation", result.picked_generation);
-  r.Add("selection_mean_speed_mps", picks[chosen].selection.mean_progress_rate);
+  r.Add("selection_mean_progress_rate", picks[chosen].selection.mean_progress_rate);
   r.Add("selection_falls", picks[chosen].selection.falls);
   r.Add("selection_seeds", s.selection_seeds);
   r.Add("selection_first_seed", static_cast<long long>(kFirstSelectionSeed));
@@ -397,13 +429,13 @@ TuneResult Tune(const TuneSettings& s) {
   r.Add("validation_walks", static_cast<long long>(result.validation_walks));
   if (s.budget_walks > 0) r.Add("budget_walks", static_cast<long long>(s.budget_walks));
   if (s.budget_s > 0.0) r.Add("budget_s", s.budget_s);
+  r.Add("controller", s.problem.controller);
+  for (const auto& [key, value] : loop::PolicyKeys(loop::RecordPolicy(s.problem.policy.get()))) r.Add(key, value);
   r.Add("algorithm", optimize::AlgorithmName(config.algorithm));
   r.Add("seed", static_cast<long long>(config.seed));
-  std::string genome_json = "{";
-  for (size_t i = 0; i < s.problem.gene_names.size(); ++i)
-    genome_json +=
-        (i ? ", " : "") + common::JsonEscape(s.problem.gene_names[i]) + ": " + common::FormatDouble(result.genome[i]);
-  r.AddRaw("genome", genome_json + "}");
+  common::Summary genome;
+  for (size_t i = 0; i < s.problem.gene_names.size(); ++i) genome.Add(s.problem.gene_names[i], result.genome[i]);
+  r.Add("genome", genome);
   r.Add("threads", s.threads);
   r.Add("wall_time_s", result.wall_time_s);
   r.Add("search_wall_time_s", result.search_wall_time_s);

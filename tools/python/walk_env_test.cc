@@ -235,5 +235,42 @@ TEST(WalkEnv, PushResidualPushesOncePerEpisodeFromTheSeed) {
   EXPECT_THROW(WalkEnv{bad}, std::invalid_argument);
 }
 
+// The push task's duration is a whole number of ticks, else the episode would give more
+// impulse than info()["push"] reports (issue 33, item 2).
+TEST(WalkEnv, PushDurationIsAWholeNumberOfTicks) {
+  EnvSpec bad = ForwardSpec(Task::kPushResidual, 6.0);
+  bad.settings.push_duration_s = 0.03;
+  try {
+    WalkEnv env(bad);
+    FAIL() << "a 0.03 s push was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("push_duration_s: expected a whole number of 0.02 s control ticks"),
+              std::string::npos)
+        << e.what();
+  }
+  bad.settings.push_duration_s = 0.04;
+  EXPECT_NO_THROW(WalkEnv{bad});
+}
+
+// An episode that ends because the world died (QuickStep diverges on this model; the fall
+// detector is off, so the dead world does not read as fallen) ended in a fall, as its
+// termination says (issue 33, item 5).
+TEST(WalkEnv, ADeadWorldIsAFall) {
+  EnvSpec spec = ForwardSpec(Task::kWalkResidual, 10.0);
+  spec.world.physics.stepper = sim::Stepper::kQuickStep;
+  spec.world.fall.min_torso_height_m = 0.0;
+  spec.world.fall.min_torso_up_z = -1.0;
+  WalkEnv env(spec);
+  std::vector<float> obs(env.observation_size()), action(env.action_size(), 0.0f);
+  env.Reset(1, obs.data());
+  StepResult r;
+  while (!r.terminated && !r.truncated) r = env.Step(action.data(), obs.data());
+  ASSERT_TRUE(r.status == sim::StepStatus::kNonFinite || r.status == sim::StepStatus::kOdeError)
+      << sim::ToString(r.status);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(env.world().fallen());  // what info()["fell"] said before
+  EXPECT_TRUE(env.fell());
+}
+
 }  // namespace
 }  // namespace naowalk::envs
