@@ -147,10 +147,10 @@ TEST(WalkEnv, ResetWithTheSameSeedReplaysAPlayedEpisode) {
 
 TEST(WalkEnv, UnknownTaskNamesTheKnownOnes) {
   try {
-    ParseTask("run");
+    ParseTask("fly");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("walk-residual, push-residual or walk-direct, got \"run\""),
+    EXPECT_NE(std::string(e.what()).find("walk-residual, push-residual, walk-direct or run, got \"fly\""),
               std::string::npos);
   }
 }

@@ -317,6 +317,9 @@ def main():
                     help="primitive: genes set the step primitive (PRIMITIVE_GENES); harmonics: the clock's "
                          "harmonics per joint on the stand pose (GENES)")
     ap.add_argument("--resume", action="store_true")
+    ap.add_argument("--start-from", metavar="CHECKPOINT",
+                    help="start the search's mean at the best validated genes of another run's checkpoint.json "
+                         "(a restart with a new step size and population around a run that converged)")
     ap.add_argument("--evaluate", type=int, default=0, metavar="N",
                     help="only play OUT/policy.yaml on seeds 1001..1000+N and print the table")
     for row in naowalk.env.RUN_SETTINGS.values():
@@ -335,6 +338,15 @@ def main():
     layout = Layout(env.observation_names, env.action_names)
     checkpoint = os.path.join(args.out, "checkpoint.json")
     start_genes = initial_genes() if args.gait == "harmonics" else np.zeros(PRIMITIVE_GENE_COUNT)
+    if args.start_from:
+        try:
+            start_genes = np.array(json.load(open(args.start_from))["best"]["genes"], dtype=float)
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            sys.exit("train_run.py: --start-from: expected a train_run.py checkpoint.json with best genes, got %s (%s)"
+                     % (args.start_from, e))
+        if len(start_genes) != gene_count(args.gait):
+            sys.exit("train_run.py: --start-from: expected %d genes for --gait %s, got %d in %s"
+                     % (gene_count(args.gait), args.gait, len(start_genes), args.start_from))
     sigma = args.sigma if args.sigma is not None else (0.5 if args.gait == "primitive" else 0.1)
     es = Cmaes(start_genes, sigma, args.population, args.seed)
     best = {"validated_distance_m": -1e9, "generation": -1, "genes": None}
@@ -366,8 +378,10 @@ def main():
     player = Player(args)
     scratch = os.path.join(args.out, "candidates")
     os.makedirs(scratch, exist_ok=True)
-    header = ("train_run.py --gait %s --seed %d --population %d --episodes %d --seconds %g --noise %s; settings %s"
-              % (args.gait, args.seed, args.population, args.episodes, args.seconds, args.noise, settings))
+    header = ("train_run.py --gait %s --seed %d --population %d --episodes %d --seconds %g --noise %s%s; settings %s"
+              % (args.gait, args.seed, args.population, args.episodes, args.seconds, args.noise,
+                 " --start-from %s (its best genes: %s)" % (args.start_from, [float("%.6g" % g) for g in start_genes])
+                 if args.start_from else "", settings))
     with concurrent.futures.ThreadPoolExecutor(args.threads) as pool:
         while es.generation < args.generations:
             start = time.time()
