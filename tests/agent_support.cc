@@ -18,6 +18,7 @@
 
 #include "tools/agent/sexp.h"
 #include "tools/loop/simspark_recording.h"
+#include "tools/protocol/frame.h"
 
 namespace naowalk::agent::testing {
 namespace {
@@ -76,15 +77,14 @@ bool WriteAll(int fd, const char* data, size_t n) {
 }
 
 bool WriteMessage(int fd, const std::string& payload) {
-  const uint32_t length = htonl(static_cast<uint32_t>(payload.size()));
-  return WriteAll(fd, reinterpret_cast<const char*>(&length), 4) && WriteAll(fd, payload.data(), payload.size());
+  const std::string frame = protocol::EncodeFrame(payload);
+  return WriteAll(fd, frame.data(), frame.size());
 }
 
 bool ReadMessage(int fd, std::string& payload) {
-  unsigned char prefix[4];
-  if (!ReadAll(fd, reinterpret_cast<char*>(prefix), 4)) return false;
-  const uint32_t length =
-      (uint32_t{prefix[0]} << 24) | (uint32_t{prefix[1]} << 16) | (uint32_t{prefix[2]} << 8) | prefix[3];
+  unsigned char prefix[protocol::kFramePrefixBytes];
+  if (!ReadAll(fd, reinterpret_cast<char*>(prefix), sizeof(prefix))) return false;
+  const uint32_t length = protocol::DecodeFrameLength(prefix);
   if (length > (1u << 20)) return false;
   payload.resize(length);
   return ReadAll(fd, payload.data(), length);

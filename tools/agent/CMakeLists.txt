@@ -4,7 +4,6 @@ add_library(naowalk_agent
   messages.cc
   perception.cc
   server_link.cc
-  sexp.cc
 )
 target_include_directories(naowalk_agent PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(naowalk_agent PUBLIC naowalk_loop naowalk_sim PRIVATE naowalk_warnings)
+target_link_libraries(naowalk_agent PUBLIC naowalk_protocol naowalk_loop naowalk_sim PRIVATE naowalk_warnings)

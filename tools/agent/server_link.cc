@@ -13,6 +13,8 @@
 #include <cstring>
 #include <ctime>
 
+#include "tools/protocol/frame.h"
+
 namespace naowalk::agent {
 namespace {
 
@@ -164,20 +166,20 @@ LinkStatus ServerLink::Discard() {
 }
 
 LinkStatus ServerLink::Send(std::string_view payload) {
-  const uint32_t length = htonl(static_cast<uint32_t>(payload.size()));
+  unsigned char prefix[protocol::kFramePrefixBytes];
+  protocol::EncodeFrameLength(static_cast<uint32_t>(payload.size()), prefix);
   const long long deadline = NowMs() + timeout_ms_;
-  const LinkStatus status = WriteExactly(reinterpret_cast<const char*>(&length), sizeof(length), deadline);
+  const LinkStatus status = WriteExactly(reinterpret_cast<const char*>(prefix), sizeof(prefix), deadline);
   if (status != LinkStatus::kOk) return status;
   return WriteExactly(payload.data(), payload.size(), deadline);
 }
 
 LinkStatus ServerLink::Receive(std::string& payload) {
   const long long deadline = NowMs() + timeout_ms_;
-  unsigned char prefix[4];
+  unsigned char prefix[protocol::kFramePrefixBytes];
   LinkStatus status = ReadExactly(reinterpret_cast<char*>(prefix), sizeof(prefix), deadline, "length prefix");
   if (status != LinkStatus::kOk) return status;
-  const uint32_t length =
-      (uint32_t{prefix[0]} << 24) | (uint32_t{prefix[1]} << 16) | (uint32_t{prefix[2]} << 8) | prefix[3];
+  const uint32_t length = protocol::DecodeFrameLength(prefix);
   if (length == 0 || length > max_message_bytes_) {
     error_ = "expected a length prefix of 1.." + std::to_string(max_message_bytes_) + " bytes, got " +
              std::to_string(length);

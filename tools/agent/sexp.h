@@ -1,54 +1,14 @@
-// A strict reader of the S-expressions SimSpark sends: one message is a run of top-level lists
-// "(time (now 1.00))(GS ...)...", atoms are runs of printable bytes other than "(" and ")",
-// items are separated by whitespace. The tree is kept as a flat array of nodes that point into
-// the message text, so a parser that is reused from message to message stops allocating once
-// its arrays have grown to the size of a message.
+// The S-expression reader moved to the protocol library (tools/protocol/sexp.h); the agent's
+// code keeps its names.
 #pragma once
 
-#include <cstdint>
-#include <string>
-#include <string_view>
-#include <vector>
+#include "tools/protocol/sexp.h"
 
 namespace naowalk::agent {
 
-struct SexpNode {
-  bool is_list = false;
-  std::string_view atom;  // the atom's text; empty for a list
-  int first_child = -1;   // lists: index of the first item, -1 if empty
-  int next = -1;          // index of the next item of the same list (or top level), -1 if last
-  uint32_t offset = 0;    // byte offset of the atom or of the list's "(" in the message
-};
-
-class SexpParser {
- public:
-  // Lists nest at most `max_depth` deep (SimSpark's deepest is 4: See / P / part / pol).
-  explicit SexpParser(int max_depth = 16);
-
-  // Parses `text`, which must stay alive while the nodes are read. Returns false on malformed
-  // input (an unclosed or stray parenthesis, an atom at the top level, a control byte, lists
-  // nested too deep, an empty message); error() then says where and what was found.
-  bool Parse(std::string_view text);
-
-  const std::vector<SexpNode>& nodes() const { return nodes_; }
-  const SexpNode& node(int index) const { return nodes_[static_cast<size_t>(index)]; }
-  int first_top() const { return nodes_.empty() ? -1 : 0; }
-  const std::string& error() const { return error_; }
-
- private:
-  bool Fail(uint32_t offset, const std::string& expected, const std::string& found);
-  int max_depth_;
-  std::vector<SexpNode> nodes_;
-  std::vector<int> open_;       // the lists being read, innermost last
-  std::vector<int> last_item_;  // per open list: its last item so far, -1 if none
-  std::string error_;
-};
-
-// The first item of a list (its head atom) when that is an atom, else "".
-std::string_view ListName(const SexpParser& parser, const SexpNode& list);
-
-// Up to 40 bytes of `text` from `offset`, with non-printable bytes written as \xHH: the
-// "found ..." part of a message about malformed input.
-std::string Excerpt(std::string_view text, size_t offset, size_t max_bytes = 40);
+using protocol::Excerpt;
+using protocol::ListName;
+using protocol::SexpNode;
+using protocol::SexpParser;
 
 }  // namespace naowalk::agent

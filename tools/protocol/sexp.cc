@@ -1,8 +1,10 @@
-#include "tools/agent/sexp.h"
+#include "tools/protocol/sexp.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
-namespace naowalk::agent {
+namespace naowalk::protocol {
 namespace {
 
 bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -13,6 +15,7 @@ bool IsControl(char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7
 SexpParser::SexpParser(int max_depth) : max_depth_(max_depth) {}
 
 bool SexpParser::Fail(uint32_t offset, const std::string& expected, const std::string& found) {
+  error_offset_ = offset;
   error_ = "byte " + std::to_string(offset) + ": expected " + expected + ", found " + found;
   return false;
 }
@@ -22,6 +25,8 @@ bool SexpParser::Parse(std::string_view text) {
   open_.clear();
   last_item_.clear();
   error_.clear();
+  error_offset_ = 0;
+  stray_close_ = false;
   int last_top = -1;
   // Links node `index` after the last item of the innermost open list, or at the top level.
   auto link = [&](int index) {
@@ -57,7 +62,10 @@ bool SexpParser::Parse(std::string_view text) {
       last_item_.push_back(-1);
       ++i;
     } else if (c == ')') {
-      if (open_.empty()) return Fail(offset, "\"(\" or the end of the message", "a stray \")\"");
+      if (open_.empty()) {
+        stray_close_ = true;
+        return Fail(offset, "\"(\" or the end of the message", "a stray \")\"");
+      }
       open_.pop_back();
       last_item_.pop_back();
       ++i;
@@ -109,4 +117,41 @@ std::string Excerpt(std::string_view text, size_t offset, size_t max_bytes) {
   return out;
 }
 
-}  // namespace naowalk::agent
+SexpWriter& SexpWriter::Open(std::string_view name) {
+  // Top-level lists follow each other without a separator; inside a list, one space.
+  if (depth_ > 0) buffer_ += ' ';
+  buffer_ += '(';
+  buffer_ += name;
+  ++depth_;
+  return *this;
+}
+
+SexpWriter& SexpWriter::Close() {
+  buffer_ += ')';
+  if (depth_ > 0) --depth_;
+  return *this;
+}
+
+SexpWriter& SexpWriter::Atom(std::string_view text) {
+  buffer_ += ' ';
+  buffer_ += text;
+  return *this;
+}
+
+SexpWriter& SexpWriter::Integer(long value) {
+  char text[24];
+  const int n = std::snprintf(text, sizeof(text), " %ld", value);
+  buffer_.append(text, static_cast<size_t>(n));
+  return *this;
+}
+
+SexpWriter& SexpWriter::Fixed(double value, int decimals) {
+  char text[48];
+  // A value beyond %.Nf's 48 bytes is no perceptor's; it is written as the largest that fits.
+  const double v = std::clamp(value, -1e30, 1e30);
+  const int n = std::snprintf(text, sizeof(text), " %.*f", decimals, std::isnan(v) ? 0.0 : v);
+  buffer_.append(text, static_cast<size_t>(std::min(n, static_cast<int>(sizeof(text)) - 1)));
+  return *this;
+}
+
+}  // namespace naowalk::protocol

@@ -1,0 +1,154 @@
+#include "tools/protocol/perception_text.h"
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+namespace naowalk::protocol {
+namespace {
+
+bool ToNumber(std::string_view text, double* value) {
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), *value);
+  return r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(*value);
+}
+
+}  // namespace
+
+PerceptionWriter::PerceptionWriter(int robot_type) { joints_ = JointsOfType(robot_type, &joint_count_); }
+
+void PerceptionWriter::WriteFrp(int index, const PerceptionText& p) {
+  const FrpText& f = p.frp[static_cast<size_t>(index)];
+  if (!f.present) return;
+  out_.Open("FRP").Pair("n", kFrpNames[static_cast<size_t>(index)]);
+  out_.Triple2("c", f.c_m.x, f.c_m.y, f.c_m.z).Triple2("f", f.f_n.x, f.f_n.y, f.f_n.z).Close();
+}
+
+void PerceptionWriter::WriteHinge(int index, const PerceptionText& p) {
+  const std::string_view name = joints_[index].perceptor;
+  // The foot's FRP comes before the ankle roll's HJ, the toe's before the toe's HJ.
+  if (name == "rlj6") WriteFrp(1, p);
+  if (name == "llj6") WriteFrp(0, p);
+  if (name == "rlj7") WriteFrp(3, p);
+  if (name == "llj7") WriteFrp(2, p);
+  out_.Open("HJ").Pair("n", name).Pair2("ax", p.hinge_deg[static_cast<size_t>(index)]).Close();
+  if (name == "hj2" && p.see.present) {
+    out_.Open("See");
+    if (p.see.has_mypos) out_.Triple2("mypos", p.see.mypos_m.x, p.see.mypos_m.y, p.see.mypos_m.z);
+    if (p.see.has_myorien) out_.Pair2("myorien", p.see.myorien_deg);
+    out_.Close();
+  }
+}
+
+std::string_view PerceptionWriter::Write(const PerceptionText& p) {
+  out_.Clear();
+  out_.Open("time").Pair2("now", p.now_s).Close();
+  out_.Open("GS");
+  if (p.gs.identity) out_.Open("unum").Integer(p.gs.unum).Close().Pair("team", p.gs.team_left ? "left" : "right");
+  out_.Open("sl").Integer(p.gs.score_left).Close().Open("sr").Integer(p.gs.score_right).Close();
+  out_.Pair2("t", p.gs.game_time_s).Pair("pm", PlayModeName(p.gs.play_mode)).Close();
+  out_.Open("GYR").Pair("n", "torso").Triple2("rt", p.gyr_degps.x, p.gyr_degps.y, p.gyr_degps.z).Close();
+  out_.Open("ACC").Pair("n", "torso").Triple2("a", p.acc_mps2.x, p.acc_mps2.y, p.acc_mps2.z).Close();
+  for (int j = 0; j < joint_count_; ++j) WriteHinge(j, p);
+  return out_.text();
+}
+
+PerceptionTextParser::PerceptionTextParser(int robot_type) { joints_ = JointsOfType(robot_type, &joint_count_); }
+
+bool PerceptionTextParser::Fail(std::string_view what) {
+  error_ = std::string(what);
+  return false;
+}
+
+bool PerceptionTextParser::Parse(std::string_view message, PerceptionText* out) {
+  if (!sexp_.Parse(message)) return Fail(sexp_.error());
+  *out = PerceptionText{};
+  const SexpParser& s = sexp_;
+  // The atoms after a list's name: (NAME A B C).
+  auto numbers = [&](int list, double* v, int n) {
+    int item = s.node(list).first_child >= 0 ? s.node(s.node(list).first_child).next : -1;
+    for (int k = 0; k < n; ++k) {
+      if (item < 0 || s.node(item).is_list || !ToNumber(s.node(item).atom, &v[k])) return false;
+      item = s.node(item).next;
+    }
+    return item < 0;
+  };
+  auto vec = [&](int list, Vec3* v) {
+    double a[3];
+    if (!numbers(list, a, 3)) return false;
+    *v = {a[0], a[1], a[2]};
+    return true;
+  };
+  auto atom_of = [&](int list) {  // (KEY ATOM) -> ATOM
+    const int item = s.node(list).first_child >= 0 ? s.node(s.node(list).first_child).next : -1;
+    return item >= 0 && !s.node(item).is_list ? s.node(item).atom : std::string_view();
+  };
+  int hinges = 0;
+  for (int top = s.first_top(); top >= 0; top = s.node(top).next) {
+    const std::string_view name = ListName(s, s.node(top));
+    const int first = s.node(top).first_child >= 0 ? s.node(s.node(top).first_child).next : -1;
+    if (name == "time") {
+      if (first < 0 || !numbers(first, &out->now_s, 1)) return Fail("time: expected (time (now X))");
+    } else if (name == "GS") {
+      for (int item = first; item >= 0; item = s.node(item).next) {
+        const std::string_view key = ListName(s, s.node(item));
+        double v = 0;
+        if (key == "unum" && numbers(item, &v, 1)) {
+          out->gs.identity = true;
+          out->gs.unum = static_cast<int>(v);
+        } else if (key == "team") {
+          out->gs.team_left = atom_of(item) == "left";
+        } else if (key == "sl" && numbers(item, &v, 1)) {
+          out->gs.score_left = static_cast<int>(v);
+        } else if (key == "sr" && numbers(item, &v, 1)) {
+          out->gs.score_right = static_cast<int>(v);
+        } else if (key == "t" && numbers(item, &v, 1)) {
+          out->gs.game_time_s = v;
+        } else if (key == "pm") {
+          if (!ParsePlayMode(atom_of(item), &out->gs.play_mode)) return Fail("GS: unknown play mode");
+        } else {
+          return Fail("GS: unexpected part \"" + std::string(key) + "\"");
+        }
+      }
+    } else if (name == "GYR" || name == "ACC") {
+      const int values = first >= 0 ? s.node(first).next : -1;
+      if (values < 0 || !vec(values, name == "GYR" ? &out->gyr_degps : &out->acc_mps2))
+        return Fail(std::string(name) + ": expected (n torso) and three numbers");
+    } else if (name == "HJ") {
+      const std::string_view id = first >= 0 ? atom_of(first) : std::string_view();
+      const int values = first >= 0 ? s.node(first).next : -1;
+      int j = 0;
+      while (j < joint_count_ && joints_[j].perceptor != id) ++j;
+      if (j == joint_count_)
+        return Fail("HJ: expected a perceptor of this robot type, got \"" + std::string(id) + "\"");
+      if (values < 0 || !numbers(values, &out->hinge_deg[static_cast<size_t>(j)], 1))
+        return Fail("HJ " + std::string(id) + ": expected (ax X)");
+      ++hinges;
+    } else if (name == "FRP") {
+      const std::string_view id = first >= 0 ? atom_of(first) : std::string_view();
+      size_t f = 0;
+      while (f < kFrpNames.size() && kFrpNames[f] != id) ++f;
+      const int c = first >= 0 ? s.node(first).next : -1;
+      const int force = c >= 0 ? s.node(c).next : -1;
+      if (f == kFrpNames.size() || force < 0 || !vec(c, &out->frp[f].c_m) || !vec(force, &out->frp[f].f_n))
+        return Fail("FRP: expected (n lf|rf|lf1|rf1) (c X Y Z) (f X Y Z)");
+      out->frp[f].present = true;
+    } else if (name == "See") {
+      out->see.present = true;
+      for (int item = first; item >= 0; item = s.node(item).next) {
+        const std::string_view key = ListName(s, s.node(item));
+        if (key == "mypos") {
+          out->see.has_mypos = vec(item, &out->see.mypos_m);
+        } else if (key == "myorien") {
+          out->see.has_myorien = numbers(item, &out->see.myorien_deg, 1);
+        }
+      }
+    } else if (name != "hear") {
+      return Fail("unexpected element \"" + std::string(name) + "\"");
+    }
+  }
+  if (hinges != joint_count_)
+    return Fail("expected " + std::to_string(joint_count_) + " HJ, got " + std::to_string(hinges));
+  return true;
+}
+
+}  // namespace naowalk::protocol
