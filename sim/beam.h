@@ -17,6 +17,10 @@ struct BeamPose {
   std::vector<double> joint_angle_rad;  // per actuated joint; empty = all zero
   double torso_z_m = -1.0;
   double clearance_m = 0.0005;
+  // World::Beam: keep the hinge motors' velocities and the joint commands received and in
+  // flight, as a server's beam or trainer move does (it moves the bodies, not the motors);
+  // false (naowalk's own beam): every command is zero after the beam.
+  bool keep_joint_commands = false;
 };
 
 // Lowest point of the model's collision shapes along world z (m) when its root link frame is

@@ -85,6 +85,11 @@ class World {
 
   const SensorReadings& sensors() const { return sensor_state_.readings; }
   GroundTruth ground_truth() const;
+  // Exact state a server reports or keeps (naowalk serve): the frame of link `link` (model
+  // order) in the world, and the true hinge angles per actuated joint (model order, rad) into
+  // `angle_rad` (resized). Never for the controller.
+  Eigen::Isometry3d link_pose(int link) const;
+  void joint_angles(std::vector<double>* angle_rad) const;
   SceneSnapshot Snapshot() const;
   const RobotModel& model() const { return *model_; }
   const WorldConfig& config() const { return config_; }

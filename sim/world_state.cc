@@ -114,7 +114,7 @@ void World::Beam(const BeamPose& pose) {
     dBodySetTorque(body, 0, 0, 0);
     m.EnableBody(i);
   }
-  for (size_t i = 0; i < robot.actuated_joints.size(); ++i) {
+  for (size_t i = 0; i < robot.actuated_joints.size() && !pose.keep_joint_commands; ++i) {
     dJointSetHingeParam(m.joints[robot.actuated_joints[i]], dParamVel, 0.0);
     m.target_angle[i] = i < pose.joint_angle_rad.size() ? pose.joint_angle_rad[i] : 0.0;
     m.target_velocity[i] = 0.0;
@@ -150,6 +150,21 @@ GroundTruth World::ground_truth() const {
   g.p_WCom = weighted / robot.total_mass_kg;
   for (int side = 0; side < 2; ++side) g.T_WF[side] = link_pose(m.foot_link[side]);
   return g;
+}
+
+Eigen::Isometry3d World::link_pose(int link) const {
+  const Impl& m = *impl_;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = FromOde(dBodyGetRotation(m.bodies[link]));
+  T.translation() = Vec(dBodyGetPosition(m.bodies[link])) - T.linear() * model_->links[link].p_LC;
+  return T;
+}
+
+void World::joint_angles(std::vector<double>* angle_rad) const {
+  const Impl& m = *impl_;
+  angle_rad->resize(model_->actuated_joints.size());
+  for (size_t i = 0; i < model_->actuated_joints.size(); ++i)
+    (*angle_rad)[i] = dJointGetHingeAngle(m.joints[model_->actuated_joints[i]]);
 }
 
 SceneSnapshot World::Snapshot() const {

@@ -33,6 +33,7 @@ add_executable(naowalk
   cli/cmd_optimize.cc
   cli/cmd_tune.cc
   cli/cmd_agent.cc
+  cli/cmd_serve.cc
   cli/command_support.cc
   cli/walk_outputs.cc
 )
@@ -43,7 +44,7 @@ foreach(dir models configs docs tools)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/share/naowalk/${dir} SYMBOLIC)
 endforeach()
 target_compile_definitions(naowalk PRIVATE NAOWALK_VERSION="${PROJECT_VERSION}")
-target_link_libraries(naowalk PRIVATE naowalk_agent naowalk_loop naowalk_sim naowalk_config naowalk_common naowalk_warnings)
+target_link_libraries(naowalk PRIVATE naowalk_server naowalk_agent naowalk_loop naowalk_sim naowalk_config naowalk_common naowalk_warnings)
 # naowalk_optimize is defined later (tools/optimize); with NAOWALK_WITH_MPI and MPI found it
 # carries NAOWALK_HAVE_MPI=1 and MPI::MPI_CXX as PUBLIC usage requirements, so naowalk gets
 # both from this link.

@@ -29,6 +29,7 @@ CommandLine OptimizeCommandLine();
 CommandLine TuneCommandLine();
 CommandLine RenderCommandLine();
 CommandLine AgentCommandLine();
+CommandLine ServeCommandLine();
 
 int RunModel(const CommandLine& args);
 int RunStand(const CommandLine& args);
@@ -40,6 +41,7 @@ int RunOptimize(const CommandLine& args, int argc, char** argv);
 int RunTune(const CommandLine& args, int argc, char** argv);
 int RunRender(const CommandLine& args);
 int RunAgent(const CommandLine& args);
+int RunServe(const CommandLine& args);
 
 // models/nao_type<N>.urdf inside the data directory naowalk was built from or installed to.
 std::string DefaultModelPath(int robot_type);

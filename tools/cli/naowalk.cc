@@ -29,6 +29,7 @@ const Command kCommands[] = {
     {naowalk::cli::TuneCommandLine, naowalk::cli::RunTune},
     {naowalk::cli::RenderCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunRender(a); }},
     {naowalk::cli::AgentCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunAgent(a); }},
+    {naowalk::cli::ServeCommandLine, [](const CommandLine& a, int, char**) { return naowalk::cli::RunServe(a); }},
 };
 
 // The data directory, or where it should be, for the usage text (which prints without one).
