@@ -57,3 +57,6 @@ if(NAOWALK_BUILD_TESTS)
            $<TARGET_FILE:agent_replay_server> ${CMAKE_CURRENT_BINARY_DIR}/agent_cli)
   set_tests_properties(agent_cli PROPERTIES TIMEOUT 600)
 endif()
+
+# naowalk serve (tools/server/): naowalk agent against it, byte-for-byte determinism, bad input.
+naowalk_add_test(serve_test SOURCES serve_test.cc LIBS naowalk_server naowalk_agent naowalk_loop)

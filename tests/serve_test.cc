@@ -1,0 +1,427 @@
+// naowalk serve (tools/server/) on localhost, without a real server: naowalk's own agent walks the
+// GA forward walk against it and is compared with the same walk in process; the same messages
+// give the same perceptions byte for byte; and every kind of bad network input leaves one log
+// line, is ignored or closes the connection as rcssserver3d does, and the next agent is served.
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <arpa/inet.h>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "tools/agent/agent_run.h"
+#include "tools/loop/closed_loop.h"
+#include "tools/loop/paper_controller.h"
+#include "tools/loop/scenario.h"
+#include "tools/loop/simspark_recording.h"
+#include "tools/loop/walk_params_file.h"
+#include "tools/protocol/frame.h"
+#include "tools/server/server.h"
+
+namespace naowalk::server {
+namespace {
+
+const std::string kRoot = NAOWALK_SOURCE_DIR;
+
+// A server on free localhost ports, run on its own thread; its log lines kept.
+class Running {
+ public:
+  explicit Running(PerceptionSettings settings, double agent_timeout_s = 20.0) {
+    ServeOptions o;
+    o.port = 0;
+    o.monitor_port = 0;
+    o.models_dir = kRoot + "/models";
+    o.perception = settings;
+    o.agent_timeout_s = agent_timeout_s;
+    o.log = [this](const std::string& line) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      log_.push_back(line);
+    };
+    server_ = std::make_unique<Server>(o);
+    thread_ = std::thread([this] { served_ = server_->Run(); });
+  }
+  ~Running() {
+    server_->Stop();
+    thread_.join();
+  }
+  int port() const { return server_->port(); }
+  int monitor_port() const { return server_->monitor_port(); }
+  Server& server() { return *server_; }
+  std::vector<std::string> log() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return log_;
+  }
+  // The log lines that contain `text`.
+  size_t Count(const std::string& text) {
+    size_t n = 0;
+    for (const std::string& l : log()) n += l.find(text) != std::string::npos;
+    return n;
+  }
+  int Join() {
+    thread_.join();
+    thread_ = std::thread([] {});
+    return served_;
+  }
+
+ private:
+  std::unique_ptr<Server> server_;
+  std::thread thread_;
+  std::mutex mutex_;
+  std::vector<std::string> log_;
+  int served_ = 0;
+};
+
+// A raw client of either port: frames out, frames in with a timeout.
+class RawClient {
+ public:
+  explicit RawClient(int port) {
+    fd_ = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(static_cast<uint16_t>(port));
+    EXPECT_EQ(connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a)), 0);
+    const int one = 1;
+    setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
+  }
+  ~RawClient() { Close(); }
+  void Close() {
+    if (fd_ >= 0) close(fd_);
+    fd_ = -1;
+  }
+  void SendRaw(const std::string& bytes) {
+    ASSERT_EQ(send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL), static_cast<ssize_t>(bytes.size()));
+  }
+  void Send(const std::string& payload) { SendRaw(protocol::EncodeFrame(payload)); }
+  // The next frame, or "" after timeout_ms; `closed` when the server closed the connection.
+  std::string Receive(int timeout_ms = 5000, bool* closed = nullptr) {
+    std::string_view payload;
+    for (;;) {
+      if (frames_.Next(&payload) == protocol::FrameDecoder::Result::kFrame) return std::string(payload);
+      pollfd p{fd_, POLLIN, 0};
+      if (poll(&p, 1, timeout_ms) <= 0) return "";
+      char chunk[65536];
+      const ssize_t n = recv(fd_, chunk, sizeof(chunk), 0);
+      if (n <= 0) {
+        if (closed) *closed = true;
+        return "";
+      }
+      frames_.Feed(chunk, static_cast<size_t>(n));
+    }
+  }
+
+ private:
+  int fd_ = -1;
+  protocol::FrameDecoder frames_{1 << 20};
+};
+
+constexpr const char* kScene0 = "(scene rsg/agent/nao/nao_hetero.rsg 0)";
+constexpr const char* kZeros =
+    "(he1 0)(he2 0)(lae1 0)(lae2 0)(lae3 0)(lae4 0)(rae1 0)(rae2 0)(rae3 0)(rae4 0)(lle1 0)(lle2 0)(lle3 0)"
+    "(lle4 0)(lle5 0)(lle6 0)(rle1 0)(rle2 0)(rle3 0)(rle4 0)(rle5 0)(rle6 0)(syn)";
+
+// scene, init, beam: three perceptions, the agent then in play.
+void Handshake(RawClient& c, std::vector<std::string>* got = nullptr) {
+  c.Send(kScene0);
+  std::string m = c.Receive();
+  ASSERT_EQ(m.rfind("(time (now 0.00))(GS (sl 0) (sr 0) (t 0.00) (pm BeforeKickOff))(GYR (n torso)", 0), 0u) << m;
+  if (got) got->push_back(m);
+  c.Send("(init (unum 1)(teamname naowalk))(syn)");
+  m = c.Receive();
+  ASSERT_NE(m.find("(HJ (n llj6)"), std::string::npos) << m;
+  if (got) got->push_back(m);
+  c.Send("(beam -10 0 0)(syn)");
+  m = c.Receive();
+  ASSERT_NE(m.find("(GS (unum 1) (team left) (sl 0)"), std::string::npos) << "the perception after init's cycle: " << m;
+  if (got) got->push_back(m);
+}
+
+// --- naowalk agent against naowalk serve, and the same walk in process ----------------------
+
+struct Walk {
+  double distance_x_m = 0.0;
+  bool fell = false;
+  uint64_t hash = 0;
+  std::vector<double> first_angles;  // the walk's first perception, model order
+};
+
+struct WalkSetup {
+  std::shared_ptr<const sim::RobotModel> model =
+      std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(kRoot + "/models/nao_type0.urdf"));
+  walk::WalkParams params = loop::LoadWalkParams(kRoot + "/configs/walk_forward_ga.yaml");
+  loop::Scenario scenario =
+      loop::ResolveParamsSteps(loop::LoadScenario(kRoot + "/configs/scenarios/forward.yaml"), params);
+};
+
+// The world with joint-angle noise of `noise_rad` (0: none), seeded: slightly perturbed runs.
+sim::WorldConfig NoisyWorld(double noise_rad) {
+  sim::WorldConfig c;
+  c.sensors.noise.joint_angle_rad = noise_rad;
+  return c;
+}
+
+Walk InProcess(const WalkSetup& setup, double noise_rad, uint64_t seed) {
+  loop::PaperWalkController controller(*setup.model, setup.params);
+  loop::ClosedLoop closed_loop(setup.model, NoisyWorld(noise_rad));
+  loop::RunOptions options;
+  options.seed = seed;
+  Walk w;
+  options.on_tick = [&](const loop::TickView& v) {
+    if (w.first_angles.empty()) w.first_angles = v.sensors.joint_angle_rad;
+  };
+  const loop::RunSummary s = closed_loop.Run(setup.scenario, controller, options);
+  w.distance_x_m = s.distance_x_m;
+  w.fell = s.fell;
+  w.hash = s.trajectory_hash;
+  return w;
+}
+
+// naowalk agent (the trainer places the robot) against naowalk serve with the reference
+// settings (mypos/myorien every cycle): the summary from the server's pose.
+Walk Served(const WalkSetup& setup, double noise_rad, uint64_t seed, agent::AgentResult* result = nullptr) {
+  ServeOptions o;
+  o.port = o.monitor_port = 0;
+  o.models_dir = kRoot + "/models";
+  o.perception = ReferenceSettings();
+  o.world = NoisyWorld(noise_rad);
+  o.seed = seed;
+  o.log = [](const std::string&) {};
+  Server server(o);
+  std::thread thread([&] { server.Run(); });
+  loop::PaperWalkController controller(*setup.model, setup.params);
+  const std::string map = kRoot + "/models/nao_joint_map.csv";
+  agent::AgentOptions options;
+  options.port = server.port();
+  options.monitor_port = server.monitor_port();
+  Walk w;
+  options.on_tick = [&](const loop::TickView& v) {
+    if (w.first_angles.empty()) w.first_angles = v.sensors.joint_angle_rad;
+  };
+  const agent::AgentResult r = agent::RunAgent(
+      *setup.model, agent::MapJoints(*setup.model, loop::LoadJointMap(map), map), setup.scenario, controller, options);
+  server.Stop();
+  thread.join();
+  EXPECT_EQ(r.status, agent::AgentStatus::kOk) << r.error;
+  EXPECT_TRUE(r.ground_truth_from_server);
+  EXPECT_EQ(r.walk_ticks, 500);
+  w.distance_x_m = r.summary.distance_x_m;
+  w.fell = r.summary.fell;
+  w.hash = r.summary.trajectory_hash;
+  if (result) *result = r;
+  return w;
+}
+
+// The walk through the server and the walk in process part at the placing (docs/agent.md,
+// "naowalk serve"): the protocol cannot set joint angles, so the walk starts with the joints
+// where the agent's settle left them (on SimSpark's 0.01 degree grid of the initial pose), one
+// physics step after the trainer's move, as on the real server; an FRP centre's 2 decimals give
+// the CoP to 1e-17 m only. The trajectories are then equal to the 0.01 degree of the first
+// perception, not bit for bit, and the walk amplifies that: 0.1 mm of beam noise moves the GA
+// forward walk's distance by 0.1 m (sd). So distance is compared as the mean of an ensemble of
+// slightly perturbed runs (joint-angle noise of 1e-5 rad flips a 0.01 degree rounding now and
+// then), each run from its own seed, at both ends.
+constexpr int kEnsemble = 8;
+constexpr double kNoiseRad = 1e-5;
+constexpr double kFirstAngleToleranceRad = 0.0001 * M_PI / 180 + 0.01 * M_PI / 180;  // one grid step
+constexpr double kPoseResolutionM = 0.01;  // the server's mypos has 2 decimals (m)
+
+TEST(Serve, NaowalkAgentWalksTheGaForwardWalkAsInProcess) {
+  const WalkSetup setup;
+  agent::AgentResult first;
+  const Walk served = Served(setup, 0.0, 0, &first);
+  const Walk in_process = InProcess(setup, 0.0, 1);
+  EXPECT_FALSE(served.fell);
+  EXPECT_FALSE(in_process.fell);
+  ASSERT_EQ(served.first_angles.size(), in_process.first_angles.size());
+  double worst = 0.0;
+  for (size_t i = 0; i < served.first_angles.size(); ++i)
+    worst = std::max(worst, std::abs(served.first_angles[i] - in_process.first_angles[i]));
+  std::printf(
+      "naowalk serve: noise-free: distance_x %.4f m (agent, from the server's mypos) vs %.4f m in process; "
+      "the walk's first perception's joint angles differ by up to %.4f deg; hashes %016llx (agent) and "
+      "%016llx (in process)\n",
+      served.distance_x_m, in_process.distance_x_m, worst * 180 / M_PI, static_cast<unsigned long long>(served.hash),
+      static_cast<unsigned long long>(in_process.hash));
+  EXPECT_LE(worst, kFirstAngleToleranceRad);
+
+  double sum[2] = {0, 0}, sum2[2] = {0, 0};
+  for (int k = 0; k < kEnsemble; ++k) {
+    const Walk w[2] = {Served(setup, kNoiseRad, 100 + k), InProcess(setup, kNoiseRad, 100 + k)};
+    for (int e = 0; e < 2; ++e) {
+      EXPECT_FALSE(w[e].fell) << (e ? "in process" : "served") << ", seed " << 100 + k;
+      sum[e] += w[e].distance_x_m;
+      sum2[e] += w[e].distance_x_m * w[e].distance_x_m;
+    }
+  }
+  double mean[2], sd[2];
+  for (int e = 0; e < 2; ++e) {
+    mean[e] = sum[e] / kEnsemble;
+    sd[e] = std::sqrt(std::max(0.0, sum2[e] / kEnsemble - mean[e] * mean[e]) * kEnsemble / (kEnsemble - 1));
+  }
+  std::printf("naowalk serve: %d perturbed runs each: distance_x %.3f +- %.3f m served, %.3f +- %.3f m in process\n",
+              kEnsemble, mean[0], sd[0], mean[1], sd[1]);
+  // Three standard errors of the difference of the means, plus the pose's resolution.
+  const double tolerance = 3.0 * std::sqrt((sd[0] * sd[0] + sd[1] * sd[1]) / kEnsemble) + kPoseResolutionM;
+  EXPECT_NEAR(mean[0], mean[1], tolerance);
+}
+
+// The agent's hash covers every walk perception's bytes but the clock: two fresh servers, the
+// same agent, the same walk to the last bit.
+TEST(Serve, NaowalkAgentRepeatsItsWalkOnAFreshServer) {
+  const WalkSetup setup;
+  const Walk a = Served(setup, 0.0, 0), b = Served(setup, 0.0, 0);
+  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_EQ(a.distance_x_m, b.distance_x_m);
+}
+
+TEST(Serve, TheSameAgentMessagesGiveTheSamePerceptionsByteForByte) {
+  std::vector<std::string> runs[2];
+  for (auto& got : runs) {
+    Running server(StockSettings());
+    RawClient c(server.port());
+    Handshake(c, &got);
+    for (int k = 0; k < 60; ++k) {
+      c.Send(k % 7 == 0 ? "(lle4 -1.5)(rle4 -1.5)(he1 0.3)(syn)" : kZeros);
+      got.push_back(c.Receive());
+      ASSERT_FALSE(got.back().empty()) << "cycle " << k;
+    }
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  for (size_t i = 0; i < runs[0].size(); ++i) ASSERT_EQ(runs[0][i], runs[1][i]) << "perception " << i;
+  // Stock vision: a See every third perception (S 0, 3, 6, ...), beam noise on.
+  EXPECT_NE(runs[0][0].find("(See)"), std::string::npos);
+  EXPECT_EQ(runs[0][1].find("(See"), std::string::npos);
+  EXPECT_NE(runs[0][3].find("(See)"), std::string::npos);
+  // The effector acts one cycle later: he1 sent after S 2 moves hj1 first in S 4.
+  EXPECT_NE(runs[0][3].find("(HJ (n hj1) (ax 0.00))"), std::string::npos) << runs[0][3];
+  EXPECT_EQ(runs[0][4].find("(HJ (n hj1) (ax 0.00))"), std::string::npos) << runs[0][4];
+}
+
+// --- bad input ----------------------------------------------------------------------------
+
+TEST(Serve, UnknownSceneClosesWithOneLineAndTheNextAgentIsServed) {
+  Running server(StockSettings());
+  {
+    RawClient c(server.port());
+    c.Send("(scene rsg/agent/soccerbot058/soccerbot.rsg)");
+    bool closed = false;
+    EXPECT_EQ(c.Receive(3000, &closed), "");
+    EXPECT_TRUE(closed);
+  }
+  EXPECT_EQ(server.Count("expected the scene rsg/agent/nao/nao_hetero.rsg 0..4"), 1u);
+  RawClient next(server.port());
+  Handshake(next);
+}
+
+TEST(Serve, UnknownEffectorsAndOtherTypesJointsAreIgnoredTheRestActs) {
+  Running server(StockSettings());
+  RawClient c(server.port());
+  Handshake(c);
+  c.Send("(nosuchjoint 1.0)(lle7 1)(he1 abc)(he2 1)(say hi)(syn)");
+  EXPECT_FALSE(c.Receive().empty());
+  EXPECT_EQ(server.Count("unknown effector \"(nosuchjoint"), 1u);
+  EXPECT_EQ(server.Count("the toes lle7, rle7 are type 4's"), 1u);
+  EXPECT_EQ(server.Count("he1: expected one finite number"), 1u);
+  c.Send(kZeros);
+  const std::string m = c.Receive();
+  EXPECT_EQ(m.find("(HJ (n hj2) (ax 0.00))"), std::string::npos) << "he2 acted: " << m;
+}
+
+TEST(Serve, MalformedMessagesAreTreatedAsTheRealServerDoes) {
+  Running server(StockSettings());
+  RawClient c(server.port());
+  Handshake(c);
+  for (int k = 0; k < 3; ++k) {  // past the first 5 cycles, where any message runs one
+    c.Send(kZeros);
+    c.Receive();
+  }
+  c.Send("(he1 0.50000(syn)");  // unclosed: dropped whole, its (syn) too: no cycle
+  EXPECT_EQ(c.Receive(300), "");
+  EXPECT_EQ(server.Count("ignored whole"), 1u);
+  c.Send("(he1 0.50000))(syn)");  // a stray ")": he1 acts, the (syn) after it does not
+  EXPECT_EQ(c.Receive(300), "");
+  c.Send("(syn)");
+  EXPECT_FALSE(c.Receive().empty());
+  EXPECT_EQ(server.Count("acting on the"), 1u);
+}
+
+TEST(Serve, OversizedAndTruncatedFramesCloseTheConnectionOnly) {
+  Running server(StockSettings());
+  {
+    RawClient c(server.port());
+    Handshake(c);
+    c.SendRaw(std::string("\x80\x00\x00\x00", 4));
+    bool closed = false;
+    c.Receive(3000, &closed);
+    EXPECT_TRUE(closed);
+  }
+  EXPECT_EQ(server.Count("expected a length prefix of 1..65536 bytes, got 2147483648"), 1u);
+  {
+    RawClient c(server.port());
+    Handshake(c);
+    c.SendRaw(protocol::EncodeFrame(kZeros).substr(0, 20));
+    c.Close();
+  }
+  for (int k = 0; k < 100 && server.Count("inside a message") == 0; ++k) usleep(20000);
+  EXPECT_EQ(server.Count("closed the connection inside a message (20 bytes of an unfinished frame)"), 1u);
+  RawClient next(server.port());
+  Handshake(next);
+}
+
+TEST(Serve, ASecondAgentGetsOneLineAndIsClosed) {
+  Running server(StockSettings());
+  RawClient first(server.port());
+  Handshake(first);
+  RawClient second(server.port());
+  const std::string line = second.Receive();
+  EXPECT_NE(line.find("one agent per process"), std::string::npos) << line;
+  bool closed = false;
+  second.Receive(3000, &closed);
+  EXPECT_TRUE(closed);
+  first.Send(kZeros);
+  EXPECT_FALSE(first.Receive().empty()) << "the first agent plays on";
+}
+
+TEST(Serve, ASilentAgentIsDisconnectedAndTheNextServed) {
+  Running server(StockSettings(), /*agent_timeout_s=*/0.3);
+  RawClient c(server.port());
+  Handshake(c);
+  bool closed = false;
+  c.Receive(3000, &closed);
+  EXPECT_TRUE(closed);
+  EXPECT_EQ(server.Count("agent: silent for 0.3 s"), 1u);
+  RawClient next(server.port());
+  Handshake(next);
+}
+
+TEST(Serve, TrainerMovesTheRobotAndKillsimEndsTheServer) {
+  Running server(ReferenceSettings());
+  RawClient c(server.port());
+  Handshake(c);
+  RawClient trainer(server.monitor_port());
+  trainer.Send("(playMode PlayOn)(ball (pos 14 9 0.042) (vel 0 0 0))(agent (unum 1) (team Left) (move -3 2 0.5 -90))");
+  usleep(50000);
+  c.Send(kZeros);
+  const std::string before = c.Receive();  // built before the move
+  c.Send(kZeros);
+  const std::string after = c.Receive();  // the move, then one step
+  EXPECT_NE(before.find("(pm BeforeKickOff)"), std::string::npos) << before;
+  EXPECT_NE(after.find("(pm PlayOn)"), std::string::npos) << after;
+  EXPECT_NE(after.find("(mypos -3."), std::string::npos) << after;
+  EXPECT_EQ(before.find("(mypos -3."), std::string::npos) << before;
+  EXPECT_NE(trainer.Receive(), "") << "the per-cycle monitor state";
+  trainer.Send("(dropBall)");
+  trainer.Send("(killsim)");
+  c.Send(kZeros);
+  c.Receive();
+  EXPECT_EQ(server.Join(), 1);
+  EXPECT_EQ(server.Count("unknown trainer command \"(dropBall)\""), 1u);
+}
+
+}  // namespace
+}  // namespace naowalk::server
