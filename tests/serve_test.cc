@@ -21,6 +21,7 @@
 #include "tools/loop/simspark_recording.h"
 #include "tools/loop/walk_params_file.h"
 #include "tools/protocol/frame.h"
+#include "tools/protocol/perception_text.h"
 #include "tools/server/server.h"
 
 namespace naowalk::server {
@@ -294,12 +295,75 @@ TEST(Serve, TheSameAgentMessagesGiveTheSamePerceptionsByteForByte) {
   ASSERT_EQ(runs[0].size(), runs[1].size());
   for (size_t i = 0; i < runs[0].size(); ++i) ASSERT_EQ(runs[0][i], runs[1][i]) << "perception " << i;
   // Stock vision: a See every third perception (S 0, 3, 6, ...), beam noise on.
-  EXPECT_NE(runs[0][0].find("(See)"), std::string::npos);
+  EXPECT_NE(runs[0][0].find("(See "), std::string::npos);
   EXPECT_EQ(runs[0][1].find("(See"), std::string::npos);
-  EXPECT_NE(runs[0][3].find("(See)"), std::string::npos);
+  EXPECT_NE(runs[0][3].find("(See (G2R (pol "), std::string::npos) << runs[0][3];
+  EXPECT_EQ(runs[0][3].find("(mypos"), std::string::npos) << "stock: no pose";
   // The effector acts one cycle later: he1 sent after S 2 moves hj1 first in S 4.
   EXPECT_NE(runs[0][3].find("(HJ (n hj1) (ax 0.00))"), std::string::npos) << runs[0][3];
   EXPECT_EQ(runs[0][4].find("(HJ (n hj1) (ax 0.00))"), std::string::npos) << runs[0][4];
+}
+
+// The real server's head See after (beam -10 0 0) (transcript_type0_gt.txt S 20, vision noise
+// on) and naowalk serve's after the same beam: every flag, goal post and line that one sees, the
+// other sees, in the same order, within the recorded noise and the two robots' stance.
+TEST(Serve, TheHeadCameraSeesTheFieldAsTheRealServerRecorded) {
+  const std::string recorded =
+      "(See (G2R (pol 25.03 -2.09 0.50)) (G1R (pol 25.02 2.39 0.58)) (F1R (pol 26.91 21.77 -1.17)) (F2R (pol 26.97 "
+      "-22.04 -1.20)) (mypos -10.00 0.00 0.54) (L (pol 14.15 -45.17 -2.41) (pol 14.16 44.84 -1.87)) (L (pol 26.91 "
+      "-21.83 -1.10) (pol 26.93 21.77 -1.03)) (L (pol 26.95 21.69 -1.02) (pol 11.57 59.80 -2.67)) (L (pol 26.93 -21.87 "
+      "-1.19) (pol 11.56 -60.14 -2.74)) (L (pol 23.42 7.36 -1.04) (pol 23.39 -7.60 -1.38)) (L (pol 23.40 7.64 -1.44) "
+      "(pol 25.18 7.01 -1.18)) (L (pol 23.40 -7.21 -1.58) (pol 25.22 -6.76 -1.31)) (L (pol 12.02 -0.08 -2.52) (pol "
+      "11.68 5.72 -2.71)) (L (pol 11.67 5.94 -2.60) (pol 10.81 10.22 -2.75)) (L (pol 10.80 10.17 -2.74) (pol 9.59 "
+      "11.35 -3.28)) (L (pol 9.57 11.41 -3.41) (pol 8.48 7.84 -3.23)) (L (pol 8.46 8.02 -3.51) (pol 8.00 0.08 -3.84)) "
+      "(L (pol 8.02 0.07 -3.72) (pol 8.48 -8.06 -3.71)) (L (pol 8.49 -8.00 -3.84) (pol 9.57 -11.47 -3.28)) (L (pol "
+      "9.58 "
+      "-11.55 -3.30) (pol 10.81 -10.32 -2.85)) (L (pol 10.79 -10.05 -2.66) (pol 11.68 -5.78 -2.68)) (L (pol 11.72 "
+      "-5.86 "
+      "-2.50) (pol 12.02 0.10 -2.51)))";
+  PerceptionSettings settings = ReferenceSettings();
+  settings.sense_myorien = false;  // the recorded head camera sent mypos alone
+  Running server(settings);
+  RawClient c(server.port());
+  Handshake(c);
+  std::string m;
+  for (int k = 0; k < 17; ++k) {
+    c.Send("(syn)");
+    m = c.Receive();
+  }
+  const size_t begin = m.find("(See "), end = m.find(")(HJ (n raj1)");
+  ASSERT_NE(begin, std::string::npos) << m;
+  const std::string mine = m.substr(begin, end + 1 - begin);
+  // Both as a perception with only hj1/hj2, to read them with the protocol's parser.
+  auto read = [](const std::string& see) {
+    protocol::PerceptionText p;
+    protocol::PerceptionTextParser parser(0);
+    std::string text = "(time (now 0.00))(GYR (n torso) (rt 0 0 0))(ACC (n torso) (a 0 0 0))" + see;
+    int n = 0;
+    const protocol::JointName* joints = protocol::JointsOfType(0, &n);
+    for (int j = 0; j < n; ++j) text += "(HJ (n " + std::string(joints[j].perceptor) + ") (ax 0))";
+    EXPECT_TRUE(parser.Parse(text, &p)) << parser.error();
+    return p.see;
+  };
+  const protocol::SeeText a = read(recorded), b = read(mine);
+  ASSERT_EQ(a.object_count, b.object_count) << mine;
+  ASSERT_EQ(a.line_count, b.line_count) << mine;
+  // Vision noise (0.15 deg sd and 0.1 % of the distance), the real robot's settling and a beam
+  // 0.4 m high there against 0.5 mm here: the head's tilt differs by up to half a degree.
+  constexpr double kAngleDeg = 0.5, kDistanceM = 0.1;
+  auto near = [&](const protocol::Polar& p, const protocol::Polar& q, const std::string& what) {
+    EXPECT_NEAR(p.distance_m, q.distance_m, kDistanceM) << what;
+    EXPECT_NEAR(p.horizontal_deg, q.horizontal_deg, kAngleDeg) << what;
+    EXPECT_NEAR(p.vertical_deg, q.vertical_deg, kAngleDeg) << what;
+  };
+  for (int i = 0; i < a.object_count; ++i) {
+    EXPECT_EQ(a.objects[i].name, b.objects[i].name);
+    near(a.objects[i].pol, b.objects[i].pol, std::string(a.objects[i].name));
+  }
+  for (int i = 0; i < a.line_count; ++i) {
+    near(a.lines[i].a, b.lines[i].a, "line " + std::to_string(i) + " a");
+    near(a.lines[i].b, b.lines[i].b, "line " + std::to_string(i) + " b");
+  }
 }
 
 // --- bad input ----------------------------------------------------------------------------

@@ -32,9 +32,22 @@ void PerceptionWriter::WriteHinge(int index, const PerceptionText& p) {
   if (name == "llj7") WriteFrp(2, p);
   out_.Open("HJ").Pair("n", name).Pair2("ax", p.hinge_deg[static_cast<size_t>(index)]).Close();
   if (name == "hj2" && p.see.present) {
+    const SeeText& see = p.see;
+    auto pol = [this](const Polar& q) { out_.Triple2("pol", q.distance_m, q.horizontal_deg, q.vertical_deg); };
     out_.Open("See");
-    if (p.see.has_mypos) out_.Triple2("mypos", p.see.mypos_m.x, p.see.mypos_m.y, p.see.mypos_m.z);
-    if (p.see.has_myorien) out_.Pair2("myorien", p.see.myorien_deg);
+    for (int i = 0; i < see.object_count && i < SeeText::kMaxObjects; ++i) {
+      out_.Open(see.objects[static_cast<size_t>(i)].name);
+      pol(see.objects[static_cast<size_t>(i)].pol);
+      out_.Close();
+    }
+    if (see.has_mypos) out_.Triple2("mypos", see.mypos_m.x, see.mypos_m.y, see.mypos_m.z);
+    if (see.has_myorien) out_.Pair2("myorien", see.myorien_deg);
+    for (int i = 0; i < see.line_count && i < SeeText::kMaxLines; ++i) {
+      out_.Open("L");
+      pol(see.lines[static_cast<size_t>(i)].a);
+      pol(see.lines[static_cast<size_t>(i)].b);
+      out_.Close();
+    }
     out_.Close();
   }
 }
@@ -134,12 +147,33 @@ bool PerceptionTextParser::Parse(std::string_view message, PerceptionText* out) 
       out->frp[f].present = true;
     } else if (name == "See") {
       out->see.present = true;
+      SeeText& see = out->see;
+      // (pol D H V) -> Polar
+      auto polar = [&](int list, Polar* q) {
+        double v[3];
+        if (list < 0 || ListName(s, s.node(list)) != "pol" || !numbers(list, v, 3)) return false;
+        *q = {v[0], v[1], v[2]};
+        return true;
+      };
       for (int item = first; item >= 0; item = s.node(item).next) {
         const std::string_view key = ListName(s, s.node(item));
+        const int value = s.node(item).first_child >= 0 ? s.node(s.node(item).first_child).next : -1;
         if (key == "mypos") {
-          out->see.has_mypos = vec(item, &out->see.mypos_m);
+          see.has_mypos = vec(item, &see.mypos_m);
         } else if (key == "myorien") {
-          out->see.has_myorien = numbers(item, &out->see.myorien_deg, 1);
+          see.has_myorien = numbers(item, &see.myorien_deg, 1);
+        } else if (key == "L") {
+          SeenLine l;
+          if (see.line_count == SeeText::kMaxLines || !polar(value, &l.a) ||
+              !polar(value >= 0 ? s.node(value).next : -1, &l.b))
+            return Fail("See: expected at most 32 lines (L (pol D H V) (pol D H V))");
+          see.lines[static_cast<size_t>(see.line_count++)] = l;
+        } else if (key != "P") {
+          SeenObject o;
+          o.name = key;
+          if (see.object_count == SeeText::kMaxObjects || !polar(value, &o.pol))
+            return Fail("See: expected at most 12 objects (NAME (pol D H V)), got " + std::string(key));
+          see.objects[static_cast<size_t>(see.object_count++)] = o;
         }
       }
     } else if (name != "hear") {

@@ -39,13 +39,33 @@ struct FrpText {
   Vec3 c_m, f_n;
 };
 
-// The head camera's (See ...): for now the robot's own pose, (mypos X Y Z) (myorien DEG), when
-// the scene enables them. Field frame, m and deg.
+// A point of a See in the camera's polar coordinates: distance (m), horizontal and vertical
+// angle (deg; positive to the left and up).
+struct Polar {
+  double distance_m = 0.0, horizontal_deg = 0.0, vertical_deg = 0.0;
+};
+// (NAME (pol D H V)): a flag (F1L, F2L, F1R, F2R), a goal post (G1L, G2L, G1R, G2R) or the ball (B).
+struct SeenObject {
+  std::string_view name;
+  Polar pol;
+};
+// (L (pol D H V) (pol D H V)): the visible part of a field line, its two ends.
+struct SeenLine {
+  Polar a, b;
+};
+
+// The head camera's (See ...) in the server's order: objects, then (mypos X Y Z) and (myorien DEG)
+// when the scene enables them (field frame, m and deg), then lines. Players are not written.
 struct SeeText {
+  static constexpr int kMaxObjects = 12;
+  static constexpr int kMaxLines = 32;
   bool present = false;
+  int object_count = 0, line_count = 0;
+  std::array<SeenObject, kMaxObjects> objects;
   bool has_mypos = false, has_myorien = false;
   Vec3 mypos_m;
   double myorien_deg = 0.0;
+  std::array<SeenLine, kMaxLines> lines;
 };
 
 struct PerceptionText {
@@ -76,9 +96,10 @@ class PerceptionWriter {
 };
 
 // Reads a perception of `robot_type` back into values: time, GS, GYR, ACC, every HJ of the type,
-// FRP, and mypos/myorien from a See (the rest of a See, and hear, are skipped). false on a
-// malformed message or a missing or unknown element; error() names it. The round trip
-// Write(Parse(m)) == m holds for every server message whose See carries only mypos/myorien.
+// FRP, and a See's objects, lines, mypos and myorien (its players, and hear, are skipped; the
+// names point into the message). false on a malformed message or a missing or unknown element;
+// error() names it. The round trip Write(Parse(m)) == m holds for every server message without a
+// player or hear (protocol_test).
 class PerceptionTextParser {
  public:
   explicit PerceptionTextParser(int robot_type);

@@ -26,8 +26,8 @@ std::vector<std::string> ServerMessages(const std::string& name) {
   return out;
 }
 
-// A See with flags, lines or the ball is beyond PerceptionText (it keeps mypos/myorien only).
-bool SeesTheField(const std::string& m) { return m.find("(pol ") != std::string::npos; }
+// A See with a player (the robot's own arms) is beyond PerceptionText.
+bool SeesTheField(const std::string& m) { return m.find("(P ") != std::string::npos; }
 
 void ExpectRoundTrip(const std::string& transcript, int robot_type, size_t at_least) {
   const std::vector<std::string> messages = ServerMessages(transcript);
@@ -51,6 +51,31 @@ void ExpectRoundTrip(const std::string& transcript, int robot_type, size_t at_le
 
 TEST(PerceptionText, WritesTheRealServersType0MessagesByteForByte) {
   ExpectRoundTrip("transcript_type0_stock.txt", 0, 160);
+}
+
+TEST(PerceptionText, WritesTheRealServersSeeOfFlagsGoalsLinesAndPoseByteForByte) {
+  // The ground-truth scene: a torso See (objects, mypos, myorien) and a head See (objects,
+  // mypos, lines) in every message; PerceptionText keeps one See: the messages are compared
+  // with the torso's taken out.
+  const std::vector<std::string> messages = ServerMessages("transcript_type0_gt.txt");
+  PerceptionTextParser parser(0);
+  PerceptionWriter writer(0);
+  PerceptionText p;
+  size_t compared = 0, lines = 0;
+  for (size_t i = 0; i < messages.size(); ++i) {
+    std::string m = messages[i];
+    const size_t torso_see = m.find(")(See ");
+    if (torso_see == std::string::npos || m.find("(P ") != std::string::npos) continue;
+    const size_t end = m.find(")(HJ (n hj1)", torso_see);
+    ASSERT_NE(end, std::string::npos) << "S " << i;
+    m.erase(torso_see + 1, end - torso_see);
+    ASSERT_TRUE(parser.Parse(m, &p)) << "S " << i << ": " << parser.error();
+    ASSERT_EQ(writer.Write(p), m) << "S " << i;
+    lines += static_cast<size_t>(p.see.line_count);
+    ++compared;
+  }
+  EXPECT_GE(compared, 450u);  // 492: the others show a player
+  EXPECT_GT(lines, 5000u);
 }
 
 TEST(PerceptionText, WritesTheRealServersType4MessagesWithToesByteForByte) {

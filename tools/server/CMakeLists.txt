@@ -1,5 +1,6 @@
 # naowalk_server: naowalk's world behind rcssserver3d's agent and monitor ports (naowalk serve).
 add_library(naowalk_server
+  field_vision.cc
   server.cc
   world_perception.cc
 )

@@ -23,6 +23,7 @@
 #include "tools/protocol/frame.h"
 #include "tools/protocol/messages_in.h"
 #include "tools/protocol/perception_text.h"
+#include "tools/server/field_vision.h"
 #include "tools/server/world_perception.h"
 
 namespace naowalk::server {
@@ -365,6 +366,11 @@ struct Server::Impl {
     t.see.present = v.vision_interval > 0 && s.perceptions_sent % v.vision_interval == 0;
     t.see.has_mypos = t.see.present && v.sense_mypos;
     t.see.has_myorien = t.see.present && v.sense_myorien;
+    if (t.see.present) {
+      SeeField(s.perception->CameraPose(*s.world), &t.see);
+    } else {
+      t.see.object_count = t.see.line_count = 0;
+    }
     if (t.see.has_mypos) {
       const Eigen::Vector3d head = s.perception->HeadPosition(*s.world);
       t.see.mypos_m = {head.x(), head.y(), head.z()};

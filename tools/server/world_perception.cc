@@ -60,4 +60,11 @@ Eigen::Vector3d WorldPerception::HeadPosition(const sim::World& world) const {
   return world.link_pose(head_link_) * head_centre_;
 }
 
+Eigen::Isometry3d WorldPerception::CameraPose(const sim::World& world) const {
+  if (head_link_ < 0) return world.ground_truth().T_WT;
+  Eigen::Isometry3d T = world.link_pose(head_link_);
+  T.translation() = T * head_centre_;
+  return T;
+}
+
 }  // namespace naowalk::server

@@ -31,6 +31,8 @@ class WorldPerception {
   int joint_count() const { return joint_count_; }
   // The head body's centre in the world, where the head camera's mypos is measured (m).
   Eigen::Vector3d HeadPosition(const sim::World& world) const;
+  // The head camera: at the head body's centre, facing along the head link's +x.
+  Eigen::Isometry3d CameraPose(const sim::World& world) const;
 
  private:
   const protocol::JointName* joints_ = nullptr;

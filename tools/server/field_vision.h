@@ -1,0 +1,19 @@
+// What the head camera sees of rcssserver3d 0.7.3's field (../shared/reference/nao_simspark.md,
+// section 4.1): the corner flags, the goal posts' flags and the field lines (the border, the
+// halfway line, both penalty areas and the centre circle as 10 chords), each within the
+// RestrictedVisionPerceptor's view cone of 120 x 120 degrees, in the camera's polar coordinates,
+// without noise (the reference server's addNoise false). A line is clipped to the view cone and
+// sent by the ends of its visible part. The ball and the players are not seen (no ball yet).
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "tools/protocol/perception_text.h"
+
+namespace naowalk::server {
+
+// Fills see->objects and see->lines (their counts too) for a camera at T_WC: field frame, the
+// camera looking along its +x, +y to its left, +z up. No allocation.
+void SeeField(const Eigen::Isometry3d& T_WC, protocol::SeeText* see);
+
+}  // namespace naowalk::server
