@@ -53,7 +53,7 @@ expect_error "passwd: top level: expected a mapping of keys, got \"$(tr '\n' ' '
 expect_error "...\"" optimize --scenario forward --out "$tmp/opt" --config "$tmp/passwd"
 expect_error "--seconds: expected a number in [0, 36000], got \"$(printf '9%.0s' $(seq 80))...\"" \
   stand --seconds "$(printf '9%.0s' $(seq 2000))"
-expect_error "expected a command (model, stand, walk, push, lqg, optimize, tune, render, agent), got \"$(printf 'x%.0s' $(seq 80))...\"" \
+expect_error "expected a command (model, stand, walk, push, lqg, optimize, tune, render, agent, serve), got \"$(printf 'x%.0s' $(seq 80))...\"" \
   "$(printf 'x%.0s' $(seq 1000))"
 mkdir "$tmp/mine"
 printf 'params: my_walk.yaml\ncommands:\n  - {at_s: 0, walk: true}\n' > "$tmp/mine/relative.yaml"

@@ -335,17 +335,19 @@ TEST(Serve, TheHeadCameraSeesTheFieldAsTheRealServerRecorded) {
   ASSERT_NE(begin, std::string::npos) << m;
   const std::string mine = m.substr(begin, end + 1 - begin);
   // Both as a perception with only hj1/hj2, to read them with the protocol's parser.
-  auto read = [](const std::string& see) {
+  // The names point into the text, which must outlive them.
+  auto read = [](const std::string& see, std::string* text) {
     protocol::PerceptionText p;
     protocol::PerceptionTextParser parser(0);
-    std::string text = "(time (now 0.00))(GYR (n torso) (rt 0 0 0))(ACC (n torso) (a 0 0 0))" + see;
+    *text = "(time (now 0.00))(GYR (n torso) (rt 0 0 0))(ACC (n torso) (a 0 0 0))" + see;
     int n = 0;
     const protocol::JointName* joints = protocol::JointsOfType(0, &n);
-    for (int j = 0; j < n; ++j) text += "(HJ (n " + std::string(joints[j].perceptor) + ") (ax 0))";
-    EXPECT_TRUE(parser.Parse(text, &p)) << parser.error();
+    for (int j = 0; j < n; ++j) *text += "(HJ (n " + std::string(joints[j].perceptor) + ") (ax 0))";
+    EXPECT_TRUE(parser.Parse(*text, &p)) << parser.error();
     return p.see;
   };
-  const protocol::SeeText a = read(recorded), b = read(mine);
+  std::string text_a, text_b;
+  const protocol::SeeText a = read(recorded, &text_a), b = read(mine, &text_b);
   ASSERT_EQ(a.object_count, b.object_count) << mine;
   ASSERT_EQ(a.line_count, b.line_count) << mine;
   // Vision noise (0.15 deg sd and 0.1 % of the distance), the real robot's settling and a beam

@@ -14,7 +14,7 @@
 # (yaml-cpp, urdfdom and ODE are the system's builds and stay uninstrumented either way).
 
 set(NAOWALK_FUZZ_TARGETS fuzz_urdf fuzz_world_config fuzz_scenario_params fuzz_checkpoint fuzz_ga_config
-    fuzz_golden_run fuzz_perception)
+    fuzz_golden_run fuzz_perception fuzz_server_input)
 set(NAOWALK_FUZZ_SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The target bodies, without libFuzzer entry points.
@@ -27,9 +27,10 @@ add_library(naowalk_fuzz_bodies STATIC
   fuzz_ga_config.cc
   fuzz_golden_run.cc
   fuzz_perception.cc
+  fuzz_server_input.cc
 )
 target_include_directories(naowalk_fuzz_bodies PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(naowalk_fuzz_bodies PUBLIC naowalk_agent naowalk_loop naowalk_sim naowalk_walk naowalk_optimize
+target_link_libraries(naowalk_fuzz_bodies PUBLIC naowalk_protocol naowalk_agent naowalk_loop naowalk_sim naowalk_walk naowalk_optimize
                       PRIVATE naowalk_warnings)
 # fuzz_perception reads the robot models and the joint map from the source tree.
 target_compile_definitions(naowalk_fuzz_bodies PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -60,7 +61,7 @@ if(NAOWALK_FUZZ)
     target_link_options(${target} PRIVATE ${_fuzz_flags})
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${target} PRIVATE NAOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    target_link_libraries(${target} PRIVATE naowalk_agent naowalk_loop naowalk_sim naowalk_walk naowalk_optimize
+    target_link_libraries(${target} PRIVATE naowalk_protocol naowalk_agent naowalk_loop naowalk_sim naowalk_walk naowalk_optimize
                           naowalk_warnings)
     # Smoke run: new inputs go to the build tree, never into the source corpus.
     set(_work ${CMAKE_CURRENT_BINARY_DIR}/smoke/${target})

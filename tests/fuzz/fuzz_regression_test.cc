@@ -111,6 +111,7 @@ TEST(FuzzRegression, Checkpoint) { ReplayAll("fuzz_checkpoint", FuzzCheckpoint);
 TEST(FuzzRegression, GaConfig) { ReplayAll("fuzz_ga_config", FuzzGaConfig); }
 TEST(FuzzRegression, GoldenRun) { ReplayAll("fuzz_golden_run", FuzzGoldenRun); }
 TEST(FuzzRegression, Perception) { ReplayAll("fuzz_perception", FuzzPerception); }
+TEST(FuzzRegression, ServerInput) { ReplayAll("fuzz_server_input", FuzzServerInput); }
 
 // The seed checkpoints must be accepted, so the payload fuzzing starts from valid states:
 // the checksum the target recomputes agrees with the optimiser's own.

@@ -49,6 +49,12 @@ int FuzzGoldenRun(const uint8_t* data, size_t size);
 // error; an accepted message converts to finite readings.
 int FuzzPerception(const uint8_t* data, size_t size);
 
+// What naowalk serve reads from the network (tools/protocol/): the bytes as one payload and as
+// a stream of frames, each payload read as agent messages (before the scene, types 0 and 4),
+// trainer messages and perceptions of types 0 and 4. Nothing may throw; every problem is one
+// line; an accepted perception survives being written and read again, byte for byte.
+int FuzzServerInput(const uint8_t* data, size_t size);
+
 // Prints "fuzz oracle: <what>" to stderr and aborts: a contract violation found by a target.
 [[noreturn]] void OracleFailure(const std::string& what);
 
