@@ -61,6 +61,7 @@ std::string PolicyText(const loop::MlpPolicy& p) {
       << FormatDouble(p.step_scale_theta_rad()) << "\nresidual_scale_rad: " << FormatDouble(p.residual_scale_rad())
       << "\nresidual_joints:";
   for (const std::string& joint : p.residual_joints()) out << " " << joint;
+  for (const auto& [name, value] : p.task_settings()) out << "\n" << name << ": " << FormatDouble(value);
   out << "\nsizes: " << p.observation_size() << " " << p.action_size() << "\n";
   for (const double fill : {0.0, 0.5}) {
     const std::vector<double> observation(p.observation_size(), fill);

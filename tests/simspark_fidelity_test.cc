@@ -5,6 +5,9 @@
 
 #include <cstdio>
 
+#include "tools/loop/closed_loop.h"
+#include "tools/loop/controller_registry.h"
+#include "tools/loop/run_log.h"
 #include "tools/loop/simspark_recording.h"
 #include "tools/loop/walk_params_file.h"
 
@@ -128,6 +131,53 @@ TEST(SimSparkFidelityTest, BadRecordingsAreClearErrors) {
   } catch (const sim::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("ragged.csv:3: expected 3 cells, got 2"), std::string::npos) << e.what();
   }
+}
+
+// A gait with flight phases and impacts: the shipped run policy on the real server
+// (run_type0_server.csv: naowalk agent --scenario run --policy configs/policies/run_type0.yaml
+// --log, the trainer placing the robot; its phase column is the feet's perceived contact) and in
+// naowalk's world from the same start without noise. A run is chaotic in its heading (as every
+// walk is), so the test holds what a run is made of: the share of cycles in flight and on each
+// foot, the torso's height, the distance and that neither falls.
+TEST(SimSparkFidelityTest, TheRunPolicyRunsAsOnTheServer) {
+  const std::vector<RunLogRow> server = ReadRunLog(kData + "run_type0_server.csv", *Nao());
+  const walk::WalkParams params = LoadWalkParams(kRoot + "/configs/walk_forward_ga.yaml");
+  const Scenario scenario = ResolveParamsSteps(LoadScenario(ScenarioPath(kRoot + "/configs", "run")), params);
+  const auto policy = std::make_shared<const MlpPolicy>(MlpPolicy::Load(kRoot + "/configs/policies/run_type0.yaml"));
+  const std::unique_ptr<Controller> run = MakeController("paper", *Nao(), params, policy);
+  std::vector<RunLogRow> naowalk;
+  RunLogRecorder recorder(*Nao());
+  RunOptions options;
+  options.seed = 0;
+  options.on_tick = [&](const TickView& view) { naowalk.push_back(recorder.Record(view)); };
+  const RunSummary summary = ClosedLoop(Nao(), sim::WorldConfig{}).Run(scenario, *run, options);
+  ASSERT_FALSE(summary.fell);
+  ASSERT_EQ(server.size(), naowalk.size());
+
+  struct Gait {
+    double flight = 0, single = 0, z_mean_m = 0, distance_m = 0;
+  };
+  auto gait_of = [](const std::vector<RunLogRow>& rows) {
+    Gait g;
+    for (const RunLogRow& r : rows) {
+      g.flight += r.phase == "flight" ? 1.0 / rows.size() : 0.0;
+      g.single += (r.phase == "left" || r.phase == "right") ? 1.0 / rows.size() : 0.0;
+      g.z_mean_m += r.p_WT[2] / rows.size();
+    }
+    g.distance_m = rows.back().p_WT[0] - rows.front().p_WT[0];
+    return g;
+  };
+  const Gait s = gait_of(server), n = gait_of(naowalk);
+  std::printf(
+      "run: flight %.3f vs %.3f of the cycles, single support %.3f vs %.3f, torso height %.4f vs %.4f m, "
+      "distance %.3f vs %.3f m (naowalk vs server)\n",
+      n.flight, s.flight, n.single, s.single, n.z_mean_m, s.z_mean_m, n.distance_m, s.distance_m);
+  EXPECT_GT(s.flight, 0.1);  // it is a run on the server
+  EXPECT_NEAR(n.flight, s.flight, 0.05);
+  EXPECT_NEAR(n.single, s.single, 0.05);
+  EXPECT_NEAR(n.z_mean_m, s.z_mean_m, 0.005);
+  EXPECT_NEAR(n.distance_m, s.distance_m, 0.1 * s.distance_m);
+  for (const RunLogRow& r : server) ASSERT_GT(r.p_WT[2], 0.25) << "the server's run fell at t = " << r.t_s;
 }
 
 }  // namespace

@@ -5,16 +5,21 @@
         [--seed 1] [--threads 2] [--population 24] [--episodes 2] [--seconds 10] [--evaluate N]
 
 The policy (tools/loop/run_task.h) moves the 18 arm and leg joints (all but the head and the
-hip yaw-pitch) from the stand pose on a clock of period stride_period_s: target = stand +
-ramp(t) * action_scale_rad * clamp(action, -1, 1). It is linear in the observation, so that the
-policy file's one layer carries, per joint, a bias and the first two harmonics of the clock (a
-periodic gait) and a feedback of the torso's roll and pitch rates to the hips and ankles. It is
-mirror-symmetric: the right side does what the left did half a stride earlier, mirrored
-(MIRROR_SIGN), so the search has 49 numbers, not 18 x 67, and two more that set the stride's
-period and the servo's gain in the policy's task header (TIMING_GENES): 51 genes.
+hip yaw-pitch): target = base + ramp(t) * action_scale_rad * clamp(action, -1, 1), on a clock of
+period stride_period_s. It is linear in the observation and mirror-symmetric (the right side
+does what the left did half a stride earlier, mirrored: MIRROR_SIGN). Two gaits:
+  --gait primitive (default): the base is the task's step primitive (primitive = 1), whose
+    settings are 11 genes (PRIMITIVE_GENES); the layer adds a feedback of the torso's roll and
+    pitch rates to the hips and ankles (FEEDBACK) and a posture bias per leg joint (POSTURE):
+    20 genes. The soles stay apart (--foot-width-min, FOOT_WIDTH_MIN_M: the real server's
+    self-collision rule).
+  --gait harmonics: the base is the stand pose; the layer carries per joint a bias and the clock's
+    first two harmonics, and the feedback (49 genes), and two genes set the stride's period and
+    the servo's gain (TIMING_GENES): 51 genes.
 
 The search is CMA-ES (Hansen's (mu/mu_w, lambda) with rank-one and rank-mu updates, written here
-from the published algorithm), maximising per candidate the mean over --episodes episodes of
+from the published algorithm; --start-from restarts it around another run's best), maximising
+per candidate the mean over --episodes episodes of
   distance_x_m - 0.5 |deviation_y_m| + 0.3 * (time survived, s) - (1 if it fell),
 each episode played in C++ (naowalk.run_scenario with the candidate's policy file, the player
 that naowalk walk and naowalk agent run) with configs/noise_ga.yaml's noise on seeds that the
@@ -63,13 +68,17 @@ TIMING_GENES = (("stride_period_s", 0.2, 0.2, 0.6), ("servo_kp_per_s", 0.3, 20.0
 GENES = len(LEFT_JOINTS) * 5 + len(FEEDBACK) + len(TIMING_GENES)
 
 
+# The real server freezes a leg's joints for 1 s when two of the robot's boxes overlap by more
+# than 4 cm while it plays (rcssserver3d's self-collision rule, not in naowalk's world): feet
+# closer than hip width less 1 cm each side can trip it, so the search keeps them apart.
+FOOT_WIDTH_MIN_M = -0.01  # --foot-width-min
 # --gait primitive: the step primitive's settings (run_task.h) as genes, each value = start +
 # scale * gene within [low, high] (servo_kp_per_s: start * exp(scale * gene)), then the linear
 # layer's feedback (FEEDBACK) and a bias per left leg joint (POSTURE, mirrored on the right).
 PRIMITIVE_GENES = (("stride_period_s", 0.32, 0.04, 0.16, 0.6), ("duty", 0.5, 0.05, 0.25, 0.75),
                    ("step_length_m", 0.08, 0.02, 0.0, 0.3), ("lift_m", 0.03, 0.01, 0.0, 0.12),
                    ("stance_height_m", 0.21, 0.01, 0.13, 0.265), ("push_m", 0.005, 0.005, 0.0, 0.06),
-                   ("foot_x_m", 0.0, 0.01, -0.1, 0.1), ("foot_width_m", 0.0, 0.01, -0.05, 0.08),
+                   ("foot_x_m", 0.0, 0.01, -0.1, 0.1), ("foot_width_m", 0.0, 0.01, FOOT_WIDTH_MIN_M, 0.08),
                    ("lean_rad", 0.1, 0.05, -0.3, 0.6), ("arm_swing_rad", 0.2, 0.1, -1.0, 1.0),
                    ("servo_kp_per_s", 40.0, 0.3, 5.0, 99.0))
 POSTURE = ("LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll")
@@ -81,13 +90,15 @@ def gene_count(gait):
     return PRIMITIVE_GENE_COUNT if gait == "primitive" else GENES
 
 
-def settings_of(genes, settings, gait="harmonics"):
+def settings_of(genes, settings, gait="harmonics", foot_width_min_m=FOOT_WIDTH_MIN_M):
     """The task settings a candidate plays with: the given ones, its timing or primitive genes
     applied."""
     out = dict(settings)
     if gait == "primitive":
         out["primitive"] = 1.0
         for k, (name, start, scale, low, high) in enumerate(PRIMITIVE_GENES):
+            if name == "foot_width_m":
+                low = foot_width_min_m
             value = start * math.exp(scale * genes[k]) if name == "servo_kp_per_s" else start + scale * genes[k]
             out[name] = float(np.clip(value, low, high))
         return out
@@ -230,11 +241,11 @@ def fitness_of(summary, seconds):
             - (1.0 if summary["fell"] else 0.0))
 
 
-def write_policy(path, layout, genes, settings, header, gait="harmonics"):
+def write_policy(path, layout, genes, settings, header, gait="harmonics", foot_width_min_m=FOOT_WIDTH_MIN_M):
     w, b = layout.weights(genes, gait)
     n = layout.shape[1]
-    write_task_policy(path, "run", settings_of(genes, settings, gait), [(w, b, "none")], np.zeros(n), np.ones(n),
-                      header=header)
+    write_task_policy(path, "run", settings_of(genes, settings, gait, foot_width_min_m), [(w, b, "none")],
+                      np.zeros(n), np.ones(n), header=header)
 
 
 class Player:
@@ -316,6 +327,9 @@ def main():
     ap.add_argument("--gait", choices=("primitive", "harmonics"), default="primitive",
                     help="primitive: genes set the step primitive (PRIMITIVE_GENES); harmonics: the clock's "
                          "harmonics per joint on the stand pose (GENES)")
+    ap.add_argument("--foot-width-min", type=float, default=FOOT_WIDTH_MIN_M,
+                    help="--gait primitive: the least foot_width_m the search may set (m; default %g: the real "
+                         "server's self-collision rule, see FOOT_WIDTH_MIN_M)" % FOOT_WIDTH_MIN_M)
     ap.add_argument("--resume", action="store_true")
     ap.add_argument("--start-from", metavar="CHECKPOINT",
                     help="start the search's mean at the best validated genes of another run's checkpoint.json "
@@ -356,7 +370,8 @@ def main():
             sys.exit("train_run.py: --resume: expected %s, got no such file" % checkpoint)
         state = json.load(open(checkpoint))
         if state["settings"] != settings or state["args"] != [args.population, args.episodes, args.seed,
-                                                               args.seconds, args.noise, args.robot, args.gait]:
+                                                               args.seconds, args.noise, args.robot, args.gait,
+                                                               args.foot_width_min]:
             sys.exit("train_run.py: --resume: expected the checkpoint's settings %s, got %s"
                      % (state["settings"], settings))
         es.restore(state["cmaes"])
@@ -380,8 +395,9 @@ def main():
     os.makedirs(scratch, exist_ok=True)
     header = ("train_run.py --gait %s --seed %d --population %d --episodes %d --seconds %g --noise %s%s; settings %s"
               % (args.gait, args.seed, args.population, args.episodes, args.seconds, args.noise,
-                 " --start-from %s (its best genes: %s)" % (args.start_from, [float("%.6g" % g) for g in start_genes])
-                 if args.start_from else "", settings))
+                 " --foot-width-min %g%s" % (args.foot_width_min, " --start-from a checkpoint whose best genes are %s"
+                                             % [float("%.6g" % g) for g in start_genes] if args.start_from else ""),
+                 settings))
     with concurrent.futures.ThreadPoolExecutor(args.threads) as pool:
         while es.generation < args.generations:
             start = time.time()
@@ -390,7 +406,7 @@ def main():
             seeds = np.random.Generator(np.random.PCG64([args.seed, g])).integers(10 ** 5, 10 ** 9, args.episodes)
             paths = [os.path.join(scratch, "c%02d.yaml" % i) for i in range(len(candidates))]
             for path, genes in zip(paths, candidates):
-                write_policy(path, layout, genes, settings, header, args.gait)
+                write_policy(path, layout, genes, settings, header, args.gait, args.foot_width_min)
             runs = play_all(pool, [(p, s) for p in paths for s in seeds], player)
             fit = np.array([fitness_of(r, args.seconds) for r in runs]).reshape(len(candidates), args.episodes)
             dist = np.array([r["distance_x_m"] for r in runs]).reshape(len(candidates), args.episodes)
@@ -402,7 +418,7 @@ def main():
             validated_falls = ""
             if es.generation % args.validate_every == 0 or es.generation == args.generations:
                 mean_path = os.path.join(scratch, "mean.yaml")
-                write_policy(mean_path, layout, es.mean, settings, header, args.gait)
+                write_policy(mean_path, layout, es.mean, settings, header, args.gait, args.foot_width_min)
                 checks = play_all(pool, [(mean_path, s) for s in VALIDATION_SEEDS], player)
                 totals["episodes"] += len(checks)
                 totals["steps"] += int(sum(round(r["sim_time_s"] / CONTROL_PERIOD_S) for r in checks))
@@ -416,7 +432,8 @@ def main():
                             "falls": falls, "distance_m": score}
                     write_policy(policy_path, layout, es.mean, settings,
                                  header + "\ngeneration %d: %.3f m mean on validation seeds %d-%d, %d falls"
-                                 % (es.generation, score, VALIDATION_SEEDS[0], VALIDATION_SEEDS[-1], falls), args.gait)
+                                 % (es.generation, score, VALIDATION_SEEDS[0], VALIDATION_SEEDS[-1], falls), args.gait,
+                                 args.foot_width_min)
             totals["wall_s"] += time.time() - start
             with open(os.path.join(args.out, "curve.csv"), "a") as f:
                 f.write("%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.6g,%s,%s\n" % (
@@ -427,7 +444,7 @@ def main():
                 f.write("%d,%.2f\n" % (es.generation, totals["wall_s"]))
             state = {"cmaes": es.state(), "best": best, "totals": totals, "settings": settings,
                      "args": [args.population, args.episodes, args.seed, args.seconds, args.noise, args.robot,
-                              args.gait]}
+                              args.gait, args.foot_width_min]}
             with open(checkpoint + ".tmp", "w") as f:
                 json.dump(state, f)
             os.replace(checkpoint + ".tmp", checkpoint)
