@@ -192,6 +192,12 @@ int RobotModel::FindLink(const std::string& n) const {
   return -1;
 }
 
+Eigen::Vector3d RobotModel::LinkCentre(const std::string& name, const std::string& what) const {
+  const int link = FindLink(name);
+  if (link < 0) throw std::invalid_argument(source + ": expected " + what + " " + name + ", found none");
+  return links[static_cast<size_t>(link)].p_LC;
+}
+
 int RobotModel::FindJoint(const std::string& n) const {
   for (size_t i = 0; i < joints.size(); ++i)
     if (joints[i].name == n) return static_cast<int>(i);

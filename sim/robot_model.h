@@ -60,6 +60,9 @@ struct RobotModel {
 
   // Index of the named link or joint, or -1.
   int FindLink(const std::string& name) const;
+  // The named link's centre of mass in its frame (where SimSpark's body sits); throws
+  // std::invalid_argument "<source>: expected <what> <name>, found none" without that link.
+  Eigen::Vector3d LinkCentre(const std::string& name, const std::string& what) const;
   int FindJoint(const std::string& name) const;
   // Index into actuated_joints of the named joint, or -1.
   int FindActuated(const std::string& name) const;

@@ -17,22 +17,8 @@
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/scenario.h"
 
-// Counts heap allocations while `g_counting` is set (the parser's steady state must make none).
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(size_t size) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-// The pair above: what operator new took from malloc goes back to free.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+// The parser's steady state must make no allocation.
+#include "tools/common/allocation_counter.h"
 
 namespace naowalk::agent {
 namespace {

@@ -142,6 +142,20 @@ void Handshake(RawClient& c, std::vector<std::string>* got = nullptr) {
   if (got) got->push_back(m);
 }
 
+// The server closes `c` within 3 s.
+void ExpectClosed(RawClient& c) {
+  bool closed = false;
+  c.Receive(3000, &closed);
+  EXPECT_TRUE(closed);
+}
+
+// The server named what came once in its log and serves the next agent.
+void ExpectOneLineAndTheNextAgentServed(Running& server, const std::string& line) {
+  EXPECT_EQ(server.Count(line), 1u) << line;
+  RawClient next(server.port());
+  Handshake(next);
+}
+
 // --- naowalk agent against naowalk serve, and the same walk in process ----------------------
 
 struct Walk {
@@ -379,9 +393,7 @@ TEST(Serve, UnknownSceneClosesWithOneLineAndTheNextAgentIsServed) {
     EXPECT_EQ(c.Receive(3000, &closed), "");
     EXPECT_TRUE(closed);
   }
-  EXPECT_EQ(server.Count("expected the scene rsg/agent/nao/nao_hetero.rsg 0..4"), 1u);
-  RawClient next(server.port());
-  Handshake(next);
+  ExpectOneLineAndTheNextAgentServed(server, "expected the scene rsg/agent/nao/nao_hetero.rsg 0..4");
 }
 
 TEST(Serve, UnknownEffectorsAndOtherTypesJointsAreIgnoredTheRestActs) {
@@ -422,9 +434,7 @@ TEST(Serve, OversizedAndTruncatedFramesCloseTheConnectionOnly) {
     RawClient c(server.port());
     Handshake(c);
     c.SendRaw(std::string("\x80\x00\x00\x00", 4));
-    bool closed = false;
-    c.Receive(3000, &closed);
-    EXPECT_TRUE(closed);
+    ExpectClosed(c);
   }
   EXPECT_EQ(server.Count("expected a length prefix of 1..65536 bytes, got 2147483648"), 1u);
   {
@@ -434,9 +444,8 @@ TEST(Serve, OversizedAndTruncatedFramesCloseTheConnectionOnly) {
     c.Close();
   }
   for (int k = 0; k < 100 && server.Count("inside a message") == 0; ++k) usleep(20000);
-  EXPECT_EQ(server.Count("closed the connection inside a message (20 bytes of an unfinished frame)"), 1u);
-  RawClient next(server.port());
-  Handshake(next);
+  ExpectOneLineAndTheNextAgentServed(server,
+                                     "closed the connection inside a message (20 bytes of an unfinished frame)");
 }
 
 TEST(Serve, ASecondAgentGetsOneLineAndIsClosed) {
@@ -446,9 +455,7 @@ TEST(Serve, ASecondAgentGetsOneLineAndIsClosed) {
   RawClient second(server.port());
   const std::string line = second.Receive();
   EXPECT_NE(line.find("one agent per process"), std::string::npos) << line;
-  bool closed = false;
-  second.Receive(3000, &closed);
-  EXPECT_TRUE(closed);
+  ExpectClosed(second);
   first.Send(kZeros);
   EXPECT_FALSE(first.Receive().empty()) << "the first agent plays on";
 }
@@ -457,12 +464,8 @@ TEST(Serve, ASilentAgentIsDisconnectedAndTheNextServed) {
   Running server(StockSettings(), /*agent_timeout_s=*/0.3);
   RawClient c(server.port());
   Handshake(c);
-  bool closed = false;
-  c.Receive(3000, &closed);
-  EXPECT_TRUE(closed);
-  EXPECT_EQ(server.Count("agent: silent for 0.3 s"), 1u);
-  RawClient next(server.port());
-  Handshake(next);
+  ExpectClosed(c);
+  ExpectOneLineAndTheNextAgentServed(server, "agent: silent for 0.3 s");
 }
 
 TEST(Serve, TrainerMovesTheRobotAndKillsimEndsTheServer) {

@@ -200,11 +200,9 @@ SensorConversion::SensorConversion(const sim::RobotModel& model, const std::vect
   for (const AgentJoint& j : joints) sign_.push_back(j.sign);
   for (int side = 0; side < 2; ++side) {
     const int foot = model.FindLink(sensors.foot_links[static_cast<size_t>(side)]);
-    if (foot < 0)
-      throw std::invalid_argument(model.source + ": expected foot link " +
-                                  sensors.foot_links[static_cast<size_t>(side)] + ", found none");
     // SimSpark's body sits at the link's centre of mass: its <inertial> origin.
-    foot_centre_[static_cast<size_t>(side)] = model.links[static_cast<size_t>(foot)].p_LC;
+    foot_centre_[static_cast<size_t>(side)] =
+        model.LinkCentre(sensors.foot_links[static_cast<size_t>(side)], "foot link");
     // A toe is a link hinged to the foot (type 4's ltoe/rtoe).
     for (size_t a = 0; a < model.actuated_joints.size(); ++a) {
       const sim::JointSpec& joint = model.joints[static_cast<size_t>(model.actuated_joints[a])];

@@ -39,22 +39,12 @@ namespace naowalk::loop {
 // The run task's settings. RunSettingTable() gives each one's name, range and meaning: the one
 // table that the checks, the Python bindings and defaults and the policy file's header read.
 struct RunSettings {
-  double stride_period_s = 0.32;
-  double ramp_s = 0.5;
-  double action_scale_rad = 1.0;
-  double action_smoothing = 0.0;
-  double servo_kp_per_s = 60.0;
-  // The step primitive (primitive = 1; see the file comment).
-  double primitive = 0.0;
-  double duty = 0.5;
-  double step_length_m = 0.08;
-  double lift_m = 0.03;
-  double stance_height_m = 0.2;
-  double push_m = 0.0;
-  double foot_x_m = 0.0;
-  double foot_width_m = 0.0;
-  double lean_rad = 0.1;
-  double arm_swing_rad = 0.2;
+  // The clock, the action and the servo.
+  double stride_period_s = 0.32, ramp_s = 0.5, action_scale_rad = 1.0, action_smoothing = 0.0, servo_kp_per_s = 60.0;
+  // The step primitive (primitive = 1; see the file comment): its timing, sweep, heights, feet and
+  // posture.
+  double primitive = 0.0, duty = 0.5, step_length_m = 0.08, lift_m = 0.03, stance_height_m = 0.2, push_m = 0.0;
+  double foot_x_m = 0.0, foot_width_m = 0.0, lean_rad = 0.1, arm_swing_rad = 0.2;
 };
 
 // One numeric setting of a learning task.

@@ -4,10 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <sstream>
 #include <string>
 
@@ -20,20 +17,7 @@
 #include "walk/leg_kinematics.h"
 #include "walk/nao_joints.h"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(size_t size) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "tools/common/allocation_counter.h"
 
 namespace naowalk::loop {
 namespace {
@@ -169,12 +153,6 @@ TEST(RunTask, SettingsAndPoliciesThatDoNotFitAreRefused) {
   const auto run_policy = std::make_shared<const MlpPolicy>(MlpPolicy::Parse(LinearRunPolicy(*Nao()), "linear.yaml"));
   EXPECT_THROW(MakeController("stand", *Nao(), params, run_policy), std::invalid_argument);
 }
-
-}  // namespace
-}  // namespace naowalk::loop
-
-namespace naowalk::loop {
-namespace {
 
 TEST(RunTask, TheStepPrimitivePutsTheSolesWhereItSays) {
   const walk::WalkParams params = LoadWalkParams(kConfigs + "/walk_forward_ga.yaml");

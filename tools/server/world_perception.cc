@@ -28,11 +28,8 @@ WorldPerception::WorldPerception(const sim::RobotModel& model, int robot_type, c
     actuated_[static_cast<size_t>(t)] = a;
   }
   for (int side = 0; side < 2; ++side) {
-    const int foot = model.FindLink(sensors.foot_links[static_cast<size_t>(side)]);
-    if (foot < 0)
-      throw std::invalid_argument(model.source + ": expected foot link " +
-                                  sensors.foot_links[static_cast<size_t>(side)] + ", found none");
-    foot_centre_[static_cast<size_t>(side)] = model.links[static_cast<size_t>(foot)].p_LC;
+    foot_centre_[static_cast<size_t>(side)] =
+        model.LinkCentre(sensors.foot_links[static_cast<size_t>(side)], "foot link");
   }
   head_link_ = model.FindLink("head");
   if (head_link_ >= 0) head_centre_ = model.links[static_cast<size_t>(head_link_)].p_LC;
