@@ -464,6 +464,7 @@ TEST(Serve, ASilentAgentIsDisconnectedAndTheNextServed) {
   Running server(StockSettings(), /*agent_timeout_s=*/0.3);
   RawClient c(server.port());
   Handshake(c);
+  // The agent says nothing more: after 0.3 s of wall time the server lets it go.
   ExpectClosed(c);
   ExpectOneLineAndTheNextAgentServed(server, "agent: silent for 0.3 s");
 }
