@@ -46,8 +46,10 @@ int64_t MaxWalksPerGeneration(const optimize::OptimizerConfig& c) {
   return candidates * c.evaluations_per_candidate;
 }
 
+// The pick walks its candidates and the start on the selection seeds; the validation walks the
+// chosen set and, when it is not the start, the start too.
 int64_t ReservedWalks(const TuneSettings& s) {
-  return static_cast<int64_t>(s.selection_seeds) * s.pick_candidates + s.validation_seeds;
+  return static_cast<int64_t>(s.selection_seeds) * (s.pick_candidates + 1) + 2 * s.validation_seeds;
 }
 
 }  // namespace
@@ -225,9 +227,9 @@ void CheckTuneSettings(const TuneSettings& s) {
   if (s.budget_walks > 0 && s.budget_walks < needed)
     throw std::invalid_argument("--budget-walks: expected at least " + std::to_string(needed) +
                                 " walks (one generation of " + std::to_string(per_generation) + ", " +
-                                std::to_string(s.selection_seeds) + " x " + std::to_string(s.pick_candidates) +
-                                " pick walks, " + std::to_string(s.validation_seeds) + " validation walks), got " +
-                                std::to_string(s.budget_walks));
+                                std::to_string(s.selection_seeds) + " x (" + std::to_string(s.pick_candidates) +
+                                " + the start) pick walks, 2 x " + std::to_string(s.validation_seeds) +
+                                " validation walks), got " + std::to_string(s.budget_walks));
 }
 
 TuneResult Tune(const TuneSettings& s) {
@@ -316,7 +318,7 @@ TuneResult Tune(const TuneSettings& s) {
   int candidates = s.pick_candidates;
   if (s.budget_s > 0.0 && search_rate > 0.0) {
     const double left_walks = (s.budget_s - search_wall_s) * search_rate / kTimeHeadroom;
-    const int affordable = static_cast<int>((left_walks - s.validation_seeds) / s.selection_seeds);
+    const int affordable = static_cast<int>((left_walks - 2 * s.validation_seeds) / s.selection_seeds) - 1;
     candidates = std::clamp(affordable, 1, s.pick_candidates);
   }
   const int generations = static_cast<int>(search.history.size());
@@ -333,6 +335,19 @@ TuneResult Tune(const TuneSettings& s) {
     p.search_wall_s = g < static_cast<int>(wall_times.size()) ? wall_times[g] : -1.0;
     p.genome = row.best_genome;
     picks.push_back(p);
+  }
+  // The start itself (generation -1) is a candidate too, so that tune never returns less than it
+  // was given.
+  std::vector<double> start_genome;
+  for (const std::string& gene : s.problem.gene_names)
+    start_genome.push_back(walk::GetParamByName(s.problem.base_params, gene).value_or(0.0));
+  if (std::none_of(picks.begin(), picks.end(), [&](const PickCandidate& p) { return p.genome == start_genome; })) {
+    PickCandidate start;
+    start.generation = -1;
+    start.walks = 0;
+    start.search_wall_s = 0.0;
+    start.genome = start_genome;
+    picks.push_back(start);
   }
   std::reverse(picks.begin(), picks.end());
 
@@ -355,18 +370,33 @@ TuneResult Tune(const TuneSettings& s) {
     say(Printf("pick: generation %d: mean %.4f min %.4f %s, %d/%d falls", picks[k].generation, a.mean_progress_rate,
                a.min_progress_rate, ObjectiveUnit(s.problem.scenario).c_str(), a.falls, a.seeds));
   }
-  result.genome = picks[chosen].genome;
-  result.picked_generation = picks[chosen].generation;
+  // Validation: the chosen set and, if the search's, the start on the same fresh seeds; the
+  // start stays unless the search's set falls less, or as often and is faster.
+  say(Printf("validation: generation %d's best%s on %d fresh seeds (%llu..)", picks[chosen].generation,
+             picks[chosen].genome == start_genome ? " (the start)" : " and the start", s.validation_seeds,
+             static_cast<unsigned long long>(kFirstValidationSeed)));
+  std::vector<std::vector<double>> validated = {picks[chosen].genome};
+  if (picks[chosen].genome != start_genome) validated.push_back(start_genome);
+  const std::vector<SeedScore> validation = Score(scorer, validated, s.validation_seeds, kFirstValidationSeed);
+  result.start_validation = validation.back();
+  const bool search_wins =
+      validated.size() == 2 && (validation[0].falls < validation[1].falls ||
+                                (validation[0].falls == validation[1].falls &&
+                                 validation[0].mean_progress_rate > validation[1].mean_progress_rate));
+  result.returned_start = !search_wins;
+  result.genome = search_wins ? picks[chosen].genome : start_genome;
+  result.picked_generation = search_wins ? picks[chosen].generation : -1;
   result.params = WithGenome(s.problem.base_params, s.problem.gene_names, result.genome);
-
-  say(Printf("validation: generation %d's best on %d fresh seeds (%llu..)", result.picked_generation,
-             s.validation_seeds, static_cast<unsigned long long>(kFirstValidationSeed)));
-  result.validation = Score(scorer, {result.genome}, s.validation_seeds, kFirstValidationSeed).front();
+  result.validation = search_wins ? validation[0] : result.start_validation;
+  if (!search_wins) result.params = s.problem.base_params;  // the start exactly as given
+  size_t start_index = 0;
+  while (picks[start_index].genome != start_genome) ++start_index;
+  const PickCandidate& returned = picks[search_wins ? chosen : start_index];
   result.candidates = picks;
   result.generations = generations;
   result.search_walks = search.evaluations;
   result.pick_walks = static_cast<int64_t>(picks.size()) * s.selection_seeds;
-  result.validation_walks = s.validation_seeds;
+  result.validation_walks = static_cast<int64_t>(validated.size()) * s.validation_seeds;
   result.search_wall_time_s = search_wall_s;
   result.wall_time_s = previous_wall_s + Since(t_start);
   const SeedScore& v = result.validation;
@@ -378,13 +408,19 @@ TuneResult Tune(const TuneSettings& s) {
 
   // walk.yaml: the chosen set, headed by how it was made.
   std::string header = "# naowalk tune: " + s.command + "\n";
-  header +=
-      Printf("# scenario %s; search generation %d's best (generations 0..%d, %lld walks), the most robust of %zu\n",
-             name.c_str(), result.picked_generation, generations - 1, static_cast<long long>(result.search_walks),
-             picks.size());
+  header += result.returned_start
+                ? Printf(
+                      "# scenario %s; the start itself: none of the search's sets (generations 0..%d, %lld walks) "
+                      "validated better than it\n",
+                      name.c_str(), generations - 1, static_cast<long long>(result.search_walks))
+                : Printf(
+                      "# scenario %s; search generation %d's best (generations 0..%d, %lld walks), the most robust "
+                      "of %zu with the start\n",
+                      name.c_str(), result.picked_generation, generations - 1,
+                      static_cast<long long>(result.search_walks), picks.size());
   header += Printf("# candidates on %d selection seeds (%llu..): mean %.4f %s, %d falls.\n", s.selection_seeds,
-                   static_cast<unsigned long long>(kFirstSelectionSeed), picks[chosen].selection.mean_progress_rate,
-                   unit.c_str(), picks[chosen].selection.falls);
+                   static_cast<unsigned long long>(kFirstSelectionSeed), returned.selection.mean_progress_rate,
+                   unit.c_str(), returned.selection.falls);
   header +=
       Printf("# validated on %d fresh seeds (%llu..) with the search's noise: mean %.4f %s, min %.4f, %d falls.\n",
              v.seeds, static_cast<unsigned long long>(kFirstValidationSeed), v.mean_progress_rate, unit.c_str(),
@@ -417,8 +453,13 @@ TuneResult Tune(const TuneSettings& s) {
   r.Add("validation_first_seed", static_cast<long long>(kFirstValidationSeed));
   r.Add("validated_mean_abs_deviation_y_m", v.mean_abs_deviation_y_m);
   r.Add("picked_generation", result.picked_generation);
-  r.Add("selection_mean_progress_rate", picks[chosen].selection.mean_progress_rate);
-  r.Add("selection_falls", picks[chosen].selection.falls);
+  // Which won, the search or the start, and by how much on the same validation seeds.
+  r.Add("returned", result.returned_start ? "start" : "search");
+  r.Add("start_validated_mean_progress_rate", result.start_validation.mean_progress_rate);
+  r.Add("start_validation_falls", result.start_validation.falls);
+  r.Add("gain_over_start_progress_rate", v.mean_progress_rate - result.start_validation.mean_progress_rate);
+  r.Add("selection_mean_progress_rate", returned.selection.mean_progress_rate);
+  r.Add("selection_falls", returned.selection.falls);
   r.Add("selection_seeds", s.selection_seeds);
   r.Add("selection_first_seed", static_cast<long long>(kFirstSelectionSeed));
   r.Add("pick_candidates", static_cast<int>(picks.size()));

@@ -125,6 +125,10 @@ struct TuneResult {
   int picked_generation = 0;
   std::vector<PickCandidate> candidates;  // ascending generation
   SeedScore validation;
+  // The start (the given parameters) on the same validation seeds, and whether it was returned:
+  // the search's set must fall less, or as often and be faster, to replace it.
+  SeedScore start_validation;
+  bool returned_start = false;
   int generations = 0;
   int64_t search_walks = 0, pick_walks = 0, validation_walks = 0;
   double wall_time_s = 0.0;         // all sessions

@@ -1,7 +1,7 @@
 #!/bin/bash
 # End-to-end test of `naowalk tune` on the built binary, with a tiny run: population 4, 6 walks
 # a candidate, 1 s walks, 2 selection and 2 validation seeds, 2 pick candidates, 60 walks in all
-# (2 search generations of 24, 4 pick walks, 2 validation walks).
+# (2 search generations of 24, 6 pick walks: 2 candidates and the start, 2 or 4 validation walks).
 #   usage: tune_cli_test.sh NAOWALK SOURCE_DIR WORK_DIR
 # Checks: walk.yaml and report.json are written with the required keys and the figures agree
 # (walks = search + pick + validation <= budget; report's validation = walk.yaml's header);
@@ -58,7 +58,18 @@ for k in ["validated_mean_progress_rate", "validated_min_progress_rate", "valida
     assert k in r, k
 assert r["validation_seeds"] == 2 and r["selection_seeds"] == 2, r
 assert r["walks"] == r["search_walks"] + r["pick_walks"] + r["validation_walks"] <= 60, r
-assert r["search_walks"] == 48 and r["generations"] == 2 and r["pick_walks"] == 4, r
+assert r["search_walks"] == 48 and r["generations"] == 2 and r["pick_walks"] == 6, r  # 2 candidates and the start
+# Never less than its start: the start walked the same validation seeds, and what tune returns
+# falls no more and is no slower (issue 32).
+assert r["returned"] in ("start", "search"), r
+assert r["validation_walks"] in (2, 4), r  # the chosen set, and the start unless it was chosen
+assert r["validation_falls"] <= r["start_validation_falls"], r
+if r["validation_falls"] == r["start_validation_falls"]:
+    assert r["validated_mean_progress_rate"] >= r["start_validated_mean_progress_rate"], r
+if r["returned"] == "start":
+    assert r["picked_generation"] == -1 and r["gain_over_start_progress_rate"] == 0, r
+rows = open(f"{d}/curve.csv").read().splitlines()
+assert rows[1].startswith("-1,0,"), rows  # the start is the first pick candidate
 assert r["validated_min_progress_rate"] <= r["validated_mean_progress_rate"], r
 # A progress rate is m/s or rad/s (the turns): no key says m/s for what may be rad/s.
 assert r["progress_rate_unit"] == "m/s" and not [k for k in r if k.endswith("speed_mps")], r
@@ -76,7 +87,7 @@ for name, value in genome.items():
     assert float(body[name]) == value, (name, body[name], value)
 rows = open(f"{d}/curve.csv").read().splitlines()
 assert rows[0].startswith("generation,walks,wall_s,"), rows[0]
-assert 1 <= len(rows) - 1 <= 2, rows
+assert 2 <= len(rows) - 1 <= 3, rows  # up to 2 candidates and the start
 EOF
 
 # The plot of speed against walks and wall time (drawn when Debian's python3 has matplotlib).
@@ -202,7 +213,7 @@ EOF2
 # --budget-s: a run under a wall-time budget completes and says so.
 # (No bound on its wall time is asserted: speed is for benchmarks; the README gives a measured run.)
 "$NAOWALK" tune --scenario forward --budget-s 4 "${SMALL[@]}" --out timed >timed.out 2>timed.err || { fail "--budget-s"; cat timed.err; }
-$PY -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["budget_s"] == 4 and r["generations"] >= 1 and r["walks"] == r["search_walks"] + r["pick_walks"] + 2, r' timed/report.json &&
+$PY -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["budget_s"] == 4 and r["generations"] >= 1 and r["walks"] == r["search_walks"] + r["pick_walks"] + r["validation_walks"] and r["validation_walks"] in (2, 4), r' timed/report.json &&
   pass "--budget-s 4: report.json" || fail "--budget-s report.json"
 
 # The result walks.
@@ -214,7 +225,7 @@ expect_error again 1 "already holds a tune run" "${TINY[@]}" --out t1
 expect_error unknown_scenario 1 "nosuch" --scenario nosuch --budget-walks 60 --out e1
 expect_error no_budget 2 "budget" --scenario forward --out e2
 expect_error both_budgets 2 "budget" --scenario forward --budget-walks 60 --budget-s 10 --out e3
-expect_error small_budget 2 "expected at least 100 walks" --scenario forward --budget-walks 48 --selection-seeds 2 \
+expect_error small_budget 2 "expected at least 104 walks" --scenario forward --budget-walks 48 --selection-seeds 2 \
   --validation-seeds 2 --pick-candidates 1 --walks-per-candidate 6 --population 16 --out e4
 expect_error no_default_config 2 "give --config" --scenario push --budget-walks 60 --out e5
 for d in e1 e2 e3 e4 e5; do [ -e "$d" ] && fail "$d was created by a refused run"; done
