@@ -460,16 +460,8 @@ TEST(Serve, ASecondAgentGetsOneLineAndIsClosed) {
   EXPECT_FALSE(first.Receive().empty()) << "the first agent plays on";
 }
 
-TEST(Serve, ASilentAgentIsDisconnectedAndTheNextServed) {
-  Running server(StockSettings(), /*agent_timeout_s=*/0.3);
-  RawClient c(server.port());
-  Handshake(c);
-  // The agent says nothing more: after 0.3 s of wall time the server lets it go.
-  ExpectClosed(c);
-  ExpectOneLineAndTheNextAgentServed(server, "agent: silent for 0.3 s");
-}
-
 TEST(Serve, TrainerMovesTheRobotAndKillsimEndsTheServer) {
+  // The trainer's commands come on the monitor port while the agent plays.
   Running server(ReferenceSettings());
   RawClient c(server.port());
   Handshake(c);
@@ -491,6 +483,15 @@ TEST(Serve, TrainerMovesTheRobotAndKillsimEndsTheServer) {
   c.Receive();
   EXPECT_EQ(server.Join(), 1);
   EXPECT_EQ(server.Count("unknown trainer command \"(dropBall)\""), 1u);
+}
+
+TEST(Serve, ASilentAgentIsDisconnectedAndTheNextServed) {
+  Running server(StockSettings(), /*agent_timeout_s=*/0.3);
+  RawClient c(server.port());
+  Handshake(c);
+  // The agent says nothing more: after 0.3 s of wall time the server lets it go.
+  ExpectClosed(c);
+  ExpectOneLineAndTheNextAgentServed(server, "agent: silent for 0.3 s");
 }
 
 }  // namespace

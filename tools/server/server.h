@@ -59,9 +59,8 @@ class Server {
   // std::invalid_argument for options out of range.
   explicit Server(ServeOptions options);
   ~Server();
-  Server(const Server&) = delete;
-  Server& operator=(const Server&) = delete;
 
+  // The ports it listens on (the ones the system chose when 0 was asked).
   int port() const;
   int monitor_port() const;
   // Serves agents one after another until (killsim) arrives on the monitor port or Stop() is
@@ -73,6 +72,9 @@ class Server {
   // cycles of the last agent session, for tests and the log.
   uint64_t last_trajectory_hash() const { return last_hash_; }
   long last_cycles() const { return last_cycles_; }
+
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
 
  private:
   struct Impl;
