@@ -7,6 +7,17 @@
 
 namespace naowalk::loop {
 
+void ActuatedJointLimits(const sim::RobotModel& model, std::vector<double>& lower_rad, std::vector<double>& upper_rad) {
+  lower_rad.clear();
+  upper_rad.clear();
+  for (int j : model.actuated_joints) {
+    const sim::JointSpec& joint = model.joints[j];
+    const bool limited = joint.type == sim::JointType::kRevolute;
+    lower_rad.push_back(limited ? joint.lower_rad : -M_PI);
+    upper_rad.push_back(limited ? joint.upper_rad : M_PI);
+  }
+}
+
 int ResidualObservationSize(int joints, bool engine_part, bool step_part) {
   constexpr int kSensorExtras = 3 + 3 + 2 + 2 + 2 + 1;  // gyro, accel, contacts, forces, clock, time
   constexpr int kEngineExtras = 4 + 1 + 1;              // phase one-hot, support foot, phase time

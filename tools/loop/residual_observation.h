@@ -13,6 +13,7 @@
 
 #include <vector>
 
+#include "sim/robot_model.h"
 #include "sim/sensor_model.h"
 #include "tools/loop/step_command.h"
 #include "walk/engine.h"
@@ -34,6 +35,10 @@ struct ResidualObservationInput {
 int ResidualObservationSize(int joints, bool engine_part, bool step_part);
 // Writes ResidualObservationSize(...) floats. No allocation.
 void WriteResidualObservation(const ResidualObservationInput& in, float* obs);
+
+// Each actuated joint's limits (rad, model order) that a learned action is clamped to: a hinge's
+// own, +-pi for a joint without limits. The tasks and their players all take them from here.
+void ActuatedJointLimits(const sim::RobotModel& model, std::vector<double>& lower_rad, std::vector<double>& upper_rad);
 
 // How an action acts, for the environment and the controller alike. Each component is clamped
 // to [-1, 1] first; both add each clamped component's square to `effort` in order (the effort).

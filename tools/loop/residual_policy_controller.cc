@@ -43,12 +43,7 @@ ResidualPolicyController::ResidualPolicyController(const sim::RobotModel& model,
                                 " observations and " + std::to_string(action_size) + " actions for " + model.source +
                                 " with residual " + p.residual() + ", got " + std::to_string(p.observation_size()) +
                                 " and " + std::to_string(p.action_size()));
-  for (int j : model.actuated_joints) {
-    const sim::JointSpec& joint = model.joints[j];
-    const bool limited = joint.type == sim::JointType::kRevolute;
-    lower_rad_.push_back(limited ? joint.lower_rad : -M_PI);
-    upper_rad_.push_back(limited ? joint.upper_rad : M_PI);
-  }
+  ActuatedJointLimits(model, lower_rad_, upper_rad_);
   episode_ticks_ = std::max(1L, std::lround(p.episode_seconds() / kControlPeriodS));
   gyro_index_ = 2 * n;  // after the joint angles and rates (residual_observation.h)
   gate_hold_ticks_ = std::lround(p.gate_hold_s() / kControlPeriodS);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tools/loop/paper_controller.h"
+#include "tools/loop/residual_observation.h"
 #include "walk/nao_joints.h"
 
 namespace naowalk::loop {
@@ -160,12 +161,7 @@ RunController::RunController(const sim::RobotModel& model, const walk::WalkParam
   }
   primitive_q_ = stand_;
   observation_size_ = RunObservationSize(model);
-  for (int j : model.actuated_joints) {
-    const sim::JointSpec& joint = model.joints[j];
-    const bool limited = joint.type == sim::JointType::kRevolute;
-    lower_rad_.push_back(limited ? joint.lower_rad : -M_PI);
-    upper_rad_.push_back(limited ? joint.upper_rad : M_PI);
-  }
+  ActuatedJointLimits(model, lower_rad_, upper_rad_);
   if (policy_) {
     if (policy_->task() != "run")
       throw std::invalid_argument(policy_->source() + ": task: expected run, got " + policy_->task());

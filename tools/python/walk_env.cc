@@ -132,11 +132,9 @@ WalkEnv::WalkEnv(const EnvSpec& spec)
   observation_size_ = s.task == Task::kRun ? run_controller_.observation_size()
                                            : loop::ResidualObservationSize(n, IsResidual(s.task), step_actions_ > 0);
   episode_ticks_ = std::lround(s.episode_seconds / loop::kControlPeriodS);
+  loop::ActuatedJointLimits(model, joint_lower_rad_, joint_upper_rad_);
   for (int i = 0; i < n; ++i) {
     const sim::JointSpec& joint = model.joints[model.actuated_joints[i]];
-    const bool limited = joint.type == sim::JointType::kRevolute;
-    joint_lower_rad_.push_back(limited ? joint.lower_rad : -M_PI);
-    joint_upper_rad_.push_back(limited ? joint.upper_rad : M_PI);
     velocity_limit_radps_.push_back(joint.velocity_limit_radps > 0 ? joint.velocity_limit_radps : 1.0);
   }
   for (int i : action_joint_) {
