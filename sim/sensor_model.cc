@@ -123,9 +123,13 @@ void Perceive(const SensorModelSettings& settings, const SensedState& sensed, Se
     for (int k = 0; k < 3; ++k) f_noisy[k] += state.noise.Normal(noise.foot_force_n);
     const Eigen::Vector3d f_F = R_WF.transpose() * f_noisy;
     const Eigen::Vector3d c_F = R_WF.transpose() * (cop_W - p_WF);
+    // SimSpark's grid lies about the foot body's centre. Every Nao foot has its centre on the
+    // grid in x and y, so there the link frame's grid is the same one (as naowalk's golden runs
+    // have it); in z (-0.035 m) it is not, so z is put on the grid about the centre.
     for (int k = 0; k < 3; ++k) {
       s.force_F[k] = Quantize(f_F[k], 1.0, q);
-      s.cop_F[k] = Quantize(c_F[k], 1.0, q);
+      s.cop_F[k] =
+          k < 2 ? Quantize(c_F[k], 1.0, q) : Quantize(c_F[k] - sensed.p_FC[side][k], 1.0, q) + sensed.p_FC[side][k];
     }
     s.force_W = f_noisy;
     s.cop_W = cop_W;

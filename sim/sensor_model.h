@@ -91,6 +91,9 @@ struct SensedState {
   std::array<bool, 2> has_foot{false, false};          // the model has this foot link
   std::array<Eigen::Matrix3d, 2> R_WF{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   std::array<Eigen::Vector3d, 2> p_WF{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // link origins
+  // The foot bodies' centres in their link frames: SimSpark's FRP gives the centre of pressure
+  // about them, on its 2-decimal grid.
+  std::array<Eigen::Vector3d, 2> p_FC{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::vector<FootContactForce> contacts;  // every robot-ground contact of a foot, any order
 };
 

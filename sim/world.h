@@ -73,6 +73,11 @@ class World {
   void StepPhysicsOnly(bool with_contacts = true);
 
   void Beam(const BeamPose& pose);
+  // A server's beam or trainer move (rcssserver3d moves the bodies, not the motors): the torso
+  // at (x, y) with heading yaw_rad and at torso_z_m (< 0: the standing height of Beam), the
+  // joints where they are, every body at rest, the hinge motors and the commands received and
+  // in flight kept. Like Beam, it restarts time and the trajectory hash.
+  void Move(double x_m, double y_m, double yaw_rad, double torso_z_m);
 
   // The whole state, bit for bit (sim/world_state.h). Restoring it, into this world or another
   // built from an equal model and configuration, continues exactly as this world would. Throws

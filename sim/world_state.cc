@@ -130,6 +130,17 @@ void World::Beam(const BeamPose& pose) {
   ReadSensors(config_.physics.step_s, true);  // also remembers these angles for the next rates
 }
 
+void World::Move(double x_m, double y_m, double yaw_rad, double torso_z_m) {
+  BeamPose pose;
+  pose.x_m = x_m;
+  pose.y_m = y_m;
+  pose.yaw_rad = yaw_rad;
+  pose.torso_z_m = torso_z_m;
+  joint_angles(&pose.joint_angle_rad);
+  pose.keep_joint_commands = true;
+  Beam(pose);
+}
+
 GroundTruth World::ground_truth() const {
   const Impl& m = *impl_;
   const RobotModel& robot = *model_;

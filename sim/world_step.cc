@@ -123,6 +123,7 @@ void World::ReadSensors(double time_s, bool after_beam) {
     dBodyID foot = m.bodies[link];
     sensed.R_WF[side] = internal::FromOde(dBodyGetRotation(foot));
     sensed.p_WF[side] = Vec(dBodyGetPosition(foot)) - sensed.R_WF[side] * robot.links[link].p_LC;
+    sensed.p_FC[side] = robot.links[link].p_LC;
   }
   sensed.contacts.clear();
   for (const auto& record : m.contact_records)

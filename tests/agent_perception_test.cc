@@ -381,9 +381,9 @@ TEST(AgentEffectors, SendsEveryEffectorFiniteWithinItsLimitInSimSparksSign) {
   v[static_cast<size_t>(hip)] = -1e9;
   const std::string m(writer.Write(v));
   EXPECT_TRUE(testing::CheckEffectorReply(m, robot.joints).empty()) << m;
-  EXPECT_NE(m.find("(lle4 -1.25000)"), std::string::npos) << m;
-  EXPECT_NE(m.find("(he1 0.00000)"), std::string::npos) << m;
-  EXPECT_NE(m.find("(rle2 -6.13950)"), std::string::npos) << m;
+  EXPECT_NE(m.find("(lle4 -1.25)"), std::string::npos) << m;
+  EXPECT_NE(m.find("(he1 0)"), std::string::npos) << m;
+  EXPECT_NE(m.find("(rle2 -6.13950014)"), std::string::npos) << m;
   EXPECT_EQ(m.rfind("(syn)"), m.size() - 5);
   EXPECT_EQ(writer.sent_radps()[static_cast<size_t>(hip)], -6.1395);
 

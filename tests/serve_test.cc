@@ -14,7 +14,9 @@
 #include <mutex>
 #include <thread>
 
+#include "sim/trajectory_hash.h"
 #include "tools/agent/agent_run.h"
+#include "tools/agent/session_start.h"
 #include "tools/loop/closed_loop.h"
 #include "tools/loop/paper_controller.h"
 #include "tools/loop/scenario.h"
@@ -161,16 +163,38 @@ void ExpectOneLineAndTheNextAgentServed(Running& server, const std::string& line
 struct Walk {
   double distance_x_m = 0.0;
   bool fell = false;
-  uint64_t hash = 0;
-  std::vector<double> first_angles;  // the walk's first perception, model order
+  uint64_t hash = 0;                  // the summary's: the agent's over its perceptions, in process the world's
+  uint64_t world_hash = 0;            // the world's trajectory hash since the last beam or move
+  std::vector<double> first_angles;   // the walk's first perception, model order
+  std::vector<uint64_t> perceptions;  // per tick, a hash of every sensor reading the controller got
 };
 
+// Every field of a perception that an agent gets, bit for bit but the sign of a zero (the
+// world's CoP of -0.001 m is -0, the agent's +0 once the centre's 0 is added back).
+uint64_t HashSensors(const sim::SensorReadings& s) {
+  const auto fold = [](uint64_t h, double v) { return sim::HashBits(h, v + 0.0); };
+  uint64_t h = fold(sim::kTrajectoryHashSeed, s.time_s);
+  for (double q : s.joint_angle_rad) h = fold(h, q);
+  for (double r : s.joint_rate_radps) h = fold(h, r);
+  for (int k = 0; k < 3; ++k) h = fold(fold(h, s.gyro_T[k]), s.accel_T[k]);
+  for (const sim::FootSensor& f : s.feet) {
+    h = fold(h, f.in_contact ? 1.0 : 0.0);
+    for (int k = 0; k < 3; ++k) h = fold(fold(h, f.force_F[k]), f.cop_F[k]);
+  }
+  return h;
+}
+
 struct WalkSetup {
-  std::shared_ptr<const sim::RobotModel> model =
-      std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(kRoot + "/models/nao_type0.urdf"));
-  walk::WalkParams params = loop::LoadWalkParams(kRoot + "/configs/walk_forward_ga.yaml");
-  loop::Scenario scenario =
-      loop::ResolveParamsSteps(loop::LoadScenario(kRoot + "/configs/scenarios/forward.yaml"), params);
+  explicit WalkSetup(const std::string& params_file = "walk_forward_ga.yaml",
+                     const std::string& scenario_name = "forward")
+      : params(loop::LoadWalkParams(kRoot + "/configs/" + params_file)),
+        model(std::make_shared<const sim::RobotModel>(
+            sim::LoadRobotModel(kRoot + "/models/nao_type" + std::to_string(params.robot_type) + ".urdf"))),
+        scenario(loop::ResolveParamsSteps(loop::LoadScenario(kRoot + "/configs/scenarios/" + scenario_name + ".yaml"),
+                                          params)) {}
+  walk::WalkParams params;
+  std::shared_ptr<const sim::RobotModel> model;
+  loop::Scenario scenario;
 };
 
 // The world with joint-angle noise of `noise_rad` (0: none), seeded: slightly perturbed runs.
@@ -180,19 +204,23 @@ sim::WorldConfig NoisyWorld(double noise_rad) {
   return c;
 }
 
-Walk InProcess(const WalkSetup& setup, double noise_rad, uint64_t seed) {
+// In process, from naowalk's beam or (agent_start) as naowalk agent starts on naowalk serve.
+Walk InProcess(const WalkSetup& setup, double noise_rad, uint64_t seed, bool agent_start = false) {
   loop::PaperWalkController controller(*setup.model, setup.params);
-  loop::ClosedLoop closed_loop(setup.model, NoisyWorld(noise_rad));
+  loop::ClosedLoop closed_loop = agent_start ? loop::ClosedLoop(setup.model, std::make_unique<agent::AgentStartBackend>(
+                                                                                 setup.model, NoisyWorld(noise_rad)))
+                                             : loop::ClosedLoop(setup.model, NoisyWorld(noise_rad));
   loop::RunOptions options;
   options.seed = seed;
   Walk w;
   options.on_tick = [&](const loop::TickView& v) {
     if (w.first_angles.empty()) w.first_angles = v.sensors.joint_angle_rad;
+    w.perceptions.push_back(HashSensors(v.sensors));
   };
   const loop::RunSummary s = closed_loop.Run(setup.scenario, controller, options);
   w.distance_x_m = s.distance_x_m;
   w.fell = s.fell;
-  w.hash = s.trajectory_hash;
+  w.hash = w.world_hash = s.trajectory_hash;
   return w;
 }
 
@@ -214,13 +242,16 @@ Walk Served(const WalkSetup& setup, double noise_rad, uint64_t seed, agent::Agen
   options.port = server.port();
   options.monitor_port = server.monitor_port();
   Walk w;
+  options.robot_type = setup.params.robot_type;
   options.on_tick = [&](const loop::TickView& v) {
     if (w.first_angles.empty()) w.first_angles = v.sensors.joint_angle_rad;
+    w.perceptions.push_back(HashSensors(v.sensors));
   };
   const agent::AgentResult r = agent::RunAgent(
       *setup.model, agent::MapJoints(*setup.model, loop::LoadJointMap(map), map), setup.scenario, controller, options);
   server.Stop();
   thread.join();
+  w.world_hash = server.last_trajectory_hash();
   EXPECT_EQ(r.status, agent::AgentStatus::kOk) << r.error;
   EXPECT_TRUE(r.ground_truth_from_server);
   EXPECT_EQ(r.walk_ticks, 500);
@@ -231,15 +262,43 @@ Walk Served(const WalkSetup& setup, double noise_rad, uint64_t seed, agent::Agen
   return w;
 }
 
-// The walk through the server and the walk in process part at the placing (docs/agent.md,
-// "naowalk serve"): the protocol cannot set joint angles, so the walk starts with the joints
-// where the agent's settle left them (on SimSpark's 0.01 degree grid of the initial pose), one
-// physics step after the trainer's move, as on the real server; an FRP centre's 2 decimals give
-// the CoP to 1e-17 m only. The trajectories are then equal to the 0.01 degree of the first
-// perception, not bit for bit, and the walk amplifies that: 0.1 mm of beam noise moves the GA
-// forward walk's distance by 0.1 m (sd). So distance is compared as the mean of an ensemble of
-// slightly perturbed runs (joint-angle noise of 1e-5 rad flips a 0.01 degree rounding now and
-// then), each run from its own seed, at both ends.
+// naowalk agent against naowalk serve walks what naowalk walks in process from the agent's start
+// (agent::AgentStartBackend, `naowalk walk --start agent`), bit for bit: every perception the
+// controller gets, and the world's trajectory hash, which the server logs. The two ends differ
+// in everything between: the perception's text and its parse, the effectors' text, the
+// trainer's moves, the sockets. A forward walk, a walk of the speed map placed by the trainer
+// at another heading, and type 4 with its toes.
+TEST(Serve, NaowalkAgentWalksExactlyWhatNaowalkWalksInProcessFromTheAgentsStart) {
+  const std::pair<const char*, const char*> walks[] = {{"walk_forward_ga.yaml", "forward"},
+                                                       {"walk_map_forward_left.yaml", "map-forward-left"},
+                                                       {"walk_forward_type4.yaml", "forward"}};
+  for (const auto& [params, scenario] : walks) {
+    SCOPED_TRACE(std::string(params) + ", scenario " + scenario);
+    const WalkSetup setup(params, scenario);
+    const Walk served = Served(setup, 0.0, 1);
+    const Walk in_process = InProcess(setup, 0.0, 1, /*agent_start=*/true);
+    ASSERT_EQ(served.perceptions.size(), in_process.perceptions.size());
+    size_t first_difference = 0;
+    while (first_difference < served.perceptions.size() &&
+           served.perceptions[first_difference] == in_process.perceptions[first_difference])
+      ++first_difference;
+    EXPECT_EQ(first_difference, served.perceptions.size()) << "the perceptions part at tick " << first_difference;
+    EXPECT_EQ(served.world_hash, in_process.world_hash);
+    EXPECT_FALSE(served.fell);
+    std::printf("naowalk serve: %s %s: world trajectory hash %016llx served, %016llx in process (--start agent)\n",
+                params, scenario, static_cast<unsigned long long>(served.world_hash),
+                static_cast<unsigned long long>(in_process.world_hash));
+  }
+}
+
+// From naowalk's own start (the beam) the walks part at the placing (docs/agent.md, "naowalk
+// serve"): the protocol cannot set joint angles, so the served walk starts with the joints where
+// the agent's settle left them (on SimSpark's 0.01 degree grid of the initial pose), one physics
+// step after the trainer's move, as on the real server. The trajectories are then equal to the
+// 0.01 degree of the first perception, not bit for bit, and the walk amplifies that: 0.1 mm of
+// beam noise moves the GA forward walk's distance by 0.1 m (sd). So distance is compared as the
+// mean of an ensemble of slightly perturbed runs (joint-angle noise of 1e-5 rad flips a 0.01
+// degree rounding now and then), each run from its own seed, at both ends.
 constexpr int kEnsemble = 8;
 constexpr double kNoiseRad = 1e-5;
 constexpr double kFirstAngleToleranceRad = 0.0001 * M_PI / 180 + 0.01 * M_PI / 180;  // one grid step

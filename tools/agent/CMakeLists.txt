@@ -4,6 +4,7 @@ add_library(naowalk_agent
   messages.cc
   perception.cc
   server_link.cc
+  session_start.cc
 )
 target_include_directories(naowalk_agent PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(naowalk_agent PUBLIC naowalk_protocol naowalk_loop naowalk_sim PRIVATE naowalk_warnings)

@@ -10,6 +10,7 @@
 #include "sim/beam.h"
 #include "tools/agent/messages.h"
 #include "tools/agent/server_link.h"
+#include "tools/agent/settle.h"
 #include "tools/common/fnv1a.h"
 #include "tools/loop/episode.h"
 #include "tools/loop/run_report.h"
@@ -160,7 +161,6 @@ bool IsFault(AgentStatus status) { return status != AgentStatus::kOk && status !
 
 namespace {
 
-constexpr double kHangM = 0.05;  // how far above its beam pose the trainer holds the robot while it settles
 // The fastest a torso moves in one cycle under physics: a walk is below 1.5 m/s, a fall's
 // torso below 3 m/s. A jump beyond this over the time between two poses is a relocation.
 constexpr double kMaxTorsoSpeedMps = 5.0;
@@ -303,9 +303,7 @@ class ServerBackend : public loop::Backend {
   bool Place(const sim::BeamPose& beam) {
     const double yaw_deg = beam.yaw_rad * 180.0 / M_PI;
     if (!options_.trainer) return Send(BeamMessage(beam.x_m, beam.y_m, yaw_deg), "the beam") && Receive();
-    // naowalk's beam pose: the torso where sim::BeamLinkPoses puts it (feet 0.5 mm up).
-    const int torso = model_.FindLink("torso");
-    beam_torso_ = sim::BeamLinkPoses(model_, beam)[static_cast<size_t>(torso < 0 ? 0 : torso)].translation();
+    beam_torso_ = BeamTorsoPosition(model_, beam);
     heading_deg_ = yaw_deg;
     const Eigen::Vector2d ball = BallPlace(beam.x_m, beam.y_m);
     char ball_command[96];
@@ -332,11 +330,9 @@ class ServerBackend : public loop::Backend {
     estimate_->Observe(c_.perception, sensors_);
     const std::vector<double> from = sensors_.joint_angle_rad;
     std::vector<double> target(from.size()), velocity(from.size(), 0.0);
-    const long settle_ticks = std::lround(std::max(0.0, options_.settle_s) / loop::kControlPeriodS);
-    const long ramp_ticks = std::max(1L, settle_ticks / 2);
+    const long settle_ticks = SettleTicks(options_.settle_s);
     for (long k = 0; k < settle_ticks; ++k) {
-      const double a = std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(ramp_ticks));
-      for (size_t i = 0; i < target.size(); ++i) target[i] = from[i] + a * (stand_pose[i] - from[i]);
+      SettleTarget(from, stand_pose, k, settle_ticks, target);
       servo.Compute(sensors_.joint_angle_rad, target, velocity);
       if (options_.trainer && !SendTrainer(HangMessage())) return false;
       if (!Send(c_.effectors.Write(velocity), "effectors") || !Receive()) return false;

@@ -64,7 +64,11 @@ std::string_view EffectorWriter::Write(const std::vector<double>& velocity_radps
     const double v = i < velocity_radps.size() && std::isfinite(velocity_radps[i]) ? velocity_radps[i] : 0.0;
     sent_[i] = std::clamp(v, -j.velocity_limit_radps, j.velocity_limit_radps);
     char item[64];
-    const int n = std::snprintf(item, sizeof(item), "(%s %.5f)", j.effector.c_str(), j.sign * sent_[i] + 0.0);
+    // The server reads a hinge effector's value as a float (hingeeffector.cpp): the float
+    // itself, in the 9 digits that give it back exactly, so that naowalk serve acts on what
+    // naowalk's world acts on in process (sim::World rounds every command to a float).
+    const float value = static_cast<float>(j.sign * sent_[i] + 0.0);
+    const int n = std::snprintf(item, sizeof(item), "(%s %.9g)", j.effector.c_str(), static_cast<double>(value));
     if (n > 0) buffer_.append(item, static_cast<size_t>(std::min(n, static_cast<int>(sizeof(item)) - 1)));
   }
   buffer_ += "(syn)";

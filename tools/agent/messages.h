@@ -47,7 +47,7 @@ class EffectorWriter {
  public:
   explicit EffectorWriter(std::vector<AgentJoint> joints);
 
-  // "(he1 V)(he2 V)...(syn)" with one entry per joint in model order: V = sign * v as %.5f,
+  // "(he1 V)(he2 V)...(syn)" with one entry per joint in model order: V = sign * v as a float in %.9g,
   // where v is velocity_radps[i] clamped to the joint's velocity limit, or 0 if it is not
   // finite (or missing). The view stays valid until the next call. No allocation.
   std::string_view Write(const std::vector<double>& velocity_radps);

@@ -249,6 +249,16 @@ void SensorConversion::Convert(const Perception& p, double time_s, sim::SensorRe
       foot.cop_F.setZero();
       continue;
     }
+    if (sole.present && !(toe.present && toe_joint.actuated >= 0)) {
+      // One FRP: its centre about the foot body's centre, put back in the link frame as the
+      // world puts it (sim::Perceive): x and y on the link frame's grid, where the centre's x
+      // and y lie; z the centre plus the offset. The two then agree to the bit.
+      const Eigen::Vector3d f = FromSimSparkFrame(sole.f_n);
+      const Eigen::Vector3d c = FromSimSparkFrame(sole.c_m) + foot_centre_[s];
+      for (int k = 0; k < 3; ++k) foot.force_F[k] = Quantize(f[k]);
+      foot.cop_F = Eigen::Vector3d(Quantize(c.x()), Quantize(c.y()), c.z());
+      continue;
+    }
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
     double weight = 0.0;
     if (sole.present) {

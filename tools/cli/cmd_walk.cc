@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "tools/agent/session_start.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/walk_outputs.h"
 #include "tools/common/atomic_file.h"
@@ -30,6 +31,11 @@ CommandLine WalkCommandLine() {
                "world YAML, a path or a name in configs/: physics, servos, sensors (default: world.yaml's values)");
   AddControllerOption(c);
   AddTimingOption(c);
+  c.AddChoice("start", "S",
+              "beam (default: naowalk's beam, the joints at the initial pose) or agent (as naowalk agent starts "
+              "on naowalk serve: dropped, settled 2 s hanging, set down by the trainer; the walk then is the "
+              "served one, bit for bit, whose trajectory_hash naowalk serve logs)",
+              {"beam", "agent"});
   AddWalkOutputOptions(c, /*agent=*/false);
   c.AddFlag("quiet", "no progress on standard error");
   return c;
@@ -59,7 +65,10 @@ int RunWalk(const CommandLine& a) {
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
   const std::unique_ptr<loop::Controller> controller = ControllerOption(a, *model, params);
   const std::optional<loop::PolicyRecord> policy = PolicyRecordOption(a);
-  loop::ClosedLoop closed_loop(model, world_config);
+  loop::ClosedLoop closed_loop =
+      a.String("start", "beam") == "agent"
+          ? loop::ClosedLoop(model, std::make_unique<agent::AgentStartBackend>(model, world_config))
+          : loop::ClosedLoop(model, world_config);
 
   WalkOutputs outputs(a, *model, options.seconds);  // log, golden/check, video, frame
   outputs.WriteEffectiveConfig(run_scenario, options.seconds, a.String("controller", "paper"), params, world_config,

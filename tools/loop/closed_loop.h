@@ -41,6 +41,9 @@ struct RunOptions {
 class ClosedLoop {
  public:
   ClosedLoop(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& config);
+  // The same over another start of naowalk's world (agent::AgentStartBackend: as an agent's
+  // session on a server starts).
+  ClosedLoop(std::shared_ptr<const sim::RobotModel> model, std::unique_ptr<WorldBackend> backend);
 
   // Beams the robot to the scenario's start (plus seeded beam noise), resets the controller,
   // and runs. Throws std::invalid_argument naming the scenario if it still has "params" step
@@ -48,11 +51,11 @@ class ClosedLoop {
   RunSummary Run(const Scenario& scenario, Controller& controller, const RunOptions& options);
 
   // The world of the last run (built by the first).
-  sim::World& world() { return backend_.mutable_world(); }
+  sim::World& world() { return backend_->mutable_world(); }
 
  private:
   std::shared_ptr<const sim::RobotModel> model_;
-  WorldBackend backend_;
+  std::unique_ptr<WorldBackend> backend_;
 };
 
 }  // namespace naowalk::loop

@@ -192,6 +192,10 @@ class WorldBackend : public Backend {
   // Builds (or restores) the world for `seed` without starting an episode.
   void BuildWorld(uint64_t seed);
 
+ protected:
+  // truth() from the world as it is now (a backend that starts the world its own way).
+  void RefreshTruth() { truth_ = world_->ground_truth(); }
+
  private:
   std::shared_ptr<const sim::RobotModel> model_;
   sim::WorldConfig config_;

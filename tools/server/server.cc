@@ -23,6 +23,7 @@
 #include "tools/protocol/frame.h"
 #include "tools/protocol/messages_in.h"
 #include "tools/protocol/perception_text.h"
+#include "tools/protocol/placement.h"
 #include "tools/server/field_vision.h"
 #include "tools/server/world_perception.h"
 
@@ -34,10 +35,6 @@ constexpr int kPollMs = 50;           // how often the loop looks at Stop() and 
 constexpr int kSendTimeoutMs = 5000;  // an agent that takes no perception for this long is gone
 constexpr int kAnyMessageCycles = 5;  // agentaspect.cpp: `mIsSynced || mPerceptorCycle < 5`
 constexpr size_t kMaxMonitors = 8;
-// Where (init) puts the robot (seen on rcssserver3d 0.7.3 for unum 1), facing +x.
-constexpr double kInitX = -14.2, kInitY = 9.2;
-// Where the scene puts it: (0, -1), 1.5 m up, heading 90 degrees, in free fall.
-constexpr double kSceneX = 0.0, kSceneY = -1.0, kSceneTorsoZ = 1.5;
 
 double SecondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -151,7 +148,6 @@ struct Session {
   std::unique_ptr<protocol::PerceptionWriter> writer;
   protocol::PerceptionText text;
   std::vector<double> velocity_radps;  // per actuated joint: what the hinge effectors hold
-  std::vector<double> angles;          // scratch for moves
   long perceptions_sent = 0;
   long cycles = 0;
   int unum = 0;
@@ -341,10 +337,10 @@ struct Server::Impl {
     s.writer = std::make_unique<protocol::PerceptionWriter>(type);
     s.velocity_radps.assign(model->actuated_joints.size(), 0.0);
     sim::BeamPose pose;
-    pose.x_m = kSceneX;
-    pose.y_m = kSceneY;
-    pose.yaw_rad = M_PI / 2;
-    pose.torso_z_m = kSceneTorsoZ;
+    pose.x_m = protocol::kScenePlacement.x_m;
+    pose.y_m = protocol::kScenePlacement.y_m;
+    pose.yaw_rad = protocol::kScenePlacement.yaw_rad;
+    pose.torso_z_m = protocol::kScenePlacement.torso_z_m;
     s.world->Beam(pose);
     agent_parser.SetRobotType(type);
     Log("agent: scene " + std::string(commands.scene_path) + " " + std::to_string(type) + ", robot type " +
@@ -388,19 +384,6 @@ struct Server::Impl {
     return true;
   }
 
-  // Moves the robot as a beam or a trainer's move does: the torso at (x, y[, z]) with heading
-  // `yaw`, the joints as they are, every body at rest; the hinge motors keep their velocities.
-  void Place(double x, double y, double yaw_rad, double torso_z) {
-    s.world->joint_angles(&s.angles);
-    sim::BeamPose pose;
-    pose.x_m = x;
-    pose.y_m = y;
-    pose.yaw_rad = yaw_rad;
-    pose.joint_angle_rad = s.angles;
-    pose.torso_z_m = torso_z;
-    pose.keep_joint_commands = true;
-    s.world->Beam(pose);
-  }
   double Heading() const {
     const Eigen::Matrix3d R = s.world->ground_truth().T_WT.linear();
     return std::atan2(R(1, 0), R(0, 0));
@@ -411,7 +394,8 @@ struct Server::Impl {
     if (s.init_pending) {
       s.init_pending = false;
       s.identity_pending = true;
-      Place(kInitX, kInitY, 0.0, -1.0);
+      s.world->Move(protocol::kInitPlacement.x_m, protocol::kInitPlacement.y_m, protocol::kInitPlacement.yaw_rad,
+                    protocol::kInitPlacement.torso_z_m);
     }
     if (s.beam_pending) {
       s.beam_pending = false;
@@ -423,7 +407,7 @@ struct Server::Impl {
         const double x = s.beam_x + Uniform(o.perception.beam_noise_xy_m);
         const double y = s.beam_y + Uniform(o.perception.beam_noise_xy_m);
         const double deg = s.beam_deg + Uniform(o.perception.beam_noise_deg);
-        Place(x, y, deg * M_PI / 180.0, -1.0);
+        s.world->Move(x, y, deg * M_PI / 180.0, -1.0);
       }
     }
     for (const protocol::TrainerCommand& c : pending_trainer) {
@@ -439,9 +423,8 @@ struct Server::Impl {
           continue;
         }
         if (!c.has_pos) continue;
-        // A move's DEG turns the torso body, which faces its own +y: heading = DEG + 90.
-        const double yaw = c.has_rotation ? (c.rotation_deg + 90.0) * M_PI / 180.0 : Heading();
-        Place(c.pos[0], c.pos[1], yaw, c.pos[2]);
+        const double yaw = c.has_rotation ? protocol::MoveHeadingRad(c.rotation_deg) : Heading();
+        s.world->Move(c.pos[0], c.pos[1], yaw, c.pos[2]);
       }
     }
     pending_trainer.clear();
