@@ -60,3 +60,4 @@ endif()
 
 # naowalk serve (tools/server/): naowalk agent against it, byte-for-byte determinism, bad input.
 naowalk_add_test(serve_test SOURCES serve_test.cc LIBS naowalk_server naowalk_agent naowalk_loop)
+naowalk_add_test(serve_transcript_test SOURCES serve_transcript_test.cc LIBS naowalk_server naowalk_agent_testing)

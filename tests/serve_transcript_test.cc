@@ -1,0 +1,228 @@
+// The real server's recorded sessions (tests/data/simspark/transcripts/) replayed against
+// naowalk serve: the agent's recorded messages go to naowalk serve one by one, and each
+// perception that comes back must have the shape of the real server's perception of the same
+// index: the same expressions in the same order, the same names (joints, FRPs, GS's fields, the
+// kinds of See objects in their order). Values differ (another physics, other beam noise); so
+// may whether a foot touches in a given cycle, so FRPs are checked for their place, not their
+// presence. What naowalk serve does not write yet is listed below and checked to be missing, so
+// that this test fails once it is written and the list must shrink.
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <arpa/inet.h>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "tests/agent_support.h"
+#include "tools/protocol/frame.h"
+#include "tools/server/server.h"
+
+namespace naowalk::server {
+namespace {
+
+const std::string kRoot = NAOWALK_SOURCE_DIR;
+
+// A parsed S-expression: an atom, or a list of them.
+struct Node {
+  std::string atom;
+  std::vector<Node> items;
+  bool list = false;
+  const std::string& head() const {
+    static const std::string kNone;
+    return list && !items.empty() && !items[0].list ? items[0].atom : kNone;
+  }
+};
+
+std::vector<Node> ParseAll(const std::string& text) {
+  std::vector<Node> stack(1);
+  stack[0].list = true;
+  std::string atom;
+  const auto flush = [&] {
+    if (atom.empty()) return;
+    Node n;
+    n.atom = atom;
+    stack.back().items.push_back(n);
+    atom.clear();
+  };
+  for (char c : text) {
+    if (c == '(') {
+      flush();
+      stack.emplace_back();
+      stack.back().list = true;
+    } else if (c == ')') {
+      flush();
+      if (stack.size() < 2) break;
+      Node done = std::move(stack.back());
+      stack.pop_back();
+      stack.back().items.push_back(std::move(done));
+    } else if (c == ' ') {
+      flush();
+    } else {
+      atom += c;
+    }
+  }
+  return stack[0].items;
+}
+
+// The value of (KEY VALUE) inside `node`, or "".
+std::string Field(const Node& node, const std::string& key) {
+  for (const Node& i : node.items)
+    if (i.head() == key && i.items.size() > 1 && !i.items[1].list) return i.items[1].atom;
+  return "";
+}
+
+// A See object's kind: a landmark (flags and goal posts), B, P, L, mypos, myorien.
+std::string SeeKind(const Node& item) {
+  const std::string& h = item.head();
+  if (!h.empty() && (h[0] == 'F' || h[0] == 'G')) return "landmark";
+  return h;
+}
+
+// A perception's shape: one entry per expression but the FRPs, and where each FRP sits (the
+// entry before it).
+struct Shape {
+  std::vector<std::string> entries;
+  std::map<std::string, std::string> frp_after;
+};
+
+Shape ShapeOf(const std::string& message) {
+  Shape s;
+  for (const Node& e : ParseAll(message)) {
+    const std::string& h = e.head();
+    if (h == "FRP") {
+      s.frp_after[Field(e, "n")] = s.entries.empty() ? "" : s.entries.back();
+      continue;
+    }
+    std::string entry = h;
+    if (h == "HJ" || h == "GYR" || h == "ACC") entry += " " + Field(e, "n");
+    if (h == "GS")
+      for (const Node& i : e.items)
+        if (i.list) entry += " " + i.head();
+    if (h == "See") {
+      std::string last;
+      for (size_t k = 1; k < e.items.size(); ++k) {
+        const std::string kind = SeeKind(e.items[k]);
+        if (kind != last) entry += " " + kind;
+        last = kind;
+      }
+    }
+    s.entries.push_back(entry);
+  }
+  return s;
+}
+
+// What naowalk serve does not write yet (docs/agent.md, "Not yet"): the ball (B), the robot's own
+// arms in the See (P) and type 4's toe FRPs (naowalk's world reads a foot and its toe as one sensor).
+const std::set<std::string> kNotYetSeeKinds = {"B", "P"};
+const std::set<std::string> kNotYetFrps = {"lf1", "rf1"};
+
+std::string WithoutKinds(std::string entry, const std::set<std::string>& kinds) {
+  for (const std::string& k : kinds)
+    for (size_t at; (at = entry.find(" " + k)) != std::string::npos &&
+                    (at + k.size() + 1 == entry.size() || entry[at + k.size() + 1] == ' ');)
+      entry.erase(at, k.size() + 1);
+  return entry;
+}
+
+class Client {
+ public:
+  explicit Client(int port) {
+    fd_ = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(static_cast<uint16_t>(port));
+    EXPECT_EQ(connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a)), 0);
+    const int one = 1;
+    setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
+  }
+  ~Client() { close(fd_); }
+  void Send(const std::string& payload) {
+    const std::string bytes = protocol::EncodeFrame(payload);
+    ASSERT_EQ(send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL), static_cast<ssize_t>(bytes.size()));
+  }
+  std::string Receive() {
+    std::string_view payload;
+    for (;;) {
+      if (frames_.Next(&payload) == protocol::FrameDecoder::Result::kFrame) return std::string(payload);
+      pollfd p{fd_, POLLIN, 0};
+      if (poll(&p, 1, 5000) <= 0) return "";
+      char chunk[65536];
+      const ssize_t n = recv(fd_, chunk, sizeof(chunk), 0);
+      if (n <= 0) return "";
+      frames_.Feed(chunk, static_cast<size_t>(n));
+    }
+  }
+
+ private:
+  int fd_ = -1;
+  protocol::FrameDecoder frames_{1 << 20};
+};
+
+void ReplayAndCompareShapes(const std::string& transcript) {
+  const auto lines = agent::testing::LoadTranscript(transcript);
+  const std::vector<std::string> recorded = agent::testing::ServerMessages(lines);
+  ServeOptions o;
+  o.port = o.monitor_port = 0;
+  o.models_dir = kRoot + "/models";
+  o.perception = StockSettings();  // the transcripts' scene: the stock one
+  o.log = [](const std::string&) {};
+  Server server(o);
+  std::thread thread([&] { server.Run(); });
+  std::vector<std::string> served;
+  {
+    Client client(server.port());
+    for (const auto& line : lines) {
+      if (line.from != 'A') continue;
+      client.Send(line.payload);
+      served.push_back(client.Receive());
+      if (served.back().empty()) break;
+    }
+  }
+  server.Stop();
+  thread.join();
+  ASSERT_EQ(served.size(), recorded.size());
+
+  std::map<std::string, std::string> recorded_frp_after, served_frp_after;
+  std::set<std::string> missing_kinds, missing_frps;
+  for (size_t k = 0; k < served.size(); ++k) {
+    SCOPED_TRACE(transcript + ", S " + std::to_string(k));
+    const Shape want = ShapeOf(recorded[k]), got = ShapeOf(served[k]);
+    ASSERT_EQ(want.entries.size(), got.entries.size()) << "recorded: " << recorded[k] << "\nserved: " << served[k];
+    for (size_t e = 0; e < want.entries.size(); ++e) {
+      const std::string expected = WithoutKinds(want.entries[e], kNotYetSeeKinds);
+      EXPECT_EQ(expected, got.entries[e]);
+      if (expected != want.entries[e]) missing_kinds.insert(want.entries[e]);
+    }
+    for (const auto& [name, after] : want.frp_after) {
+      recorded_frp_after[name] = after;
+      if (kNotYetFrps.count(name)) missing_frps.insert(name);
+    }
+    for (const auto& [name, after] : got.frp_after) served_frp_after[name] = after;
+  }
+  for (const auto& [name, after] : served_frp_after) {
+    EXPECT_EQ(kNotYetFrps.count(name), 0u) << name << " is written now: take it off kNotYetFrps";
+    EXPECT_EQ(after, recorded_frp_after[name]) << "FRP " << name << " sits after " << after;
+  }
+  for (const auto& [name, after] : recorded_frp_after)
+    if (!kNotYetFrps.count(name)) EXPECT_TRUE(served_frp_after.count(name)) << "FRP " << name << " never written";
+  const Shape first_vision = ShapeOf(served[3]);
+  std::string example;
+  for (const std::string& e : first_vision.entries) example += (example.empty() ? "" : ", ") + e;
+  std::printf("serve_transcript: %s: %zu perceptions of the shape of the real server's (S 3: %s); not yet written: "
+              "%zu kinds of See with the ball (B) or own-arm parts (P), toe FRPs %s\n",
+              transcript.c_str(), served.size(), example.c_str(), missing_kinds.size(),
+              missing_frps.empty() ? "none" : "lf1, rf1");
+}
+
+TEST(ServeTranscript, TypeZeroPerceptionsHaveTheRealServersShape) { ReplayAndCompareShapes("transcript_type0_stock.txt"); }
+
+TEST(ServeTranscript, TypeFourPerceptionsHaveTheRealServersShape) { ReplayAndCompareShapes("transcript_type4_stock.txt"); }
+
+}  // namespace
+}  // namespace naowalk::server
