@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <arpa/inet.h>
+#include <array>
 #include <map>
 #include <set>
 #include <thread>
@@ -116,9 +117,9 @@ Shape ShapeOf(const std::string& message) {
   return s;
 }
 
-// What naowalk serve does not write yet (docs/agent.md, "Not yet"): the ball (B), the robot's own
-// arms in the See (P) and type 4's toe FRPs (naowalk's world reads a foot and its toe as one sensor).
-const std::set<std::string> kNotYetSeeKinds = {"B", "P"};
+// What naowalk serve does not write yet (docs/agent.md, "Not yet"): the ball (B) and type 4's toe
+// FRPs (naowalk's world reads a foot and its toe as one sensor).
+const std::set<std::string> kNotYetSeeKinds = {"B"};
 const std::set<std::string> kNotYetFrps = {"lf1", "rf1"};
 
 std::string WithoutKinds(std::string entry, const std::set<std::string>& kinds) {
@@ -164,7 +165,28 @@ class Client {
   protocol::FrameDecoder frames_{1 << 20};
 };
 
-void ReplayAndCompareShapes(const std::string& transcript) {
+// The robot's own body parts in a See: name -> (distance, horizontal, vertical).
+std::map<std::string, std::array<double, 3>> OwnParts(const std::string& message) {
+  std::map<std::string, std::array<double, 3>> parts;
+  for (const Node& e : ParseAll(message))
+    if (e.head() == "See")
+      for (const Node& item : e.items)
+        if (item.head() == "P")
+          for (const Node& part : item.items)
+            if (part.list && part.head() != "team" && part.head() != "id" && part.items.size() > 1 &&
+                part.items[1].items.size() == 4)
+              for (int k = 0; k < 3; ++k)
+                parts[part.head()][static_cast<size_t>(k)] =
+                    std::stod(part.items[1].items[static_cast<size_t>(k + 1)].atom);
+  return parts;
+}
+
+// `standing` (S indices): cycles where both robots stand still after the beam, whose own-body
+// sightings are compared by value. The stock server adds vision noise (sd 0.15 degrees) and a
+// calibration offset fixed per session (up to 5 mm per axis: at the lower arms, 0.19 m away, up
+// to 2.6 degrees), naowalk serve neither (docs/agent.md, "Not yet"): so within 0.02 m and
+// 3.5 degrees.
+void ReplayAndCompareShapes(const std::string& transcript, std::pair<size_t, size_t> standing) {
   const auto lines = agent::testing::LoadTranscript(transcript);
   const std::vector<std::string> recorded = agent::testing::ServerMessages(lines);
   ServeOptions o;
@@ -204,6 +226,15 @@ void ReplayAndCompareShapes(const std::string& transcript) {
       if (kNotYetFrps.count(name)) missing_frps.insert(name);
     }
     for (const auto& [name, after] : got.frp_after) served_frp_after[name] = after;
+    if (k < standing.first || k > standing.second) continue;
+    const auto want_parts = OwnParts(recorded[k]), got_parts = OwnParts(served[k]);
+    EXPECT_EQ(want_parts.size(), got_parts.size()) << served[k];
+    for (const auto& [name, pol] : want_parts) {
+      ASSERT_TRUE(got_parts.count(name)) << name;
+      EXPECT_NEAR(got_parts.at(name)[0], pol[0], 0.02) << name;
+      EXPECT_NEAR(got_parts.at(name)[1], pol[1], 3.5) << name;
+      EXPECT_NEAR(got_parts.at(name)[2], pol[2], 3.5) << name;
+    }
   }
   for (const auto& [name, after] : served_frp_after) {
     EXPECT_EQ(kNotYetFrps.count(name), 0u) << name << " is written now: take it off kNotYetFrps";
@@ -214,15 +245,20 @@ void ReplayAndCompareShapes(const std::string& transcript) {
   const Shape first_vision = ShapeOf(served[3]);
   std::string example;
   for (const std::string& e : first_vision.entries) example += (example.empty() ? "" : ", ") + e;
-  std::printf("serve_transcript: %s: %zu perceptions of the shape of the real server's (S 3: %s); not yet written: "
-              "%zu kinds of See with the ball (B) or own-arm parts (P), toe FRPs %s\n",
-              transcript.c_str(), served.size(), example.c_str(), missing_kinds.size(),
-              missing_frps.empty() ? "none" : "lf1, rf1");
+  std::printf(
+      "serve_transcript: %s: %zu perceptions of the shape of the real server's (S 3: %s); not yet written: "
+      "%zu kinds of See with the ball (B), toe FRPs %s\n",
+      transcript.c_str(), served.size(), example.c_str(), missing_kinds.size(),
+      missing_frps.empty() ? "none" : "lf1, rf1");
 }
 
-TEST(ServeTranscript, TypeZeroPerceptionsHaveTheRealServersShape) { ReplayAndCompareShapes("transcript_type0_stock.txt"); }
+TEST(ServeTranscript, TypeZeroPerceptionsHaveTheRealServersShape) {
+  ReplayAndCompareShapes("transcript_type0_stock.txt", {10, 102});
+}
 
-TEST(ServeTranscript, TypeFourPerceptionsHaveTheRealServersShape) { ReplayAndCompareShapes("transcript_type4_stock.txt"); }
+TEST(ServeTranscript, TypeFourPerceptionsHaveTheRealServersShape) {
+  ReplayAndCompareShapes("transcript_type4_stock.txt", {10, 32});
+}
 
 }  // namespace
 }  // namespace naowalk::server

@@ -24,8 +24,8 @@ namespace naowalk::agent {
 class AgentStartBackend : public loop::WorldBackend {
  public:
   // settle_s and unum as naowalk agent's AgentOptions (its defaults: 2 s, unum 1).
-  AgentStartBackend(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& config,
-                    double settle_s = 2.0, int unum = 1);
+  AgentStartBackend(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& config, double settle_s = 2.0,
+                    int unum = 1);
 
   bool Start(uint64_t seed, const sim::BeamPose& beam, loop::ServoStage& servo) override;
   const sim::SensorReadings& sensors() const override { return sensors_; }

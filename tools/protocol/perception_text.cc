@@ -40,6 +40,16 @@ void PerceptionWriter::WriteHinge(int index, const PerceptionText& p) {
       pol(see.objects[static_cast<size_t>(i)].pol);
       out_.Close();
     }
+    for (int i = 0; i < see.player_count && i < SeeText::kMaxPlayers; ++i) {
+      const SeenPlayer& player = see.players[static_cast<size_t>(i)];
+      out_.Open("P").Pair("team", player.team).Open("id").Integer(player.id).Close();
+      for (int k = 0; k < player.part_count && k < SeenPlayer::kMaxParts; ++k) {
+        out_.Open(player.parts[static_cast<size_t>(k)].name);
+        pol(player.parts[static_cast<size_t>(k)].pol);
+        out_.Close();
+      }
+      out_.Close();
+    }
     if (see.has_mypos) out_.Triple2("mypos", see.mypos_m.x, see.mypos_m.y, see.mypos_m.z);
     if (see.has_myorien) out_.Pair2("myorien", see.myorien_deg);
     for (int i = 0; i < see.line_count && i < SeeText::kMaxLines; ++i) {
@@ -168,7 +178,30 @@ bool PerceptionTextParser::Parse(std::string_view message, PerceptionText* out) 
               !polar(value >= 0 ? s.node(value).next : -1, &l.b))
             return Fail("See: expected at most 32 lines (L (pol D H V) (pol D H V))");
           see.lines[static_cast<size_t>(see.line_count++)] = l;
-        } else if (key != "P") {
+        } else if (key == "P") {
+          if (see.player_count == SeeText::kMaxPlayers)
+            return Fail("See: expected at most " + std::to_string(SeeText::kMaxPlayers) + " players (P ...)");
+          SeenPlayer& player = see.players[static_cast<size_t>(see.player_count++)];
+          player = SeenPlayer{};
+          for (int field = value; field >= 0; field = s.node(field).next) {
+            const std::string_view part = ListName(s, s.node(field));
+            const int inner = s.node(field).first_child >= 0 ? s.node(s.node(field).first_child).next : -1;
+            if (part == "team") {
+              player.team = atom_of(field);
+            } else if (part == "id") {
+              double id = 0;
+              if (!numbers(field, &id, 1)) return Fail("See: P: expected (id N)");
+              player.id = static_cast<int>(id);
+            } else {
+              SeenObject o;
+              o.name = part;
+              if (player.part_count == SeenPlayer::kMaxParts || !polar(inner, &o.pol))
+                return Fail("See: P: expected (team NAME) (id N) and at most 5 parts (NAME (pol D H V)), got " +
+                            std::string(part));
+              player.parts[static_cast<size_t>(player.part_count++)] = o;
+            }
+          }
+        } else {
           SeenObject o;
           o.name = key;
           if (see.object_count == SeeText::kMaxObjects || !polar(value, &o.pol))

@@ -54,14 +54,27 @@ struct SeenLine {
   Polar a, b;
 };
 
-// The head camera's (See ...) in the server's order: objects, then (mypos X Y Z) and (myorien DEG)
-// when the scene enables them (field frame, m and deg), then lines. Players are not written.
+// (P (team NAME) (id N) (PART (pol D H V)) ...): a robot's body parts in view, in the order of
+// its scene graph (head, rlowerarm, llowerarm, rfoot, lfoot); the camera sees its own robot's
+// too, all but what lies within 0.1 m of it (its own head).
+struct SeenPlayer {
+  static constexpr int kMaxParts = 5;
+  std::string_view team;
+  int id = 0;
+  int part_count = 0;
+  std::array<SeenObject, kMaxParts> parts;
+};
+
+// The head camera's (See ...) in the server's order: objects, players, then (mypos X Y Z) and
+// (myorien DEG) when the scene enables them (field frame, m and deg), then lines.
 struct SeeText {
   static constexpr int kMaxObjects = 12;
+  static constexpr int kMaxPlayers = 4;
   static constexpr int kMaxLines = 32;
   bool present = false;
-  int object_count = 0, line_count = 0;
+  int object_count = 0, player_count = 0, line_count = 0;
   std::array<SeenObject, kMaxObjects> objects;
+  std::array<SeenPlayer, kMaxPlayers> players;
   bool has_mypos = false, has_myorien = false;
   Vec3 mypos_m;
   double myorien_deg = 0.0;
@@ -96,10 +109,10 @@ class PerceptionWriter {
 };
 
 // Reads a perception of `robot_type` back into values: time, GS, GYR, ACC, every HJ of the type,
-// FRP, and a See's objects, lines, mypos and myorien (its players, and hear, are skipped; the
-// names point into the message). false on a malformed message or a missing or unknown element;
-// error() names it. The round trip Write(Parse(m)) == m holds for every server message without a
-// player or hear (protocol_test).
+// FRP, and a See's objects, players, lines, mypos and myorien (hear is skipped; the names point
+// into the message). false on a malformed message or a missing or unknown element; error() names
+// it. The round trip Write(Parse(m)) == m holds for every server message without hear
+// (protocol_test).
 class PerceptionTextParser {
  public:
   explicit PerceptionTextParser(int robot_type);

@@ -363,9 +363,12 @@ struct Server::Impl {
     t.see.has_mypos = t.see.present && v.sense_mypos;
     t.see.has_myorien = t.see.present && v.sense_myorien;
     if (t.see.present) {
-      SeeField(s.perception->CameraPose(*s.world), &t.see);
+      const Eigen::Isometry3d camera = s.perception->CameraPose(*s.world);
+      SeeField(camera, &t.see);
+      t.see.player_count = 0;
+      if (s.unum != 0) s.perception->SeeOwnBody(*s.world, camera, s.team, s.unum, &t.see);
     } else {
-      t.see.object_count = t.see.line_count = 0;
+      t.see.object_count = t.see.player_count = t.see.line_count = 0;
     }
     if (t.see.has_mypos) {
       const Eigen::Vector3d head = s.perception->HeadPosition(*s.world);

@@ -31,6 +31,12 @@ WorldPerception::WorldPerception(const sim::RobotModel& model, int robot_type, c
     foot_centre_[static_cast<size_t>(side)] =
         model.LinkCentre(sensors.foot_links[static_cast<size_t>(side)], "foot link");
   }
+  const char* const parts[] = {"head", "rlowerarm", "llowerarm", "rfoot", "lfoot"};
+  for (size_t k = 0; k < body_parts_.size(); ++k) {
+    body_parts_[k].name = parts[k];
+    body_parts_[k].link = model.FindLink(parts[k]);
+    if (body_parts_[k].link >= 0) body_parts_[k].centre = model.links[static_cast<size_t>(body_parts_[k].link)].p_LC;
+  }
   head_link_ = model.FindLink("head");
   if (head_link_ >= 0) head_centre_ = model.links[static_cast<size_t>(head_link_)].p_LC;
 }
@@ -55,6 +61,30 @@ void WorldPerception::Fill(const sim::SensorReadings& s, protocol::PerceptionTex
 Eigen::Vector3d WorldPerception::HeadPosition(const sim::World& world) const {
   if (head_link_ < 0) return world.ground_truth().T_WT.translation();
   return world.link_pose(head_link_) * head_centre_;
+}
+
+void WorldPerception::SeeOwnBody(const sim::World& world, const Eigen::Isometry3d& T_WC, std::string_view team,
+                                 int unum, protocol::SeeText* see) const {
+  constexpr double kHalfViewDeg = 60.0, kNearestM = 0.1;
+  if (see->player_count == protocol::SeeText::kMaxPlayers) return;
+  protocol::SeenPlayer& player = see->players[static_cast<size_t>(see->player_count)];
+  player.team = team;
+  player.id = unum;
+  player.part_count = 0;
+  const Eigen::Isometry3d T_CW = T_WC.inverse();
+  for (const BodyPart& part : body_parts_) {
+    if (part.link < 0) continue;
+    const Eigen::Vector3d p_C = T_CW * (world.link_pose(part.link) * part.centre);
+    protocol::Polar q;
+    q.distance_m = p_C.norm();
+    q.horizontal_deg = std::atan2(p_C.y(), p_C.x()) * kRadToDeg;
+    q.vertical_deg = std::atan2(p_C.z(), std::hypot(p_C.x(), p_C.y())) * kRadToDeg;
+    if (q.distance_m <= kNearestM || std::abs(q.horizontal_deg) > kHalfViewDeg ||
+        std::abs(q.vertical_deg) > kHalfViewDeg)
+      continue;
+    player.parts[static_cast<size_t>(player.part_count++)] = {part.name, q};
+  }
+  if (player.part_count > 0) ++see->player_count;
 }
 
 Eigen::Isometry3d WorldPerception::CameraPose(const sim::World& world) const {

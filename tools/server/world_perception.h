@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <string_view>
 #include <vector>
 
 #include "sim/robot_model.h"
@@ -33,12 +34,25 @@ class WorldPerception {
   Eigen::Vector3d HeadPosition(const sim::World& world) const;
   // The head camera: at the head body's centre, facing along the head link's +x.
   Eigen::Isometry3d CameraPose(const sim::World& world) const;
+  // Adds to `see` the robot's own body parts the camera at T_WC sees (P, team `team`, id `unum`):
+  // the centres of head, rlowerarm, llowerarm, rfoot and lfoot, as rcssserver3d's
+  // RestrictedVisionPerceptor, which does not leave its own robot out: each within 60 degrees
+  // of the camera's axis horizontally and vertically and farther than 0.1 m (so never its own
+  // head). No allocation; `team` must outlive the message.
+  void SeeOwnBody(const sim::World& world, const Eigen::Isometry3d& T_WC, std::string_view team, int unum,
+                  protocol::SeeText* see) const;
 
  private:
   const protocol::JointName* joints_ = nullptr;
   int joint_count_ = 0;
   std::array<int, protocol::kMaxJoints> actuated_{};
   std::array<Eigen::Vector3d, 2> foot_centre_;
+  struct BodyPart {
+    const char* name;  // the server's ObjectState id
+    int link = -1;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  };
+  std::array<BodyPart, protocol::SeenPlayer::kMaxParts> body_parts_{};
   int head_link_ = -1;
   Eigen::Vector3d head_centre_ = Eigen::Vector3d::Zero();
 };
