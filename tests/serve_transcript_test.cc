@@ -186,14 +186,16 @@ std::map<std::string, std::array<double, 3>> OwnParts(const std::string& message
 // calibration offset fixed per session (up to 5 mm per axis: at the lower arms, 0.19 m away, up
 // to 2.6 degrees), naowalk serve neither (docs/agent.md, "Not yet"): so within 0.02 m and
 // 3.5 degrees.
-void ReplayAndCompareShapes(const std::string& transcript, std::pair<size_t, size_t> standing) {
-  const auto lines = agent::testing::LoadTranscript(transcript);
-  const std::vector<std::string> recorded = agent::testing::ServerMessages(lines);
+// The perceptions naowalk serve sends for a transcript's agent messages, one per message.
+std::vector<std::string> Replay(const std::vector<agent::testing::TranscriptLine>& lines,
+                                std::vector<std::string>* log = nullptr) {
   ServeOptions o;
   o.port = o.monitor_port = 0;
   o.models_dir = kRoot + "/models";
   o.perception = StockSettings();  // the transcripts' scene: the stock one
-  o.log = [](const std::string&) {};
+  o.log = [log](const std::string& line) {
+    if (log) log->push_back(line);
+  };
   Server server(o);
   std::thread thread([&] { server.Run(); });
   std::vector<std::string> served;
@@ -208,6 +210,13 @@ void ReplayAndCompareShapes(const std::string& transcript, std::pair<size_t, siz
   }
   server.Stop();
   thread.join();
+  return served;
+}
+
+void ReplayAndCompareShapes(const std::string& transcript, std::pair<size_t, size_t> standing) {
+  const auto lines = agent::testing::LoadTranscript(transcript);
+  const std::vector<std::string> recorded = agent::testing::ServerMessages(lines);
+  const std::vector<std::string> served = Replay(lines);
   ASSERT_EQ(served.size(), recorded.size());
 
   std::map<std::string, std::string> recorded_frp_after, served_frp_after;
@@ -258,6 +267,30 @@ TEST(ServeTranscript, TypeZeroPerceptionsHaveTheRealServersShape) {
 
 TEST(ServeTranscript, TypeFourPerceptionsHaveTheRealServersShape) {
   ReplayAndCompareShapes("transcript_type4_stock.txt", {10, 32});
+}
+
+// (say naowalk1) in A 22: the real server's S 24, and only it, carries (hear naowalk 0.00 self
+// naowalk1) right after GS; naowalk serve's too. A say the server drops is dropped with a line.
+TEST(ServeTranscript, AnAgentHearsItsOwnSayInTheSecondPerceptionAfterIt) {
+  ReplayAndCompareShapes("transcript_say.txt", {10, 25});
+  auto lines = agent::testing::LoadTranscript("transcript_say.txt");
+  const std::vector<std::string> recorded = agent::testing::ServerMessages(lines);
+  const std::vector<std::string> served = Replay(lines);
+  ASSERT_EQ(served.size(), 26u);
+  const std::string hear = "(pm BeforeKickOff))(hear naowalk 0.00 self naowalk1)(GYR";
+  for (size_t k = 0; k < served.size(); ++k) {
+    EXPECT_EQ(recorded[k].find(hear) != std::string::npos, k == 24) << "recorded S " << k;
+    EXPECT_EQ(served[k].find(hear) != std::string::npos, k == 24) << "served S " << k << ": " << served[k];
+  }
+  // The same session with a say of 21 characters: no hear, one line.
+  for (auto& line : lines)
+    if (line.payload.rfind("(say naowalk1)", 0) == 0) line.payload.replace(5, 8, "naowalk1naowalk1naowa");
+  std::vector<std::string> log;
+  const std::vector<std::string> dropped = Replay(lines, &log);
+  for (const std::string& m : dropped) EXPECT_EQ(m.find("(hear"), std::string::npos) << m;
+  size_t lines_naming_it = 0;
+  for (const std::string& l : log) lines_naming_it += l.find("(say naowalk1naowalk1naowa)") != std::string::npos;
+  EXPECT_EQ(lines_naming_it, 1u);
 }
 
 }  // namespace

@@ -66,6 +66,8 @@ void AgentMessageParser::Read(const SexpParser& p, std::string_view text, AgentC
       out->syn = true;
     } else if (name == "say") {
       out->say = true;
+      const bool one_atom = arg >= 0 && !p.node(arg).is_list && p.node(arg).next < 0;
+      out->say_message = one_atom ? p.node(arg).atom : std::string_view();
     } else if (name == "scene") {
       if (arg < 0 || p.node(arg).is_list) {
         problems_.push_back("scene: expected (scene PATH [TYPE]), got " + Quote(text, list.offset));

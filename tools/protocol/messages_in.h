@@ -27,6 +27,9 @@ struct AgentCommands {
   bool beam = false;
   double beam_x_m = 0.0, beam_y_m = 0.0, beam_deg = 0.0;  // (beam X Y DEG)
   bool syn = false, say = false;
+  // (say MESSAGE): the message when it is one atom; empty when it is none or several (the server
+  // allows no space in a message).
+  std::string_view say_message;
   // (EFFECTOR V), V in rad/s, per joint in JointsOfType order.
   std::array<double, kMaxJoints> velocity_radps{};
   std::array<bool, kMaxJoints> velocity_set{};

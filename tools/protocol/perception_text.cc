@@ -69,6 +69,8 @@ std::string_view PerceptionWriter::Write(const PerceptionText& p) {
   if (p.gs.identity) out_.Open("unum").Integer(p.gs.unum).Close().Pair("team", p.gs.team_left ? "left" : "right");
   out_.Open("sl").Integer(p.gs.score_left).Close().Open("sr").Integer(p.gs.score_right).Close();
   out_.Pair2("t", p.gs.game_time_s).Pair("pm", PlayModeName(p.gs.play_mode)).Close();
+  if (p.hear.present)
+    out_.Open("hear").Atom(p.hear.team).Fixed2(p.hear.game_time_s).Atom("self").Atom(p.hear.message).Close();
   out_.Open("GYR").Pair("n", "torso").Triple2("rt", p.gyr_degps.x, p.gyr_degps.y, p.gyr_degps.z).Close();
   out_.Open("ACC").Pair("n", "torso").Triple2("a", p.acc_mps2.x, p.acc_mps2.y, p.acc_mps2.z).Close();
   for (int j = 0; j < joint_count_; ++j) WriteHinge(j, p);
@@ -209,7 +211,20 @@ bool PerceptionTextParser::Parse(std::string_view message, PerceptionText* out) 
           see.objects[static_cast<size_t>(see.object_count++)] = o;
         }
       }
-    } else if (name != "hear") {
+    } else if (name == "hear") {
+      // (hear TEAM TIME self MESSAGE); another agent's (with a direction) is skipped.
+      const int time = first >= 0 ? s.node(first).next : -1;
+      const int who = time >= 0 ? s.node(time).next : -1;
+      const int message = who >= 0 ? s.node(who).next : -1;
+      if (message < 0 || s.node(first).is_list || s.node(who).is_list || s.node(message).is_list)
+        return Fail("hear: expected (hear TEAM TIME self|DIRECTION MESSAGE)");
+      if (s.node(who).atom == "self") {
+        out->hear.present = true;
+        out->hear.team = s.node(first).atom;
+        out->hear.message = s.node(message).atom;
+        if (!ToNumber(s.node(time).atom, &out->hear.game_time_s)) return Fail("hear: expected a game time");
+      }
+    } else {
       return Fail("unexpected element \"" + std::string(name) + "\"");
     }
   }

@@ -81,9 +81,18 @@ struct SeeText {
   std::array<SeenLine, kMaxLines> lines;
 };
 
+// (hear TEAM TIME self MESSAGE): the agent's own say, heard in the second perception after it
+// (a teammate's would name its direction instead of self; naowalk serve plays one agent).
+struct HearText {
+  bool present = false;
+  std::string_view team, message;
+  double game_time_s = 0.0;
+};
+
 struct PerceptionText {
   double now_s = 0.0;  // (time (now X))
   GameStateText gs;
+  HearText hear;                               // right after GS
   Vec3 gyr_degps, acc_mps2;                    // (GYR (n torso) (rt ...)), (ACC (n torso) (a ...))
   std::array<double, kMaxJoints> hinge_deg{};  // (HJ (n NAME) (ax DEG)), JointsOfType order
   std::array<FrpText, 4> frp;                  // kFrpNames order: lf, rf, lf1, rf1
@@ -109,10 +118,9 @@ class PerceptionWriter {
 };
 
 // Reads a perception of `robot_type` back into values: time, GS, GYR, ACC, every HJ of the type,
-// FRP, and a See's objects, players, lines, mypos and myorien (hear is skipped; the names point
-// into the message). false on a malformed message or a missing or unknown element; error() names
-// it. The round trip Write(Parse(m)) == m holds for every server message without hear
-// (protocol_test).
+// FRP, a See's objects, players, lines, mypos and myorien, and an own hear (the names point into
+// the message). false on a malformed message or a missing or unknown element; error() names it.
+// The round trip Write(Parse(m)) == m holds for every server message of one agent (protocol_test).
 class PerceptionTextParser {
  public:
   explicit PerceptionTextParser(int robot_type);

@@ -27,8 +27,6 @@ std::vector<std::string> ServerMessages(const std::string& name) {
 }
 
 // A See with a player (the robot's own arms) is beyond PerceptionText.
-bool SeesTheField(const std::string& m) { return m.find("(P ") != std::string::npos; }
-
 void ExpectRoundTrip(const std::string& transcript, int robot_type, size_t at_least) {
   const std::vector<std::string> messages = ServerMessages(transcript);
   PerceptionTextParser parser(robot_type);
@@ -37,7 +35,6 @@ void ExpectRoundTrip(const std::string& transcript, int robot_type, size_t at_le
   size_t compared = 0, with_frp = 0, with_identity = 0;
   for (size_t i = 0; i < messages.size(); ++i) {
     const std::string& m = messages[i];
-    if (SeesTheField(m) || m.find("(hear ") != std::string::npos) continue;
     ASSERT_TRUE(parser.Parse(m, &p)) << transcript << " S " << i << ": " << parser.error();
     ASSERT_EQ(writer.Write(p), m) << transcript << " S " << i;
     ++compared;
@@ -50,7 +47,8 @@ void ExpectRoundTrip(const std::string& transcript, int robot_type, size_t at_le
 }
 
 TEST(PerceptionText, WritesTheRealServersType0MessagesByteForByte) {
-  ExpectRoundTrip("transcript_type0_stock.txt", 0, 160);
+  ExpectRoundTrip("transcript_type0_stock.txt", 0, 253);
+  ExpectRoundTrip("transcript_say.txt", 0, 26);  // its S 24 hears the agent's own say
 }
 
 TEST(PerceptionText, WritesTheRealServersSeeOfFlagsGoalsLinesAndPoseByteForByte) {

@@ -9,6 +9,7 @@
 #include <sys/uio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <chrono>
@@ -153,6 +154,9 @@ struct Session {
   int unum = 0;
   std::string team;
   bool identity_pending = false;
+  // The agent's say: realised in the cycle of its message, heard by itself in the perception
+  // after the next (said -> heard -> the perception's hear).
+  std::string said, heard;
   protocol::PlayMode play_mode = protocol::PlayMode::kBeforeKickOff;
   long game_cycles = 0;  // the game clock, in cycles
   // What acts after this cycle's step.
@@ -357,6 +361,10 @@ struct Server::Impl {
     t.gs.team_left = true;
     t.gs.game_time_s = s.game_cycles * kStepS;
     t.gs.play_mode = s.play_mode;
+    t.hear.present = !s.heard.empty();
+    t.hear.team = s.team;
+    t.hear.game_time_s = t.gs.game_time_s;
+    t.hear.message = s.heard;
     s.perception->Fill(s.world->sensors(), &t);
     const PerceptionSettings& v = o.perception;
     t.see.present = v.vision_interval > 0 && s.perceptions_sent % v.vision_interval == 0;
@@ -454,6 +462,7 @@ struct Server::Impl {
         s.init_pending = true;
       }
     }
+    if (commands.say) Say(commands.say_message);
     if (commands.beam) {
       s.beam_pending = true;
       s.beam_x = commands.beam_x_m;
@@ -464,6 +473,19 @@ struct Server::Impl {
     return Cycle();
   }
 
+  // soccerruleaspect.cpp and sayeffector.cpp: a message of 1..20 printable characters without
+  // a space or a parenthesis is heard; any other is dropped (the server logs the characters).
+  void Say(std::string_view message) {
+    constexpr size_t kMaxSayCharacters = 20;
+    const bool printable = std::all_of(message.begin(), message.end(), [](char c) { return c > 0x20 && c < 0x7f; });
+    if (message.empty() || message.size() > kMaxSayCharacters || !printable) {
+      Log("agent: (say " + std::string(message) + "): expected one word of 1 to 20 printable characters without " +
+          "spaces or parentheses: dropped, as the server drops it");
+      return;
+    }
+    s.said.assign(message);
+  }
+
   bool Cycle() {
     DrainMonitors();
     s.world->SetJointVelocityCommands(s.velocity_radps);
@@ -472,6 +494,8 @@ struct Server::Impl {
     if (s.play_mode != protocol::PlayMode::kBeforeKickOff && s.play_mode != protocol::PlayMode::kGameOver)
       ++s.game_cycles;
     if (!SendPerception()) return false;
+    s.heard.swap(s.said);
+    s.said.clear();
     SendMonitorState();
     ApplyPending();
     last_hash_out = s.world->trajectory_hash();
