@@ -113,6 +113,128 @@ TEST(FuzzRegression, GoldenRun) { ReplayAll("fuzz_golden_run", FuzzGoldenRun); }
 TEST(FuzzRegression, Perception) { ReplayAll("fuzz_perception", FuzzPerception); }
 TEST(FuzzRegression, ServerInput) { ReplayAll("fuzz_server_input", FuzzServerInput); }
 
+// A blind mutation fuzzer for the network's readers, so that the sanitizer job fuzzes them on
+// every run without libFuzzer (gcc): kMutations inputs made from the seed corpus by a seeded
+// mutator (bit flips, bytes, the protocol's tokens, cuts, repeats, splices), run in one forked
+// child. Deterministic: the same inputs every run. The input that fails is kept in a file
+// whose path the failure names, ready for tests/fuzz/regressions/.
+constexpr int kMutations = 20000;
+
+class Mutator {
+ public:
+  explicit Mutator(uint64_t seed) : state_(seed) {}
+  uint64_t Next() {  // SplitMix64
+    uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  size_t Below(size_t n) { return n == 0 ? 0 : static_cast<size_t>(Next() % n); }
+
+  std::string Mutate(const std::vector<std::string>& seeds) {
+    static const char* const kTokens[] = {"(",
+                                          ")",
+                                          " ",
+                                          "(syn)",
+                                          "(say ",
+                                          "(hear ",
+                                          "(See ",
+                                          "(P ",
+                                          "(pol ",
+                                          "(team ",
+                                          "(HJ (n ",
+                                          "(FRP (n ",
+                                          "(beam ",
+                                          "(init ",
+                                          "(scene ",
+                                          "(he1 ",
+                                          "(lle7 ",
+                                          "nan",
+                                          "-0",
+                                          "1e308",
+                                          "-1e-320",
+                                          "99999999999",
+                                          "rf1",
+                                          "(pm ",
+                                          "(time ",
+                                          "(agent ",
+                                          "(ball ",
+                                          "(playMode ",
+                                          "(killsim)",
+                                          "(mypos ",
+                                          "(GS (unum ",
+                                          "rsg/agent/nao/nao_hetero.rsg 4",
+                                          "\xff\xff\xff\x7f"};
+    std::string s = seeds[Below(seeds.size())];
+    const int operations = 1 + static_cast<int>(Below(4));
+    for (int k = 0; k < operations; ++k) {
+      const size_t at = Below(s.size() + 1);
+      switch (Below(7)) {
+        case 0:
+          if (!s.empty()) s[Below(s.size())] ^= static_cast<char>(1u << Below(8));
+          break;
+        case 1: s.insert(at, 1, static_cast<char>(Below(256))); break;
+        case 2: s.insert(at, kTokens[Below(std::size(kTokens))]); break;
+        case 3: s.erase(at, Below(s.size() - std::min(at, s.size()) + 1)); break;
+        case 4: {
+          const size_t n = Below(std::min<size_t>(64, s.size() - std::min(at, s.size())) + 1);
+          s.insert(at, s.substr(at, n));
+          break;
+        }
+        case 5: {
+          const std::string& other = seeds[Below(seeds.size())];
+          const size_t from = Below(other.size() + 1);
+          s = s.substr(0, at) + other.substr(from);
+          break;
+        }
+        default:
+          if (!s.empty()) s[Below(s.size())] = "()0123456789 .-e"[Below(16)];
+      }
+    }
+    return s;
+  }
+
+ private:
+  uint64_t state_;
+};
+
+void FuzzMutations(const std::string& target, FuzzFunction function, uint64_t seed) {
+  std::vector<std::string> seeds;
+  for (const fs::path& file : Inputs(target)) {
+    std::ifstream in(file, std::ios::binary);
+    seeds.emplace_back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  ASSERT_FALSE(seeds.empty()) << "no seed corpus for " << target;
+  const fs::path last = fs::temp_directory_path() / ("naowalk_" + target + "_" + std::to_string(getpid()) + ".last");
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    alarm(kTimeoutS * 5);
+    Mutator mutator(seed);
+    for (int k = 0; k < kMutations; ++k) {
+      const std::string input = mutator.Mutate(seeds);
+      std::ofstream(last, std::ios::binary | std::ios::trunc) << input;
+      try {
+        if (function(reinterpret_cast<const uint8_t*>(input.data()), input.size()) != 0) _exit(kExitNonZeroReturn);
+      } catch (...) {
+        _exit(kExitException);
+      }
+    }
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  EXPECT_TRUE(ok) << target << ": a mutated input failed (exit " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1)
+                  << ", signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << "); the input is in " << last;
+  if (ok) fs::remove(last);
+  std::printf("%s: %d mutated inputs, %s\n", target.c_str(), kMutations, ok ? "none failed" : "one failed");
+}
+
+TEST(FuzzMutation, ServerInput) { FuzzMutations("fuzz_server_input", FuzzServerInput, 31); }
+TEST(FuzzMutation, Perception) { FuzzMutations("fuzz_perception", FuzzPerception, 32); }
+
 // The seed checkpoints must be accepted, so the payload fuzzing starts from valid states:
 // the checksum the target recomputes agrees with the optimiser's own.
 TEST(FuzzRegression, SeedCheckpointsAreValid) {
