@@ -315,15 +315,17 @@ TEST(WorldDeterminismTest, ThreadsGiveTheSequentialResults) {
 // SimSpark's auto-disable from ODE into world.cc: the robot swings its head, gets no commands
 // (ODE's auto-disable puts it to sleep: the torso exactly still for the given ticks), is pushed
 // awake and held again; noise in both timings, two substeps, the type 4 model. Each hash covers
-// every sensor reading and the trajectory, tick by tick.
+// every sensor reading and the trajectory, tick by tick. Re-recorded once, on 2026-12-25, when
+// the CoP's height moved onto SimSpark's grid about the foot body's centre (runs 0, 2 and 3,
+// which put readings on the grid; the still ticks, and every golden trajectory, as before).
 TEST(WorldDeterminismTest, SensorsAndSleepRepeatTheRunsRecordedBeforeTheSensorModelMoved) {
   const struct {
     uint64_t hash;
     int still_ticks;
-  } recorded[4] = {{0xc5ec224ae6f15f5eull, 184},
+  } recorded[4] = {{0x342f940e93c6acc3ull, 184},
                    {0x4f6755440741ff71ull, 0},
-                   {0x3b9356ebd1fa1507ull, 189},
-                   {0x702b3c21cdcb3bf5ull, 194}};
+                   {0x7af3d2304987c3a6ull, 189},
+                   {0x7a0e94a7fccf5c87ull, 194}};
   for (int c = 0; c < 4; ++c) {
     SCOPED_TRACE(c);
     WorldConfig config;
