@@ -47,3 +47,23 @@ sensors:
 fall:
   min_torso_height_m: 0.25     # SimSpark's "not standing" height
   min_torso_up_z: 0.6
+ball:                          # SimSpark's ball (ball.rsg): at rest at (0, 0, radius_m)
+  enabled: false               # off, unlike SimSpark: every golden run and tuned walk has none (naowalk serve turns it on)
+  radius_m: 0.042
+  mass_kg: 0.026               # a solid sphere
+  linear_drag: 0.01
+  angular_drag: 5.0e-5
+  ground_contact:              # mix of ball and ground
+    mu: .inf
+    soft_erp: 0.35
+    soft_cfm: 0.05
+    slip: 0.3025
+    bounce: 0.8
+    bounce_min_speed_mps: 0.8
+  robot_contact:               # mix of ball and any robot geom
+    mu: .inf
+    soft_erp: 0.55
+    soft_cfm: 0.02505
+    slip: 0.3025
+    bounce: 0.8
+    bounce_min_speed_mps: 0.8

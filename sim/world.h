@@ -1,5 +1,6 @@
-// A robot from a RobotModel in its own ODE world on a ground plane, stepped one control period
-// at a time with SimSpark's physics (see world_config.h). Several worlds may run on several
+// A robot from a RobotModel in its own ODE world on a ground plane, with SimSpark's ball if the
+// configuration has it (WorldConfig::ball, off by default), stepped one control period at a time
+// with SimSpark's physics (see world_config.h). Several worlds may run on several
 // threads at once; each owns its ODE world, space and threading implementation, so their
 // trajectories do not depend on what else runs.
 //
@@ -43,6 +44,14 @@ struct GroundTruth {
   std::array<Eigen::Isometry3d, 2> T_WF{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
 };
 
+// The ball's exact state (BallConfig), world frame, SI units.
+struct BallState {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // centre
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  // linear velocity
+  Eigen::Vector3d w_W = Eigen::Vector3d::Zero();  // angular velocity
+  bool enabled = false;                           // awake, not put to sleep by auto-disable
+};
+
 class World {
  public:
   // Builds the bodies, joints and geoms at the model's zero pose, then beams the robot to the
@@ -79,6 +88,15 @@ class World {
   // in flight kept. Like Beam, it restarts time and the trajectory hash.
   void Move(double x_m, double y_m, double yaw_rad, double torso_z_m);
 
+  // The ball (config.ball.enabled): a trainer's (ball (pos X Y Z) (vel VX VY VZ)). The ball's
+  // centre goes to `p_W` with linear velocity `v_W` (world frame), no spin and no pending force,
+  // awake; the robot, time and the trajectory hash are untouched. Throws std::logic_error in a
+  // world without a ball.
+  void SetBall(const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W);
+  bool has_ball() const;
+  // The ball's state; all zero in a world without one.
+  BallState ball() const;
+
   // The whole state, bit for bit (sim/world_state.h). Restoring it, into this world or another
   // built from an equal model and configuration, continues exactly as this world would. Throws
   // ModelError when the state is of another model and ConfigError when of another
@@ -95,6 +113,7 @@ class World {
   // `angle_rad` (resized). Never for the controller.
   Eigen::Isometry3d link_pose(int link) const;
   void joint_angles(std::vector<double>* angle_rad) const;
+  // The robot's shapes, then the ball's sphere (link_name "ball") if there is one.
   SceneSnapshot Snapshot() const;
   const RobotModel& model() const { return *model_; }
   const WorldConfig& config() const { return config_; }
@@ -103,6 +122,7 @@ class World {
   bool dead() const { return dead_; }
   // FNV-style hash (sim/trajectory_hash.h) over every body's pose and velocity after each step
   // since construction or the last Beam(): equal hashes mean equal trajectories (bit for bit).
+  // The ball, when there is one, is the last body.
   uint64_t trajectory_hash() const { return hash_; }
 
  private:

@@ -1,6 +1,6 @@
 // Building a World: the ODE world and its spaces with SimSpark's settings, one body per link
-// with its collision geoms, one joint per model joint, all at the model's zero pose; then the
-// robot is beamed to the default pose.
+// with its collision geoms, one joint per model joint, all at the model's zero pose, and the
+// ball if the configuration has one; then the robot is beamed to the default pose.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -21,12 +21,14 @@ World::World(std::shared_ptr<const RobotModel> model, const WorldConfig& config,
   m.FindTorsoAndFeet(robot, config_.sensors);  // before any ODE object exists: nothing to free
   internal::InitOdeOnce();
   m.physics = &config_.physics;
+  m.ball_config = &config_.ball;
   sensor_settings_ = SensorModelSettingsOf(config_);
   const std::vector<Eigen::Isometry3d> T_root_L = robot.LinkPosesInRoot({});
   try {
     m.CreateWorldAndSpaces(config_.physics);
     m.CreateBodiesAndGeoms(robot, T_root_L);
     m.CreateJoints(robot, T_root_L, config_.physics);
+    if (config_.ball.enabled) m.CreateBall(config_.ball);
   } catch (const OdeFailure& failure) {
     throw std::runtime_error(std::string("world: ") + failure.message);
   }
@@ -168,6 +170,35 @@ void World::Impl::CreateJoints(const RobotModel& robot, const std::vector<Eigen:
     }
     joints.push_back(j);
   }
+}
+
+// The ball's body (a solid sphere), after the robot's: SimSpark's ball.rsg at rest at
+// (0, 0, radius). Its contact surfaces: bounce, soft ERP and CFM, force-dependent slip.
+void World::Impl::CreateBall(const BallConfig& b) {
+  ball = dBodyCreate(world);
+  dBodySetData(ball, reinterpret_cast<void*>(static_cast<intptr_t>(-1)));  // no link
+  dMass mass;
+  dMassSetSphereTotal(&mass, b.mass_kg, b.radius_m);
+  dBodySetMass(ball, &mass);
+  dBodySetPosition(ball, 0, 0, b.radius_m);
+  ball_geom = dCreateSphere(space, b.radius_m);
+  dGeomSetBody(ball_geom, ball);
+  auto surface_of = [](const BallContactConfig& c) {
+    dSurfaceParameters s{};
+    s.mode = dContactBounce | dContactSoftERP | dContactSoftCFM | dContactSlip1 | dContactSlip2;
+    s.mu = std::isinf(c.mu) ? dInfinity : c.mu;
+    s.bounce = c.bounce;
+    s.bounce_vel = c.bounce_min_speed_mps;
+    s.soft_erp = c.soft_erp;
+    s.soft_cfm = c.soft_cfm;
+    s.slip1 = c.slip;
+    s.slip2 = c.slip;
+    return s;
+  };
+  ball_ground_surface = surface_of(b.ground);
+  ball_robot_surface = surface_of(b.robot);
+  ball_steps_left = idle_steps;
+  ball_time_left_s = idle_time_s;
 }
 
 // Everything Step() fills, sized once here so that it never allocates: the contact feedback

@@ -64,6 +64,25 @@ void ReadFall(YamlReader& r, FallConfig& f) {
   r.Read("min_torso_up_z", f.min_torso_up_z, -1, 1);
 }
 
+void ReadBallContact(YamlReader& r, BallContactConfig& c) {
+  r.Read("mu", c.mu, 0, kInf);
+  r.Read("soft_erp", c.soft_erp, 0, 1);
+  r.Read("soft_cfm", c.soft_cfm, 0, 1);
+  r.Read("slip", c.slip, 0, 1);
+  r.Read("bounce", c.bounce, 0, 1);
+  r.Read("bounce_min_speed_mps", c.bounce_min_speed_mps, 0, 100, "m/s");
+}
+
+void ReadBall(YamlReader& r, BallConfig& b) {
+  r.Read("enabled", b.enabled);
+  r.Read("radius_m", b.radius_m, 0.001, 1, "m");
+  r.Read("mass_kg", b.mass_kg, 0.001, 100, "kg");
+  r.Read("linear_drag", b.linear_drag, 0, 100);
+  r.Read("angular_drag", b.angular_drag, 0, 100);
+  r.Section("ground_contact", [&](YamlReader& c) { ReadBallContact(c, b.ground); });
+  r.Section("robot_contact", [&](YamlReader& c) { ReadBallContact(c, b.robot); });
+}
+
 }  // namespace
 
 const char* ToString(Timing timing) { return timing == Timing::kSimSpark ? "simspark" : "ideal"; }
@@ -93,6 +112,11 @@ void ValidateWorldConfig(const WorldConfig& c, const std::string& source) {
   if (c.physics.substeps < 1)
     throw ConfigError(source + ": physics.substeps: expected an integer >= 1, got " +
                       std::to_string(c.physics.substeps));
+  // ODE refuses a body without mass or a sphere without size.
+  if (!(c.ball.radius_m > 0))
+    throw ConfigError(source + ": ball.radius_m: expected a number > 0 m, got " + FormatDouble(c.ball.radius_m));
+  if (!(c.ball.mass_kg > 0))
+    throw ConfigError(source + ": ball.mass_kg: expected a number > 0 kg, got " + FormatDouble(c.ball.mass_kg));
 }
 
 namespace {
@@ -108,6 +132,7 @@ WorldConfig ReadWorldConfig(const YamlDocument& document) {
   r.Section("servo", [&](YamlReader& s) { ReadServo(s, c.servo); });
   r.Section("sensors", [&](YamlReader& s) { ReadSensors(s, c.sensors); });
   r.Section("fall", [&](YamlReader& s) { ReadFall(s, c.fall); });
+  r.Section("ball", [&](YamlReader& s) { ReadBall(s, c.ball); });
   r.RejectUnknownKeys();
   ValidateWorldConfig(c, document.source());
   return c;
@@ -168,6 +193,26 @@ std::string WorldConfigToYaml(const WorldConfig& c) {
       .Key("min_torso_height_m", c.fall.min_torso_height_m)
       .Key("min_torso_up_z", c.fall.min_torso_up_z)
       .EndMap();
+  const auto& b = c.ball;
+  w.BeginMap("ball")
+      .Key("enabled", b.enabled)
+      .Key("radius_m", b.radius_m)
+      .Key("mass_kg", b.mass_kg)
+      .Key("linear_drag", b.linear_drag)
+      .Key("angular_drag", b.angular_drag);
+  auto contact = [&](const char* key, const BallContactConfig& k) {
+    w.BeginMap(key)
+        .Key("mu", k.mu)
+        .Key("soft_erp", k.soft_erp)
+        .Key("soft_cfm", k.soft_cfm)
+        .Key("slip", k.slip)
+        .Key("bounce", k.bounce)
+        .Key("bounce_min_speed_mps", k.bounce_min_speed_mps)
+        .EndMap();
+  };
+  contact("ground_contact", b.ground);
+  contact("robot_contact", b.robot);
+  w.EndMap();
   return w.Finish();
 }
 

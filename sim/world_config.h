@@ -102,12 +102,44 @@ struct FallConfig {
   double min_torso_up_z = 0.6;       // torso z axis, world z component
 };
 
+// One kind of contact of the ball (SimSpark's mixing of the ball's and the other collider's
+// surface, ../shared/reference/nao_simspark.md §2.3, "Effective contact parameters").
+struct BallContactConfig {
+  double mu = std::numeric_limits<double>::infinity();
+  double soft_erp = 0.35;
+  double soft_cfm = 0.05;
+  double slip = 0.3025;  // force-dependent slip, both directions
+  // Restitution of the normal speed, applied above bounce_min_speed_mps: 0 none, 1 elastic.
+  double bounce = 0.8;
+  double bounce_min_speed_mps = 0.8;
+};
+
+// SimSpark's ball (ball.rsg, naosoccersim.rb; nao_simspark.md §2.3-2.5): a solid sphere that
+// starts at rest at (0, 0, radius_m), with drag and its own contacts with the ground and with any
+// geom of the robot. Off by default, unlike SimSpark, which always has one: every golden run,
+// tuned walk and figure of naowalk was made without one, and a world with a ball is another
+// world. Its trajectory hash covers the ball; dWorldStep solves the ball's island apart, so a
+// ball touching only the ground leaves the robot bit for bit (sim/ball_test.cc), but QuickStep
+// (an option) shuffles its rows with ODE's global dRand, which the ball's island draws from too.
+// naowalk serve always has it on.
+struct BallConfig {
+  bool enabled = false;
+  double radius_m = 0.042;
+  double mass_kg = 0.026;
+  double linear_drag = 0.01;      // force = -k v
+  double angular_drag = 0.00005;  // torque = -k w
+  BallContactConfig ground;       // ball-ground, the defaults above
+  // Ball-robot (any geom of the robot): mu, soft ERP, soft CFM, slip, bounce, bounce_min_speed_mps.
+  BallContactConfig robot{std::numeric_limits<double>::infinity(), 0.55, 0.02505, 0.3025, 0.8, 0.8};
+};
+
 struct WorldConfig {
   Timing timing = Timing::kSimSpark;
   PhysicsConfig physics;
   ServoConfig servo;
   SensorConfig sensors;
   FallConfig fall;
+  BallConfig ball;
 };
 
 // Reads a world configuration. Missing keys keep the defaults above; unknown keys, wrong types
@@ -119,7 +151,8 @@ std::string WorldConfigToYaml(const WorldConfig& config);
 // The checks every configuration passes (also one built in code, when a World is made). Throws
 // ConfigError naming `source_name` and the key when sensors.foot_links is not two link names,
 // a link name is empty or has characters other than letters, digits and _ - . /, physics.step_s
-// is not the control period kControlPeriodS, or physics.substeps is below 1.
+// is not the control period kControlPeriodS, physics.substeps is below 1, or ball.radius_m or
+// ball.mass_kg is not above 0.
 void ValidateWorldConfig(const WorldConfig& config, const std::string& source_name);
 
 }  // namespace naowalk::sim

@@ -30,7 +30,55 @@ TEST(WorldConfigTest, WrittenYamlReadsBack) {
   c.physics.substeps = 4;
   c.servo.kp_per_s = 12.5;
   c.sensors.noise.gyro_radps = 0.01;
+  c.ball.enabled = true;
+  c.ball.robot.soft_cfm = 0.03;
+  c.ball.ground.mu = 2.0;
   EXPECT_EQ(WorldConfigToYaml(ParseWorldConfig(WorldConfigToYaml(c), "x")), WorldConfigToYaml(c));
+}
+
+// The ball's section: off by default, SimSpark's numbers (nao_simspark.md §2.3-2.5), the same
+// strict reading as every other section.
+TEST(WorldConfigTest, BallIsOffByDefaultWithSimSparksNumbers) {
+  const BallConfig b = ParseWorldConfig("", "empty.yaml").ball;
+  EXPECT_FALSE(b.enabled);
+  EXPECT_EQ(b.radius_m, 0.042);
+  EXPECT_EQ(b.mass_kg, 0.026);
+  EXPECT_EQ(b.linear_drag, 0.01);
+  EXPECT_EQ(b.angular_drag, 0.00005);
+  EXPECT_TRUE(std::isinf(b.ground.mu) && std::isinf(b.robot.mu));
+  EXPECT_EQ(b.ground.soft_erp, 0.35);
+  EXPECT_EQ(b.ground.soft_cfm, 0.05);
+  EXPECT_EQ(b.robot.soft_erp, 0.55);
+  EXPECT_EQ(b.robot.soft_cfm, 0.02505);
+  for (const BallContactConfig& k : {b.ground, b.robot}) {
+    EXPECT_EQ(k.slip, 0.3025);
+    EXPECT_EQ(k.bounce, 0.8);
+    EXPECT_EQ(k.bounce_min_speed_mps, 0.8);
+  }
+  const WorldConfig on = ParseWorldConfig("ball:\n  enabled: true\n  robot_contact: {bounce: 0.5}\n", "on.yaml");
+  EXPECT_TRUE(on.ball.enabled);
+  EXPECT_EQ(on.ball.robot.bounce, 0.5);
+  EXPECT_EQ(on.ball.ground.bounce, 0.8);
+}
+
+TEST(WorldConfigTest, BadBallKeys) {
+  ExpectConfigError("ball:\n  radius: 0.05\n", "bad.yaml: ball.radius: expected a known key");
+  ExpectConfigError("ball:\n  enabled: yes please\n", "ball.enabled: expected true or false, got \"yes please\"");
+  ExpectConfigError("ball:\n  mass_kg: heavy\n", "ball.mass_kg: expected a number in [0.001, 100] kg");
+  ExpectConfigError("ball:\n  radius_m: 0\n", "ball.radius_m: expected a number in [0.001, 1] m, got \"0\"");
+  ExpectConfigError("ball:\n  ground_contact:\n    bounce: 1.5\n",
+                    "ball.ground_contact.bounce: expected a number in [0, 1]");
+  ExpectConfigError("ball:\n  robot_contact:\n    sof_erp: 0.5\n", "ball.robot_contact.sof_erp: expected a known key");
+  ExpectConfigError("ball: [1]\n", "ball: expected a mapping");
+  // A configuration built in code passes the same check.
+  WorldConfig code;
+  code.ball.mass_kg = 0.0;
+  try {
+    ValidateWorldConfig(code, "code");
+    ADD_FAILURE() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "code: ball.mass_kg: expected a number > 0 kg, got 0");
+  }
 }
 
 TEST(WorldConfigTest, UnknownKey) {

@@ -75,21 +75,25 @@ std::pair<std::string, std::string> FirstYamlDifference(const std::string& a, co
 
 }  // namespace
 
-BodyStateHash HashBodyStates(uint64_t h, const std::vector<dBodyID>& bodies) {
-  bool diverged = false;
-  for (dBodyID body : bodies) {
-    const dReal* parts[4] = {dBodyGetPosition(body), dBodyGetQuaternion(body), dBodyGetLinearVel(body),
-                             dBodyGetAngularVel(body)};
-    const int sizes[4] = {3, 4, 3, 3};
-    for (int k = 0; k < 4; ++k) {
-      for (int c = 0; c < sizes[k]; ++c) {
-        const double value = parts[k][c];
-        if (!std::isfinite(value) || (k >= 2 && std::abs(value) > kDivergedSpeed)) diverged = true;
-        h = HashBits(h, value);
-      }
+BodyStateHash HashBodyState(const BodyStateHash& from, dBodyID body) {
+  BodyStateHash out = from;
+  const dReal* parts[4] = {dBodyGetPosition(body), dBodyGetQuaternion(body), dBodyGetLinearVel(body),
+                           dBodyGetAngularVel(body)};
+  const int sizes[4] = {3, 4, 3, 3};
+  for (int k = 0; k < 4; ++k) {
+    for (int c = 0; c < sizes[k]; ++c) {
+      const double value = parts[k][c];
+      if (!std::isfinite(value) || (k >= 2 && std::abs(value) > kDivergedSpeed)) out.diverged = true;
+      out.hash = HashBits(out.hash, value);
     }
   }
-  return {h, diverged};
+  return out;
+}
+
+BodyStateHash HashBodyStates(uint64_t h, const std::vector<dBodyID>& bodies) {
+  BodyStateHash out{h, false};
+  for (dBodyID body : bodies) out = HashBodyState(out, body);
+  return out;
 }
 
 std::shared_ptr<const WorldStateOrigin> MakeStateOrigin(const RobotModel& model, const WorldConfig& config) {

@@ -68,6 +68,8 @@ struct BodyStateHash {
   bool diverged = false;
 };
 BodyStateHash HashBodyStates(uint64_t h, const std::vector<dBodyID>& bodies);
+// The same fold over one more body (the ball), continuing `h`.
+BodyStateHash HashBodyState(const BodyStateHash& h, dBodyID body);
 // What the states of a world of `model` and `config` belong to: names, sizes, the model's
 // fingerprint (every link, shape, joint and limit) and the configuration's YAML.
 std::shared_ptr<const WorldStateOrigin> MakeStateOrigin(const RobotModel& model, const WorldConfig& config);
@@ -84,6 +86,9 @@ struct World::Impl {
   dSpaceID robot_space = nullptr;  // the robot's geoms
   dGeomID ground = nullptr;
   dJointGroupID contacts = nullptr;
+  // The ball (config.ball.enabled; else both null): its body and sphere, in `space`.
+  dBodyID ball = nullptr;
+  dGeomID ball_geom = nullptr;
   dThreadingImplementationID threading = nullptr;
   bool ode_failed = false;  // ODE raised an error inside a step (see ~World)
 
@@ -106,6 +111,8 @@ struct World::Impl {
   double idle_time_s = 0.0;
   std::vector<int> steps_left;
   std::vector<double> time_left_s;
+  int ball_steps_left = 0;
+  double ball_time_left_s = 0.0;
 
   struct ContactRecord {
     int foot;
@@ -120,7 +127,9 @@ struct World::Impl {
   SensedState sensed;  // what the sensors sense, filled from the bodies after each step
 
   const PhysicsConfig* physics = nullptr;
+  const BallConfig* ball_config = nullptr;
   dSurfaceParameters surface{};
+  dSurfaceParameters ball_ground_surface{}, ball_robot_surface{};
 
   // world_build.cc, in the constructor's order. FindTorsoAndFeet throws ModelError; the Create
   // stages throw OdeFailure.
@@ -129,24 +138,37 @@ struct World::Impl {
   // Link frames at the zero pose in the root frame: RobotModel::LinkPosesInRoot({}).
   void CreateBodiesAndGeoms(const RobotModel& robot, const std::vector<Eigen::Isometry3d>& T_root_L);
   void CreateJoints(const RobotModel& robot, const std::vector<Eigen::Isometry3d>& T_root_L, const PhysicsConfig& p);
+  // The ball at rest at (0, 0, radius), with its contact surfaces (config.ball.enabled only).
+  void CreateBall(const BallConfig& b);
   void AllocateStepBuffers(const RobotModel& robot, const PhysicsConfig& p);
 
   // world_step.cc.
   // Wakes the body and restarts its auto-disable countdown.
   void EnableBody(size_t link);
+  void EnableBall();
   // Sets each hinge motor's velocity for this period: what the controller sent one cycle ago
   // (SimSpark timing) or the ideal servo's output. kBadCommand if one was not finite.
   StepStatus SendMotorCommands(const RobotModel& robot, const WorldConfig& config);
-  // Contact joints of the robot with the ground (and itself, if enabled); with `record`, the
-  // feet's contacts get feedback for the sensors.
+  // Contact joints of the robot with the ground (and itself, if enabled), then of the ball with
+  // the ground and the robot; with `record`, the feet's contacts (with the ground or the ball)
+  // get feedback for the sensors.
   void CollideAll(bool record);
-  // Drag on every body and the pending torso force.
+  void CollideBall();
+  // Drag on every body (the ball with its own coefficients) and the pending torso force.
   void ApplyDragAndTorsoForce();
   // SimSpark's auto-disable, then one ODE step of dt seconds with the configured stepper.
   void StepOde(double dt);
   void AutoDisable(double dt);
+  // ODE's rule for one body and its countdown.
+  void AutoDisableBody(dBodyID body, int& steps_left, double& time_left_s, double dt) const;
   static void NearCallback(void* data, dGeomID a, dGeomID b);
   void Collide(dGeomID a, dGeomID b);
+  static void BallNearCallback(void* data, dGeomID a, dGeomID b);
+  // The ball's contacts with `other` (the ground or a robot geom) with `surface`; a robot link
+  // is the joint's body1 and, if it is a foot and `record_contacts`, gets feedback.
+  void CollideBallWith(dGeomID other, const dSurfaceParameters& surface);
+  // Feedback for a foot's contact joint `j` at `p_W` (body1 = the foot's link), if any is left.
+  void RecordFootContact(int link, dJointID j, const dReal* p_W);
   bool TorsoFallen(const FallConfig& fall) const;
 
   // world_state.cc. CheckStateShape throws std::invalid_argument; WriteOdeState OdeFailure and

@@ -1,5 +1,6 @@
-// Setting and reading the world's state: Beam(), the exact SaveState()/RestoreState() (with the
-// search for a quaternion ODE keeps bit for bit), the ground truth and the scene snapshot.
+// Setting and reading the world's state: Beam(), the ball, the exact SaveState()/RestoreState()
+// (with the search for a quaternion ODE keeps bit for bit), the ground truth and the scene
+// snapshot.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -95,6 +96,35 @@ bool SetOrientationExactly(dBodyID body, const BodyState& saved) {
 
 const char* const kRestoreWhere = "World::RestoreState: ";
 
+// One body, bit for bit, with its auto-disable countdown.
+void SaveBody(dBodyID body, int steps_left, double time_left_s, BodyState& b) {
+  CopyOut(dBodyGetPosition(body), b.p_W);
+  CopyOut(dBodyGetQuaternion(body), b.q_WB);
+  CopyOut(dBodyGetRotation(body), b.R_WB);
+  CopyOut(dBodyGetLinearVel(body), b.v_W);
+  CopyOut(dBodyGetAngularVel(body), b.w_W);
+  CopyOut(dBodyGetForce(body), b.force_W);
+  CopyOut(dBodyGetTorque(body), b.torque_W);
+  b.enabled = dBodyIsEnabled(body) != 0;
+  b.auto_disable_steps_left = steps_left;
+  b.auto_disable_time_left_s = time_left_s;
+}
+
+// The body as saved; false if ODE did not keep its orientation.
+bool WriteBody(dBodyID body, const BodyState& b) {
+  if (!SetOrientationExactly(body, b)) return false;
+  dBodySetPosition(body, b.p_W[0], b.p_W[1], b.p_W[2]);  // after R: the geoms follow
+  dBodySetLinearVel(body, b.v_W[0], b.v_W[1], b.v_W[2]);
+  dBodySetAngularVel(body, b.w_W[0], b.w_W[1], b.w_W[2]);
+  dBodySetForce(body, b.force_W[0], b.force_W[1], b.force_W[2]);
+  dBodySetTorque(body, b.torque_W[0], b.torque_W[1], b.torque_W[2]);
+  if (b.enabled)
+    dBodyEnable(body);
+  else
+    dBodyDisable(body);
+  return true;
+}
+
 }  // namespace
 
 void World::Beam(const BeamPose& pose) {
@@ -139,6 +169,30 @@ void World::Move(double x_m, double y_m, double yaw_rad, double torso_z_m) {
   joint_angles(&pose.joint_angle_rad);
   pose.keep_joint_commands = true;
   Beam(pose);
+}
+
+void World::SetBall(const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W) {
+  Impl& m = *impl_;
+  if (!m.ball) throw std::logic_error("World::SetBall: this world has no ball (its configuration's ball.enabled)");
+  dBodySetPosition(m.ball, p_W.x(), p_W.y(), p_W.z());
+  dBodySetLinearVel(m.ball, v_W.x(), v_W.y(), v_W.z());
+  dBodySetAngularVel(m.ball, 0, 0, 0);
+  dBodySetForce(m.ball, 0, 0, 0);
+  dBodySetTorque(m.ball, 0, 0, 0);
+  m.EnableBall();
+}
+
+bool World::has_ball() const { return impl_->ball != nullptr; }
+
+BallState World::ball() const {
+  const Impl& m = *impl_;
+  BallState b;
+  if (!m.ball) return b;
+  b.p_W = Vec(dBodyGetPosition(m.ball));
+  b.v_W = Vec(dBodyGetLinearVel(m.ball));
+  b.w_W = Vec(dBodyGetAngularVel(m.ball));
+  b.enabled = dBodyIsEnabled(m.ball) != 0;
+  return b;
 }
 
 GroundTruth World::ground_truth() const {
@@ -190,6 +244,17 @@ SceneSnapshot World::Snapshot() const {
     T_WL.translation() = Vec(dBodyGetPosition(m.bodies[i])) - T_WL.linear() * link.p_LC;
     AppendLinkShapes(link, T_WL, &scene);
   }
+  if (m.ball) {
+    SceneShape ball;
+    ball.kind = ShapeKind::kSphere;
+    ball.size = {config_.ball.radius_m, 0.0, 0.0};
+    const dReal* p = dBodyGetPosition(m.ball);
+    const dReal* q = dBodyGetQuaternion(m.ball);
+    ball.p_WS = {p[0], p[1], p[2]};
+    ball.q_WS = {q[0], q[1], q[2], q[3]};
+    ball.link_name = "ball";
+    scene.shapes.push_back(ball);
+  }
   SetSceneTorso(ground_truth().T_WT, &scene);
   return scene;
 }
@@ -239,24 +304,13 @@ void World::RestoreState(const WorldState& s) {
   hash_ = s.trajectory_hash;
 }
 
-// Bodies (bit for bit, with their auto-disable countdowns), the collision order and the hinge
-// motors' velocities.
+// Bodies (bit for bit, with their auto-disable countdowns), the ball, the collision order and
+// the hinge motors' velocities.
 void World::Impl::SaveOdeState(WorldState& s) const {
   s.bodies.resize(bodies.size());
-  for (size_t i = 0; i < bodies.size(); ++i) {
-    dBodyID body = bodies[i];
-    BodyState& b = s.bodies[i];
-    CopyOut(dBodyGetPosition(body), b.p_W);
-    CopyOut(dBodyGetQuaternion(body), b.q_WB);
-    CopyOut(dBodyGetRotation(body), b.R_WB);
-    CopyOut(dBodyGetLinearVel(body), b.v_W);
-    CopyOut(dBodyGetAngularVel(body), b.w_W);
-    CopyOut(dBodyGetForce(body), b.force_W);
-    CopyOut(dBodyGetTorque(body), b.torque_W);
-    b.enabled = dBodyIsEnabled(body) != 0;
-    b.auto_disable_steps_left = steps_left[i];
-    b.auto_disable_time_left_s = time_left_s[i];
-  }
+  for (size_t i = 0; i < bodies.size(); ++i) SaveBody(bodies[i], steps_left[i], time_left_s[i], s.bodies[i]);
+  s.has_ball = ball != nullptr;
+  if (ball) SaveBody(ball, ball_steps_left, ball_time_left_s, s.ball);
   // Collision order: a geom moved since the last collision goes to the front of its space, and
   // the contacts, so the solver's rows, follow this order.
   const int geom_count = dSpaceGetNumGeoms(robot_space);
@@ -280,6 +334,9 @@ void World::Impl::CheckStateShape(const WorldState& s) const {
                                   std::to_string(got));
   };
   check_size("bodies", s.bodies.size(), bodies.size());
+  if (s.has_ball != (ball != nullptr))
+    throw std::invalid_argument(where + "has_ball: expected " + (ball ? "a ball" : "no ball") + ", got " +
+                                (s.has_ball ? "one" : "none"));
   check_size("geom_order", s.geom_order.size(), geoms.size());
   check_size("motor_velocity_radps", s.motor_velocity_radps.size(), joints.size());
   check_size("target_angle_rad", s.target_angle_rad.size(), n);
@@ -302,22 +359,17 @@ void World::Impl::CheckStateShape(const WorldState& s) const {
 void World::Impl::WriteOdeState(const WorldState& s) {
   dRandSetSeed(s.ode_random_seed);
   for (size_t i = 0; i < bodies.size(); ++i) {
-    dBodyID body = bodies[i];
-    const BodyState& b = s.bodies[i];
-    if (!SetOrientationExactly(body, b))
+    if (!WriteBody(bodies[i], s.bodies[i]))
       throw std::runtime_error(kRestoreWhere + std::string("body ") + std::to_string(i) +
                                ": ODE did not keep its orientation");
-    dBodySetPosition(body, b.p_W[0], b.p_W[1], b.p_W[2]);  // after R: the geoms follow
-    dBodySetLinearVel(body, b.v_W[0], b.v_W[1], b.v_W[2]);
-    dBodySetAngularVel(body, b.w_W[0], b.w_W[1], b.w_W[2]);
-    dBodySetForce(body, b.force_W[0], b.force_W[1], b.force_W[2]);
-    dBodySetTorque(body, b.torque_W[0], b.torque_W[1], b.torque_W[2]);
-    if (b.enabled)
-      dBodyEnable(body);
-    else
-      dBodyDisable(body);
-    steps_left[i] = b.auto_disable_steps_left;
-    time_left_s[i] = b.auto_disable_time_left_s;
+    steps_left[i] = s.bodies[i].auto_disable_steps_left;
+    time_left_s[i] = s.bodies[i].auto_disable_time_left_s;
+  }
+  if (ball) {
+    if (!WriteBody(ball, s.ball))
+      throw std::runtime_error(kRestoreWhere + std::string("ball: ODE did not keep its orientation"));
+    ball_steps_left = s.ball.auto_disable_steps_left;
+    ball_time_left_s = s.ball.auto_disable_time_left_s;
   }
   // The saved collision order: each geom added goes to the front, so the last one first.
   for (dGeomID g : geoms) dSpaceRemove(robot_space, g);

@@ -40,6 +40,8 @@ struct BodyState {
 struct WorldState {
   std::shared_ptr<const WorldStateOrigin> origin;
   std::vector<BodyState> bodies;             // per link, model order
+  bool has_ball = false;                     // the configuration's ball.enabled
+  BodyState ball;                            // the ball's body, if has_ball
   std::vector<int> geom_order;               // the robot's collision geoms in the collision space's order
   std::vector<double> motor_velocity_radps;  // per model joint: the hinge motor's velocity (0 if fixed)
   // Agent timing: targets (ideal timing), the velocities received this cycle and those in flight.

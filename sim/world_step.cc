@@ -1,6 +1,7 @@
-// One control period: the joint commands due now go to the motors, then per ODE step contacts,
-// drag, the pending torso force, SimSpark's auto-disable and the step itself; after the last
-// one the sensors, then the divergence check, the trajectory hash and the fall check.
+// One control period: the joint commands due now go to the motors, then per ODE step contacts
+// (the ball's after the robot's), drag, the pending torso force, SimSpark's auto-disable and the
+// step itself; after the last one the sensors, then the divergence check, the trajectory hash
+// and the fall check.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -49,7 +50,10 @@ void World::StepPhysicsOnly(bool with_contacts) {
   if (dead_) return;
   try {
     m.record_contacts = false;
-    if (with_contacts) dSpaceCollide2(reinterpret_cast<dGeomID>(m.robot_space), m.ground, &m, &Impl::NearCallback);
+    if (with_contacts) {
+      dSpaceCollide2(reinterpret_cast<dGeomID>(m.robot_space), m.ground, &m, &Impl::NearCallback);
+      m.CollideBall();
+    }
     m.AutoDisable(config_.physics.step_s);
     dWorldStep(m.world, config_.physics.step_s);
     dJointGroupEmpty(m.contacts);
@@ -68,7 +72,8 @@ StepStatus World::Step() {
   ++step_count_;
   time_s_ = static_cast<double>(step_count_) * config_.physics.step_s;
 
-  const internal::BodyStateHash bodies = internal::HashBodyStates(hash_, m.bodies);
+  internal::BodyStateHash bodies = internal::HashBodyStates(hash_, m.bodies);
+  if (m.ball) bodies = internal::HashBodyState(bodies, m.ball);
   hash_ = bodies.hash;
   if (bodies.diverged) {
     dead_ = true;
@@ -141,6 +146,12 @@ void World::Impl::EnableBody(size_t link) {
   time_left_s[link] = idle_time_s;
 }
 
+void World::Impl::EnableBall() {
+  dBodyEnable(ball);
+  ball_steps_left = idle_steps;
+  ball_time_left_s = idle_time_s;
+}
+
 // One velocity per joint for the whole period. SimSpark timing applies what the controller sent
 // one cycle ago; ideal timing servos toward the target from the true angle now.
 StepStatus World::Impl::SendMotorCommands(const RobotModel& robot, const WorldConfig& config) {
@@ -184,6 +195,13 @@ void World::Impl::CollideAll(bool record) {
   contact_records.clear();
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), ground, this, &Impl::NearCallback);
   if (physics->self_collision) dSpaceCollide(robot_space, this, &Impl::NearCallback);
+  CollideBall();
+}
+
+void World::Impl::CollideBall() {
+  if (!ball) return;
+  CollideBallWith(ground, ball_ground_surface);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), ball_geom, this, &Impl::BallNearCallback);
 }
 
 void World::Impl::ApplyDragAndTorsoForce() {
@@ -193,6 +211,13 @@ void World::Impl::ApplyDragAndTorsoForce() {
     const dReal* w = dBodyGetAngularVel(body);
     dBodyAddForce(body, -p.linear_drag * v[0], -p.linear_drag * v[1], -p.linear_drag * v[2]);
     dBodyAddTorque(body, -p.angular_drag * w[0], -p.angular_drag * w[1], -p.angular_drag * w[2]);
+  }
+  if (ball) {
+    const BallConfig& b = *ball_config;
+    const dReal* v = dBodyGetLinearVel(ball);
+    const dReal* w = dBodyGetAngularVel(ball);
+    dBodyAddForce(ball, -b.linear_drag * v[0], -b.linear_drag * v[1], -b.linear_drag * v[2]);
+    dBodyAddTorque(ball, -b.angular_drag * w[0], -b.angular_drag * w[1], -b.angular_drag * w[2]);
   }
   if (extra_torso_force.squaredNorm() > 0) {
     EnableBody(static_cast<size_t>(torso_link));
@@ -211,25 +236,27 @@ void World::Impl::StepOde(double dt) {
 
 void World::Impl::AutoDisable(double dt) {
   if (!auto_disable) return;
-  for (size_t i = 0; i < bodies.size(); ++i) {
-    dBodyID body = bodies[i];
-    if (dBodyGetNumJoints(body) == 0 || !dBodyIsEnabled(body)) continue;  // ODE: not in mid-air
-    const dReal* v = dBodyGetLinearVel(body);
-    const dReal* w = dBodyGetAngularVel(body);
-    const bool idle = !(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > kAutoDisableSpeedSq) &&
-                      !(w[0] * w[0] + w[1] * w[1] + w[2] * w[2] > kAutoDisableSpeedSq);
-    if (idle) {
-      --steps_left[i];
-      time_left_s[i] -= dt;
-    } else {
-      steps_left[i] = idle_steps;
-      time_left_s[i] = idle_time_s;
-    }
-    if (steps_left[i] <= 0 && time_left_s[i] <= 0) {
-      dBodyDisable(body);
-      dBodySetLinearVel(body, 0, 0, 0);
-      dBodySetAngularVel(body, 0, 0, 0);
-    }
+  for (size_t i = 0; i < bodies.size(); ++i) AutoDisableBody(bodies[i], steps_left[i], time_left_s[i], dt);
+  if (ball) AutoDisableBody(ball, ball_steps_left, ball_time_left_s, dt);
+}
+
+void World::Impl::AutoDisableBody(dBodyID body, int& steps, double& time_s, double dt) const {
+  if (dBodyGetNumJoints(body) == 0 || !dBodyIsEnabled(body)) return;  // ODE: not in mid-air
+  const dReal* v = dBodyGetLinearVel(body);
+  const dReal* w = dBodyGetAngularVel(body);
+  const bool idle = !(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > kAutoDisableSpeedSq) &&
+                    !(w[0] * w[0] + w[1] * w[1] + w[2] * w[2] > kAutoDisableSpeedSq);
+  if (idle) {
+    --steps;
+    time_s -= dt;
+  } else {
+    steps = idle_steps;
+    time_s = idle_time_s;
+  }
+  if (steps <= 0 && time_s <= 0) {
+    dBodyDisable(body);
+    dBodySetLinearVel(body, 0, 0, 0);
+    dBodySetAngularVel(body, 0, 0, 0);
   }
 }
 
@@ -248,14 +275,45 @@ void World::Impl::Collide(dGeomID a, dGeomID b) {
     if (!record_contacts) continue;
     const int link_a = body_a ? static_cast<int>(reinterpret_cast<intptr_t>(dBodyGetData(body_a))) : -1;
     const int link_b = body_b ? static_cast<int>(reinterpret_cast<intptr_t>(dBodyGetData(body_b))) : -1;
-    // Only robot-ground contacts count for the foot sensors; body1 is then the robot link.
+    // Only robot-ground contacts count for the foot sensors here; body1 is then the robot link.
     if (link_b >= 0 || link_a < 0) continue;
-    const int foot = foot_of_link[link_a];
-    if (foot < 0 || feedback_used >= feedback_pool.size()) continue;
-    dJointFeedback* fb = &feedback_pool[feedback_used++];
-    *fb = dJointFeedback{};  // a contact of a disabled body gets no forces: it reads zero
-    dJointSetFeedback(j, fb);
-    contact_records.push_back({foot, Vec(contact[i].geom.pos), fb});
+    RecordFootContact(link_a, j, contact[i].geom.pos);
+  }
+}
+
+void World::Impl::RecordFootContact(int link, dJointID j, const dReal* p_W) {
+  const int foot = foot_of_link[static_cast<size_t>(link)];
+  if (foot < 0 || feedback_used >= feedback_pool.size()) return;
+  dJointFeedback* fb = &feedback_pool[feedback_used++];
+  *fb = dJointFeedback{};  // a contact of a disabled body gets no forces: it reads zero
+  dJointSetFeedback(j, fb);
+  contact_records.push_back({foot, Vec(p_W), fb});
+}
+
+void World::Impl::BallNearCallback(void* data, dGeomID a, dGeomID b) {
+  Impl& m = *static_cast<Impl*>(data);
+  m.CollideBallWith(a == m.ball_geom ? b : a, m.ball_robot_surface);
+}
+
+// Each contact joint is attached in dCollide's order: the ball and the ground, or the robot's
+// link and the ball. As SimSpark's foot perceptors do, a foot's contacts with the ball count in
+// its FRP.
+void World::Impl::CollideBallWith(dGeomID other, const dSurfaceParameters& ball_surface) {
+  dBodyID link_body = dGeomGetBody(other);  // null for the ground
+  dContact contact[64];
+  const int max_contacts = std::min(physics->max_contacts_per_pair, 64);
+  const int n = link_body ? dCollide(other, ball_geom, max_contacts, &contact[0].geom, sizeof(dContact))
+                          : dCollide(ball_geom, other, max_contacts, &contact[0].geom, sizeof(dContact));
+  for (int i = 0; i < n; ++i) {
+    contact[i].surface = ball_surface;
+    dJointID j = dJointCreateContact(world, contacts, &contact[i]);
+    if (!link_body) {
+      dJointAttach(j, ball, nullptr);
+      continue;
+    }
+    dJointAttach(j, link_body, ball);
+    if (record_contacts)
+      RecordFootContact(static_cast<int>(reinterpret_cast<intptr_t>(dBodyGetData(link_body))), j, contact[i].geom.pos);
   }
 }
 
