@@ -378,12 +378,14 @@ TEST(Serve, TheSameAgentMessagesGiveTheSamePerceptionsByteForByte) {
 }
 
 // The real server's head See after (beam -10 0 0) (transcript_type0_gt.txt S 20, vision noise
-// on) and naowalk serve's after the same beam: every flag, goal post and line that one sees, the
-// other sees, in the same order, within the recorded noise and the two robots' stance.
+// on; its players left out) and naowalk serve's after the same beam: every flag, goal post, the
+// ball at the centre spot and every line that one sees, the other sees, in the same order,
+// within the recorded noise and the two robots' stance.
 TEST(Serve, TheHeadCameraSeesTheFieldAsTheRealServerRecorded) {
   const std::string recorded =
       "(See (G2R (pol 25.03 -2.09 0.50)) (G1R (pol 25.02 2.39 0.58)) (F1R (pol 26.91 21.77 -1.17)) (F2R (pol 26.97 "
-      "-22.04 -1.20)) (mypos -10.00 0.00 0.54) (L (pol 14.15 -45.17 -2.41) (pol 14.16 44.84 -1.87)) (L (pol 26.91 "
+      "-22.04 -1.20)) (B (pol 10.02 0.06 -2.74)) (mypos -10.00 0.00 0.54) (L (pol 14.15 -45.17 -2.41) (pol 14.16 44.84 "
+      "-1.87)) (L (pol 26.91 "
       "-21.83 -1.10) (pol 26.93 21.77 -1.03)) (L (pol 26.95 21.69 -1.02) (pol 11.57 59.80 -2.67)) (L (pol 26.93 -21.87 "
       "-1.19) (pol 11.56 -60.14 -2.74)) (L (pol 23.42 7.36 -1.04) (pol 23.39 -7.60 -1.38)) (L (pol 23.40 7.64 -1.44) "
       "(pol 25.18 7.01 -1.18)) (L (pol 23.40 -7.21 -1.58) (pol 25.22 -6.76 -1.31)) (L (pol 12.02 -0.08 -2.52) (pol "
@@ -542,6 +544,70 @@ TEST(Serve, TrainerMovesTheRobotAndKillsimEndsTheServer) {
   c.Receive();
   EXPECT_EQ(server.Join(), 1);
   EXPECT_EQ(server.Count("unknown trainer command \"(dropBall)\""), 1u);
+}
+
+// The ball in naowalk serve's world: seen by the head camera in the See (B, after the flags, as
+// the real server lists it), moved by the trainer's (ball ...) after the cycle's step like the
+// agent's moves, and reported in the monitor frame.
+TEST(Serve, TheBallIsSeenAndTheTrainerMovesIt) {
+  Running server(ReferenceSettings());
+  RawClient c(server.port());
+  Handshake(c);  // beamed to (-10, 0), facing +x; the ball at rest at the centre spot
+  RawClient trainer(server.monitor_port());
+  auto cycle = [&] {
+    c.Send(kZeros);
+    return c.Receive();
+  };
+  for (int k = 0; k < 3; ++k) cycle();  // the beam lands
+  // The ball 1 m ahead of the robot, 0.5 m to its left.
+  trainer.Send("(ball (pos -9 0.5 0.042) (vel 0 0 0))");
+  usleep(50000);
+  const std::string before = cycle();  // built before the ball's move
+  std::string after = cycle();         // the move, then one step
+  // Reads the See's B (distance m, azimuth and elevation deg) and the head's mypos.
+  auto seen_ball = [](const std::string& m, protocol::Polar* b, protocol::Vec3* head) {
+    protocol::PerceptionTextParser parser(0);
+    protocol::PerceptionText p;
+    if (!parser.Parse(m, &p)) return false;
+    *head = p.see.mypos_m;
+    for (int i = 0; i < p.see.object_count; ++i)
+      if (p.see.objects[static_cast<size_t>(i)].name == "B") {
+        *b = p.see.objects[static_cast<size_t>(i)].pol;
+        return true;
+      }
+    return false;
+  };
+  protocol::Polar b_before, b_after;
+  protocol::Vec3 head;
+  ASSERT_TRUE(seen_ball(before, &b_before, &head)) << before;
+  EXPECT_NEAR(b_before.distance_m, 10.0, 0.1) << "still at the centre spot: " << before;
+  ASSERT_TRUE(seen_ball(after, &b_after, &head)) << after;
+  // From the head camera: the distance and angles of (-9, 0.5, ~0.04) from mypos, within the
+  // 2-decimal rounding, the head's tilt and the ball's 1.7 mm settling into the ground.
+  const Eigen::Vector3d d(-9.0 - head.x, 0.5 - head.y, 0.042 - head.z);
+  std::printf(
+      "naowalk serve: the ball at the centre spot seen at (pol %.2f %.2f %.2f), moved to (-9, 0.5) at (pol "
+      "%.2f %.2f %.2f); from mypos (%.2f, %.2f, %.2f): %.3f m at %.2f deg, %.2f deg\n",
+      b_before.distance_m, b_before.horizontal_deg, b_before.vertical_deg, b_after.distance_m, b_after.horizontal_deg,
+      b_after.vertical_deg, head.x, head.y, head.z, d.norm(), std::atan2(d.y(), d.x()) * 180 / M_PI,
+      std::atan2(d.z(), std::hypot(d.x(), d.y())) * 180 / M_PI);
+  EXPECT_NEAR(b_after.distance_m, d.norm(), 0.02) << after;
+  EXPECT_NEAR(b_after.horizontal_deg, std::atan2(d.y(), d.x()) * 180 / M_PI, 1.0) << after;
+  EXPECT_NEAR(b_after.vertical_deg, std::atan2(d.z(), std::hypot(d.x(), d.y())) * 180 / M_PI, 2.0) << after;
+  // B sits after the flags and before mypos and the lines.
+  EXPECT_LT(after.find("(F2R (pol"), after.find("(B (pol")) << after;
+  EXPECT_LT(after.find("(B (pol"), after.find("(mypos")) << after;
+  // The monitor frame reports the world's ball, at rest on the ground where the trainer put it.
+  std::string frame, last;
+  while (!(frame = trainer.Receive(300)).empty()) last = frame;
+  EXPECT_NE(last.find("(ball (pos -9.00 0.50 0.04))"), std::string::npos) << last;
+  // A kick by the trainer: the ball rolls away and out of sight behind the robot's left.
+  trainer.Send("(ball (vel -2 2 0))");
+  usleep(50000);
+  for (int k = 0; k < 60; ++k) after = cycle();
+  while (!(frame = trainer.Receive(300)).empty()) last = frame;
+  EXPECT_EQ(last.find("(ball (pos -9.00 0.50"), std::string::npos) << last;
+  EXPECT_EQ(after.find("(B (pol"), std::string::npos) << after;
 }
 
 TEST(Serve, ASilentAgentIsDisconnectedAndTheNextServed) {

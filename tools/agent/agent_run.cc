@@ -174,12 +174,6 @@ std::string_view WithoutServerClock(std::string_view message) {
   return end == std::string_view::npos ? message : message.substr(end + 2);
 }
 
-// Where the ball waits during a walk: the field corner farthest from the walk's start, inside
-// the field, so that no walk of naowalk's scenarios (all within 10 m of their start) meets it.
-Eigen::Vector2d BallPlace(double start_x, double start_y) {
-  return Eigen::Vector2d(start_x > 0 ? -14.0 : 14.0, start_y > 0 ? -9.0 : 9.0);
-}
-
 }  // namespace
 
 // What lasts from one walk to the next: the links, the reusable buffers, the team's side.
@@ -306,9 +300,8 @@ class ServerBackend : public loop::Backend {
     beam_torso_ = BeamTorsoPosition(model_, beam);
     heading_deg_ = yaw_deg;
     const Eigen::Vector2d ball = BallPlace(beam.x_m, beam.y_m);
-    char ball_command[96];
-    std::snprintf(ball_command, sizeof(ball_command), "(ball (pos %.2f %.2f 0.0420) (vel 0 0 0))", ball.x(), ball.y());
-    return SendTrainer(TrainerPlayOnMessage() + ball_command + std::string(HangMessage())) && HoldCycle(nullptr);
+    return SendTrainer(TrainerPlayOnMessage() + TrainerBallMessage(ball.x(), ball.y()) + std::string(HangMessage())) &&
+           HoldCycle(nullptr);
   }
   // The robot kept kHangM above naowalk's beam pose, at rest, by a trainer move every cycle
   // (in the connection's reused buffer: the settle allocates nothing per cycle).

@@ -37,6 +37,12 @@ std::string BeamMessage(double x_m, double y_m, double yaw_deg) {
 
 std::string TrainerPlayOnMessage() { return "(playMode PlayOn)"; }
 
+std::string TrainerBallMessage(double x_m, double y_m) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "(ball (pos %.2f %.2f 0.0420) (vel 0 0 0))", x_m, y_m);
+  return text;
+}
+
 std::string TrainerMoveMessage(int unum, const std::string& side, double x_m, double y_m, double z_m,
                                double heading_deg) {
   char text[kMoveBytes];

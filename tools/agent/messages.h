@@ -23,6 +23,9 @@ std::string BeamMessage(double x_m, double y_m, double yaw_deg);
 // "(playMode PlayOn)": no soccer rule moves a lone player in PlayOn (in BeforeKickOff a player
 // in the opponent half is put back 2.5 m).
 std::string TrainerPlayOnMessage();
+// "(ball (pos X Y 0.0420) (vel 0 0 0))": the ball at rest on the ground at (X, Y), field frame (m),
+// with 2 decimals.
+std::string TrainerBallMessage(double x_m, double y_m);
 // "(agent (unum N) (team Left|Right) (move X Y Z DEG))": puts the torso at (X, Y, Z) upright with
 // heading `heading_deg`, the other bodies moved with it, every body at rest
 // (SoccerBase::MoveAndRotateAgent, as a beam does, in any play mode and anywhere on the field).

@@ -8,10 +8,19 @@
 #include "tools/protocol/placement.h"
 
 namespace naowalk::agent {
+namespace {
+
+// naowalk serve's world: the configuration with the ball (server.h, ServeOptions::world).
+sim::WorldConfig WithBall(sim::WorldConfig config) {
+  config.ball.enabled = true;
+  return config;
+}
+
+}  // namespace
 
 AgentStartBackend::AgentStartBackend(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& config,
                                      double settle_s, int unum)
-    : loop::WorldBackend(model, config), model_(std::move(model)), settle_s_(settle_s), unum_(unum) {
+    : loop::WorldBackend(model, WithBall(config)), model_(std::move(model)), settle_s_(settle_s), unum_(unum) {
   const size_t n = model_->actuated_joints.size();
   zeros_.assign(n, 0.0);
   target_.assign(n, 0.0);
@@ -37,6 +46,16 @@ void AgentStartBackend::TrainerMove(const Eigen::Vector3d& torso, double heading
   mutable_world().Move(c.pos[0], c.pos[1], protocol::MoveHeadingRad(c.rotation_deg), c.pos[2]);
 }
 
+void AgentStartBackend::TrainerBall(const Eigen::Vector2d& place) {
+  protocol::TrainerMessageParser parser;
+  std::vector<protocol::TrainerCommand> commands;
+  if (!parser.Parse(TrainerBallMessage(place.x(), place.y()), &commands) || commands.size() != 1 ||
+      !commands[0].has_pos || !commands[0].has_vel)
+    throw std::logic_error("AgentStartBackend: naowalk serve would not read naowalk agent's ball");
+  const protocol::TrainerCommand& c = commands[0];
+  mutable_world().SetBall(Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]), Eigen::Vector3d(c.vel[0], c.vel[1], c.vel[2]));
+}
+
 // naowalk serve's cycle: the message's velocities, one step, the perception, then whatever came
 // before the message (init, the trainer's commands) acts. naowalk agent's session, from
 // AgentSession's Handshake, Place and Settle (agent_run.cc), with the trainer.
@@ -57,11 +76,12 @@ bool AgentStartBackend::Start(uint64_t seed, const sim::BeamPose& beam, loop::Se
   // The handshake's hold cycle, which names the side.
   Cycle(zeros_);
   // The trainer: PlayOn, the ball away, the robot hung above its start; a hold cycle, then the
-  // hang acts.
+  // ball's and the hang's moves act, in that order.
   const Eigen::Vector3d torso = BeamTorsoPosition(*model_, beam);
   const Eigen::Vector3d hang = torso + Eigen::Vector3d(0, 0, kHangM);
   const double heading_deg = beam.yaw_rad * 180.0 / M_PI;
   Cycle(zeros_);
+  TrainerBall(BallPlace(beam.x_m, beam.y_m));
   TrainerMove(hang, heading_deg);
   // The settle, hanging: a move every cycle.
   const std::vector<double>& stand = beam.joint_angle_rad;

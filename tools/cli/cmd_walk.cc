@@ -65,10 +65,11 @@ int RunWalk(const CommandLine& a) {
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(DefaultModelPath(params.robot_type)));
   const std::unique_ptr<loop::Controller> controller = ControllerOption(a, *model, params);
   const std::optional<loop::PolicyRecord> policy = PolicyRecordOption(a);
+  const bool agent_start = a.String("start", "beam") == "agent";
+  if (agent_start) world_config.ball.enabled = true;  // AgentStartBackend's world has naowalk serve's ball
   loop::ClosedLoop closed_loop =
-      a.String("start", "beam") == "agent"
-          ? loop::ClosedLoop(model, std::make_unique<agent::AgentStartBackend>(model, world_config))
-          : loop::ClosedLoop(model, world_config);
+      agent_start ? loop::ClosedLoop(model, std::make_unique<agent::AgentStartBackend>(model, world_config))
+                  : loop::ClosedLoop(model, world_config);
 
   WalkOutputs outputs(a, *model, options.seconds);  // log, golden/check, video, frame
   outputs.WriteEffectiveConfig(run_scenario, options.seconds, a.String("controller", "paper"), params, world_config,

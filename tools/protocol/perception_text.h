@@ -54,8 +54,9 @@ struct SeenLine {
   Polar a, b;
 };
 
-// The head camera's (See ...) in the server's order: objects, then (mypos X Y Z) and (myorien DEG)
-// when the scene enables them (field frame, m and deg), then lines. Players are not written.
+// The head camera's (See ...) in the server's order: objects (the goal posts' and corners' flags,
+// then the ball), then (mypos X Y Z) and (myorien DEG) when the scene enables them (field frame,
+// m and deg), then lines. Players are not written.
 struct SeeText {
   static constexpr int kMaxObjects = 12;
   static constexpr int kMaxLines = 32;

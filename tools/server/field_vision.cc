@@ -94,4 +94,10 @@ void SeeField(const Eigen::Isometry3d& T_WC, protocol::SeeText* see) {
   }
 }
 
+void SeeBall(const Eigen::Isometry3d& T_WC, const Eigen::Vector3d& p_WB, protocol::SeeText* see) {
+  const Eigen::Vector3d p_C = T_WC.inverse() * p_WB;
+  if (!Inside(p_C) || see->object_count == protocol::SeeText::kMaxObjects) return;
+  see->objects[static_cast<size_t>(see->object_count++)] = {"B", ToPolar(p_C)};
+}
+
 }  // namespace naowalk::server

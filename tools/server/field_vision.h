@@ -3,7 +3,8 @@
 // halfway line, both penalty areas and the centre circle as 10 chords), each within the
 // RestrictedVisionPerceptor's view cone of 120 x 120 degrees, in the camera's polar coordinates,
 // without noise (the reference server's addNoise false). A line is clipped to the view cone and
-// sent by the ends of its visible part. The ball and the players are not seen (no ball yet).
+// sent by the ends of its visible part. The ball (B) is seen when its centre is in the cone, as
+// the server sees any object; the players are not seen.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -15,5 +16,8 @@ namespace naowalk::server {
 // Fills see->objects and see->lines (their counts too) for a camera at T_WC: field frame, the
 // camera looking along its +x, +y to its left, +z up. No allocation.
 void SeeField(const Eigen::Isometry3d& T_WC, protocol::SeeText* see);
+// Appends the ball (B) at p_WB (field frame, m) to see->objects if its centre is in the camera's
+// view cone, after the flags as the server lists it. No allocation.
+void SeeBall(const Eigen::Isometry3d& T_WC, const Eigen::Vector3d& p_WB, protocol::SeeText* see);
 
 }  // namespace naowalk::server

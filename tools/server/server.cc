@@ -158,7 +158,6 @@ struct Session {
   // What acts after this cycle's step.
   bool init_pending = false, beam_pending = false;
   double beam_x = 0, beam_y = 0, beam_deg = 0;
-  std::array<double, 3> ball{0.0, 0.0, 0.042};
   uint64_t noise = 0;  // the beam noise's generator (splitmix64)
 };
 
@@ -290,7 +289,8 @@ struct Server::Impl {
     monitor_text.Pair2("t", s.game_cycles * kStepS).Pair("pm", protocol::PlayModeName(s.play_mode));
     monitor_text.Open("agent").Open("unum").Integer(s.unum).Close().Pair("team", "Left");
     monitor_text.Triple2("pos", p.x(), p.y(), p.z()).Close();
-    monitor_text.Open("ball").Triple2("pos", s.ball[0], s.ball[1], s.ball[2]).Close().Close();
+    const Eigen::Vector3d ball = s.world->ball().p_W;
+    monitor_text.Open("ball").Triple2("pos", ball.x(), ball.y(), ball.z()).Close().Close();
     const std::string_view text = monitor_text.text();
     for (auto& m : monitors) {
       if (!m->unsent.empty()) {  // flush what is left of the last frame first
@@ -363,7 +363,9 @@ struct Server::Impl {
     t.see.has_mypos = t.see.present && v.sense_mypos;
     t.see.has_myorien = t.see.present && v.sense_myorien;
     if (t.see.present) {
-      SeeField(s.perception->CameraPose(*s.world), &t.see);
+      const Eigen::Isometry3d T_WC = s.perception->CameraPose(*s.world);
+      SeeField(T_WC, &t.see);
+      SeeBall(T_WC, s.world->ball().p_W, &t.see);
     } else {
       t.see.object_count = t.see.line_count = 0;
     }
@@ -415,7 +417,10 @@ struct Server::Impl {
       if (c.kind == Kind::kPlayMode || c.kind == Kind::kKickOff) {
         s.play_mode = c.play_mode;
       } else if (c.kind == Kind::kBall) {
-        if (c.has_pos) s.ball = c.pos;  // no ball in naowalk's world yet: only its place is kept
+        // At rest but for the velocity given; without (pos) where it is.
+        const Eigen::Vector3d p = c.has_pos ? Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) : s.world->ball().p_W;
+        const Eigen::Vector3d v = c.has_vel ? Eigen::Vector3d(c.vel[0], c.vel[1], c.vel[2]) : Eigen::Vector3d::Zero();
+        s.world->SetBall(p, v);
       } else if (c.kind == Kind::kMoveAgent) {
         if (c.unum != s.unum || !c.team_left || s.unum == 0) {
           Log("monitor: (agent (unum " + std::to_string(c.unum) + ") (team " + (c.team_left ? "Left" : "Right") +
@@ -504,6 +509,7 @@ struct Server::Impl {
 Server::Server(ServeOptions options) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.o = std::move(options);
+  m.o.world.ball.enabled = true;  // the real server's field always has its ball
   if (m.o.perception.vision_interval < 0)
     throw std::invalid_argument("vision interval: expected 0 (never) or more cycles, got " +
                                 std::to_string(m.o.perception.vision_interval));

@@ -9,6 +9,9 @@
 // message k act on the world, so that they show in perception k+2, one physics step later, as
 // on the real server. Every connection starts a fresh world and game (time 0, BeforeKickOff,
 // the noise generator from the seed): the same messages give the same perceptions, byte for byte.
+// The field has SimSpark's ball (sim::WorldConfig::ball, always on here): the head camera sees
+// it (B), the trainer's (ball (pos) (vel)) moves it with the other trainer commands, and the
+// monitor frame reports where it is.
 //
 // Bad input never ends the process: a message the server cannot act on, an unknown effector,
 // a joint of another type, an unknown scene, an oversized frame, an agent that closes mid-cycle
@@ -55,7 +58,9 @@ struct ServeOptions {
 
 class Server {
  public:
-  // Binds both ports. Throws std::runtime_error naming host:port when one cannot be bound, and
+  // Binds both ports. The world always has the ball, as the real server's field does
+  // (options.world.ball.enabled is set): at rest at (0, 0, radius) when an agent connects.
+  // Throws std::runtime_error naming host:port when one cannot be bound, and
   // std::invalid_argument for options out of range.
   explicit Server(ServeOptions options);
   ~Server();
