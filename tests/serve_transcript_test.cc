@@ -117,9 +117,9 @@ Shape ShapeOf(const std::string& message) {
   return s;
 }
 
-// What naowalk serve does not write yet (docs/agent.md, "Not yet"): the ball (B) and type 4's toe
-// FRPs (naowalk's world reads a foot and its toe as one sensor).
-const std::set<std::string> kNotYetSeeKinds = {"B"};
+// What naowalk serve does not write yet (docs/agent.md, "Not yet"): type 4's toe FRPs (naowalk's
+// world reads a foot and its toe as one sensor). Every kind of See object is written.
+const std::set<std::string> kNotYetSeeKinds = {};
 const std::set<std::string> kNotYetFrps = {"lf1", "rf1"};
 
 std::string WithoutKinds(std::string entry, const std::set<std::string>& kinds) {
@@ -256,7 +256,7 @@ void ReplayAndCompareShapes(const std::string& transcript, std::pair<size_t, siz
   for (const std::string& e : first_vision.entries) example += (example.empty() ? "" : ", ") + e;
   std::printf(
       "serve_transcript: %s: %zu perceptions of the shape of the real server's (S 3: %s); not yet written: "
-      "%zu kinds of See with the ball (B), toe FRPs %s\n",
+      "%zu kinds of See entries, toe FRPs %s\n",
       transcript.c_str(), served.size(), example.c_str(), missing_kinds.size(),
       missing_frps.empty() ? "none" : "lf1, rf1");
 }

@@ -65,8 +65,9 @@ struct SeenPlayer {
   std::array<SeenObject, kMaxParts> parts;
 };
 
-// The head camera's (See ...) in the server's order: objects, players, then (mypos X Y Z) and
-// (myorien DEG) when the scene enables them (field frame, m and deg), then lines.
+// The head camera's (See ...) in the server's order: objects (the goal posts' and corners' flags,
+// then the ball), players, then (mypos X Y Z) and (myorien DEG) when the scene enables them
+// (field frame, m and deg), then lines.
 struct SeeText {
   static constexpr int kMaxObjects = 12;
   static constexpr int kMaxPlayers = 4;
