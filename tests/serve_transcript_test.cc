@@ -15,13 +15,16 @@
 
 #include <arpa/inet.h>
 #include <array>
+#include <cmath>
 #include <map>
 #include <set>
 #include <thread>
 
 #include "tests/agent_support.h"
 #include "tools/protocol/frame.h"
+#include "tools/server/field_vision.h"
 #include "tools/server/server.h"
+#include "tools/server/vision_noise.h"
 
 namespace naowalk::server {
 namespace {
@@ -192,7 +195,8 @@ std::vector<std::string> Replay(const std::vector<agent::testing::TranscriptLine
   ServeOptions o;
   o.port = o.monitor_port = 0;
   o.models_dir = kRoot + "/models";
-  o.perception = StockSettings();  // the transcripts' scene: the stock one
+  o.perception = StockSettings();     // the transcripts' scene: the stock one
+  o.perception.vision_noise = false;  // so that the real server's noise alone parts the values
   o.log = [log](const std::string& line) {
     if (log) log->push_back(line);
   };
@@ -291,6 +295,68 @@ TEST(ServeTranscript, AnAgentHearsItsOwnSayInTheSecondPerceptionAfterIt) {
   size_t lines_naming_it = 0;
   for (const std::string& l : log) lines_naming_it += l.find("(say naowalk1naowalk1naowa)") != std::string::npos;
   EXPECT_EQ(lines_naming_it, 1u);
+}
+
+// The stock camera's noise (tools/server/vision_noise.h), drawn 4000 times for a camera that
+// stands still: every object's angles scatter with the server's sigmas, its distance with
+// 0.0965% of itself, around where the calibration offset (fixed, within 5 mm per axis) puts it;
+// the same seed draws the same noise; without noise the See is the exact one.
+TEST(ServeVisionNoise, TheStockCameraScattersAsTheServersAroundItsCalibrationOffset) {
+  const Eigen::Isometry3d T_WC = Eigen::Translation3d(-10.0, 0.0, 0.54) * Eigen::Isometry3d::Identity();
+  protocol::SeeText exact;
+  SeeField(T_WC, &exact);
+  ASSERT_GT(exact.object_count, 2);
+  VisionNoise noise(VisionNoiseSettings{}, 7);
+  for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(noise.calibration()[k]), 0.005);
+  EXPECT_GT(noise.calibration().norm(), 0.0);
+  // Where the offset alone puts each object.
+  VisionNoiseSettings offset_only;
+  offset_only.distance_sigma = offset_only.horizontal_sigma_deg = offset_only.vertical_sigma_deg = 0.0;
+  VisionNoise calibrated(offset_only, 7);
+  protocol::SeeText shifted;
+  SeeField(T_WC, &shifted, &calibrated);
+  ASSERT_EQ(shifted.object_count, exact.object_count);
+  constexpr int kDraws = 4000;
+  const int n = exact.object_count;
+  std::vector<std::array<double, 3>> sum(static_cast<size_t>(n)), sum2(static_cast<size_t>(n));
+  for (int d = 0; d < kDraws; ++d) {
+    protocol::SeeText see;
+    SeeField(T_WC, &see, &noise);
+    ASSERT_EQ(see.object_count, n);
+    for (int i = 0; i < n; ++i) {
+      const protocol::Polar& q = see.objects[static_cast<size_t>(i)].pol;
+      const protocol::Polar& c = shifted.objects[static_cast<size_t>(i)].pol;
+      const double e[3] = {(q.distance_m - c.distance_m) / c.distance_m * 100.0, q.horizontal_deg - c.horizontal_deg,
+                           q.vertical_deg - c.vertical_deg};
+      for (int k = 0; k < 3; ++k) {
+        sum[static_cast<size_t>(i)][static_cast<size_t>(k)] += e[k];
+        sum2[static_cast<size_t>(i)][static_cast<size_t>(k)] += e[k] * e[k];
+      }
+    }
+  }
+  const double sigma[3] = {0.0965, 0.1480, 0.1225};
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double mean = sum[static_cast<size_t>(i)][static_cast<size_t>(k)] / kDraws;
+      const double sd = std::sqrt(sum2[static_cast<size_t>(i)][static_cast<size_t>(k)] / kDraws - mean * mean);
+      EXPECT_NEAR(mean, 0.0, 4.0 * sigma[k] / std::sqrt(kDraws)) << exact.objects[static_cast<size_t>(i)].name << k;
+      EXPECT_NEAR(sd, sigma[k], 0.06 * sigma[k]) << exact.objects[static_cast<size_t>(i)].name << k;  // 4 se of an sd
+    }
+  // The same seed, the same noise; a second seed another offset.
+  VisionNoise again(VisionNoiseSettings{}, 7), other(VisionNoiseSettings{}, 8);
+  EXPECT_EQ(again.calibration(), VisionNoise(VisionNoiseSettings{}, 7).calibration());
+  EXPECT_NE(again.calibration(), other.calibration());
+  VisionNoiseSettings off;
+  off.enabled = false;
+  VisionNoise none(off, 7);
+  protocol::SeeText plain;
+  SeeField(T_WC, &plain, &none);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(plain.objects[static_cast<size_t>(i)].pol.horizontal_deg,
+              exact.objects[static_cast<size_t>(i)].pol.horizontal_deg);
+    EXPECT_EQ(plain.objects[static_cast<size_t>(i)].pol.distance_m,
+              exact.objects[static_cast<size_t>(i)].pol.distance_m);
+  }
 }
 
 }  // namespace

@@ -20,13 +20,16 @@ CommandLine ServeCommandLine() {
       .AddText("noise", "F", "sensor noise YAML, a path or a name in configs/ (e.g. noise_ga.yaml)")
       .AddInteger("seed", "N", "seed of the sensor and beam noise (default 0)", 0, 1LL << 62)
       .AddChoice("settings", "S",
-                 "stock (rcssserver3d's own: a See every 3rd cycle, no mypos/myorien, beam noise 0.05 m and 10 "
-                 "degrees) or reference (../shared/fcp/README.md: a See every cycle with mypos and myorien, no beam "
-                 "noise); default stock",
+                 "stock (rcssserver3d's own: a See every 3rd cycle with vision noise, no mypos/myorien, beam noise "
+                 "0.05 m and 10 degrees) or reference (../shared/fcp/README.md: a See every cycle with mypos and "
+                 "myorien, no vision or beam noise); default stock",
                  {"stock", "reference"})
       .AddInteger("vision-interval", "N", "a See every N-th perception (setInterval; 0: never), over --settings", 0,
                   1000)
       .AddFlag("sense-pose", "each See carries mypos and myorien (setSenseMyPos, setSenseMyOrien), over --settings")
+      .AddChoice("vision-noise", "ON",
+                 "on (the head camera's calibration offset and Gaussian noise, addNoise true) or off, over --settings",
+                 {"on", "off"})
       .AddNumber("beam-noise-xy", "M", "a beam lands within +-M in x and y (BeamNoiseXY), over --settings", 0.0, 10.0)
       .AddNumber("beam-noise-deg", "D", "and within +-D in heading (BeamNoiseAngle), over --settings", 0.0, 180.0)
       .AddNumber("agent-timeout-s", "S", "an agent silent this long (wall time) is disconnected (default 60)", 0.1,
@@ -48,6 +51,7 @@ int RunServe(const CommandLine& a) {
   o.perception = a.String("settings", "stock") == "reference" ? server::ReferenceSettings() : server::StockSettings();
   o.perception.vision_interval = static_cast<int>(a.Integer("vision-interval", o.perception.vision_interval));
   if (a.Flag("sense-pose")) o.perception.sense_mypos = o.perception.sense_myorien = true;
+  if (a.Has("vision-noise")) o.perception.vision_noise = a.String("vision-noise", "on") == "on";
   o.perception.beam_noise_xy_m = a.Number("beam-noise-xy", o.perception.beam_noise_xy_m);
   o.perception.beam_noise_deg = a.Number("beam-noise-deg", o.perception.beam_noise_deg);
   o.agent_timeout_s = a.Number("agent-timeout-s", o.agent_timeout_s);

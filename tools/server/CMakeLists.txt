@@ -2,6 +2,7 @@
 add_library(naowalk_server
   field_vision.cc
   server.cc
+  vision_noise.cc
   world_perception.cc
 )
 target_include_directories(naowalk_server PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

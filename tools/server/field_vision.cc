@@ -72,19 +72,27 @@ bool Clip(Eigen::Vector3d& a, Eigen::Vector3d& b) {
 
 }  // namespace
 
-void SeeField(const Eigen::Isometry3d& T_WC, protocol::SeeText* see) {
+void SeeField(const Eigen::Isometry3d& T_WC, protocol::SeeText* see, VisionNoise* noise) {
   const Eigen::Isometry3d T_CW = T_WC.inverse();
+  const Eigen::Vector3d offset = noise ? noise->calibration() : Eigen::Vector3d::Zero();
+  auto seen = [noise](const Eigen::Vector3d& p_C) {
+    protocol::Polar q = ToPolar(p_C);
+    if (noise) noise->Perturb(&q);
+    return q;
+  };
   see->object_count = 0;
   for (const Flag& f : kFlags) {
-    const Eigen::Vector3d p_C = T_CW * Eigen::Vector3d(f.x, f.y, f.z);
+    const Eigen::Vector3d p_C = T_CW * Eigen::Vector3d(f.x, f.y, f.z) + offset;
     if (!Inside(p_C) || see->object_count == protocol::SeeText::kMaxObjects) continue;
-    see->objects[static_cast<size_t>(see->object_count++)] = {f.name, ToPolar(p_C)};
+    see->objects[static_cast<size_t>(see->object_count++)] = {f.name, seen(p_C)};
   }
   see->line_count = 0;
   auto add = [&](double x0, double y0, double x1, double y1) {
-    Eigen::Vector3d a = T_CW * Eigen::Vector3d(x0, y0, 0.0), b = T_CW * Eigen::Vector3d(x1, y1, 0.0);
+    Eigen::Vector3d a = T_CW * Eigen::Vector3d(x0, y0, 0.0) + offset, b = T_CW * Eigen::Vector3d(x1, y1, 0.0) + offset;
     if (!Clip(a, b) || see->line_count == protocol::SeeText::kMaxLines) return;
-    see->lines[static_cast<size_t>(see->line_count++)] = {ToPolar(a), ToPolar(b)};
+    protocol::SeenLine& line = see->lines[static_cast<size_t>(see->line_count++)];
+    line.a = seen(a);
+    line.b = seen(b);
   };
   for (const Segment& s : kStraightLines) add(s.x0, s.y0, s.x1, s.y1);
   for (int k = 0; k < kCircleChords; ++k) {
@@ -94,10 +102,12 @@ void SeeField(const Eigen::Isometry3d& T_WC, protocol::SeeText* see) {
   }
 }
 
-void SeeBall(const Eigen::Isometry3d& T_WC, const Eigen::Vector3d& p_WB, protocol::SeeText* see) {
-  const Eigen::Vector3d p_C = T_WC.inverse() * p_WB;
+void SeeBall(const Eigen::Isometry3d& T_WC, const Eigen::Vector3d& p_WB, protocol::SeeText* see, VisionNoise* noise) {
+  const Eigen::Vector3d p_C = T_WC.inverse() * p_WB + (noise ? noise->calibration() : Eigen::Vector3d::Zero());
   if (!Inside(p_C) || see->object_count == protocol::SeeText::kMaxObjects) return;
-  see->objects[static_cast<size_t>(see->object_count++)] = {"B", ToPolar(p_C)};
+  protocol::Polar q = ToPolar(p_C);
+  if (noise) noise->Perturb(&q);
+  see->objects[static_cast<size_t>(see->object_count++)] = {"B", q};
 }
 
 }  // namespace naowalk::server

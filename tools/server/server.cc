@@ -136,6 +136,7 @@ PerceptionSettings ReferenceSettings() {
   PerceptionSettings s;
   s.vision_interval = 1;
   s.sense_mypos = s.sense_myorien = true;
+  s.vision_noise = false;
   s.beam_noise_xy_m = s.beam_noise_deg = 0.0;
   return s;
 }
@@ -147,6 +148,7 @@ struct Session {
   std::unique_ptr<sim::World> world;
   std::unique_ptr<WorldPerception> perception;
   std::unique_ptr<protocol::PerceptionWriter> writer;
+  std::unique_ptr<VisionNoise> vision_noise;  // null without addNoise
   protocol::PerceptionText text;
   std::vector<double> velocity_radps;  // per actuated joint: what the hinge effectors hold
   long perceptions_sent = 0;
@@ -339,6 +341,12 @@ struct Server::Impl {
     s.world = std::make_unique<sim::World>(model, o.world, o.seed);
     s.perception = std::make_unique<WorldPerception>(*model, type, o.world.sensors);
     s.writer = std::make_unique<protocol::PerceptionWriter>(type);
+    if (o.perception.vision_noise) {
+      VisionNoiseSettings noise;
+      s.vision_noise = std::make_unique<VisionNoise>(noise, o.seed);
+    } else {
+      s.vision_noise.reset();
+    }
     s.velocity_radps.assign(model->actuated_joints.size(), 0.0);
     sim::BeamPose pose;
     pose.x_m = protocol::kScenePlacement.x_m;
@@ -372,10 +380,11 @@ struct Server::Impl {
     t.see.has_myorien = t.see.present && v.sense_myorien;
     if (t.see.present) {
       const Eigen::Isometry3d T_WC = s.perception->CameraPose(*s.world);
-      SeeField(T_WC, &t.see);
-      SeeBall(T_WC, s.world->ball().p_W, &t.see);
+      VisionNoise* noise = s.vision_noise.get();
+      SeeField(T_WC, &t.see, noise);
+      SeeBall(T_WC, s.world->ball().p_W, &t.see, noise);
       t.see.player_count = 0;
-      if (s.unum != 0) s.perception->SeeOwnBody(*s.world, T_WC, s.team, s.unum, &t.see);
+      if (s.unum != 0) s.perception->SeeOwnBody(*s.world, T_WC, s.team, s.unum, &t.see, noise);
     } else {
       t.see.object_count = t.see.player_count = t.see.line_count = 0;
     }

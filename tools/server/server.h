@@ -36,6 +36,7 @@ struct PerceptionSettings {
   int vision_interval = 3;        // RestrictedVisionPerceptor setInterval: a See every N-th perception
   bool sense_mypos = false;       // setSenseMyPos: (mypos X Y Z) of the head in each See
   bool sense_myorien = false;     // setSenseMyOrien: (myorien DEG) of the torso's heading
+  bool vision_noise = true;       // addNoise: the head camera's noise (tools/server/vision_noise.h)
   double beam_noise_xy_m = 0.05;  // BeamNoiseXY: a beam lands uniformly within +-this
   double beam_noise_deg = 10.0;   // BeamNoiseAngle
 };

@@ -64,7 +64,7 @@ Eigen::Vector3d WorldPerception::HeadPosition(const sim::World& world) const {
 }
 
 void WorldPerception::SeeOwnBody(const sim::World& world, const Eigen::Isometry3d& T_WC, std::string_view team,
-                                 int unum, protocol::SeeText* see) const {
+                                 int unum, protocol::SeeText* see, VisionNoise* noise) const {
   constexpr double kHalfViewDeg = 60.0, kNearestM = 0.1;
   if (see->player_count == protocol::SeeText::kMaxPlayers) return;
   protocol::SeenPlayer& player = see->players[static_cast<size_t>(see->player_count)];
@@ -74,14 +74,16 @@ void WorldPerception::SeeOwnBody(const sim::World& world, const Eigen::Isometry3
   const Eigen::Isometry3d T_CW = T_WC.inverse();
   for (const BodyPart& part : body_parts_) {
     if (part.link < 0) continue;
-    const Eigen::Vector3d p_C = T_CW * (world.link_pose(part.link) * part.centre);
+    // The server drops what lies within 0.1 m before the calibration offset, then tests the cone.
+    const Eigen::Vector3d p_true_C = T_CW * (world.link_pose(part.link) * part.centre);
+    if (p_true_C.norm() <= kNearestM) continue;
+    const Eigen::Vector3d p_C = p_true_C + (noise ? noise->calibration() : Eigen::Vector3d::Zero());
     protocol::Polar q;
     q.distance_m = p_C.norm();
     q.horizontal_deg = std::atan2(p_C.y(), p_C.x()) * kRadToDeg;
     q.vertical_deg = std::atan2(p_C.z(), std::hypot(p_C.x(), p_C.y())) * kRadToDeg;
-    if (q.distance_m <= kNearestM || std::abs(q.horizontal_deg) > kHalfViewDeg ||
-        std::abs(q.vertical_deg) > kHalfViewDeg)
-      continue;
+    if (std::abs(q.horizontal_deg) > kHalfViewDeg || std::abs(q.vertical_deg) > kHalfViewDeg) continue;
+    if (noise) noise->Perturb(&q);
     player.parts[static_cast<size_t>(player.part_count++)] = {part.name, q};
   }
   if (player.part_count > 0) ++see->player_count;

@@ -13,6 +13,7 @@
 #include "sim/robot_model.h"
 #include "sim/world.h"
 #include "tools/protocol/perception_text.h"
+#include "tools/server/vision_noise.h"
 
 namespace naowalk::server {
 
@@ -39,8 +40,9 @@ class WorldPerception {
   // RestrictedVisionPerceptor, which does not leave its own robot out: each within 60 degrees
   // of the camera's axis horizontally and vertically and farther than 0.1 m (so never its own
   // head). No allocation; `team` must outlive the message.
+  // `noise` as tools/server/field_vision.h's.
   void SeeOwnBody(const sim::World& world, const Eigen::Isometry3d& T_WC, std::string_view team, int unum,
-                  protocol::SeeText* see) const;
+                  protocol::SeeText* see, VisionNoise* noise = nullptr) const;
 
  private:
   const protocol::JointName* joints_ = nullptr;
