@@ -67,3 +67,8 @@ ball:                          # SimSpark's ball (ball.rsg): at rest at (0, 0, r
     slip: 0.3025
     bounce: 0.8
     bounce_min_speed_mps: 0.8
+self_collision_rule:           # rcssserver3d's (FoulOnSelfCollisions): overlapping limbs freeze their joints
+  enabled: true
+  tolerance_m: 0.04            # SelfCollisionsTolerance
+  frozen_s: 1.0                # SelfCollisionJointFrozenTime
+  thaw_s: 2.0                  # SelfCollisionJointThawTime

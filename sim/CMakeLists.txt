@@ -24,6 +24,7 @@ add_library(naowalk_sim
   ode_errors.cc
   robot_model.cc
   scene_from_pose.cc
+  self_collision_rule.cc
   world_build.cc
   world_config.cc
   world_hash.cc
@@ -45,6 +46,7 @@ naowalk_add_test(sim_robot_model_test SOURCES robot_model_test.cc LIBS naowalk_s
 naowalk_add_test(sim_world_test SOURCES world_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_world_state_test SOURCES world_state_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_ball_test SOURCES ball_test.cc LIBS naowalk_sim)
+naowalk_add_test(sim_self_collision_rule_test SOURCES self_collision_rule_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_sensor_model_test SOURCES sensor_model_test.cc LIBS naowalk_sensor_model)
 naowalk_add_test(sim_beam_test SOURCES beam_test.cc LIBS naowalk_sim)
 naowalk_add_test(sim_world_config_test SOURCES world_config_test.cc LIBS naowalk_sim)

@@ -88,6 +88,14 @@ class World {
   // in flight kept. Like Beam, it restarts time and the trajectory hash.
   void Move(double x_m, double y_m, double yaw_rad, double torso_z_m);
 
+  // The self-collision rule (WorldConfig::self_collision_rule), if enabled: whether the game runs
+  // (a server's PlayOn or kick-off; false: paused, as in BeforeKickOff, everything thaws and no
+  // collision is looked for), whether an actuated joint is frozen now, and the colliding pairs
+  // of the last step. A Beam() thaws everything; a Move() does not.
+  void SetSelfCollisionRuleActive(bool active);
+  bool joint_frozen(size_t actuated_joint) const;
+  int self_collisions() const;
+
   // The ball (config.ball.enabled): a trainer's (ball (pos X Y Z) (vel VX VY VZ)). The ball's
   // centre goes to `p_W` with linear velocity `v_W` (world frame), no spin and no pending force,
   // awake; the robot, time and the trajectory hash are untouched. Throws std::logic_error in a

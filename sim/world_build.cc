@@ -33,6 +33,10 @@ World::World(std::shared_ptr<const RobotModel> model, const WorldConfig& config,
     throw std::runtime_error(std::string("world: ") + failure.message);
   }
   m.AllocateStepBuffers(robot, config_.physics);
+  if (config_.self_collision_rule.enabled) {
+    m.rule = std::make_unique<SelfCollisionRule>(robot, config_.self_collision_rule, config_.physics.step_s);
+    m.rule_poses.resize(m.rule->links().size());
+  }
   sensor_state_ = InitialSensorState(robot.actuated_joints.size(), seed);
   origin_ = internal::MakeStateOrigin(robot, config_);
   Beam(BeamPose{});

@@ -83,6 +83,13 @@ void ReadBall(YamlReader& r, BallConfig& b) {
   r.Section("robot_contact", [&](YamlReader& c) { ReadBallContact(c, b.robot); });
 }
 
+void ReadSelfCollisionRule(YamlReader& r, SelfCollisionRuleConfig& c) {
+  r.Read("enabled", c.enabled);
+  r.Read("tolerance_m", c.tolerance_m, 0, 1, "m");
+  r.Read("frozen_s", c.frozen_s, 0, 60, "s");
+  r.Read("thaw_s", c.thaw_s, 0, 60, "s");
+}
+
 }  // namespace
 
 const char* ToString(Timing timing) { return timing == Timing::kSimSpark ? "simspark" : "ideal"; }
@@ -133,6 +140,7 @@ WorldConfig ReadWorldConfig(const YamlDocument& document) {
   r.Section("sensors", [&](YamlReader& s) { ReadSensors(s, c.sensors); });
   r.Section("fall", [&](YamlReader& s) { ReadFall(s, c.fall); });
   r.Section("ball", [&](YamlReader& s) { ReadBall(s, c.ball); });
+  r.Section("self_collision_rule", [&](YamlReader& s) { ReadSelfCollisionRule(s, c.self_collision_rule); });
   r.RejectUnknownKeys();
   ValidateWorldConfig(c, document.source());
   return c;
@@ -213,6 +221,12 @@ std::string WorldConfigToYaml(const WorldConfig& c) {
   contact("ground_contact", b.ground);
   contact("robot_contact", b.robot);
   w.EndMap();
+  w.BeginMap("self_collision_rule")
+      .Key("enabled", c.self_collision_rule.enabled)
+      .Key("tolerance_m", c.self_collision_rule.tolerance_m)
+      .Key("frozen_s", c.self_collision_rule.frozen_s)
+      .Key("thaw_s", c.self_collision_rule.thaw_s)
+      .EndMap();
   return w.Finish();
 }
 

@@ -133,6 +133,21 @@ struct BallConfig {
   BallContactConfig robot{std::numeric_limits<double>::infinity(), 0.55, 0.02505, 0.3025, 0.8, 0.8};
 };
 
+// rcssserver3d's self-collision rule (SoccerRuleAspect::AnalyseSelfCollisionFouls, naosoccersim.rb's
+// FoulOnSelfCollisions true): after every step, two of the robot's box colliders (torso, upper and
+// lower arms, thighs, shanks, feet, toes; not a thigh with the torso, nor a shank, foot or toe with
+// the link above it) that overlap by more than tolerance_m along every separating axis freeze the
+// joints of both limbs (a leg's hip to ankle and toe, an arm's shoulder to elbow) for frozen_s: their
+// hinge motors get 0 rad/s whatever is sent. A frozen joint cannot be frozen again until frozen_s +
+// thaw_s after. The server applies it while the game runs (PlayOn, kick-offs); naowalk's world,
+// which has no play modes, always unless World::SetSelfCollisionRuleActive(false).
+struct SelfCollisionRuleConfig {
+  bool enabled = true;
+  double tolerance_m = 0.04;  // SelfCollisionsTolerance
+  double frozen_s = 1.0;      // SelfCollisionJointFrozenTime
+  double thaw_s = 2.0;        // SelfCollisionJointThawTime
+};
+
 struct WorldConfig {
   Timing timing = Timing::kSimSpark;
   PhysicsConfig physics;
@@ -140,6 +155,7 @@ struct WorldConfig {
   SensorConfig sensors;
   FallConfig fall;
   BallConfig ball;
+  SelfCollisionRuleConfig self_collision_rule;
 };
 
 // Reads a world configuration. Missing keys keep the defaults above; unknown keys, wrong types

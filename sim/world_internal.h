@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "sim/robot_model.h"
+#include "sim/self_collision_rule.h"
 #include "sim/sensor_model.h"
 #include "sim/world.h"
 #include "sim/world_config.h"
@@ -125,6 +126,13 @@ struct World::Impl {
   bool record_contacts = false;
 
   SensedState sensed;  // what the sensors sense, filled from the bodies after each step
+
+  // The server's self-collision rule (config.self_collision_rule.enabled; else null), its poses'
+  // buffer and whether the game runs (World::SetSelfCollisionRuleActive).
+  std::unique_ptr<SelfCollisionRule> rule;
+  std::vector<Eigen::Isometry3d> rule_poses;
+  bool rule_active = true;
+  int rule_pairs = 0;
 
   const PhysicsConfig* physics = nullptr;
   const BallConfig* ball_config = nullptr;

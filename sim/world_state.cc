@@ -153,12 +153,25 @@ void World::Beam(const BeamPose& pose) {
   }
   m.extra_torso_force.setZero();
   m.contact_records.clear();
+  if (m.rule && !pose.keep_joint_commands) m.rule->Reset();
   time_s_ = 0.0;
   step_count_ = 0;
   fallen_ = false;
   hash_ = kTrajectoryHashSeed;
   ReadSensors(config_.physics.step_s, true);  // also remembers these angles for the next rates
 }
+
+void World::SetSelfCollisionRuleActive(bool active) {
+  Impl& m = *impl_;
+  if (m.rule && !active) m.rule->Reset();
+  m.rule_active = active;
+}
+
+bool World::joint_frozen(size_t actuated_joint) const {
+  return impl_->rule && impl_->rule->frozen(actuated_joint);
+}
+
+int World::self_collisions() const { return impl_->rule_pairs; }
 
 void World::Move(double x_m, double y_m, double yaw_rad, double torso_z_m) {
   BeamPose pose;
@@ -275,6 +288,12 @@ WorldState World::SaveState() const {
   s.dead = dead_;
   s.trajectory_hash = hash_;
   s.ode_random_seed = dRandGetSeed();
+  s.rule_active = m.rule_active;
+  if (m.rule) {
+    const SelfCollisionRule::State rule = m.rule->state();
+    s.rule_step = rule.step;
+    s.rule_frozen_at = rule.frozen_at;
+  }
   return s;
 }
 
@@ -297,6 +316,8 @@ void World::RestoreState(const WorldState& s) {
   m.extra_torso_force = s.torso_force_W;
   m.contact_records.clear();
   sensor_state_ = s.sensors;
+  m.rule_active = s.rule_active;
+  if (m.rule) m.rule->set_state(SelfCollisionRule::State{s.rule_step, s.rule_frozen_at});
   step_count_ = s.step_count;
   time_s_ = static_cast<double>(step_count_) * config_.physics.step_s;
   fallen_ = s.fallen;
@@ -343,6 +364,7 @@ void World::Impl::CheckStateShape(const WorldState& s) const {
   check_size("target_velocity_radps", s.target_velocity_radps.size(), n);
   check_size("velocity_command_radps", s.velocity_command_radps.size(), n);
   check_size("velocity_in_flight_radps", s.velocity_in_flight_radps.size(), n);
+  check_size("rule_frozen_at", s.rule_frozen_at.size(), rule ? n : 0);
   check_size("sensors.previous_perceived_angle_rad", s.sensors.previous_perceived_angle_rad.size(), n);
   check_size("sensors.readings.joint_angle_rad", s.sensors.readings.joint_angle_rad.size(), n);
   check_size("sensors.readings.joint_rate_radps", s.sensors.readings.joint_rate_radps.size(), n);

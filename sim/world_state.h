@@ -52,6 +52,11 @@ struct WorldState {
   bool fallen = false, dead = false;
   uint64_t trajectory_hash = 0;
   unsigned long ode_random_seed = 0;  // ODE's global dRand seed (QuickStep reorders with it)
+  // The self-collision rule's game: running or not, its step count and, per actuated joint, the
+  // step it was last frozen at (empty without the rule).
+  bool rule_active = true;
+  long rule_step = 0;
+  std::vector<long> rule_frozen_at;
 };
 
 }  // namespace naowalk::sim

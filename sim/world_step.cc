@@ -71,6 +71,12 @@ StepStatus World::Step() {
   m.extra_torso_force.setZero();
   ++step_count_;
   time_s_ = static_cast<double>(step_count_) * config_.physics.step_s;
+  if (m.rule && m.rule_active) {
+    // The server's rules run after its physics step; a freeze acts on the next step's motors.
+    const std::vector<int>& links = m.rule->links();
+    for (size_t k = 0; k < links.size(); ++k) m.rule_poses[k] = link_pose(links[k]);
+    m.rule_pairs = m.rule->Update(m.rule_poses);
+  }
 
   internal::BodyStateHash bodies = internal::HashBodyStates(hash_, m.bodies);
   if (m.ball) bodies = internal::HashBodyState(bodies, m.ball);
@@ -181,6 +187,7 @@ StepStatus World::Impl::SendMotorCommands(const RobotModel& robot, const WorldCo
     }
     v = std::clamp(v, -joint.velocity_limit_radps, joint.velocity_limit_radps);
     if (simspark) v = static_cast<float>(v);  // a hinge effector's value is a float
+    if (rule && rule->frozen(i)) v = 0.0;     // the self-collision rule's freeze (hingeeffector.cpp)
     const bool inside = joint.type == JointType::kContinuous || (q > joint.lower_rad && q < joint.upper_rad);
     if (config.servo.gate_at_limits && !inside) continue;
     dJointSetHingeParam(j, dParamVel, v);

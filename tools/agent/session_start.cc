@@ -69,6 +69,7 @@ bool AgentStartBackend::Start(uint64_t seed, const sim::BeamPose& beam, loop::Se
   scene.yaw_rad = protocol::kScenePlacement.yaw_rad;
   scene.torso_z_m = protocol::kScenePlacement.torso_z_m;
   world.Beam(scene);
+  world.SetSelfCollisionRuleActive(false);  // BeforeKickOff: the soccer rules wait
   // (init ...)(syn): a cycle, then the init's place.
   Cycle(zeros_);
   const protocol::Placement& init = protocol::kInitPlacement;
@@ -81,6 +82,7 @@ bool AgentStartBackend::Start(uint64_t seed, const sim::BeamPose& beam, loop::Se
   const Eigen::Vector3d hang = torso + Eigen::Vector3d(0, 0, kHangM);
   const double heading_deg = beam.yaw_rad * 180.0 / M_PI;
   Cycle(zeros_);
+  world.SetSelfCollisionRuleActive(true);  // PlayOn, from the next cycle on
   TrainerBall(BallPlace(beam.x_m, beam.y_m));
   TrainerMove(hang, heading_deg);
   // The settle, hanging: a move every cycle.

@@ -502,10 +502,18 @@ struct Server::Impl {
   bool Cycle() {
     DrainMonitors();
     s.world->SetJointVelocityCommands(s.velocity_radps);
+    // The soccer rules run while the game does (SoccerRuleAspect: not in a paused BeforeKickOff
+    // or GameOver): the self-collision rule among them.
+    const bool game_runs =
+        s.play_mode != protocol::PlayMode::kBeforeKickOff && s.play_mode != protocol::PlayMode::kGameOver;
+    s.world->SetSelfCollisionRuleActive(game_runs);
+    const int collisions_before = s.world->self_collisions();
     s.world->Step();
+    if (game_runs && s.world->self_collisions() > 0 && collisions_before == 0)
+      Log("rules: a self-collision at game time " + std::to_string(s.game_cycles * kStepS) +
+          " s: the joints of both limbs frozen for 1 s (SelfCollisionJointFrozenTime), as the server freezes them");
     ++s.cycles;
-    if (s.play_mode != protocol::PlayMode::kBeforeKickOff && s.play_mode != protocol::PlayMode::kGameOver)
-      ++s.game_cycles;
+    if (game_runs) ++s.game_cycles;
     if (!SendPerception()) return false;
     s.heard.swap(s.said);
     s.said.clear();
