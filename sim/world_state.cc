@@ -167,9 +167,7 @@ void World::SetSelfCollisionRuleActive(bool active) {
   m.rule_active = active;
 }
 
-bool World::joint_frozen(size_t actuated_joint) const {
-  return impl_->rule && impl_->rule->frozen(actuated_joint);
-}
+bool World::joint_frozen(size_t actuated_joint) const { return impl_->rule && impl_->rule->frozen(actuated_joint); }
 
 int World::self_collisions() const { return impl_->rule_pairs; }
 
