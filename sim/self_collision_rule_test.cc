@@ -27,6 +27,18 @@ std::vector<Eigen::Isometry3d> Poses(const RobotModel& model, const SelfCollisio
   return poses;
 }
 
+// In the air, legs free, pitched apart and the left knee bent, so that shanks rolled into each
+// other are turned well apart (rolling alone keeps their axes parallel: no foul).
+BeamPose LegsApartInTheAir(const RobotModel& model) {
+  BeamPose beam;
+  beam.torso_z_m = 1.0;
+  beam.joint_angle_rad.assign(model.actuated_joints.size(), 0.0);
+  beam.joint_angle_rad[static_cast<size_t>(model.FindActuated("LHipPitch"))] = -0.1;
+  beam.joint_angle_rad[static_cast<size_t>(model.FindActuated("RHipPitch"))] = 0.1;
+  beam.joint_angle_rad[static_cast<size_t>(model.FindActuated("LKneePitch"))] = 0.75;
+  return beam;
+}
+
 TEST(SelfCollisionRule, BoxesOverlappingByMoreThanTheToleranceFreezeBothLimbsForASecond) {
   const auto model = testing::Nao(0);
   SelfCollisionRuleConfig config;
@@ -96,14 +108,7 @@ TEST(SelfCollisionRule, AWorldFreezesTheCrossedLegsMotors) {
   const auto model = testing::Nao(0);
   WorldConfig config;
   World world(model, config, 1);
-  BeamPose beam;
-  // In the air, legs free, pitched apart and the left knee bent, so that the shanks rolled into
-  // each other are turned well apart (rolling alone keeps their axes parallel: no foul).
-  beam.torso_z_m = 1.0;
-  beam.joint_angle_rad.assign(model->actuated_joints.size(), 0.0);
-  beam.joint_angle_rad[static_cast<size_t>(model->FindActuated("LHipPitch"))] = -0.1;
-  beam.joint_angle_rad[static_cast<size_t>(model->FindActuated("RHipPitch"))] = 0.1;
-  beam.joint_angle_rad[static_cast<size_t>(model->FindActuated("LKneePitch"))] = 0.75;
+  const BeamPose beam = LegsApartInTheAir(*model);
   world.Beam(beam);
   const size_t lroll = static_cast<size_t>(model->FindActuated("LHipRoll"));
   const size_t rroll = static_cast<size_t>(model->FindActuated("RHipRoll"));
@@ -156,12 +161,7 @@ TEST(SelfCollisionRule, AWorldFreezesTheCrossedLegsMotors) {
 TEST(SelfCollisionRule, ASavedWorldContinuesItsFreezeBitForBit) {
   const auto model = testing::Nao(0);
   World a(model, WorldConfig{}, 1), b(model, WorldConfig{}, 1);
-  BeamPose beam;
-  beam.torso_z_m = 1.0;
-  beam.joint_angle_rad.assign(model->actuated_joints.size(), 0.0);
-  beam.joint_angle_rad[static_cast<size_t>(model->FindActuated("LHipPitch"))] = -0.1;
-  beam.joint_angle_rad[static_cast<size_t>(model->FindActuated("RHipPitch"))] = 0.1;
-  beam.joint_angle_rad[static_cast<size_t>(model->FindActuated("LKneePitch"))] = 0.75;
+  const BeamPose beam = LegsApartInTheAir(*model);
   a.Beam(beam);
   std::vector<double> v(model->actuated_joints.size(), 0.0);
   v[static_cast<size_t>(model->FindActuated("LHipRoll"))] = -1.0;

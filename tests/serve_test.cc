@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "sim/trajectory_hash.h"
+#include "tests/serve_client.h"
 #include "tools/agent/agent_run.h"
 #include "tools/agent/session_start.h"
 #include "tools/loop/closed_loop.h"
@@ -79,49 +80,7 @@ class Running {
   int served_ = 0;
 };
 
-// A raw client of either port: frames out, frames in with a timeout.
-class RawClient {
- public:
-  explicit RawClient(int port) {
-    fd_ = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    a.sin_port = htons(static_cast<uint16_t>(port));
-    EXPECT_EQ(connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a)), 0);
-    const int one = 1;
-    setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
-  }
-  ~RawClient() { Close(); }
-  void Close() {
-    if (fd_ >= 0) close(fd_);
-    fd_ = -1;
-  }
-  void SendRaw(const std::string& bytes) {
-    ASSERT_EQ(send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL), static_cast<ssize_t>(bytes.size()));
-  }
-  void Send(const std::string& payload) { SendRaw(protocol::EncodeFrame(payload)); }
-  // The next frame, or "" after timeout_ms; `closed` when the server closed the connection.
-  std::string Receive(int timeout_ms = 5000, bool* closed = nullptr) {
-    std::string_view payload;
-    for (;;) {
-      if (frames_.Next(&payload) == protocol::FrameDecoder::Result::kFrame) return std::string(payload);
-      pollfd p{fd_, POLLIN, 0};
-      if (poll(&p, 1, timeout_ms) <= 0) return "";
-      char chunk[65536];
-      const ssize_t n = recv(fd_, chunk, sizeof(chunk), 0);
-      if (n <= 0) {
-        if (closed) *closed = true;
-        return "";
-      }
-      frames_.Feed(chunk, static_cast<size_t>(n));
-    }
-  }
-
- private:
-  int fd_ = -1;
-  protocol::FrameDecoder frames_{1 << 20};
-};
+using testing::RawClient;
 
 constexpr const char* kScene0 = "(scene rsg/agent/nao/nao_hetero.rsg 0)";
 constexpr const char* kZeros =

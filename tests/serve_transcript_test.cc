@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "tests/agent_support.h"
+#include "tests/serve_client.h"
 #include "tools/protocol/frame.h"
 #include "tools/server/field_vision.h"
 #include "tools/server/server.h"
@@ -133,40 +134,7 @@ std::string WithoutKinds(std::string entry, const std::set<std::string>& kinds) 
   return entry;
 }
 
-class Client {
- public:
-  explicit Client(int port) {
-    fd_ = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    a.sin_port = htons(static_cast<uint16_t>(port));
-    EXPECT_EQ(connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a)), 0);
-    const int one = 1;
-    setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
-  }
-  ~Client() { close(fd_); }
-  void Send(const std::string& payload) {
-    const std::string bytes = protocol::EncodeFrame(payload);
-    ASSERT_EQ(send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL), static_cast<ssize_t>(bytes.size()));
-  }
-  std::string Receive() {
-    std::string_view payload;
-    for (;;) {
-      if (frames_.Next(&payload) == protocol::FrameDecoder::Result::kFrame) return std::string(payload);
-      pollfd p{fd_, POLLIN, 0};
-      if (poll(&p, 1, 5000) <= 0) return "";
-      char chunk[65536];
-      const ssize_t n = recv(fd_, chunk, sizeof(chunk), 0);
-      if (n <= 0) return "";
-      frames_.Feed(chunk, static_cast<size_t>(n));
-    }
-  }
-
- private:
-  int fd_ = -1;
-  protocol::FrameDecoder frames_{1 << 20};
-};
+using Client = testing::RawClient;
 
 // The robot's own body parts in a See: name -> (distance, horizontal, vertical).
 std::map<std::string, std::array<double, 3>> OwnParts(const std::string& message) {
