@@ -86,7 +86,9 @@ TEST(SelfCollisionRule, TheToleranceAndTheExcludedPairsAreTheServers) {
       T[static_cast<size_t>(rthigh)].translation() - T[static_cast<size_t>(lthigh)].translation();
   // The thigh box is 0.07 m wide in y: its centre this far left of the other's overlaps it by
   // `overlap_m` there (less once turned).
-  const auto left_by = [&](double overlap_m) { return gap - Eigen::Vector3d(0, 0.07 - overlap_m, 0); };
+  const auto left_by = [&](double overlap_m) -> Eigen::Vector3d {
+    return gap - Eigen::Vector3d(0, 0.07 - overlap_m, 0);
+  };
   EXPECT_EQ(rule.Update(Poses(*model, rule, lthigh, left_by(0.06), 1.2)), 1);
   rule.Reset();
   EXPECT_EQ(rule.Update(Poses(*model, rule, lthigh, left_by(0.03), 1.2)), 0);
