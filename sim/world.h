@@ -93,6 +93,14 @@ class World {
   // collision is looked for), whether an actuated joint is frozen now, and the colliding pairs
   // of the last step. A Beam() thaws everything; a Move() does not.
   void SetSelfCollisionRuleActive(bool active);
+
+  // For a server's soccer rules: whether the ball touched any of the robot's geoms in the last
+  // step; the robot's extent on the field (its geoms' axis-aligned box in x and y, m); and a
+  // soccer rule's move of the robot (SoccerBase::MoveAgent): every body shifted by `d`, at rest,
+  // its joints and motors as they are (time and the trajectory hash run on).
+  bool ball_touched_robot() const;
+  Eigen::AlignedBox2d robot_extent_xy() const;
+  void ShiftRobot(const Eigen::Vector3d& d);
   bool joint_frozen(size_t actuated_joint) const;
   int self_collisions() const;
 

@@ -124,6 +124,7 @@ struct World::Impl {
   std::vector<ContactRecord> contact_records;
   size_t feedback_used = 0;
   bool record_contacts = false;
+  bool ball_touched_robot = false;  // in the last step's collisions (its last substep)
 
   SensedState sensed;  // what the sensors sense, filled from the bodies after each step
 

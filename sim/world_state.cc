@@ -171,6 +171,30 @@ bool World::joint_frozen(size_t actuated_joint) const { return impl_->rule && im
 
 int World::self_collisions() const { return impl_->rule_pairs; }
 
+bool World::ball_touched_robot() const { return impl_->ball_touched_robot; }
+
+Eigen::AlignedBox2d World::robot_extent_xy() const {
+  Eigen::AlignedBox2d box;
+  for (dGeomID g : impl_->geoms) {
+    dReal aabb[6];
+    dGeomGetAABB(g, aabb);
+    box.extend(Eigen::Vector2d(aabb[0], aabb[2]));
+    box.extend(Eigen::Vector2d(aabb[1], aabb[3]));
+  }
+  return box;
+}
+
+void World::ShiftRobot(const Eigen::Vector3d& d) {
+  Impl& m = *impl_;
+  for (size_t i = 0; i < m.bodies.size(); ++i) {
+    const dReal* p = dBodyGetPosition(m.bodies[i]);
+    dBodySetPosition(m.bodies[i], p[0] + d.x(), p[1] + d.y(), p[2] + d.z());
+    dBodySetLinearVel(m.bodies[i], 0, 0, 0);
+    dBodySetAngularVel(m.bodies[i], 0, 0, 0);
+    m.EnableBody(i);
+  }
+}
+
 void World::Move(double x_m, double y_m, double yaw_rad, double torso_z_m) {
   BeamPose pose;
   pose.x_m = x_m;

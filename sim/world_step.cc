@@ -200,6 +200,7 @@ void World::Impl::CollideAll(bool record) {
   record_contacts = record;
   feedback_used = 0;
   contact_records.clear();
+  if (record) ball_touched_robot = false;
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), ground, this, &Impl::NearCallback);
   if (physics->self_collision) dSpaceCollide(robot_space, this, &Impl::NearCallback);
   CollideBall();
@@ -319,6 +320,7 @@ void World::Impl::CollideBallWith(dGeomID other, const dSurfaceParameters& ball_
       continue;
     }
     dJointAttach(j, link_body, ball);
+    if (record_contacts) ball_touched_robot = true;
     if (record_contacts)
       RecordFootContact(static_cast<int>(reinterpret_cast<intptr_t>(dBodyGetData(link_body))), j, contact[i].geom.pos);
   }

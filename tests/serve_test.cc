@@ -518,8 +518,9 @@ TEST(Serve, TheBallIsSeenAndTheTrainerMovesIt) {
     return c.Receive();
   };
   for (int k = 0; k < 3; ++k) cycle();  // the beam lands
-  // The ball 1 m ahead of the robot, 0.5 m to its left.
-  trainer.Send("(ball (pos -9 0.5 0.042) (vel 0 0 0))");
+  // The ball 1 m ahead of the robot, 0.5 m to its left, in PlayOn (in BeforeKickOff the server
+  // holds it at the centre spot: below).
+  trainer.Send("(playMode PlayOn)(ball (pos -9 0.5 0.042) (vel 0 0 0))");
   usleep(50000);
   const std::string before = cycle();  // built before the ball's move
   std::string after = cycle();         // the move, then one step
@@ -567,6 +568,41 @@ TEST(Serve, TheBallIsSeenAndTheTrainerMovesIt) {
   while (!(frame = trainer.Receive(300)).empty()) last = frame;
   EXPECT_EQ(last.find("(ball (pos -9.00 0.50"), std::string::npos) << last;
   EXPECT_EQ(after.find("(B (pol"), std::string::npos) << after;
+}
+
+// The soccer rules for one agent (server.cc, ApplyRules): in BeforeKickOff the ball stays at the
+// centre spot whatever the trainer does, and a robot in the other half is moved back to x = -2.5;
+// a kick-off ends in PlayOn when the robot touches the ball.
+TEST(Serve, TheRulesHoldTheBallMoveTheRobotBackAndEndTheKickOff) {
+  Running server(ReferenceSettings());
+  RawClient c(server.port());
+  Handshake(c);  // beamed to (-10, 0): BeforeKickOff
+  RawClient trainer(server.monitor_port());
+  auto cycle = [&] {
+    c.Send(kZeros);
+    return c.Receive();
+  };
+  for (int k = 0; k < 3; ++k) cycle();
+  std::string frame, last;
+  trainer.Send("(ball (pos -9 0.5 0.042) (vel 0 0 0))");
+  usleep(50000);
+  for (int k = 0; k < 3; ++k) cycle();
+  while (!(frame = trainer.Receive(300)).empty()) last = frame;
+  EXPECT_NE(last.find("(ball (pos 0.00 0.00 0.04))"), std::string::npos) << "held at the centre spot: " << last;
+  // The trainer puts the robot at x = 1, in the other half: the rule moves it to x = -2.5.
+  trainer.Send("(agent (unum 1) (team Left) (move 1 2 0.4 -90))");
+  usleep(50000);
+  std::string m;
+  for (int k = 0; k < 4; ++k) m = cycle();
+  EXPECT_NE(m.find("(mypos -2.5"), std::string::npos) << m;
+  EXPECT_EQ(server.Count("rules: BeforeKickOff, the robot reached into the other half"), 1u);
+  // The kick-off: the robot stands at (-1, 0) facing +x and the ball rolls into it.
+  trainer.Send("(kickOff Left)(agent (unum 1) (team Left) (move -1 0 0.4 -90))(ball (pos -0.3 0 0.042) (vel -1 0 0))");
+  usleep(50000);
+  bool play_on = false;
+  for (int k = 0; k < 100 && !play_on; ++k) play_on = cycle().find("(pm PlayOn)") != std::string::npos;
+  EXPECT_TRUE(play_on);
+  EXPECT_EQ(server.Count("rules: the kick-off ends: PlayOn, the robot touched the ball"), 1u);
 }
 
 TEST(Serve, ASilentAgentIsDisconnectedAndTheNextServed) {

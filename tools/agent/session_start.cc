@@ -20,7 +20,11 @@ sim::WorldConfig WithBall(sim::WorldConfig config) {
 
 AgentStartBackend::AgentStartBackend(std::shared_ptr<const sim::RobotModel> model, const sim::WorldConfig& config,
                                      double settle_s, int unum)
-    : loop::WorldBackend(model, WithBall(config)), model_(std::move(model)), settle_s_(settle_s), unum_(unum) {
+    : loop::WorldBackend(model, WithBall(config)),
+      model_(std::move(model)),
+      ball_radius_m_(config.ball.radius_m),
+      settle_s_(settle_s),
+      unum_(unum) {
   const size_t n = model_->actuated_joints.size();
   zeros_.assign(n, 0.0);
   target_.assign(n, 0.0);
@@ -70,18 +74,25 @@ bool AgentStartBackend::Start(uint64_t seed, const sim::BeamPose& beam, loop::Se
   scene.torso_z_m = protocol::kScenePlacement.torso_z_m;
   world.Beam(scene);
   world.SetSelfCollisionRuleActive(false);  // BeforeKickOff: the soccer rules wait
+  // In BeforeKickOff the server holds the ball at the centre spot after every cycle.
+  const auto hold_ball = [&world, this] {
+    world.SetBall(Eigen::Vector3d(0, 0, ball_radius_m_), Eigen::Vector3d::Zero());
+  };
   // (init ...)(syn): a cycle, then the init's place.
   Cycle(zeros_);
+  hold_ball();
   const protocol::Placement& init = protocol::kInitPlacement;
   world.Move(init.x_m, init.y_m, init.yaw_rad, init.torso_z_m);
   // The handshake's hold cycle, which names the side.
   Cycle(zeros_);
+  hold_ball();
   // The trainer: PlayOn, the ball away, the robot hung above its start; a hold cycle, then the
   // ball's and the hang's moves act, in that order.
   const Eigen::Vector3d torso = BeamTorsoPosition(*model_, beam);
   const Eigen::Vector3d hang = torso + Eigen::Vector3d(0, 0, kHangM);
   const double heading_deg = beam.yaw_rad * 180.0 / M_PI;
   Cycle(zeros_);
+  hold_ball();
   world.SetSelfCollisionRuleActive(true);  // PlayOn, from the next cycle on
   TrainerBall(BallPlace(beam.x_m, beam.y_m));
   TrainerMove(hang, heading_deg);

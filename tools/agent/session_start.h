@@ -46,6 +46,7 @@ class AgentStartBackend : public loop::WorldBackend {
   void TrainerBall(const Eigen::Vector2d& place);
 
   std::shared_ptr<const sim::RobotModel> model_;
+  double ball_radius_m_;
   double settle_s_;
   int unum_;
   std::vector<double> zeros_, perceived_, target_, velocity_;

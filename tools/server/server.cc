@@ -160,6 +160,7 @@ struct Session {
   // after the next (said -> heard -> the perception's hear).
   std::string said, heard;
   protocol::PlayMode play_mode = protocol::PlayMode::kBeforeKickOff;
+  long mode_cycles = 0;  // cycles since the play mode last changed
   long game_cycles = 0;  // the game clock, in cycles
   // What acts after this cycle's step.
   bool init_pending = false, beam_pending = false;
@@ -434,6 +435,7 @@ struct Server::Impl {
     for (const protocol::TrainerCommand& c : pending_trainer) {
       using Kind = protocol::TrainerCommand::Kind;
       if (c.kind == Kind::kPlayMode || c.kind == Kind::kKickOff) {
+        if (s.play_mode != c.play_mode) s.mode_cycles = 0;
         s.play_mode = c.play_mode;
       } else if (c.kind == Kind::kBall) {
         // At rest but for the velocity given; without (pos) where it is.
@@ -486,6 +488,38 @@ struct Server::Impl {
     return Cycle();
   }
 
+  // SoccerRuleAspect's rules for one agent of the left team, after the cycle's step (they show,
+  // as the trainer's moves, in the perception after the next):
+  //   BeforeKickOff: the ball is held at the centre spot (UpdateBeforeKickOff's MoveBall), and once
+  //     the agent has its team, a robot reaching into the right half (its colliders' box past
+  //     x = 0) is moved back to x = -2.5 (ClearPlayers with FreeKickMoveDist 2.5).
+  //   KickOff_Left / KickOff_Right: PlayOn once the robot touches the ball, or after
+  //     RuleDropBallTime (15 s, a drop ball where the ball is).
+  void ApplyRules() {
+    ++s.mode_cycles;
+    if (s.play_mode == protocol::PlayMode::kBeforeKickOff) {
+      if (s.world->has_ball()) s.world->SetBall(Eigen::Vector3d(0, 0, o.world.ball.radius_m), Eigen::Vector3d::Zero());
+      if (s.unum == 0 || s.init_pending) return;
+      constexpr double kFreeKickMoveDistM = 2.5;
+      const Eigen::AlignedBox2d extent = s.world->robot_extent_xy();
+      if (extent.max().x() > 0.0) {
+        const Eigen::Vector3d torso = s.world->ground_truth().T_WT.translation();
+        s.world->ShiftRobot(Eigen::Vector3d(-kFreeKickMoveDistM - torso.x(), 0.0, 0.0));
+        Log("rules: BeforeKickOff, the robot reached into the other half (x " + std::to_string(extent.max().x()) +
+            "): moved back to x = -2.5, as the server's ClearPlayers does");
+      }
+    } else if (s.play_mode == protocol::PlayMode::kKickOffLeft || s.play_mode == protocol::PlayMode::kKickOffRight) {
+      constexpr long kDropBallCycles = 15 * 50;  // RuleDropBallTime 15 s
+      const bool touched = s.world->has_ball() && s.world->ball_touched_robot();
+      if (touched || s.mode_cycles > kDropBallCycles) {
+        s.play_mode = protocol::PlayMode::kPlayOn;
+        s.mode_cycles = 0;
+        Log(std::string("rules: the kick-off ends: PlayOn, ") +
+            (touched ? "the robot touched the ball" : "a drop ball after 15 s (RuleDropBallTime)"));
+      }
+    }
+  }
+
   // soccerruleaspect.cpp and sayeffector.cpp: a message of 1..20 printable characters without
   // a space or a parenthesis is heard; any other is dropped (the server logs the characters).
   void Say(std::string_view message) {
@@ -518,6 +552,7 @@ struct Server::Impl {
     s.heard.swap(s.said);
     s.said.clear();
     SendMonitorState();
+    ApplyRules();
     ApplyPending();
     last_hash_out = s.world->trajectory_hash();
     return true;
