@@ -11,8 +11,9 @@
 // for bit: the same world trajectory hash, which naowalk serve logs at the session's end
 // (`naowalk walk --start agent`; serve_test holds it). naowalk serve always has the ball (the
 // real server's field does), so this world has it too, whatever `config` says of ball.enabled
-// (its other ball settings apply): at (0, 0, radius) until the trainer puts it where naowalk
-// agent's trainer does.
+// (its other ball settings apply): held at (0, 0, radius) in BeforeKickOff, as serve's rules
+// hold it, until the trainer puts it where naowalk agent's trainer does; the self-collision
+// rule waits for the trainer's PlayOn, as serve's does.
 #pragma once
 
 #include <memory>
@@ -38,7 +39,7 @@ class AgentStartBackend : public loop::WorldBackend {
   std::string name() const override { return "naowalk's world, started as naowalk agent starts on a server"; }
 
  private:
-  // One server cycle of `velocity_radps` (empty: all zero); the perceived joint angles after it.
+  // One server cycle of `velocity_radps`; the perceived joint angles after it.
   void Cycle(const std::vector<double>& velocity_radps);
   // A trainer's move as naowalk serve reads the one naowalk agent writes (4 decimals).
   void TrainerMove(const Eigen::Vector3d& torso, double heading_deg);
