@@ -509,7 +509,7 @@ struct Server::Impl {
             "): moved back to x = -2.5, as the server's ClearPlayers does");
       }
     } else if (s.play_mode == protocol::PlayMode::kKickOffLeft || s.play_mode == protocol::PlayMode::kKickOffRight) {
-      constexpr long kDropBallCycles = 15 * 50;  // RuleDropBallTime 15 s
+      const long kDropBallCycles = std::lround(15.0 / kStepS);  // RuleDropBallTime 15 s
       const bool touched = s.world->has_ball() && s.world->ball_touched_robot();
       if (touched || s.mode_cycles > kDropBallCycles) {
         s.play_mode = protocol::PlayMode::kPlayOn;
@@ -545,7 +545,8 @@ struct Server::Impl {
     s.world->Step();
     if (game_runs && s.world->self_collisions() > 0 && collisions_before == 0)
       Log("rules: a self-collision at game time " + std::to_string(s.game_cycles * kStepS) +
-          " s: the joints of both limbs frozen for 1 s (SelfCollisionJointFrozenTime), as the server freezes them");
+          " s: the joints of both limbs frozen for " + std::to_string(o.world.self_collision_rule.frozen_s) +
+          " s (SelfCollisionJointFrozenTime), as the server freezes them");
     ++s.cycles;
     if (game_runs) ++s.game_cycles;
     if (!SendPerception()) return false;
